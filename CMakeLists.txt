@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(glint VERSION 0.1.0 LANGUAGES C CXX)
+
+# Flags are scoped to targets (glint_target_defaults); nothing here touches
+# CMAKE_CXX_FLAGS, so third-party targets are built as their packagers intended.
+option(GLINT_WERROR "Treat warnings as errors in glint's own targets" OFF)
+option(GLINT_BUILD_TESTS "Build the test suite" ON)
+option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GlintTargets)
+include(GlintDependencies)
+
+add_subdirectory(compiler)
+add_subdirectory(tools/glint)
+
+if(GLINT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLINT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,43 @@
+# Every dependency comes from a Debian 12 package; the traps are listed in
+# shared/notes-tools.md and handled here once.
+
+# glslang's CMake config names Threads::Threads without finding it.
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+find_package(SPIRV-Tools REQUIRED CONFIG)
+find_package(SPIRV-Tools-opt REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+
+# libxxhash-dev has a pkg-config file but no CMake config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+# SPIRV-Cross ships static libraries and no CMake config. Link order matters:
+# hlsl/msl before glsl before core.
+set(_glint_spvc_libs)
+foreach(part hlsl msl reflect glsl core)
+  find_library(GLINT_SPIRV_CROSS_${part} NAMES spirv-cross-${part} REQUIRED)
+  list(APPEND _glint_spvc_libs ${GLINT_SPIRV_CROSS_${part}})
+endforeach()
+find_path(GLINT_SPIRV_CROSS_INCLUDE spirv_cross/spirv_cross.hpp REQUIRED)
+add_library(glint_spirv_cross INTERFACE)
+target_link_libraries(glint_spirv_cross INTERFACE ${_glint_spvc_libs})
+target_include_directories(glint_spirv_cross SYSTEM INTERFACE ${GLINT_SPIRV_CROSS_INCLUDE})
+
+# The on-disk cache is keyed by the exact tool binaries: fingerprint the
+# static libraries we link, so a package upgrade invalidates old entries.
+set(_glint_fingerprint "")
+foreach(lib ${_glint_spvc_libs})
+  file(SHA256 ${lib} _h)
+  string(APPEND _glint_fingerprint "${_h}")
+endforeach()
+foreach(tgt glslang::glslang glslang::SPIRV glslang::HLSL SPIRV-Tools-static SPIRV-Tools-opt)
+  get_target_property(_loc ${tgt} IMPORTED_LOCATION_RELEASE)
+  if(_loc AND EXISTS "${_loc}")
+    file(SHA256 ${_loc} _h)
+    string(APPEND _glint_fingerprint "${_h}")
+  endif()
+endforeach()
+string(SHA256 GLINT_TOOL_FINGERPRINT "${_glint_fingerprint}")

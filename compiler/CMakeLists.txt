@@ -1,0 +1,36 @@
+# glint_compiler: the material language front end, permutation planner,
+# GLSL emitter, in-process shader tools, cache and package writer.
+execute_process(COMMAND dpkg-query -W -f=${Version} libspirv-cross-c-shared-dev
+                OUTPUT_VARIABLE GLINT_SPIRV_CROSS_VERSION ERROR_QUIET)
+if(NOT GLINT_SPIRV_CROSS_VERSION)
+  set(GLINT_SPIRV_CROSS_VERSION "unknown")
+endif()
+configure_file(glint_build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glint_build_info.hpp @ONLY)
+
+add_library(glint_compiler STATIC
+  src/diagnostics.cpp
+  src/lexer.cpp
+  src/parser.cpp
+  src/loader.cpp
+  src/sema.cpp
+  src/features.cpp
+  src/planner.cpp
+  src/emit_glsl.cpp
+  src/shader_tools.cpp
+  src/cross_compile.cpp
+  src/reflection.cpp
+  src/hash.cpp
+  src/atomic_file.cpp
+  src/cache.cpp
+  src/thread_pool.cpp
+  src/variant_compiler.cpp
+  src/package.cpp
+)
+glint_target_defaults(glint_compiler)
+target_include_directories(glint_compiler
+  PUBLIC include
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(glint_compiler
+  PUBLIC nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
+          SPIRV-Tools-opt SPIRV-Tools-static glint_spirv_cross PkgConfig::XXHASH Threads::Threads)

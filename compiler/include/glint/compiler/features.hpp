@@ -1,0 +1,50 @@
+// Features: the static shape of one shader variant, i.e. one point in the
+// permutation space. Every axis is listed here, with its canonical encoding,
+// stable 64-bit key and readable name.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "glint/compiler/material.hpp"
+
+namespace glint {
+
+enum class ReflectionMode { off, mirror, blurred };
+enum class Precision { full, relaxed };
+const char* reflection_mode_name(ReflectionMode m);
+const char* precision_name(Precision p);
+
+inline constexpr int kDefaultMaxLights = 4;
+
+struct Features {
+  std::array<bool, 4> term{};      // indexed by Term
+  std::array<bool, 4> textured{};  // colour input of each term from a texture
+  SpecularModel model = SpecularModel::phong;
+  ReflectionMode reflection = ReflectionMode::off;
+  CorrectionKind correction = CorrectionKind::none;
+  int lights = 0;                  // point lights; 0 exactly when unlit
+  Precision precision = Precision::full;
+
+  bool has(Term t) const { return term[static_cast<size_t>(t)]; }
+  bool is_textured(Term t) const { return textured[static_cast<size_t>(t)]; }
+  bool lit() const { return has(Term::diffuse) || has(Term::specular); }
+  bool any_texture() const { return textured[0] || textured[1] || textured[2] || textured[3]; }
+  bool needs_eye() const { return has(Term::specular) || reflection != ReflectionMode::off; }
+
+  // Internally consistent: no axis set that its feature does not use.
+  bool consistent(int max_lights) const;
+
+  // "a1d1s1e0|t0100|m=phong|r=blurred|c=box|l=2|p=full"; the key hashes this.
+  std::string canonical() const;
+  uint64_t key() const;
+  // Readable and file-system safe, e.g. "amb.dif-tex.spec-blinn.refl-blur-box.l2.fp32".
+  std::string name() const;
+
+  friend bool operator==(const Features&, const Features&) = default;
+};
+
+std::string key_hex(uint64_t key);
+
+}  // namespace glint

@@ -1,0 +1,18 @@
+// Reflection: what a compiled variant expects from the application, read
+// back from its SPIR-V with SPIRV-Cross (never from the emitter's intent), so
+// the JSON always describes the module that ships.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "glint/compiler/features.hpp"
+#include "glint/compiler/shader_tools.hpp"
+
+namespace glint {
+
+// {"vertex_inputs": [...], "uniform_blocks": [...], "samplers": [...],
+//  "spec_constants": [...], "stage_outputs": [...]}; schema in
+// docs/binding-model.md.
+nlohmann::ordered_json reflect_variant(const SpirvWords& vertex, const SpirvWords& fragment);
+
+}  // namespace glint

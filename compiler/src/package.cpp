@@ -1,0 +1,247 @@
+#include "glint/compiler/package.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <map>
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/hash.hpp"
+#include "glint_build_info.hpp"
+
+namespace fs = std::filesystem;
+
+namespace glint {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json vec_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+json scalar_json(const ScalarInput& s, const Material& m) {
+  json j;
+  if (s.param) {
+    j["param"] = *s.param;
+    if (const Param* p = m.find_param(*s.param)) j["default"] = p->default_value.x;
+  } else {
+    j["value"] = s.constant;
+  }
+  return j;
+}
+
+json color_json(const ColorInput& c, const Material& m) {
+  json j;
+  if (c.param) {
+    j["param"] = *c.param;
+    if (const Param* p = m.find_param(*c.param)) j["default"] = vec_json(p->default_value);
+  } else {
+    j["value"] = vec_json(c.constant);
+  }
+  if (c.texture) j["texture"] = *c.texture;
+  return j;
+}
+
+json features_json(const Features& f) {
+  json j;
+  for (Term t : kAllTerms) j[term_name(t)] = f.has(t);
+  json tex = json::object();
+  for (Term t : kAllTerms)
+    if (f.is_textured(t)) tex[term_name(t)] = true;
+  j["textured"] = tex;
+  j["specular_model"] = specular_model_name(f.model);
+  j["reflection"] = reflection_mode_name(f.reflection);
+  j["correction"] = correction_name(f.correction);
+  j["lights"] = f.lights;
+  j["precision"] = precision_name(f.precision);
+  return j;
+}
+
+}  // namespace
+
+json material_uniforms(const Material& m) {
+  json u;
+  for (Term t : {Term::ambient, Term::diffuse, Term::specular}) {
+    const LightTerm& lt = m.term(t);
+    if (!lt.present) continue;
+    u[fmt::format("{}_color", term_name(t))] = color_json(lt.color, m);
+    u[fmt::format("{}_intensity", term_name(t))] = scalar_json(lt.intensity, m);
+  }
+  if (m.specular.present) u["specular_power"] = scalar_json(m.power, m);
+  if (m.emissive_present) u["emissive_color"] = color_json(m.emissive, m);
+  if (m.reflection.present) {
+    u["reflectance"] = scalar_json(m.reflection.reflectance, m);
+    u["gloss"] = scalar_json(m.reflection.gloss, m);
+    const Correction& c = m.reflection.correction;
+    if (c.kind == CorrectionKind::sphere) u["sphere_radius"] = json{{"value", c.radius}};
+    if (c.kind == CorrectionKind::box) {
+      u["box_min"] = json{{"value", vec_json(c.box_min)}};
+      u["box_max"] = json{{"value", vec_json(c.box_max)}};
+    }
+  }
+  return u;
+}
+
+json build_manifest(const PackageInput& in) {
+  json m;
+  m["format"] = "glint-package";
+  m["format_version"] = 1;
+  m["glint_version"] = GLINT_VERSION;
+  m["tools"] = tool_versions();
+  json opts;
+  opts["opt"] = opt_level_name(in.options.opt);
+  opts["max_lights"] = in.max_lights;
+  json targets = json::array();
+  for (Target t : in.options.targets) targets.push_back(target_id(t));
+  opts["targets"] = targets;
+  m["options"] = opts;
+
+  json mats = json::array();
+  for (size_t i = 0; i < in.plan->materials.size(); ++i) {
+    const MaterialPlan& mp = in.plan->materials[i];
+    const Material* mat = in.library->find(mp.material);
+    json j;
+    j["name"] = mp.material;
+    if (mat) j["source"] = mat->loc.file;
+    if (mat && mat->base) j["base"] = *mat->base;
+    json params = json::array();
+    if (mat)
+      for (const Param& p : mat->params) {
+        json pj;
+        pj["name"] = p.name;
+        pj["type"] = p.type == ParamType::color ? "color" : "float";
+        pj["default"] = p.type == ParamType::color ? vec_json(p.default_value) : json(p.default_value.x);
+        if (std::isfinite(p.min)) pj["min"] = p.min;
+        if (std::isfinite(p.max)) pj["max"] = p.max;
+        params.push_back(pj);
+      }
+    j["params"] = params;
+    if (mat) {
+      j["uniforms"] = material_uniforms(*mat);
+      json textures = json::object();
+      for (Term t : kAllTerms) {
+        const ColorInput& c = t == Term::emissive ? mat->emissive : mat->term(t).color;
+        if (c.texture && (t == Term::emissive ? mat->emissive_present : mat->term(t).present))
+          textures[term_name(t)] = *c.texture;
+      }
+      j["textures"] = textures;
+      if (mat->reflection.present) j["probe"] = mat->reflection.probe;
+    }
+    j["funnel"] = json{{"space", mp.space}, {"valid", mp.valid}, {"selected", mp.variants.size()}};
+    json keys = json::array();
+    for (uint64_t k : mp.variants) keys.push_back(key_hex(k));
+    j["variants"] = keys;
+    mats.push_back(std::move(j));
+  }
+  m["materials"] = mats;
+
+  json vars = json::array();
+  for (size_t i = 0; i < in.plan->variants.size(); ++i) {
+    const Variant& v = in.plan->variants[i];
+    const Blobs& blobs = (*in.artifacts)[i].blobs;
+    json j;
+    j["key"] = key_hex(v.key);
+    j["name"] = v.name;
+    j["features"] = features_json(v.features);
+    if (auto it = blobs.find("reflection.json"); it != blobs.end()) {
+      std::string h = content_hash(it->second);
+      j["reflection"] = json{{"file", fmt::format("reflection/{}.json", h)}, {"hash", h}};
+    }
+    json targets_j;
+    for (Target t : in.options.targets) {
+      json stages;
+      for (Stage s : {Stage::vertex, Stage::fragment}) {
+        auto it = blobs.find(fmt::format("{}.{}", target_id(t), stage_name(s)));
+        if (it == blobs.end()) continue;
+        std::string h = content_hash(it->second);
+        stages[stage_name(s)] = json{{"file", fmt::format("modules/{}.{}.{}", h, stage_name(s), target_extension(t))},
+                                     {"hash", h},
+                                     {"size", it->second.size()}};
+      }
+      targets_j[target_id(t)] = stages;
+    }
+    j["targets"] = targets_j;
+    vars.push_back(std::move(j));
+  }
+  m["variants"] = vars;
+  return m;
+}
+
+namespace {
+
+bool looks_like_package_or_empty(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return true;
+  if (!fs::is_directory(dir, ec)) return false;
+  if (fs::exists(dir / "manifest.json", ec)) return true;
+  return fs::is_empty(dir, ec);
+}
+
+bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& sink) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) return true;  // content-addressed: already there
+  std::string err;
+  if (!write_file_atomic(path, bytes, err)) {
+    sink.error(DiagCode::output, {}, err);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
+  if (!looks_like_package_or_empty(out_dir)) {
+    sink.error(DiagCode::output, {out_dir.string(), 0, 0},
+               "refusing to overwrite: the output directory exists and is not a glint package "
+               "(no manifest.json); choose another -o or empty it");
+    return false;
+  }
+  fs::path target = fs::absolute(out_dir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  fs::path staging = temporary_sibling(target);
+  auto fail = [&](const std::string& msg) {
+    if (!msg.empty()) sink.error(DiagCode::output, {out_dir.string(), 0, 0}, msg);
+    std::error_code ignore;
+    fs::remove_all(staging, ignore);
+    return false;
+  };
+  fs::create_directories(staging / "modules", ec);
+  fs::create_directories(staging / "reflection", ec);
+  if (ec) return fail("cannot create the output directory: " + ec.message());
+
+  for (size_t i = 0; i < in.plan->variants.size(); ++i) {
+    for (const auto& [name, bytes] : (*in.artifacts)[i].blobs) {
+      fs::path rel;
+      if (name == "reflection.json") {
+        rel = fs::path("reflection") / (content_hash(bytes) + ".json");
+      } else {
+        auto dot = name.find('.');
+        Target t;
+        if (!parse_target(name.substr(0, dot), t)) continue;
+        rel = fs::path("modules") / fmt::format("{}.{}.{}", content_hash(bytes), name.substr(dot + 1), target_extension(t));
+      }
+      if (!write_blob(staging / rel, bytes, sink)) return fail("");
+    }
+  }
+  std::string err;
+  if (!write_file_atomic(staging / "manifest.json", build_manifest(in).dump(2) + "\n", err)) return fail(err);
+
+  // Swap the finished package into place in one step.
+  if (fs::exists(target, ec)) {
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0)
+      return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
+    fs::remove_all(staging, ec);  // now holds the previous package
+  } else if (std::rename(staging.c_str(), target.c_str()) != 0) {
+    return fail(fmt::format("cannot create {}: {}", target.string(), std::strerror(errno)));
+  }
+  return true;
+}
+
+}  // namespace glint

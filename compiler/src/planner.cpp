@@ -1,0 +1,110 @@
+#include "glint/compiler/planner.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace glint {
+
+bool SceneFilter::accepts(const Material& m, const Features& f) const {
+  if (materials && !materials->count(m.name)) return false;
+  if (light_counts && f.lights > 0 && !light_counts->count(f.lights)) return false;
+  if (precisions && !precisions->count(f.precision)) return false;
+  if (keys && !keys->count(f.key())) return false;
+  return true;
+}
+
+const Variant* Plan::find(uint64_t key) const {
+  auto it = std::lower_bound(variants.begin(), variants.end(), key,
+                             [](const Variant& v, uint64_t k) { return v.key < k; });
+  return it != variants.end() && it->key == key ? &*it : nullptr;
+}
+
+Features fold_material(const Material& m) {
+  Features f;
+  const Reflection& r = m.reflection;
+  const bool reflect = r.present && !r.reflectance.is_constant(0.0);
+  // With constant reflectance 1, mix(local, env, 1) is the environment alone:
+  // the local terms cannot show, so they are folded away too.
+  const bool local = !(reflect && r.reflectance.is_constant(1.0));
+  for (Term t : {Term::ambient, Term::diffuse, Term::specular}) {
+    const LightTerm& lt = m.term(t);
+    bool live = local && lt.present && !lt.color.is_constant_zero() && !lt.intensity.is_constant(0.0);
+    f.term[size_t(t)] = live;
+    f.textured[size_t(t)] = live && lt.color.texture.has_value();
+  }
+  bool emissive = local && m.emissive_present && !m.emissive.is_constant_zero();
+  f.term[size_t(Term::emissive)] = emissive;
+  f.textured[size_t(Term::emissive)] = emissive && m.emissive.texture.has_value();
+  f.model = f.has(Term::specular) ? m.model : SpecularModel::phong;
+  if (reflect) {
+    f.reflection = r.gloss.is_constant(1.0) ? ReflectionMode::mirror : ReflectionMode::blurred;
+    f.correction = r.correction.kind;
+  }
+  return f;
+}
+
+namespace {
+
+// Calls fn for every point of the full axis product.
+template <class Fn>
+uint64_t for_each_point(int max_lights, Fn&& fn) {
+  uint64_t n = 0;
+  Features f;
+  for (unsigned terms = 0; terms < 16; ++terms)
+    for (unsigned tex = 0; tex < 16; ++tex)
+      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
+        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
+          for (auto corr : {CorrectionKind::none, CorrectionKind::sphere, CorrectionKind::box})
+            for (int lights = 0; lights <= max_lights; ++lights)
+              for (auto prec : {Precision::full, Precision::relaxed}) {
+                for (size_t i = 0; i < 4; ++i) {
+                  f.term[i] = (terms >> i) & 1u;
+                  f.textured[i] = (tex >> i) & 1u;
+                }
+                f.model = model;
+                f.reflection = refl;
+                f.correction = corr;
+                f.lights = lights;
+                f.precision = prec;
+                ++n;
+                fn(f);
+              }
+  return n;
+}
+
+bool same_static_axes(const Features& a, const Features& b) {
+  return a.term == b.term && a.textured == b.textured && a.model == b.model &&
+         a.reflection == b.reflection && a.correction == b.correction;
+}
+
+}  // namespace
+
+Plan plan_variants(const std::vector<const Material*>& materials, const SceneFilter& filter,
+                   const PlanOptions& options) {
+  const int max_lights = std::max(1, options.max_lights);
+  Plan plan;
+  std::map<uint64_t, Variant> unique;
+  std::vector<const Material*> sorted = materials;
+  std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->name < b->name; });
+  sorted.erase(std::unique(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->name == b->name; }),
+               sorted.end());
+  for (const Material* m : sorted) {
+    MaterialPlan mp;
+    mp.material = m->name;
+    const Features folded = fold_material(*m);
+    mp.space = for_each_point(max_lights, [&](const Features& f) {
+      if (!f.consistent(max_lights) || !same_static_axes(f, folded)) return;
+      ++mp.valid;
+      if (!filter.accepts(*m, f)) return;
+      uint64_t key = f.key();
+      mp.variants.push_back(key);
+      unique.try_emplace(key, Variant{key, f.name(), f});
+    });
+    std::sort(mp.variants.begin(), mp.variants.end());
+    plan.materials.push_back(std::move(mp));
+  }
+  for (auto& [key, v] : unique) plan.variants.push_back(std::move(v));
+  return plan;
+}
+
+}  // namespace glint

@@ -1,0 +1,623 @@
+#include "glint/compiler/sema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace glint {
+
+const char* term_name(Term t) {
+  switch (t) {
+    case Term::ambient: return "ambient";
+    case Term::diffuse: return "diffuse";
+    case Term::specular: return "specular";
+    case Term::emissive: return "emissive";
+  }
+  return "?";
+}
+const char* specular_model_name(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
+const char* correction_name(CorrectionKind c) {
+  return c == CorrectionKind::none ? "none" : c == CorrectionKind::sphere ? "sphere" : "box";
+}
+
+const Param* Material::find_param(std::string_view n) const {
+  for (const auto& p : params)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
+const LightTerm& Material::term(Term t) const {
+  static const LightTerm none;
+  switch (t) {
+    case Term::ambient: return ambient;
+    case Term::diffuse: return diffuse;
+    case Term::specular: return specular;
+    case Term::emissive: return none;
+  }
+  return none;
+}
+
+const Material* Library::find(std::string_view name) const {
+  for (const auto& m : materials)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<const Material*> Library::buildable() const {
+  std::vector<const Material*> out;
+  for (const auto& n : build_names)
+    if (const Material* m = find(n)) out.push_back(m);
+  return out;
+}
+
+namespace {
+
+enum class PropKind { color, scalar, model, probe, correction };
+
+struct PropSpec {
+  const char* name;
+  PropKind kind;
+  PropertyRange range;
+};
+
+struct BlockSpec {
+  const char* name;
+  std::vector<PropSpec> props;
+};
+
+const std::vector<BlockSpec>& block_specs() {
+  static const std::vector<BlockSpec> specs = {
+      {"ambient", {{"color", PropKind::color, kColorRange}, {"intensity", PropKind::scalar, kIntensityRange}}},
+      {"diffuse", {{"color", PropKind::color, kColorRange}, {"intensity", PropKind::scalar, kIntensityRange}}},
+      {"specular",
+       {{"color", PropKind::color, kColorRange},
+        {"intensity", PropKind::scalar, kIntensityRange},
+        {"power", PropKind::scalar, kPowerRange},
+        {"model", PropKind::model, {}}}},
+      {"emissive", {{"color", PropKind::color, kColorRange}}},
+      {"reflect",
+       {{"reflectance", PropKind::scalar, kUnitRange},
+        {"gloss", PropKind::scalar, kUnitRange},
+        {"probe", PropKind::probe, {}},
+        {"correction", PropKind::correction, {}}}},
+  };
+  return specs;
+}
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t prev = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t cur = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = 3;
+  for (const auto& c : candidates) {
+    size_t d = edit_distance(word, c);
+    if (d < best_d) { best_d = d; best = c; }
+  }
+  return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
+}
+
+std::string fmt_num(double v) { return fmt::format("{}", v); }
+
+const char* expr_kind_name(const ast::Expr& e) {
+  switch (e.kind) {
+    case ast::ExprKind::number: return "a number";
+    case ast::ExprKind::string: return "a string";
+    case ast::ExprKind::hex_color: return "a colour";
+    case ast::ExprKind::identifier: return "a name";
+    case ast::ExprKind::call:
+      if (e.text == "rgb") return "a colour";
+      if (e.text == "texture") return "a texture";
+      if (e.text == "vec3") return "a vector";
+      return "a call";
+    case ast::ExprKind::product: return "a product";
+  }
+  return "a value";
+}
+
+// One material declaration with where it came from.
+struct Decl {
+  const ast::Material* ast;
+  size_t file;
+};
+
+class Analyzer {
+ public:
+  Analyzer(const SourceSet& src, DiagnosticSink& sink) : src_(src), sink_(sink) {}
+
+  Library run() {
+    collect();
+    compute_visibility();
+    Library lib;
+    for (const auto& [name, decl] : decls_) {
+      (void)name;
+      std::optional<Material> m = resolve(decl);
+      if (!m) continue;
+      if (!m->is_abstract && src_.is_input[decl.file]) lib.build_names.push_back(m->name);
+      lib.materials.push_back(std::move(*m));
+    }
+    std::sort(lib.build_names.begin(), lib.build_names.end());
+    return lib;
+  }
+
+ private:
+  void error(DiagCode code, const SourceLocation& loc, std::string msg) {
+    // Inherited properties are resolved once per descendant: report each
+    // problem once, at the place it was written.
+    auto key = fmt::format("{}:{}:{}:{}", loc.file, loc.line, loc.column, msg);
+    if (!reported_.insert(key).second) return;
+    sink_.error(code, loc, std::move(msg));
+  }
+
+  void collect() {
+    for (size_t f = 0; f < src_.files.size(); ++f) {
+      for (const auto& m : src_.files[f].materials) {
+        auto [it, inserted] = decls_.emplace(m.name, Decl{&m, f});
+        if (!inserted) {
+          const auto& first = it->second.ast->loc;
+          error(DiagCode::duplicate_material, m.loc,
+                fmt::format("duplicate material '{}'; first defined at {}:{}:{}", m.name, first.file,
+                            first.line, first.column));
+        }
+      }
+    }
+  }
+
+  // A file sees its own materials and those of everything it imports,
+  // transitively.
+  void compute_visibility() {
+    visible_.resize(src_.files.size());
+    for (size_t f = 0; f < src_.files.size(); ++f) {
+      std::vector<size_t> todo{f};
+      while (!todo.empty()) {
+        size_t g = todo.back();
+        todo.pop_back();
+        if (!visible_[f].insert(g).second) continue;
+        for (size_t h : src_.imports[g]) todo.push_back(h);
+      }
+    }
+  }
+
+  // Chain root..leaf, or nullopt after reporting a cycle or unknown base.
+  std::optional<std::vector<Decl>> chain_of(const Decl& leaf) {
+    std::vector<Decl> chain{leaf};
+    std::set<std::string> seen{leaf.ast->name};
+    Decl cur = leaf;
+    while (cur.ast->base) {
+      const std::string& base = *cur.ast->base;
+      auto it = decls_.find(base);
+      if (it == decls_.end() || !visible_[cur.file].count(it->second.file)) {
+        std::vector<std::string> names;
+        for (const auto& [n, d] : decls_)
+          if (visible_[cur.file].count(d.file)) names.push_back(n);
+        std::string hint = suggestion(base, names);
+        if (it != decls_.end())
+          hint = fmt::format("; it is defined in {}, which this file does not import",
+                             src_.files[it->second.file].name);
+        error(DiagCode::unknown_material, cur.ast->base_loc,
+              fmt::format("unknown base material '{}'{}", base, hint));
+        return std::nullopt;
+      }
+      if (seen.count(base)) {
+        std::string path;
+        for (const auto& d : chain) path += d.ast->name + " : ";
+        path += base;
+        error(DiagCode::cyclic_inheritance, leaf.ast->loc,
+              fmt::format("cyclic inheritance: {}", path));
+        return std::nullopt;
+      }
+      seen.insert(base);
+      chain.push_back(it->second);
+      cur = it->second;
+    }
+    std::reverse(chain.begin(), chain.end());
+    return chain;
+  }
+
+  std::optional<Material> resolve(const Decl& decl) {
+    auto chain = chain_of(decl);
+    if (!chain) return std::nullopt;
+    size_t errors_before = sink_.error_count();
+
+    // Merge params and properties along the chain; the leaf wins.
+    std::map<std::string, const ast::Param*> params;
+    std::map<std::string, std::map<std::string, const ast::Property*>> blocks;
+    std::map<std::string, SourceLocation> block_locs;
+    for (const Decl& d : *chain) {
+      std::set<std::string> own_params;
+      for (const auto& p : d.ast->params) {
+        if (!own_params.insert(p.name).second) {
+          error(DiagCode::duplicate_param, p.loc,
+                fmt::format("duplicate parameter '{}' in material '{}'", p.name, d.ast->name));
+          continue;
+        }
+        params[p.name] = &p;
+      }
+      std::set<std::string> own_blocks;
+      for (const auto& b : d.ast->blocks) {
+        const BlockSpec* spec = find_block(b.name);
+        if (!spec) {
+          std::vector<std::string> names;
+          for (const auto& s : block_specs()) names.push_back(s.name);
+          error(DiagCode::unknown_block, b.loc,
+                fmt::format("unknown block '{}': expected ambient, diffuse, specular, emissive or reflect{}",
+                            b.name, suggestion(b.name, names)));
+          continue;
+        }
+        if (!own_blocks.insert(b.name).second) {
+          error(DiagCode::duplicate_property, b.loc,
+                fmt::format("duplicate '{}' block in material '{}'", b.name, d.ast->name));
+          continue;
+        }
+        block_locs[b.name] = b.loc;
+        auto& props = blocks[b.name];
+        std::set<std::string> own_props;
+        for (const auto& p : b.properties) {
+          if (!find_prop(*spec, p.name)) {
+            std::vector<std::string> names;
+            for (const auto& s : spec->props) names.push_back(s.name);
+            error(DiagCode::unknown_property, p.loc,
+                  fmt::format("unknown property '{}' in '{}' block{}", p.name, b.name,
+                              suggestion(p.name, names)));
+            continue;
+          }
+          if (!own_props.insert(p.name).second) {
+            error(DiagCode::duplicate_property, p.loc,
+                  fmt::format("duplicate property '{}' in '{}' block", p.name, b.name));
+            continue;
+          }
+          props[p.name] = &p;
+        }
+      }
+    }
+
+    Material m;
+    m.name = decl.ast->name;
+    m.loc = decl.ast->loc;
+    m.file = src_.paths[decl.file].string();
+    m.is_abstract = decl.ast->is_abstract;
+    m.base = decl.ast->base;
+    for (const auto& [name, p] : params)
+      if (auto rp = resolve_param(*p)) m.params.push_back(*rp);
+    current_ = &m;
+
+    auto get = [&](const char* block, const char* prop) -> const ast::Property* {
+      auto b = blocks.find(block);
+      if (b == blocks.end()) return nullptr;
+      auto p = b->second.find(prop);
+      return p == b->second.end() ? nullptr : p->second;
+    };
+    auto light_term = [&](const char* block, LightTerm& t) {
+      if (!blocks.count(block)) return;
+      t.present = true;
+      t.color = color_input(get(block, "color"), kColorRange, block_locs[block]);
+      t.intensity = scalar_input(get(block, "intensity"), kIntensityRange, 1.0, block_locs[block]);
+    };
+    light_term("ambient", m.ambient);
+    light_term("diffuse", m.diffuse);
+    light_term("specular", m.specular);
+    if (blocks.count("specular")) {
+      m.power = scalar_input(get("specular", "power"), kPowerRange, kDefaultSpecularPower, block_locs["specular"]);
+      if (const ast::Property* p = get("specular", "model")) m.model = model_of(*p);
+    }
+    if (blocks.count("emissive")) {
+      m.emissive_present = true;
+      m.emissive = color_input(get("emissive", "color"), kColorRange, block_locs["emissive"]);
+    }
+    if (blocks.count("reflect")) {
+      auto& r = m.reflection;
+      r.present = true;
+      r.reflectance = scalar_input(get("reflect", "reflectance"), kUnitRange, 1.0, block_locs["reflect"]);
+      r.gloss = scalar_input(get("reflect", "gloss"), kUnitRange, 1.0, block_locs["reflect"]);
+      if (const ast::Property* p = get("reflect", "probe")) {
+        if (p->value.kind != ast::ExprKind::string)
+          error(DiagCode::wrong_type, p->value.loc,
+                fmt::format("'probe' expects a string naming the environment probe, got {}",
+                            expr_kind_name(p->value)));
+        else
+          r.probe = p->value.text;
+      }
+      if (const ast::Property* p = get("reflect", "correction")) r.correction = correction_of(*p);
+    }
+    current_ = nullptr;
+    if (sink_.error_count() != errors_before) return std::nullopt;
+    return m;
+  }
+
+  static const BlockSpec* find_block(std::string_view name) {
+    for (const auto& s : block_specs())
+      if (name == s.name) return &s;
+    return nullptr;
+  }
+  static const PropSpec* find_prop(const BlockSpec& b, std::string_view name) {
+    for (const auto& p : b.props)
+      if (name == p.name) return &p;
+    return nullptr;
+  }
+
+  std::optional<double> number(const ast::Expr& e, const char* what) {
+    if (e.kind == ast::ExprKind::number) {
+      if (!std::isfinite(e.number)) {
+        error(DiagCode::out_of_range, e.loc, fmt::format("{} {} is not a finite number", what, e.text));
+        return std::nullopt;
+      }
+      return e.number;
+    }
+    error(DiagCode::wrong_type, e.loc, fmt::format("{} must be a number, got {}", what, expr_kind_name(e)));
+    return std::nullopt;
+  }
+
+  std::optional<glm::dvec3> triple(const ast::Expr& e, const char* ctor, const char* what) {
+    if (e.kind == ast::ExprKind::hex_color && std::string_view(ctor) == "rgb")
+      return glm::dvec3(e.args[0].number, e.args[1].number, e.args[2].number);
+    if (e.kind != ast::ExprKind::call || e.text != ctor) {
+      error(DiagCode::wrong_type, e.loc, fmt::format("{} must be {}(x, y, z), got {}", what, ctor, expr_kind_name(e)));
+      return std::nullopt;
+    }
+    if (e.args.size() != 3) {
+      error(DiagCode::wrong_type, e.loc,
+            fmt::format("{}() takes 3 numbers, got {} argument{}", ctor, e.args.size(), e.args.size() == 1 ? "" : "s"));
+      return std::nullopt;
+    }
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i) {
+      auto n = number(e.args[size_t(i)], "each component");
+      if (!n) return std::nullopt;
+      v[i] = *n;
+    }
+    return v;
+  }
+
+  bool check_range(double v, PropertyRange r, const SourceLocation& loc, const std::string& what) {
+    if (v >= r.min && v <= r.max) return true;
+    error(DiagCode::out_of_range, loc,
+          fmt::format("{} {} is out of range [{}, {}]", what, fmt_num(v), fmt_num(r.min), fmt_num(r.max)));
+    return false;
+  }
+
+  std::optional<Param> resolve_param(const ast::Param& p) {
+    Param out;
+    out.name = p.name;
+    out.loc = p.loc;
+    if (p.type == "float") {
+      out.type = ParamType::scalar;
+    } else if (p.type == "color") {
+      out.type = ParamType::color;
+    } else {
+      error(DiagCode::wrong_type, p.type_loc,
+            fmt::format("unknown parameter type '{}': expected 'float' or 'color'", p.type));
+      return std::nullopt;
+    }
+    const bool color = out.type == ParamType::color;
+    if (color) {
+      auto v = triple(p.default_value, "rgb", fmt::format("default of colour parameter '{}'", p.name).c_str());
+      if (!v) return std::nullopt;
+      out.default_value = *v;
+    } else {
+      auto v = number(p.default_value, "the default of a float parameter");
+      if (!v) return std::nullopt;
+      out.default_value = glm::dvec3(*v);
+    }
+    // Without a declared range a parameter takes the range of the property
+    // it feeds; checked where it is used.
+    out.min = -INFINITY;
+    out.max = INFINITY;
+    if (p.range_min && p.range_max) {
+      auto lo = number(*p.range_min, "range bound");
+      auto hi = number(*p.range_max, "range bound");
+      if (!lo || !hi) return std::nullopt;
+      if (*lo > *hi) {
+        error(DiagCode::bad_range, p.range_min->loc,
+              fmt::format("empty range [{}, {}] for parameter '{}'", fmt_num(*lo), fmt_num(*hi), p.name));
+        return std::nullopt;
+      }
+      out.min = *lo;
+      out.max = *hi;
+      for (int i = 0; i < (color ? 3 : 1); ++i)
+        if (out.default_value[i] < *lo || out.default_value[i] > *hi) {
+          error(DiagCode::out_of_range, p.default_value.loc,
+                fmt::format("default {} of parameter '{}' is outside its range [{}, {}]",
+                            fmt_num(out.default_value[i]), p.name, fmt_num(*lo), fmt_num(*hi)));
+          return std::nullopt;
+        }
+    }
+    return out;
+  }
+
+  // A parameter reference; checks type and that its range fits the property.
+  std::optional<std::string> param_ref(const ast::Expr& e, ParamType want, PropertyRange range,
+                                       const std::string& what) {
+    const Param* p = current_->find_param(e.text);
+    if (!p) {
+      std::vector<std::string> names;
+      for (const auto& q : current_->params) names.push_back(q.name);
+      error(DiagCode::unknown_name, e.loc,
+            fmt::format("unknown parameter '{}'{}", e.text, suggestion(e.text, names)));
+      return std::nullopt;
+    }
+    if (p->type != want) {
+      error(DiagCode::wrong_type, e.loc,
+            fmt::format("{} expects a {} but parameter '{}' is a {}", what,
+                        want == ParamType::color ? "colour" : "number", p->name,
+                        p->type == ParamType::color ? "colour" : "float"));
+      return std::nullopt;
+    }
+    double lo = std::isfinite(p->min) ? p->min : range.min;
+    double hi = std::isfinite(p->max) ? p->max : range.max;
+    if (lo < range.min || hi > range.max) {
+      error(DiagCode::out_of_range, e.loc,
+            fmt::format("parameter '{}' has range [{}, {}], wider than {}'s [{}, {}]", p->name, fmt_num(lo),
+                        fmt_num(hi), what, fmt_num(range.min), fmt_num(range.max)));
+      return std::nullopt;
+    }
+    for (int i = 0; i < (want == ParamType::color ? 3 : 1); ++i)
+      if (!check_range(p->default_value[i], range, p->loc, fmt::format("default of '{}'", p->name)))
+        return std::nullopt;
+    return p->name;
+  }
+
+  ScalarInput scalar_input(const ast::Property* prop, PropertyRange range, double fallback,
+                           const SourceLocation& block_loc) {
+    ScalarInput s;
+    s.constant = fallback;
+    s.loc = block_loc;
+    if (!prop) return s;
+    s.loc = prop->value.loc;
+    const ast::Expr& e = prop->value;
+    std::string what = fmt::format("'{}'", prop->name);
+    if (e.kind == ast::ExprKind::identifier) {
+      s.param = param_ref(e, ParamType::scalar, range, what);
+      return s;
+    }
+    if (e.kind != ast::ExprKind::number) {
+      error(DiagCode::wrong_type, e.loc, fmt::format("{} expects a number or float parameter, got {}", what, expr_kind_name(e)));
+      return s;
+    }
+    if (auto v = number(e, what.c_str())) {
+      if (check_range(*v, range, e.loc, what)) s.constant = *v;
+    }
+    return s;
+  }
+
+  ColorInput color_input(const ast::Property* prop, PropertyRange range, const SourceLocation& block_loc) {
+    ColorInput c;
+    c.loc = block_loc;
+    if (!prop) return c;
+    c.loc = prop->value.loc;
+    const ast::Expr* factor = &prop->value;
+    const ast::Expr* tex = nullptr;
+    if (prop->value.kind == ast::ExprKind::product) {
+      const auto& a = prop->value.args[0];
+      const auto& b = prop->value.args[1];
+      bool a_tex = a.kind == ast::ExprKind::call && a.text == "texture";
+      bool b_tex = b.kind == ast::ExprKind::call && b.text == "texture";
+      if (a_tex == b_tex) {
+        error(DiagCode::wrong_type, prop->value.loc,
+              "a product must be texture(\"name\") times a colour factor");
+        return c;
+      }
+      tex = a_tex ? &a : &b;
+      factor = a_tex ? &b : &a;
+    } else if (prop->value.kind == ast::ExprKind::call && prop->value.text == "texture") {
+      tex = &prop->value;
+      factor = nullptr;
+    }
+    if (tex) {
+      if (tex->args.size() != 1 || tex->args[0].kind != ast::ExprKind::string || tex->args[0].text.empty()) {
+        error(DiagCode::wrong_type, tex->loc, "texture() takes one non-empty string: the texture's name");
+        return c;
+      }
+      c.texture = tex->args[0].text;
+    }
+    if (!factor) return c;
+    std::string what = fmt::format("'{}'", prop->name);
+    if (factor->kind == ast::ExprKind::identifier) {
+      c.param = param_ref(*factor, ParamType::color, range, what);
+      return c;
+    }
+    if (factor->kind == ast::ExprKind::number) {
+      error(DiagCode::wrong_type, factor->loc,
+            fmt::format("{} expects a colour (rgb(r, g, b), #rrggbb, a colour parameter or a texture), got a number",
+                        what));
+      return c;
+    }
+    if (auto v = triple(*factor, "rgb", what.c_str())) {
+      bool ok = true;
+      for (int i = 0; i < 3 && ok; ++i) ok = check_range((*v)[i], range, factor->loc, what + " component");
+      if (ok) c.constant = *v;
+    }
+    return c;
+  }
+
+  SpecularModel model_of(const ast::Property& p) {
+    if (p.value.kind == ast::ExprKind::identifier) {
+      if (p.value.text == "phong") return SpecularModel::phong;
+      if (p.value.text == "blinn") return SpecularModel::blinn;
+    }
+    error(DiagCode::bad_enum, p.value.loc,
+          fmt::format("'model' must be phong or blinn, got {}",
+                      p.value.kind == ast::ExprKind::identifier ? "'" + p.value.text + "'" : expr_kind_name(p.value)));
+    return SpecularModel::phong;
+  }
+
+  Correction correction_of(const ast::Property& p) {
+    Correction c;
+    c.loc = p.value.loc;
+    const ast::Expr& e = p.value;
+    if (e.kind == ast::ExprKind::identifier && e.text == "none") return c;
+    if (e.kind == ast::ExprKind::call && e.text == "sphere") {
+      if (e.args.size() != 1) {
+        error(DiagCode::wrong_type, e.loc, "sphere() takes one number: the proxy sphere's radius");
+        return c;
+      }
+      if (auto r = number(e.args[0], "the sphere radius")) {
+        if (*r <= 0.0)
+          error(DiagCode::out_of_range, e.args[0].loc,
+                fmt::format("sphere radius {} must be greater than 0", fmt_num(*r)));
+        c.kind = CorrectionKind::sphere;
+        c.radius = *r;
+      }
+      return c;
+    }
+    if (e.kind == ast::ExprKind::call && e.text == "box") {
+      if (e.args.size() != 2) {
+        error(DiagCode::wrong_type, e.loc, "box() takes two vectors: box(vec3(min), vec3(max))");
+        return c;
+      }
+      auto lo = triple(e.args[0], "vec3", "the box minimum");
+      auto hi = triple(e.args[1], "vec3", "the box maximum");
+      if (!lo || !hi) return c;
+      for (int i = 0; i < 3; ++i)
+        if ((*lo)[i] > (*hi)[i]) {
+          error(DiagCode::out_of_range, e.args[0].loc,
+                fmt::format("box minimum {} exceeds maximum {} on axis {}", fmt_num((*lo)[i]),
+                            fmt_num((*hi)[i]), "xyz"[i]));
+          return c;
+        }
+      c.kind = CorrectionKind::box;
+      c.box_min = *lo;
+      c.box_max = *hi;
+      return c;
+    }
+    error(DiagCode::bad_enum, e.loc,
+          fmt::format("'correction' must be none, sphere(radius) or box(vec3(min), vec3(max)), got {}",
+                      e.kind == ast::ExprKind::identifier ? "'" + e.text + "'" : expr_kind_name(e)));
+    return c;
+  }
+
+  const SourceSet& src_;
+  DiagnosticSink& sink_;
+  std::map<std::string, Decl> decls_;
+  std::vector<std::set<size_t>> visible_;
+  std::set<std::string> reported_;
+  const Material* current_ = nullptr;
+};
+
+}  // namespace
+
+Library analyze(const SourceSet& sources, DiagnosticSink& sink) { return Analyzer(sources, sink).run(); }
+
+Library analyze_source(std::string_view file, std::string_view text, DiagnosticSink& sink) {
+  LoadOptions opts;
+  std::string content(text);
+  opts.read_file = [content](const std::filesystem::path&) { return std::optional<std::string>(content); };
+  SourceSet set = load_sources({std::string(file)}, opts, sink);
+  return analyze(set, sink);
+}
+
+}  // namespace glint

@@ -1,0 +1,21 @@
+// Subcommands of the glint CLI. Each registers its options on the app and
+// returns the function that runs it (exit code).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace glint::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_compile_command(CLI::App& app);
+
+// Exit codes, documented in docs/cli.md.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUserError = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitInternal = 3;
+
+}  // namespace glint::cli

@@ -1,0 +1,160 @@
+// `glint compile`: parse → plan → emit → compile → cross-compile → package.
+#include <chrono>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "console.hpp"
+#include "glint/compiler/loader.hpp"
+#include "glint/compiler/package.hpp"
+#include "glint/compiler/planner.hpp"
+#include "glint/compiler/sema.hpp"
+#include "glint/compiler/thread_pool.hpp"
+#include "glint/compiler/variant_compiler.hpp"
+
+namespace glint::cli {
+namespace {
+
+struct CompileArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string root;
+  bool list = false;
+  bool quiet = false;
+  int jobs = 0;
+  std::string opt = "perf";
+  std::string cache_dir;
+  bool no_cache = false;
+  int max_lights = kDefaultMaxLights;
+  std::vector<int> lights;
+  std::vector<std::string> precisions;
+  std::vector<std::string> targets;
+  std::vector<std::string> materials;
+};
+
+void print_funnel(const Plan& plan) {
+  fmt::print("{:<24} {:>8} {:>7} {:>9}\n", "material", "space", "valid", "selected");
+  for (const auto& m : plan.materials)
+    fmt::print("{:<24} {:>8} {:>7} {:>9}\n", m.material, m.space, m.valid, m.variants.size());
+  fmt::print("{} unique variants\n", plan.variants.size());
+}
+
+int run_compile(const CompileArgs& a) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+
+  // Options → filter and build settings; bad values are usage errors.
+  SceneFilter filter;
+  if (!a.lights.empty()) filter.light_counts = std::set<int>(a.lights.begin(), a.lights.end());
+  if (!a.precisions.empty()) {
+    filter.precisions.emplace();
+    for (const auto& p : a.precisions) {
+      if (p == "full") filter.precisions->insert(Precision::full);
+      else if (p == "relaxed") filter.precisions->insert(Precision::relaxed);
+      else {
+        fmt::print(stderr, "glint: error: unknown precision '{}': expected full or relaxed\n", p);
+        return kExitUsage;
+      }
+    }
+  }
+  if (!a.materials.empty()) filter.materials = std::set<std::string>(a.materials.begin(), a.materials.end());
+  BuildOptions build;
+  build.threads = a.jobs;
+  build.compile.opt = a.opt == "0" ? OptLevel::none : a.opt == "s" ? OptLevel::size : OptLevel::performance;
+  if (!a.targets.empty()) {
+    build.compile.targets.clear();
+    for (const auto& id : a.targets) {
+      Target t;
+      if (!parse_target(id, t)) {
+        fmt::print(stderr, "glint: error: unknown target '{}': expected spv, glsl330, essl300, hlsl50, hlsl60 or msl21\n", id);
+        return kExitUsage;
+      }
+      build.compile.targets.push_back(t);
+    }
+  }
+  if (!a.no_cache) build.cache = a.cache_dir.empty() ? Cache::default_dir() : std::filesystem::path(a.cache_dir);
+  if (a.output.empty() && !a.list) {
+    fmt::print(stderr, "glint: error: no output directory: pass -o OUT (or --list to only plan)\n");
+    return kExitUsage;
+  }
+
+  // parse
+  DiagnosticSink sink;
+  LoadOptions load;
+  load.root = a.root;
+  SourceSet sources = load_sources(a.inputs, load, sink);
+  Library library = analyze(sources, sink);
+  if (!filter.materials)
+    ;
+  else
+    for (const auto& name : *filter.materials)
+      if (!library.find(name))
+        sink.error(DiagCode::unknown_material, {}, fmt::format("--material '{}' is not defined in the inputs", name));
+  print_diagnostics(sink, &sources.texts);
+  if (sink.has_errors()) {
+    fmt::print(stderr, "glint: {} error{}; nothing was written\n", sink.error_count(), sink.error_count() == 1 ? "" : "s");
+    return kExitUserError;
+  }
+
+  // plan
+  Plan plan = plan_variants(library.buildable(), filter, PlanOptions{a.max_lights});
+  if (a.list) print_funnel(plan);
+  if (a.output.empty()) return kExitOk;
+
+  // emit → compile → cross-compile
+  BuildStats stats;
+  Progress progress("compiling", a.quiet);
+  build.progress = [&](size_t done, size_t total, const Variant& v) { progress.update(done, total, v.name); };
+  DiagnosticSink build_sink;
+  std::vector<VariantArtifacts> artifacts = build_variants(plan, build, stats, build_sink);
+  progress.finish();
+  print_diagnostics(build_sink, nullptr);
+  if (build_sink.has_errors()) {
+    fmt::print(stderr, "glint: internal errors; nothing was written\n");
+    return kExitInternal;
+  }
+
+  // package
+  PackageInput pkg{&library, &plan, &artifacts, build.compile, a.max_lights};
+  DiagnosticSink out_sink;
+  if (!write_package(a.output, pkg, out_sink)) {
+    print_diagnostics(out_sink, nullptr);
+    return kExitUserError;
+  }
+  if (!a.quiet) {
+    size_t modules = 0;
+    for (const auto& art : artifacts) modules += art.blobs.size() - 1;
+    double secs = std::chrono::duration<double>(clock::now() - start).count();
+    fmt::print("glint: {} materials, {} unique variants, {} targets, {} modules -> {} ({:.2f} s; cache {} hit, {} miss{})\n",
+               plan.materials.size(), plan.variants.size(), build.compile.targets.size(), modules, a.output, secs,
+               stats.cache_hits.load(), stats.cache_misses.load(),
+               stats.cache_corrupt ? fmt::format(", {} corrupt entries rebuilt", stats.cache_corrupt.load()) : "");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_compile_command(CLI::App& app) {
+  auto args = std::make_shared<CompileArgs>();
+  CLI::App* c = app.add_subcommand("compile", "Compile .glint materials into a shader package");
+  c->add_option("inputs", args->inputs, "Material files (.glint)")->required();
+  c->add_option("-o,--output", args->output, "Output package directory");
+  c->add_flag("--list", args->list, "Print the permutation funnel per material (space -> valid -> selected)");
+  c->add_option("-j,--jobs", args->jobs, "Worker threads (default: core count)")->check(CLI::Range(0, 256));
+  c->add_option("-O", args->opt, "spirv-opt level: perf (default), s (size) or 0 (none)")
+      ->check(CLI::IsMember({"perf", "s", "0"}));
+  c->add_option("--cache", args->cache_dir, "Cache directory (default: $GLINT_CACHE_DIR or ~/.cache/glint)");
+  c->add_flag("--no-cache", args->no_cache, "Compile everything; neither read nor write the cache");
+  c->add_option("--root", args->root, "Directory tree that imports must stay inside (default: the inputs' common directory)");
+  c->add_option("--max-lights", args->max_lights, "Largest point-light count to plan for")->check(CLI::Range(1, 16));
+  c->add_option("--lights", args->lights, "Scene filter: light counts to build (e.g. 1,2)")->delimiter(',');
+  c->add_option("--precision", args->precisions, "Scene filter: full and/or relaxed")->delimiter(',');
+  c->add_option("--targets", args->targets, "Targets: spv,glsl330,essl300,hlsl50,hlsl60,msl21 (default: all)")->delimiter(',');
+  c->add_option("--material", args->materials, "Scene filter: only these materials")->delimiter(',');
+  c->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
+  return [args] { return run_compile(*args); };
+}
+
+}  // namespace glint::cli

@@ -1,0 +1,21 @@
+// glint: the material-pipeline CLI. Subcommands are registered here; each
+// lives in its own file.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"glint: compiles materials into shader permutations for every target"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "glint 0.1.0");
+  glint::cli::Runner compile = glint::cli::add_compile_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : glint::cli::kExitUsage;
+  }
+  if (app.got_subcommand("compile")) return compile();
+  return glint::cli::kExitUsage;
+}
