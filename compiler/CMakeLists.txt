@@ -25,6 +25,7 @@ add_library(glint_compiler STATIC
   src/thread_pool.cpp
   src/variant_compiler.cpp
   src/package.cpp
+  src/version.cpp
 )
 glint_target_defaults(glint_compiler)
 target_include_directories(glint_compiler

@@ -1,1 +1,35 @@
-# placeholder, replaced below
+# Unit tests per compiler stage, golden backend outputs, the permutation
+# suite over the sample library, and end-to-end CLI/package tests.
+find_package(GTest REQUIRED)
+
+add_library(glint_test_support STATIC support/test_support.cpp)
+glint_target_defaults(glint_test_support)
+target_link_libraries(glint_test_support PUBLIC glint_compiler GTest::gtest)
+target_compile_definitions(glint_test_support PUBLIC
+  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLINT_EXE="$<TARGET_FILE:glint>")
+
+function(glint_test name)
+  add_executable(${name} ${ARGN})
+  glint_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE glint_test_support GTest::gtest_main)
+  add_dependencies(${name} glint)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "GLINT_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
+endfunction()
+
+glint_test(test_lexer test_lexer.cpp)
+glint_test(test_parser test_parser.cpp)
+glint_test(test_sema test_sema.cpp)
+glint_test(test_planner test_planner.cpp)
+glint_test(test_emit test_emit.cpp)
+glint_test(test_cache test_cache.cpp)
+glint_test(test_permutations test_permutations.cpp)
+glint_test(test_cli test_cli.cpp)
+glint_test(test_package test_package.cpp)
+
+# Golden outputs have their own main: `test_golden --update` rewrites them.
+add_executable(test_golden test_golden.cpp)
+glint_target_defaults(test_golden)
+target_link_libraries(test_golden PRIVATE glint_test_support)
+add_test(NAME test_golden COMMAND test_golden)

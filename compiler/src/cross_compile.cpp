@@ -67,9 +67,9 @@ void apply_hlsl_bindings(spirv_cross::CompilerHLSL& c, Stage stage) {
     add(binding::kMaterialSet, b, b);
 }
 
-// MSL: buffer(0..2) as HLSL's b registers; texture(i)/sampler(i) for
-// material binding i. Vertex attributes use buffers 0.. only through
-// stage_in, so buffer indices start above them: 16 + register.
+// MSL: Transform, Lighting, Material at buffer(16), (17), (18), clear of the
+// low buffer indices that vertex fetch uses; texture(i)/sampler(i) for
+// material binding i.
 void apply_msl_bindings(spirv_cross::CompilerMSL& c, Stage stage) {
   auto add = [&](uint32_t set, uint32_t binding, uint32_t buffer, uint32_t tex) {
     spirv_cross::MSLResourceBinding b;

@@ -108,9 +108,9 @@ std::string fragment_shader(const Features& f) {
   const std::string cp = relaxed ? "mediump " : "";
   const bool local = f.has(Term::ambient) || f.lit() || f.has(Term::emissive);
   const bool reflection = f.reflection != ReflectionMode::off;
-  // A reflectance of constant 1 folds the local terms away; only then is
-  // there reflection without any local term, and k is not needed.
-  const bool needs_reflectance = reflection && local;
+  // Reflection always reads k: without local terms the result is k * env
+  // (k = 1 for a folded mirror), with them mix(local, env, k).
+  const bool needs_reflectance = reflection;
 
   Writer w;
   w.line("#version 450");
@@ -184,6 +184,12 @@ std::string fragment_shader(const Features& f) {
                             : fmt::format("material.{}_color", n);
   };
   auto limit = [&](const std::string& e) { return relaxed ? fmt::format("clamp_half({})", e) : e; };
+  // c_sum += term, kept inside fp16's range after every addition in relaxed
+  // variants (the sum of in-range terms can still overflow).
+  auto accumulate = [&](const std::string& indent, const std::string& term) {
+    w.out += relaxed ? fmt::format("{}c_sum = clamp_half(c_sum + {});\n", indent, term)
+                     : fmt::format("{}c_sum += {};\n", indent, term);
+  };
 
   w.line("void main() {{");
   if (needs_position(f)) w.line("    vec3 P = v_position;");
@@ -200,9 +206,11 @@ std::string fragment_shader(const Features& f) {
     }
   }
   if (local) {
-    w.line("    {}vec3 c_sum = vec3(0.0);", cp);
+    // The running sum stays highp: SPIRV-Cross 2021 emits broken ES code
+    // for a mediump loop-carried value (undeclared hp_copy_* temporaries).
+    w.line("    vec3 c_sum = vec3(0.0);");
     if (f.has(Term::ambient))
-      w.line("    c_sum += {};", limit(fmt::format("{} * material.ambient_intensity", color_of(Term::ambient))));
+      accumulate("    ", limit(fmt::format("{} * material.ambient_intensity", color_of(Term::ambient))));
     if (f.lit()) {
       if (f.has(Term::diffuse))
         w.line("    {}vec3 c_diffuse = {} * material.diffuse_intensity;", cp, color_of(Term::diffuse));
@@ -214,8 +222,7 @@ std::string fragment_shader(const Features& f) {
       w.line("        vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);");
       w.line("        float n_dot_l = dot(N, L);");
       if (f.has(Term::diffuse))
-        w.line("        c_sum += {};",
-               limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0)"));
+        accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0)"));
       if (f.has(Term::specular)) {
         // A light behind the surface gives no highlight, whatever the lobe.
         w.line("        if (n_dot_l > 0.0) {{");
@@ -225,7 +232,7 @@ std::string fragment_shader(const Features& f) {
           w.line("            vec3 H = safe_normalize(L + V, L);");
           w.line("            float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);");
         }
-        w.line("            c_sum += {};", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
+        accumulate("            ", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
         w.line("        }}");
       }
       w.line("    }}");
@@ -244,10 +251,10 @@ std::string fragment_shader(const Features& f) {
     else
       w.line("    float level = 0.0;  // mirror: gloss 1 samples level 0");
     w.line("    {}vec3 c_env = {};", cp, limit("textureLod(environment, R, level).rgb"));
-    if (needs_reflectance)
+    if (local)
       w.line("    {}vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));", cp);
     else
-      w.line("    {}vec3 c = c_env;", cp);
+      w.line("    {}vec3 c = c_env * clamp(material.reflectance, 0.0, 1.0);", cp);
   } else {
     w.line("    {}vec3 c = c_local;", cp);
   }

@@ -78,6 +78,7 @@ class Lexer {
       // A run of stray bytes is one error: binary garbage should not produce
       // one message per byte.
       size_t start = pos_;
+      advance();  // always progress: a lone '/' is a token start but no token
       while (pos_ < src_.size() && !is_token_start(src_[pos_])) advance();
       if (stray_run_errors++ < 16) {
         unsigned char b = static_cast<unsigned char>(src_[start]);

@@ -85,6 +85,12 @@ class Loader {
       return it->second;
     }
     auto text = opts_.read_file ? opts_.read_file(path) : read_file_bytes(path);
+    std::error_code exists_ec;
+    if (!text && fs::exists(path, exists_ec)) {
+      sink_.error(DiagCode::file_read, from.file.empty() ? SourceLocation{display, 0, 0} : from,
+                  fmt::format("cannot read '{}': not a readable regular file", display));
+      return std::nullopt;
+    }
     if (!text) {
       if (from.file.empty())
         sink_.error(DiagCode::file_not_found, {display, 0, 0}, "cannot read material file: no such file");

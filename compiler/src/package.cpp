@@ -4,6 +4,9 @@
 #include <cstring>
 #include <map>
 
+#include <csignal>
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <stdio.h>
 #include <unistd.h>
@@ -177,7 +180,10 @@ bool looks_like_package_or_empty(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return true;
   if (!fs::is_directory(dir, ec)) return false;
-  if (fs::exists(dir / "manifest.json", ec)) return true;
+  if (auto text = read_file_bytes(dir / "manifest.json")) {
+    auto j = json::parse(*text, nullptr, false);
+    return !j.is_discarded() && j.is_object() && j.value("format", "") == "glint-package";
+  }
   return fs::is_empty(dir, ec);
 }
 
@@ -192,19 +198,35 @@ bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& si
   return true;
 }
 
+// Staging directories of glint runs that were killed: `.<name>.glint-tmp-<pid>-...`
+// whose process no longer exists.
+void remove_stale_staging(const fs::path& target) {
+  std::error_code ec;
+  const std::string prefix = "." + target.filename().string() + ".glint-tmp-";
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM)) continue;  // still running
+    std::error_code ignore;
+    fs::remove_all(entry.path(), ignore);
+  }
+}
+
 }  // namespace
 
 bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
   if (!looks_like_package_or_empty(out_dir)) {
     sink.error(DiagCode::output, {out_dir.string(), 0, 0},
                "refusing to overwrite: the output directory exists and is not a glint package "
-               "(no manifest.json); choose another -o or empty it");
+               "(no glint manifest.json); choose another -o or empty it");
     return false;
   }
   fs::path target = fs::absolute(out_dir).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
+  remove_stale_staging(target);
   fs::path staging = temporary_sibling(target);
   auto fail = [&](const std::string& msg) {
     if (!msg.empty()) sink.error(DiagCode::output, {out_dir.string(), 0, 0}, msg);
@@ -212,9 +234,8 @@ bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSi
     fs::remove_all(staging, ignore);
     return false;
   };
-  fs::create_directories(staging / "modules", ec);
-  fs::create_directories(staging / "reflection", ec);
-  if (ec) return fail("cannot create the output directory: " + ec.message());
+  for (const char* sub : {"modules", "reflection"})
+    if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
 
   for (size_t i = 0; i < in.plan->variants.size(); ++i) {
     for (const auto& [name, bytes] : (*in.artifacts)[i].blobs) {

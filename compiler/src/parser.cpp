@@ -14,7 +14,7 @@ struct SyntaxError {};
 class Parser {
  public:
   Parser(std::string_view file, std::vector<Token> tokens, DiagnosticSink& sink)
-      : file_(file), toks_(std::move(tokens)), sink_(sink) {}
+      : file_(file), toks_(std::move(tokens)), sink_(sink), errors_at_start_(sink.error_count()) {}
 
   ast::File run() {
     ast::File out;
@@ -51,7 +51,7 @@ class Parser {
   }
 
   bool too_many_errors() {
-    if (sink_.error_count() < kMaxErrors) return false;
+    if (sink_.error_count() - errors_at_start_ < kMaxErrors) return false;
     if (!gave_up_) {
       gave_up_ = true;
       sink_.error(DiagCode::too_many_errors, loc_of(peek()), "too many errors; giving up on this file");
@@ -285,6 +285,7 @@ class Parser {
   std::string_view file_;
   std::vector<Token> toks_;
   DiagnosticSink& sink_;
+  size_t errors_at_start_;  // the cap is per file, not per run
   size_t pos_ = 0;
   bool gave_up_ = false;
 };

@@ -1,4 +1,5 @@
 // `glint compile`: parse → plan → emit → compile → cross-compile → package.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -85,12 +86,16 @@ int run_compile(const CompileArgs& a) {
   load.root = a.root;
   SourceSet sources = load_sources(a.inputs, load, sink);
   Library library = analyze(sources, sink);
-  if (!filter.materials)
-    ;
-  else
-    for (const auto& name : *filter.materials)
-      if (!library.find(name))
-        sink.error(DiagCode::unknown_material, {}, fmt::format("--material '{}' is not defined in the inputs", name));
+  if (filter.materials)
+    for (const auto& name : *filter.materials) {
+      const auto& names = library.build_names;
+      if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+      const Material* m = library.find(name);
+      sink.error(DiagCode::unknown_material, m ? m->loc : SourceLocation{},
+                 m ? fmt::format("--material '{}' is {}; it is never built", name,
+                                 m->is_abstract ? "abstract" : "only imported, not named as an input")
+                   : fmt::format("--material '{}' is not defined in the inputs", name));
+    }
   print_diagnostics(sink, &sources.texts);
   if (sink.has_errors()) {
     fmt::print(stderr, "glint: {} error{}; nothing was written\n", sink.error_count(), sink.error_count() == 1 ? "" : "s");
@@ -99,6 +104,14 @@ int run_compile(const CompileArgs& a) {
 
   // plan
   Plan plan = plan_variants(library.buildable(), filter, PlanOptions{a.max_lights});
+  DiagnosticSink plan_sink;
+  for (const auto& mp : plan.materials)
+    if (mp.valid == 0)
+      if (const Material* m = library.find(mp.material))
+        plan_sink.warning(DiagCode::draws_nothing, m->loc,
+                          fmt::format("material '{}' draws nothing: every term folds away, so no variant is built",
+                                      m->name));
+  print_diagnostics(plan_sink, &sources.texts);
   if (a.list) print_funnel(plan);
   if (a.output.empty()) return kExitOk;
 

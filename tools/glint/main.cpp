@@ -4,11 +4,12 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "glint/compiler/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"glint: compiles materials into shader permutations for every target"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "glint 0.1.0");
+  app.set_version_flag("--version", fmt::format("glint {}", glint::version()));
   glint::cli::Runner compile = glint::cli::add_compile_command(app);
   try {
     app.parse(argc, argv);

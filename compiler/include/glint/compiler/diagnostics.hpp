@@ -44,6 +44,7 @@ enum class DiagCode : uint16_t {
   cyclic_import = 311,
   bad_enum = 312,
   bad_range = 313,
+  draws_nothing = 314,  // warning: every term folds away
   // files
   file_not_found = 401,
   import_escapes_root = 402,

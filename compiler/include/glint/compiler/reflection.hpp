@@ -10,8 +10,8 @@
 
 namespace glint {
 
-// {"vertex_inputs": [...], "uniform_blocks": [...], "samplers": [...],
-//  "spec_constants": [...], "stage_outputs": [...]}; schema in
+// {"vertex_inputs", "varyings", "fragment_outputs", "uniform_blocks",
+//  "samplers", "spec_constants"}; schema in
 // docs/binding-model.md.
 nlohmann::ordered_json reflect_variant(const SpirvWords& vertex, const SpirvWords& fragment);
 

@@ -1,0 +1,97 @@
+#version 450
+// glint variant amb.dif.spec-phong.refl-mirror-box.l1.fp32 (aef3cf0e7c2179f4)
+
+layout(location = 0) in vec3 v_position;
+layout(location = 1) in vec3 v_normal;
+layout(location = 0) out vec4 out_color;
+
+struct PointLight {
+    vec4 position;  // xyz: world position
+    vec4 diffuse;   // rgb: diffuse intensity I_d
+    vec4 specular;  // rgb: specular intensity I_s
+};
+
+layout(set = 0, binding = 1, std140) uniform Lighting {
+    vec4 eye;  // xyz: world eye position E
+    PointLight lights[1];
+} lighting;
+
+layout(set = 1, binding = 0, std140) uniform Material {
+    vec3 ambient_color;
+    float ambient_intensity;
+    vec3 diffuse_color;
+    float diffuse_intensity;
+    vec3 specular_color;
+    float specular_intensity;
+    float specular_power;
+    float reflectance;
+    vec4 probe_center;  // xyz: capture point C
+    vec4 box_min;
+    vec4 box_max;
+} material;
+
+layout(set = 1, binding = 5) uniform samplerCube environment;
+
+// Direction of v, or `fallback` when v has (near) zero length.
+vec3 safe_normalize(vec3 v, vec3 fallback) {
+    float len2 = dot(v, v);
+    return len2 > 1e-30 ? v * inversesqrt(len2) : fallback;
+}
+
+// x^n for x in [0, 1], with pow(0, 0) = 1 and no NaN for any n >= 0.
+float safe_pow(float x, float n) {
+    if (n <= 0.0) return 1.0;
+    return x > 0.0 ? exp2(n * log2(x)) : 0.0;
+}
+
+// Rescale a lookup direction by its largest component, so huge proxies
+// cannot overflow; the cube lookup only needs the direction.
+vec3 lookup_direction(vec3 v, vec3 fallback) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    return m > 1e-30 ? v / m : fallback;
+}
+
+// method.md §3: R' = (P + tR) - C with t from the slab test against the room
+// box. Zero ray components are skipped (no 0 * inf). P outside: R.
+vec3 correct_reflection(vec3 P, vec3 R) {
+    vec3 bmin = material.box_min.xyz;
+    vec3 bmax = material.box_max.xyz;
+    if (any(lessThan(P, bmin)) || any(greaterThan(P, bmax))) return R;
+    float t = 3.0e38;
+    for (int i = 0; i < 3; ++i) {
+        if (R[i] > 0.0) t = min(t, (bmax[i] - P[i]) / R[i]);
+        else if (R[i] < 0.0) t = min(t, (bmin[i] - P[i]) / R[i]);
+    }
+    t = max(t, 0.0);
+    return lookup_direction(P + t * R - material.probe_center.xyz, R);
+}
+
+void main() {
+    vec3 P = v_position;
+    vec3 view_raw = lighting.eye.xyz - P;
+    bool normal_ok = dot(v_normal, v_normal) > 1e-30;
+    vec3 V = safe_normalize(view_raw, normal_ok ? normalize(v_normal) : vec3(0.0, 1.0, 0.0));
+    vec3 N = safe_normalize(v_normal, V);
+    vec3 c_sum = vec3(0.0);
+    c_sum += material.ambient_color * material.ambient_intensity;
+    vec3 c_diffuse = material.diffuse_color * material.diffuse_intensity;
+    vec3 c_specular = material.specular_color * material.specular_intensity;
+    vec3 R_view = reflect(-V, N);  // R = -V + 2(N.V)N
+    for (int i = 0; i < 1; ++i) {
+        vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
+        float n_dot_l = dot(N, L);
+        c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0);
+        if (n_dot_l > 0.0) {
+            float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);
+            c_sum += c_specular * lighting.lights[i].specular.rgb * lobe;
+        }
+    }
+    vec3 c_local = c_sum;
+    vec3 I = -V;  // normalize(P - E)
+    vec3 R = I - 2.0 * dot(N, I) * N;
+    R = correct_reflection(P, R);
+    float level = 0.0;  // mirror: gloss 1 samples level 0
+    vec3 c_env = textureLod(environment, R, level).rgb;
+    vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));
+    out_color = vec4(c, 1.0);
+}

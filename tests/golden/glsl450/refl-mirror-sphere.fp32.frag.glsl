@@ -1,0 +1,64 @@
+#version 450
+// glint variant refl-mirror-sphere.fp32 (8722b18f64c53661)
+
+layout(location = 0) in vec3 v_position;
+layout(location = 1) in vec3 v_normal;
+layout(location = 0) out vec4 out_color;
+
+layout(set = 0, binding = 1, std140) uniform Lighting {
+    vec4 eye;  // xyz: world eye position E
+} lighting;
+
+layout(set = 1, binding = 0, std140) uniform Material {
+    float reflectance;
+    vec4 probe_center;  // xyz: capture point C
+    float sphere_radius;
+} material;
+
+layout(set = 1, binding = 5) uniform samplerCube environment;
+
+// Direction of v, or `fallback` when v has (near) zero length.
+vec3 safe_normalize(vec3 v, vec3 fallback) {
+    float len2 = dot(v, v);
+    return len2 > 1e-30 ? v * inversesqrt(len2) : fallback;
+}
+
+// x^n for x in [0, 1], with pow(0, 0) = 1 and no NaN for any n >= 0.
+float safe_pow(float x, float n) {
+    if (n <= 0.0) return 1.0;
+    return x > 0.0 ? exp2(n * log2(x)) : 0.0;
+}
+
+// Rescale a lookup direction by its largest component, so huge proxies
+// cannot overflow; the cube lookup only needs the direction.
+vec3 lookup_direction(vec3 v, vec3 fallback) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    return m > 1e-30 ? v / m : fallback;
+}
+
+// method.md §3: R' = (P + tR) - C on a proxy sphere of radius r around C.
+// Solved in units of r so huge radii cannot overflow. P outside: R.
+vec3 correct_reflection(vec3 P, vec3 R) {
+    float r = material.sphere_radius;
+    vec3 D = (P - material.probe_center.xyz) / r;
+    float c = dot(D, D) - 1.0;
+    if (c > 0.0) return R;
+    float b = dot(D, R);
+    float t = -b + sqrt(max(b * b - c, 0.0));
+    return lookup_direction(D + t * R, R);
+}
+
+void main() {
+    vec3 P = v_position;
+    vec3 view_raw = lighting.eye.xyz - P;
+    bool normal_ok = dot(v_normal, v_normal) > 1e-30;
+    vec3 V = safe_normalize(view_raw, normal_ok ? normalize(v_normal) : vec3(0.0, 1.0, 0.0));
+    vec3 N = safe_normalize(v_normal, V);
+    vec3 I = -V;  // normalize(P - E)
+    vec3 R = I - 2.0 * dot(N, I) * N;
+    R = correct_reflection(P, R);
+    float level = 0.0;  // mirror: gloss 1 samples level 0
+    vec3 c_env = textureLod(environment, R, level).rgb;
+    vec3 c = c_env * clamp(material.reflectance, 0.0, 1.0);
+    out_color = vec4(c, 1.0);
+}

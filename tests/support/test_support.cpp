@@ -1,0 +1,117 @@
+#include "test_support.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <sys/wait.h>
+
+#include <fmt/format.h>
+
+namespace fs = std::filesystem;
+
+namespace glint::test {
+
+TempDir::TempDir() {
+  std::random_device rd;
+  path_ = fs::temp_directory_path() / fmt::format("glint-test-{:08x}{:08x}", rd(), rd());
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+fs::path TempDir::write(const std::string& rel, const std::string& text) const {
+  fs::path p = path_ / rel;
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+Library analyze_text(const std::string& text, DiagnosticSink& sink, const std::string& name) {
+  return analyze_source(name, text, sink);
+}
+
+bool has_diagnostic(const DiagnosticSink& sink, DiagCode code, const std::string& substring, uint32_t line,
+                    uint32_t column) {
+  for (const auto& d : sink.all()) {
+    if (d.code != code || d.message.find(substring) == std::string::npos) continue;
+    if (line > 0 && (d.location.line != line || d.location.column != column)) continue;
+    return true;
+  }
+  return false;
+}
+
+std::string dump(const DiagnosticSink& sink) {
+  std::string s;
+  for (const auto& d : sink.all()) s += format_diagnostic(d, nullptr);
+  return s.empty() ? "(no diagnostics)\n" : s;
+}
+
+CommandResult run(const std::string& command) {
+  CommandResult r;
+  std::string full = command + " 2>&1";
+  FILE* p = popen(full.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string glint_exe() { return GLINT_EXE; }
+fs::path source_dir() { return GLINT_SOURCE_DIR; }
+
+std::vector<std::string> sample_files() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(source_dir() / "materials"))
+    if (e.path().extension() == ".glint") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::vector<Features> feature_sweep() {
+  std::vector<Features> out;
+  int n = 0;
+  for (unsigned terms = 0; terms < 16; ++terms)
+    for (bool textured : {false, true})
+      for (auto refl : {std::pair{ReflectionMode::off, CorrectionKind::none},
+                        std::pair{ReflectionMode::mirror, CorrectionKind::none},
+                        std::pair{ReflectionMode::blurred, CorrectionKind::box},
+                        std::pair{ReflectionMode::mirror, CorrectionKind::sphere}}) {
+        Features f;
+        for (size_t i = 0; i < 4; ++i) {
+          f.term[i] = (terms >> i) & 1u;
+          f.textured[i] = textured && f.term[i];
+        }
+        f.model = (n % 2 && f.has(Term::specular)) ? SpecularModel::blinn : SpecularModel::phong;
+        f.reflection = refl.first;
+        f.correction = refl.second;
+        f.lights = f.lit() ? 1 + n % 4 : 0;
+        f.precision = n % 3 == 0 ? Precision::relaxed : Precision::full;
+        ++n;
+        if (f.consistent(kDefaultMaxLights)) out.push_back(f);
+      }
+  return out;
+}
+
+}  // namespace glint::test

@@ -1,0 +1,54 @@
+// Shared helpers for glint's tests: temporary directories, in-memory
+// analysis, running the CLI, and reading files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "glint/compiler/diagnostics.hpp"
+#include "glint/compiler/features.hpp"
+#include "glint/compiler/sema.hpp"
+
+namespace glint::test {
+
+// A fresh directory under the system temp dir, removed on destruction.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path write(const std::string& rel, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Analyses one in-memory file; diagnostics land in `sink`.
+Library analyze_text(const std::string& text, DiagnosticSink& sink, const std::string& name = "test.glint");
+
+// True when some diagnostic has this code, contains `substring`, and (when
+// line > 0) sits at line:column.
+bool has_diagnostic(const DiagnosticSink& sink, DiagCode code, const std::string& substring, uint32_t line = 0,
+                    uint32_t column = 0);
+std::string dump(const DiagnosticSink& sink);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+CommandResult run(const std::string& command);
+std::string glint_exe();
+std::filesystem::path source_dir();
+std::vector<std::string> sample_files();  // materials/*.glint, sorted
+std::string read_text(const std::filesystem::path& p);
+std::string shell_quote(const std::string& s);
+
+// A structured sweep over the feature space: every term subset, textured or
+// not, four reflection set-ups, with the specular model, light count and
+// precision rotating. ~100 consistent variants, every axis value covered.
+std::vector<Features> feature_sweep();
+
+}  // namespace glint::test

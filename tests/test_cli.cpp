@@ -1,0 +1,103 @@
+// The CLI end to end: diagnostics format, exit codes, and nothing written on
+// failure.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "support/test_support.hpp"
+
+using namespace glint::test;
+namespace fs = std::filesystem;
+
+namespace {
+CommandResult run_glint(const std::string& args) { return run(shell_quote(glint_exe()) + " " + args); }
+}  // namespace
+
+TEST(Cli, DiagnosticFormatWithSourceLineAndCaret) {
+  TempDir dir;
+  auto f = dir.write("bad.glint", "material m {\n  reflect { gloss: 1.5; }\n}\n");
+  auto out = dir.path() / "out";
+  auto r = run_glint(fmt::format("compile {} -o {} --no-cache", shell_quote(f.string()), shell_quote(out.string())));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find(f.string() + ":2:20: error: 'gloss' 1.5 is out of range [0, 1] [E306]"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("  reflect { gloss: 1.5; }\n                     ^"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nothing was written"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, SeveralErrorsAcrossFiles) {
+  TempDir dir;
+  auto a = dir.write("a.glint", "material a { diffuse { colr: #ffffff; } }");
+  auto b = dir.write("b.glint", "material b { specular { power: -1; } }");
+  auto r = run_glint(fmt::format("compile {} {} -o {}", shell_quote(a.string()), shell_quote(b.string()),
+                             shell_quote((dir.path() / "o").string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("a.glint:1:24: error: unknown property 'colr'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("b.glint:1:32: error: 'power' -1 is out of range"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 errors"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BinaryGarbageIsAnErrorNotACrash) {
+  TempDir dir;
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk.push_back(static_cast<char>((i * 7919) & 0xff));
+  auto f = dir.write("junk.glint", junk);
+  auto r = run_glint(fmt::format("compile {} -o {}", shell_quote(f.string()), shell_quote((dir.path() / "o").string())));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("looks binary"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "o"));
+}
+
+TEST(Cli, HighBytesWithoutNulAreStrayCharacters) {
+  TempDir dir;
+  std::string junk;
+  for (int i = 1; i < 3000; ++i) junk.push_back(static_cast<char>(0x80 | (i * 31 & 0x7f)));
+  auto f = dir.write("junk.glint", junk);
+  auto r = run_glint(fmt::format("compile {} --list", shell_quote(f.string())));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("stray character byte 0x"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingFile) {
+  auto r = run_glint("compile /nonexistent/x.glint -o /tmp/never-written-glint");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/x.glint: error: cannot read material file: no such file [E401]"), std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, EmptyFile) {
+  TempDir dir;
+  auto f = dir.write("empty.glint", "");
+  auto r = run_glint(fmt::format("compile {} --list", shell_quote(f.string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("empty.glint:1:1: error: empty file"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownMaterialFilter) {
+  auto r = run_glint(fmt::format("compile {} --list --material nosuch", shell_quote((source_dir() / "materials/lighting.glint").string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--material 'nosuch' is not defined"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UsageErrors) {
+  EXPECT_EQ(run_glint("compile").exit_code, 2);
+  EXPECT_EQ(run_glint("frobnicate").exit_code, 2);
+  auto r = run_glint(fmt::format("compile {} -o /tmp/x --targets vulkan", shell_quote((source_dir() / "materials/lighting.glint").string())));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown target 'vulkan'"), std::string::npos);
+}
+
+TEST(Cli, ListPrintsTheFunnel) {
+  std::string files;
+  for (const auto& f : sample_files()) files += shell_quote(f) + " ";
+  auto r = run_glint("compile " + files + "--list");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("material"), std::string::npos);
+  EXPECT_NE(r.output.find("space"), std::string::npos);
+  EXPECT_NE(r.output.find("selected"), std::string::npos);
+  EXPECT_NE(r.output.find("chrome "), std::string::npos);
+  EXPECT_NE(r.output.find("unique variants"), std::string::npos);
+  auto filtered = run_glint("compile " + files + "--list --lights 1 --precision full");
+  EXPECT_NE(filtered.output.find("chrome                      46080       8         1"), std::string::npos) << filtered.output;
+}

@@ -1,0 +1,180 @@
+// Packages from the real CLI: layout, dedup, determinism across runs and
+// thread counts, atomic replacement, and a cache shared by two processes.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "glint/compiler/hash.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint::test;
+namespace fs = std::filesystem;
+
+namespace {
+CommandResult compile(const fs::path& out, const std::string& extra) {
+  // Relative input paths, as a user would type them, from the source dir.
+  return run(fmt::format("cd {} && {} compile materials/*.glint -o {} -q {}", shell_quote(source_dir().string()),
+                         shell_quote(glint_exe()), shell_quote(out.string()), extra));
+}
+// Relative path → content hash of every file in a tree.
+std::map<std::string, std::string> tree(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = glint::content_hash(read_text(e.path()));
+  return out;
+}
+}  // namespace
+
+TEST(Package, LayoutManifestAndDedup) {
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  auto r = compile(out, fmt::format("--cache {}", shell_quote((dir.path() / "cache").string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
+  EXPECT_EQ(manifest["format"], "glint-package");
+  EXPECT_GE(manifest["materials"].size(), 8u);
+  std::set<std::string> listed;
+  std::set<std::string> suffixes;
+  for (const auto& v : manifest["variants"]) {
+    ASSERT_EQ(v["targets"].size(), 6u) << v["name"];
+    for (auto& [target, stages] : v["targets"].items())
+      for (auto& [stage, file] : stages.items()) {
+        std::string rel = file["file"];
+        listed.insert(rel);
+        ASSERT_TRUE(fs::exists(out / rel)) << rel;
+        EXPECT_EQ(glint::content_hash(read_text(out / rel)), file["hash"]) << rel;
+        EXPECT_EQ(fs::file_size(out / rel), file["size"].get<size_t>());
+        suffixes.insert(rel.substr(rel.find('.')));
+      }
+    ASSERT_TRUE(fs::exists(out / std::string(v["reflection"]["file"])));
+  }
+  for (const char* s : {".vert.spv", ".frag.spv", ".vert.glsl", ".frag.glsl", ".vert.essl", ".frag.essl",
+                        ".vert.hlsl", ".frag.hlsl", ".vert.metal", ".frag.metal"})
+    EXPECT_TRUE(suffixes.count(s)) << s;
+  // Every material's variant keys resolve to listed variants.
+  std::set<std::string> keys;
+  for (const auto& v : manifest["variants"]) keys.insert(v["key"]);
+  for (const auto& m : manifest["materials"])
+    for (const auto& k : m["variants"]) EXPECT_TRUE(keys.count(k)) << m["name"];
+  // Identical modules are stored once: no two files share content, and no
+  // file is left unreferenced.
+  auto files = tree(out);
+  std::set<std::string> hashes;
+  size_t modules = 0;
+  for (const auto& [rel, h] : files)
+    if (rel.rfind("modules/", 0) == 0) {
+      ++modules;
+      EXPECT_TRUE(hashes.insert(h).second) << "duplicate content " << rel;
+      EXPECT_TRUE(listed.count(rel)) << "unreferenced " << rel;
+    }
+  EXPECT_EQ(modules, listed.size());
+  size_t references = 0;
+  for (const auto& v : manifest["variants"]) references += 2 * v["targets"].size();
+  EXPECT_LT(modules, references) << "vertex shaders are shared between variants";
+}
+
+TEST(Package, ByteIdenticalAcrossRunsAndThreadCounts) {
+  TempDir dir;
+  auto a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c";
+  ASSERT_EQ(compile(a, "--no-cache -j 1").exit_code, 0);
+  ASSERT_EQ(compile(b, "--no-cache -j 2").exit_code, 0);
+  ASSERT_EQ(compile(c, fmt::format("-j 2 --cache {}", shell_quote((dir.path() / "cache").string()))).exit_code, 0);
+  auto ta = tree(a);
+  EXPECT_GT(ta.size(), 100u);
+  EXPECT_EQ(ta, tree(b));
+  EXPECT_EQ(ta, tree(c));
+}
+
+TEST(Package, FailedRunKeepsThePreviousPackage) {
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  ASSERT_EQ(compile(out, "--no-cache --material lamp").exit_code, 0);
+  auto before = tree(out);
+  auto bad = dir.write("bad.glint", "material x { diffuse { color: 7; } }");
+  auto r = run(fmt::format("{} compile {} -o {}", shell_quote(glint_exe()), shell_quote(bad.string()),
+                           shell_quote(out.string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(tree(out), before);
+  // Nothing but the package itself is left in the parent directory.
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_TRUE(e.path().filename() == "pkg" || e.path().filename() == "bad.glint") << e.path();
+}
+
+TEST(Package, ReplacesAnOldPackageWhole) {
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  ASSERT_EQ(compile(out, "--no-cache --material lamp").exit_code, 0);
+  auto small = tree(out);
+  ASSERT_EQ(compile(out, "--no-cache --material lamp,mirror").exit_code, 0);
+  auto big = tree(out);
+  EXPECT_GT(big.size(), small.size());
+  ASSERT_EQ(compile(out, "--no-cache --material mirror").exit_code, 0);
+  for (const auto& [rel, h] : tree(out)) EXPECT_TRUE(big.count(rel)) << rel;
+  EXPECT_LT(tree(out).size(), big.size()) << "files of the old package do not linger";
+}
+
+TEST(Package, RefusesToOverwriteOtherDirectories) {
+  TempDir dir;
+  dir.write("precious/notes.txt", "do not delete");
+  auto r = compile(dir.path() / "precious", "--no-cache");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir.path() / "precious/notes.txt"), "do not delete");
+}
+
+TEST(Package, KilledRunLeavesNothingHalfWritten) {
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  ASSERT_EQ(compile(out, "--no-cache --material lamp").exit_code, 0);
+  auto before = tree(out);
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::string o = out.string();
+    std::string root = source_dir().string();
+    if (chdir(root.c_str()) != 0) _exit(99);
+    std::vector<std::string> args = {glint_exe(), "compile"};
+    for (const auto& f : sample_files()) args.push_back(f);
+    for (const char* a : {"-o", o.c_str(), "-q", "--no-cache", "-j", "1", "-O", "0"}) args.push_back(a);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(98);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(tree(out), before) << "the old package is intact after a kill";
+  // The next run clears the killed run's staging directory.
+  ASSERT_EQ(compile(out, "--no-cache --material lamp").exit_code, 0);
+  for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "pkg") << e.path();
+}
+
+TEST(Package, TwoProcessesShareACache) {
+  TempDir dir;
+  auto cache = shell_quote((dir.path() / "cache").string());
+  auto a = dir.path() / "a", b = dir.path() / "b";
+  std::string cmd = fmt::format("cd {} && ( {g} compile materials/*.glint -q -o {a} --cache {c} -j 1 & "
+                                "{g} compile materials/*.glint -q -o {b} --cache {c} -j 1 & wait )",
+                                shell_quote(source_dir().string()), fmt::arg("g", shell_quote(glint_exe())),
+                                fmt::arg("a", shell_quote(a.string())), fmt::arg("b", shell_quote(b.string())),
+                                fmt::arg("c", cache));
+  auto r = run(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(tree(a), tree(b));
+  // Every cache entry is complete and valid: a warm run hits all of them.
+  auto warm = run(fmt::format("cd {} && {} compile materials/*.glint -o {} --cache {}", shell_quote(source_dir().string()),
+                              shell_quote(glint_exe()), shell_quote((dir.path() / "c").string()), cache));
+  ASSERT_EQ(warm.exit_code, 0) << warm.output;
+  EXPECT_NE(warm.output.find(" 0 miss"), std::string::npos) << warm.output;
+  EXPECT_EQ(warm.output.find("corrupt"), std::string::npos) << warm.output;
+  EXPECT_EQ(tree(a), tree(dir.path() / "c"));
+}

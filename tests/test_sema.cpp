@@ -1,0 +1,336 @@
+// Semantic analysis: every user error has a specific message at the right
+// place; inheritance and imports resolve as documented.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "glint/compiler/loader.hpp"
+#include "glint/compiler/sema.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint;
+using glint::test::analyze_text;
+using glint::test::dump;
+using glint::test::has_diagnostic;
+using glint::test::TempDir;
+
+namespace {
+Library analyze_files(const std::vector<std::string>& files, DiagnosticSink& sink, const std::string& root = "") {
+  LoadOptions opts;
+  opts.root = root;
+  SourceSet set = load_sources(files, opts, sink);
+  return analyze(set, sink);
+}
+}  // namespace
+
+TEST(Sema, ResolvesValuesAndDefaults) {
+  DiagnosticSink sink;
+  auto lib = analyze_text(R"(material m {
+  specular { color: #ff0000; }
+  reflect { gloss: 0.25; correction: sphere(3); }
+})", sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  const Material* m = lib.find("m");
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(m->specular.present);
+  EXPECT_EQ(m->specular.color.constant, glm::dvec3(1, 0, 0));
+  EXPECT_EQ(m->specular.intensity.constant, 1.0);
+  EXPECT_EQ(m->power.constant, kDefaultSpecularPower);
+  EXPECT_EQ(m->model, SpecularModel::phong) << "phong is the documented default";
+  EXPECT_FALSE(m->diffuse.present);
+  EXPECT_EQ(m->reflection.reflectance.constant, 1.0);
+  EXPECT_EQ(m->reflection.gloss.constant, 0.25);
+  EXPECT_EQ(m->reflection.correction.kind, CorrectionKind::sphere);
+  EXPECT_EQ(m->reflection.correction.radius, 3.0);
+  EXPECT_EQ(lib.build_names, std::vector<std::string>{"m"});
+}
+
+TEST(Sema, InheritanceOverridesPerProperty) {
+  DiagnosticSink sink;
+  auto lib = analyze_text(R"(abstract material base {
+  param p: float = 0.5 in [0, 1];
+  diffuse { color: #808080; intensity: p; }
+  specular { power: 8; model: blinn; }
+}
+material child : base {
+  diffuse { color: #ffffff; }
+}
+material grandchild : child {
+  param p: float = 0.25 in [0, 1];
+  specular { power: 32; }
+})", sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  const Material* c = lib.find("child");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->diffuse.color.constant, glm::dvec3(1.0));
+  EXPECT_EQ(c->diffuse.intensity.param.value_or(""), "p") << "unchanged properties are inherited";
+  EXPECT_EQ(c->model, SpecularModel::blinn);
+  const Material* g = lib.find("grandchild");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->power.constant, 32.0);
+  EXPECT_EQ(g->model, SpecularModel::blinn);
+  ASSERT_NE(g->find_param("p"), nullptr);
+  EXPECT_EQ(g->find_param("p")->default_value.x, 0.25) << "a child may override a parameter's default";
+  EXPECT_EQ(lib.build_names, (std::vector<std::string>{"child", "grandchild"})) << "abstract bases are not built";
+}
+
+TEST(Sema, TextureTimesFactor) {
+  DiagnosticSink sink;
+  auto lib = analyze_text(R"(material m {
+  param tint: color = #ffffff;
+  diffuse { color: tint * texture("albedo"); }
+  ambient { color: texture("ao"); }
+})", sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  const Material* m = lib.find("m");
+  EXPECT_EQ(m->diffuse.color.texture.value_or(""), "albedo");
+  EXPECT_EQ(m->diffuse.color.param.value_or(""), "tint");
+  EXPECT_EQ(m->ambient.color.texture.value_or(""), "ao");
+  EXPECT_EQ(m->ambient.color.constant, glm::dvec3(1.0));
+}
+
+TEST(Sema, UnknownPropertyWithSuggestion) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { intensty: 1; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_property, "unknown property 'intensty' in 'diffuse' block; did you mean 'intensity'?", 2, 13)) << dump(sink);
+}
+
+TEST(Sema, UnknownBlock) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  difuse { color: #ffffff; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_block, "unknown block 'difuse'", 2, 3)) << dump(sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_block, "did you mean 'diffuse'?"));
+}
+
+TEST(Sema, UnknownBaseMaterial) {
+  DiagnosticSink sink;
+  analyze_text("material base {ambient{}}\nmaterial m : bsae { }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "unknown base material 'bsae'; did you mean 'base'?", 2, 14)) << dump(sink);
+}
+
+TEST(Sema, UnknownParameter) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  param wear: float = 0.5;\n  reflect { gloss: waer; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_name, "unknown parameter 'waer'; did you mean 'wear'?", 3, 20)) << dump(sink);
+}
+
+TEST(Sema, WrongTypeColourGivenNumber) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { color: 0.5; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'color' expects a colour", 2, 20)) << dump(sink);
+}
+
+TEST(Sema, WrongTypeNumberGivenColour) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { intensity: #ff0000; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'intensity' expects a number or float parameter, got a colour", 2, 24)) << dump(sink);
+}
+
+TEST(Sema, WrongTypeParameter) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  param tint: color = #ffffff;\n  specular { power: tint; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'power' expects a number but parameter 'tint' is a colour", 3, 21)) << dump(sink);
+}
+
+TEST(Sema, WrongTypeProbe) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { probe: 3; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'probe' expects a string", 2, 20)) << dump(sink);
+}
+
+TEST(Sema, BadEnumModel) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  specular { model: cook_torrance; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "'model' must be phong or blinn, got 'cook_torrance'", 2, 21)) << dump(sink);
+}
+
+TEST(Sema, GlossOutOfRange) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { gloss: 1.5; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'gloss' 1.5 is out of range [0, 1]", 2, 20)) << dump(sink);
+}
+
+TEST(Sema, NegativePowerOutOfRange) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  specular { power: -2; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'power' -2 is out of range [0, 1000000]", 2, 21)) << dump(sink);
+}
+
+TEST(Sema, NegativeReflectanceOutOfRange) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { reflectance: -0.1; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'reflectance' -0.1 is out of range [0, 1]", 2, 26)) << dump(sink);
+}
+
+TEST(Sema, ParameterRangeWiderThanProperty) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  param g: float = 0.5 in [0, 2];\n  reflect { gloss: g; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "parameter 'g' has range [0, 2], wider than 'gloss''s [0, 1]", 3, 20)) << dump(sink);
+}
+
+TEST(Sema, ParameterDefaultOutsideItsRange) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  param g: float = 3 in [0, 1];\n  reflect { gloss: g; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "default 3 of parameter 'g' is outside its range [0, 1]", 2, 20)) << dump(sink);
+}
+
+TEST(Sema, BoxMinAboveMax) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { correction: box(vec3(0, 2, 0), vec3(1, 1, 1)); }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "box minimum 2 exceeds maximum 1 on axis y")) << dump(sink);
+}
+
+TEST(Sema, ZeroThicknessBoxIsAllowed) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { correction: box(vec3(0, 1, 0), vec3(1, 1, 1)); }\n}", sink);
+  EXPECT_FALSE(sink.has_errors()) << dump(sink);
+}
+
+TEST(Sema, NonPositiveSphereRadius) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { correction: sphere(0); }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "sphere radius 0 must be greater than 0", 2, 32)) << dump(sink);
+}
+
+TEST(Sema, DuplicateMaterial) {
+  DiagnosticSink sink;
+  analyze_text("material m { ambient {} }\nmaterial m { diffuse {} }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_material, "duplicate material 'm'; first defined at test.glint:1:10", 2, 10)) << dump(sink);
+}
+
+TEST(Sema, DuplicateProperty) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { intensity: 1; intensity: 2; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_property, "duplicate property 'intensity' in 'diffuse' block", 2, 27)) << dump(sink);
+}
+
+TEST(Sema, DuplicateBlock) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { }\n  diffuse { }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_property, "duplicate 'diffuse' block in material 'm'", 3, 3)) << dump(sink);
+}
+
+TEST(Sema, DuplicateParam) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  param a: float = 1;\n  param a: float = 2;\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_param, "duplicate parameter 'a' in material 'm'", 3, 9)) << dump(sink);
+}
+
+TEST(Sema, CyclicInheritance) {
+  DiagnosticSink sink;
+  analyze_text("material a : c { }\nmaterial b : a { }\nmaterial c : b { }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_inheritance, "cyclic inheritance: a : c : b : a", 1, 10)) << dump(sink);
+}
+
+TEST(Sema, SelfInheritance) {
+  DiagnosticSink sink;
+  analyze_text("material a : a { }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_inheritance, "a : a")) << dump(sink);
+}
+
+TEST(Sema, SeveralErrorsInOneRun) {
+  DiagnosticSink sink;
+  analyze_text(R"(material m {
+  diffuse { colour: #ffffff; }
+  reflect { gloss: 2; }
+  specular { model: metal; }
+})", sink);
+  EXPECT_GE(sink.error_count(), 3u) << dump(sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_property, "colour"));
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'gloss' 2"));
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "'metal'"));
+}
+
+TEST(Sema, InheritedErrorReportedOnce) {
+  DiagnosticSink sink;
+  analyze_text("material a { reflect { gloss: 4; } }\nmaterial b : a { }\nmaterial c : a { }", sink);
+  EXPECT_EQ(sink.error_count(), 1u) << dump(sink);
+}
+
+TEST(Imports, ResolveRelativeToImportingFile) {
+  TempDir dir;
+  dir.write("lib/base.glint", "abstract material base { diffuse { color: #ff0000; } }");
+  auto main = dir.write("lib/sub/main.glint", "import \"../base.glint\";\nmaterial m : base { }");
+  DiagnosticSink sink;
+  auto lib = analyze_files({main.string()}, sink, dir.path().string());
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  ASSERT_NE(lib.find("m"), nullptr);
+  EXPECT_EQ(lib.find("m")->diffuse.color.constant, glm::dvec3(1, 0, 0));
+  EXPECT_EQ(lib.build_names, std::vector<std::string>{"m"}) << "imported-only files are not built";
+}
+
+TEST(Imports, BaseMustBeImported) {
+  TempDir dir;
+  auto a = dir.write("a.glint", "material base { ambient {} }");
+  auto b = dir.write("b.glint", "material m : base { }");
+  DiagnosticSink sink;
+  analyze_files({a.string(), b.string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "which this file does not import", 1, 14)) << dump(sink);
+}
+
+TEST(Imports, CycleIsAnError) {
+  TempDir dir;
+  auto a = dir.write("a.glint", "import \"b.glint\";\nmaterial x { ambient {} }");
+  dir.write("b.glint", "import \"a.glint\";\nmaterial y { ambient {} }");
+  DiagnosticSink sink;
+  analyze_files({a.string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_import, "cyclic import: ", 1, 8)) << dump(sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_import, "a.glint -> ")) << dump(sink);
+}
+
+TEST(Imports, MayNotEscapeRoot) {
+  TempDir dir;
+  dir.write("outside.glint", "material o { ambient {} }");
+  auto m = dir.write("tree/m.glint", "import \"../outside.glint\";\nmaterial m { ambient {} }");
+  DiagnosticSink sink;
+  analyze_files({m.string()}, sink, (dir.path() / "tree").string());
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::import_escapes_root, "leaves the source tree", 1, 8)) << dump(sink);
+}
+
+TEST(Imports, DefaultRootIsTheInputsDirectory) {
+  TempDir dir;
+  dir.write("outside.glint", "material o { ambient {} }");
+  auto m = dir.write("tree/m.glint", "import \"../outside.glint\";\nmaterial m { ambient {} }");
+  DiagnosticSink sink;
+  analyze_files({m.string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::import_escapes_root, "'../outside.glint'")) << dump(sink);
+}
+
+TEST(Imports, MissingImport) {
+  TempDir dir;
+  auto m = dir.write("m.glint", "import \"nope.glint\";\nmaterial m { ambient {} }");
+  DiagnosticSink sink;
+  analyze_files({m.string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::file_not_found, "imported file", 1, 8)) << dump(sink);
+}
+
+TEST(Imports, MissingInputFile) {
+  TempDir dir;
+  DiagnosticSink sink;
+  analyze_files({(dir.path() / "absent.glint").string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::file_not_found, "no such file")) << dump(sink);
+}
+
+TEST(Sema, SampleLibraryIsClean) {
+  DiagnosticSink sink;
+  auto lib = analyze_files(glint::test::sample_files(), sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  EXPECT_GE(lib.build_names.size(), 8u);
+  for (const char* name : {"chrome", "brushed_steel", "mirror", "glazed_tile", "matte_ceramic", "enamel",
+                           "painted_plaster", "lamp"})
+    EXPECT_NE(lib.find(name), nullptr) << name;
+  size_t derived = 0;
+  for (const auto& m : lib.materials) derived += m.base.has_value();
+  EXPECT_GE(derived, 7u) << "the samples share bases through inheritance";
+}
+
+TEST(Sema, RandomGarbageNeverCrashes) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    std::string junk(size_t(rng() % 1500), ' ');
+    for (auto& c : junk) c = static_cast<char>(rng() % 2 ? (rng() & 0x7f) : "material{}:;()#*=\"abc"[rng() % 21]);
+    DiagnosticSink sink;
+    analyze_text(junk, sink);
+  }
+  SUCCEED();
+}
