@@ -1,0 +1,6 @@
+# Benchmarks (never run by ctest): `build/bench/bench_compile`.
+find_package(benchmark REQUIRED)
+add_executable(bench_compile bench_compile.cpp)
+glint_target_defaults(bench_compile)
+target_link_libraries(bench_compile PRIVATE glint_compiler benchmark::benchmark fmt::fmt)
+target_compile_definitions(bench_compile PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -89,3 +89,25 @@ TEST(Permutations, FeatureSweepOnEveryTarget) {
   std::sort(plan.variants.begin(), plan.variants.end(), [](auto& a, auto& b) { return a.key < b.key; });
   print_counts("feature sweep", plan, check_all_targets(plan));
 }
+
+// A tool rejecting generated code is a glint bug: it must surface as an
+// internal error naming the variant, never as a user diagnostic.
+TEST(Permutations, ToolFailureIsAnInternalErrorNamingTheVariant) {
+  Features broken;  // inconsistent on purpose: lit, but zero lights
+  broken.term[size_t(Term::diffuse)] = true;
+  broken.lights = 0;
+  ASSERT_FALSE(broken.consistent(kDefaultMaxLights));
+  Plan plan;
+  plan.variants.push_back({broken.key(), broken.name(), broken});
+  DiagnosticSink sink;
+  BuildStats stats;
+  auto out = build_variants(plan, BuildOptions{}, stats, sink);
+  EXPECT_FALSE(out[0].ok);
+  ASSERT_EQ(sink.error_count(), 1u);
+  const Diagnostic& d = sink.all()[0];
+  EXPECT_EQ(d.code, DiagCode::internal);
+  EXPECT_TRUE(d.location.file.empty()) << "never a position in the user's file";
+  EXPECT_NE(d.message.find("internal compiler error in variant " + broken.name()), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find(key_hex(broken.key())), std::string::npos);
+  EXPECT_NE(d.message.find("glslang rejected the generated frag shader"), std::string::npos) << d.message;
+}

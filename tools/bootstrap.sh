@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine (run as root) and for CI:
+#   bash tools/bootstrap.sh run    install what is missing, build, run the main job
+#   bash tools/bootstrap.sh test   install what is missing, build, run the whole test suite
+# Every step is skipped when there is nothing to do, so reruns are quick.
+set -euo pipefail
+
+mode="${1:-run}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+build="${GLINT_BUILD_DIR:-$root/build}"
+jobs="$(nproc)"
+
+# Vulkan loaders and tools want a runtime directory.
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/glint-runtime-$(id -u)}"
+mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+
+say() { printf 'bootstrap: %s\n' "$*" >&2; }
+
+# --- Debian packages ---------------------------------------------------------
+packages=(
+  build-essential cmake pkg-config git
+  glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross spirv-headers
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+  libglm-dev libopenimageio-dev openimageio-tools
+  libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libxxhash-dev
+  libgtest-dev libbenchmark-dev libegl-dev libgles-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+# Node.js may come from elsewhere (nvm, NodeSource); Debian's only if absent.
+command -v npm >/dev/null 2>&1 || missing+=(nodejs npm)
+if ((${#missing[@]})); then
+  say "installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# --- npm fixtures: real CC0 HDR maps and glTF models (method.md §6) ---------
+assets_version=1.7.0
+assets_dir="$root/.cache/assets/pmndrs-assets-$assets_version"
+if [[ ! -f "$assets_dir/package.json" ]]; then
+  say "fetching @pmndrs/assets@$assets_version"
+  tmp="$(mktemp -d)"
+  if (cd "$tmp" && npm pack --silent "@pmndrs/assets@$assets_version" >/dev/null 2>&1); then
+    mkdir -p "$assets_dir"
+    tar -xzf "$tmp"/*.tgz -C "$assets_dir" --strip-components=1
+  else
+    say "warning: could not fetch @pmndrs/assets (offline?); tests that need it will say so"
+  fi
+  rm -rf "$tmp"
+fi
+
+# --- build ---------------------------------------------------------------------
+if [[ ! -f "$build/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" -j "$jobs" -- --no-print-directory >/dev/null 2>"$build/build-errors.log" || {
+  cat "$build/build-errors.log" >&2
+  exit 1
+}
+
+case "$mode" in
+  run)
+    # The main job: compile the whole sample library into a package.
+    "$build/tools/glint/glint" compile "$root"/materials/*.glint -o "$build/package" --list
+    ;;
+  test)
+    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    ;;
+  *)
+    say "unknown mode '$mode': expected run or test"
+    exit 2
+    ;;
+esac
