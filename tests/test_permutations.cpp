@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "glint/compiler/thread_pool.hpp"
 #include "glint/compiler/variant_compiler.hpp"
@@ -21,9 +22,10 @@ struct Counts {
 // outputs with the real tools: spirv-val; HLSL back through glslang's HLSL
 // front end and spirv-val; GLSL 330 / ES 300 through glslang for their
 // profiles (vertex and fragment linked). MSL has no compiler here.
-Counts check_all_targets(const Plan& plan) {
+Counts check_all_targets(const Plan& plan, OptLevel opt = OptLevel::performance) {
   DiagnosticSink sink;
   BuildOptions opts;  // no cache: the suite must exercise the tools
+  opts.compile.opt = opt;
   BuildStats stats;
   auto artifacts = build_variants(plan, opts, stats, sink);
   EXPECT_FALSE(sink.has_errors()) << glint::test::dump(sink);
@@ -110,4 +112,49 @@ TEST(Permutations, ToolFailureIsAnInternalErrorNamingTheVariant) {
   EXPECT_NE(d.message.find("internal compiler error in variant " + broken.name()), std::string::npos) << d.message;
   EXPECT_NE(d.message.find(key_hex(broken.key())), std::string::npos);
   EXPECT_NE(d.message.find("glslang rejected the generated frag shader"), std::string::npos) << d.message;
+}
+
+namespace {
+Plan sample_plan(const SceneFilter& filter) {
+  DiagnosticSink sink;
+  LoadOptions load;
+  static Library lib;
+  lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
+  EXPECT_FALSE(sink.has_errors()) << glint::test::dump(sink);
+  return plan_variants(lib.buildable(), filter);
+}
+}  // namespace
+
+// -O0 and -Os outputs pass the same checks as the default performance passes.
+TEST(Permutations, EveryOptLevelOnEveryTarget) {
+  SceneFilter filter;
+  filter.light_counts = std::set<int>{1, 4};
+  Plan plan = sample_plan(filter);
+  for (OptLevel o : {OptLevel::none, OptLevel::size}) {
+    SCOPED_TRACE(opt_level_name(o));
+    print_counts(opt_level_name(o), plan, check_all_targets(plan, o));
+  }
+}
+
+// The binding interface is a contract: no optimisation level may change a
+// block's members, offsets or sizes, the samplers or the vertex inputs.
+TEST(Permutations, OptLevelsKeepTheBindingInterface) {
+  Plan plan = sample_plan({});
+  for (const Variant& v : plan.variants) {
+    SCOPED_TRACE(v.name);
+    std::string reference;
+    for (OptLevel o : {OptLevel::performance, OptLevel::none, OptLevel::size}) {
+      CompileOptions opts;
+      opts.opt = o;
+      opts.targets = {Target::spirv};
+      BuildStats stats;
+      std::string log;
+      auto a = compile_variant(v, opts, stats, log);
+      ASSERT_TRUE(a.ok) << log;
+      auto r = nlohmann::json::parse(a.blobs.at("reflection.json"));
+      std::string iface = r["uniform_blocks"].dump() + r["samplers"].dump() + r["vertex_inputs"].dump();
+      if (reference.empty()) reference = iface;
+      EXPECT_EQ(iface, reference) << opt_level_name(o);
+    }
+  }
 }

@@ -125,8 +125,8 @@ std::string fragment_shader(const Features& f) {
     if (f.lit()) {
       w.line("struct PointLight {{");
       w.line("    vec4 position;  // xyz: world position");
-      w.line("    vec4 diffuse;   // rgb: diffuse intensity I_d");
-      w.line("    vec4 specular;  // rgb: specular intensity I_s");
+      if (f.has(Term::diffuse)) w.line("    vec4 diffuse;   // rgb: diffuse intensity I_d");
+      if (f.has(Term::specular)) w.line("    vec4 specular;  // rgb: specular intensity I_s");
       w.line("}};");
       w.line("");
     }

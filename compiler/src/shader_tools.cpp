@@ -129,10 +129,28 @@ SpirvResult optimize_spirv(const SpirvWords& words, OptLevel level) {
   spvtools::Optimizer opt(kTargetEnv);
   opt.SetMessageConsumer([&](spv_message_level_t lvl, const char* src, const spv_position_t& pos,
                              const char* msg) { r.log += message_log(lvl, src, pos, msg); });
-  if (level == OptLevel::performance)
+  if (level == OptLevel::performance) {
     opt.RegisterPerformancePasses();
-  else
-    opt.RegisterSizePasses();
+  } else {
+    // spirv-opt -Os, in its own order, without eliminate-dead-members: that
+    // pass deletes unused uniform-block members and so changes the block
+    // layout between opt levels (and GLSL 330 cannot express the holes).
+    // The binding interface is a contract that must not depend on -O.
+    static const std::vector<std::string> kSizePasses = {
+        "--wrap-opkill", "--eliminate-dead-branches", "--merge-return", "--inline-entry-points-exhaustive",
+        "--eliminate-dead-functions", "--private-to-local", "--scalar-replacement=0", "--ssa-rewrite", "--ccp",
+        "--loop-unroll", "--eliminate-dead-branches", "--simplify-instructions", "--scalar-replacement=0",
+        "--eliminate-local-single-store", "--if-conversion", "--simplify-instructions",
+        "--eliminate-dead-code-aggressive", "--eliminate-dead-branches", "--merge-blocks",
+        "--convert-local-access-chains", "--eliminate-local-single-block", "--eliminate-dead-code-aggressive",
+        "--copy-propagate-arrays", "--vector-dce", "--eliminate-dead-inserts", "--eliminate-local-single-store",
+        "--merge-blocks", "--ssa-rewrite", "--redundancy-elimination", "--simplify-instructions",
+        "--eliminate-dead-code-aggressive", "--cfg-cleanup"};
+    if (!opt.RegisterPassesFromFlags(kSizePasses)) {
+      r.log += "spirv-opt rejected the size pass list";
+      return r;
+    }
+  }
   r.ok = opt.Run(words.data(), words.size(), &r.words);
   return r;
 }

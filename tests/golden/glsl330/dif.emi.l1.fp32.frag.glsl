@@ -4,7 +4,6 @@ struct PointLight
 {
     vec4 position;
     vec4 diffuse;
-    vec4 specular;
 };
 
 layout(std140) uniform Material

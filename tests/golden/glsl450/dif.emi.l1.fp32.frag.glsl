@@ -8,7 +8,6 @@ layout(location = 0) out vec4 out_color;
 struct PointLight {
     vec4 position;  // xyz: world position
     vec4 diffuse;   // rgb: diffuse intensity I_d
-    vec4 specular;  // rgb: specular intensity I_s
 };
 
 layout(set = 0, binding = 1, std140) uniform Lighting {

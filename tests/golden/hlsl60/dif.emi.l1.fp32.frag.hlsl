@@ -2,7 +2,6 @@ struct PointLight
 {
     float4 position;
     float4 diffuse;
-    float4 specular;
 };
 
 cbuffer Material : register(b2, space0)

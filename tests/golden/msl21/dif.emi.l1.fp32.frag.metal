@@ -14,7 +14,6 @@ struct PointLight
 {
     float4 position;
     float4 diffuse;
-    float4 specular;
 };
 
 struct Lighting
