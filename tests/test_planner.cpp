@@ -170,31 +170,13 @@ TEST(Features, KeysAndNamesAreDistinctOverTheValidSpace) {
   std::set<uint64_t> keys;
   std::set<std::string> names;
   size_t consistent = 0;
-  Fixture f("material m { diffuse {} }");
-  // Enumerate through the planner's own space by planning a material per
-  // static combination is overkill; instead check the full product here.
-  for (unsigned terms = 0; terms < 16; ++terms)
-    for (unsigned tex = 0; tex < 16; ++tex)
-      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
-        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
-          for (auto corr : {CorrectionKind::none, CorrectionKind::sphere, CorrectionKind::box})
-            for (int lights = 0; lights <= 4; ++lights)
-              for (auto prec : {Precision::full, Precision::relaxed}) {
-                Features x;
-                for (size_t i = 0; i < 4; ++i) {
-                  x.term[i] = (terms >> i) & 1u;
-                  x.textured[i] = (tex >> i) & 1u;
-                }
-                x.model = model;
-                x.reflection = refl;
-                x.correction = corr;
-                x.lights = lights;
-                x.precision = prec;
-                if (!x.consistent(4)) continue;
-                ++consistent;
-                keys.insert(x.key());
-                names.insert(x.name());
-              }
+  uint64_t space = for_each_feature_point(4, [&](const Features& x) {
+    if (!x.consistent(4)) return;
+    ++consistent;
+    keys.insert(x.key());
+    names.insert(x.name());
+  });
+  EXPECT_EQ(space, kAxisProduct(4));
   EXPECT_GT(consistent, 1000u);
   EXPECT_EQ(keys.size(), consistent);
   EXPECT_EQ(names.size(), consistent);

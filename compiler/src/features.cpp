@@ -60,4 +60,29 @@ std::string Features::name() const {
 
 std::string key_hex(uint64_t key) { return fmt::format("{:016x}", key); }
 
+uint64_t for_each_feature_point(int max_lights, const std::function<void(const Features&)>& fn) {
+  uint64_t n = 0;
+  Features f;
+  for (unsigned terms = 0; terms < 16; ++terms)
+    for (unsigned tex = 0; tex < 16; ++tex)
+      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
+        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
+          for (auto corr : {CorrectionKind::none, CorrectionKind::sphere, CorrectionKind::box})
+            for (int lights = 0; lights <= max_lights; ++lights)
+              for (auto prec : {Precision::full, Precision::relaxed}) {
+                for (size_t i = 0; i < 4; ++i) {
+                  f.term[i] = (terms >> i) & 1u;
+                  f.textured[i] = (tex >> i) & 1u;
+                }
+                f.model = model;
+                f.reflection = refl;
+                f.correction = corr;
+                f.lights = lights;
+                f.precision = prec;
+                ++n;
+                fn(f);
+              }
+  return n;
+}
+
 }  // namespace glint

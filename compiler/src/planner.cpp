@@ -45,33 +45,6 @@ Features fold_material(const Material& m) {
 
 namespace {
 
-// Calls fn for every point of the full axis product.
-template <class Fn>
-uint64_t for_each_point(int max_lights, Fn&& fn) {
-  uint64_t n = 0;
-  Features f;
-  for (unsigned terms = 0; terms < 16; ++terms)
-    for (unsigned tex = 0; tex < 16; ++tex)
-      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
-        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
-          for (auto corr : {CorrectionKind::none, CorrectionKind::sphere, CorrectionKind::box})
-            for (int lights = 0; lights <= max_lights; ++lights)
-              for (auto prec : {Precision::full, Precision::relaxed}) {
-                for (size_t i = 0; i < 4; ++i) {
-                  f.term[i] = (terms >> i) & 1u;
-                  f.textured[i] = (tex >> i) & 1u;
-                }
-                f.model = model;
-                f.reflection = refl;
-                f.correction = corr;
-                f.lights = lights;
-                f.precision = prec;
-                ++n;
-                fn(f);
-              }
-  return n;
-}
-
 bool same_static_axes(const Features& a, const Features& b) {
   return a.term == b.term && a.textured == b.textured && a.model == b.model &&
          a.reflection == b.reflection && a.correction == b.correction;
@@ -92,7 +65,7 @@ Plan plan_variants(const std::vector<const Material*>& materials, const SceneFil
     MaterialPlan mp;
     mp.material = m->name;
     const Features folded = fold_material(*m);
-    mp.space = for_each_point(max_lights, [&](const Features& f) {
+    mp.space = for_each_feature_point(max_lights, [&](const Features& f) {
       if (!f.consistent(max_lights) || !same_static_axes(f, folded)) return;
       ++mp.valid;
       if (!filter.accepts(*m, f)) return;

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "glint/compiler/material.hpp"
@@ -46,5 +47,9 @@ struct Features {
 };
 
 std::string key_hex(uint64_t key);
+
+// Calls fn for every point of the full axis product (consistent or not) and
+// returns how many there were: the "space" of the planner's funnel.
+uint64_t for_each_feature_point(int max_lights, const std::function<void(const Features&)>& fn);
 
 }  // namespace glint
