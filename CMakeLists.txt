@@ -16,6 +16,7 @@ include(GlintTargets)
 include(GlintDependencies)
 
 add_subdirectory(compiler)
+add_subdirectory(runtime)
 add_subdirectory(tools/glint)
 
 if(GLINT_BUILD_TESTS)

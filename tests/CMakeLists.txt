@@ -27,6 +27,10 @@ glint_test(test_cache test_cache.cpp)
 glint_test(test_permutations test_permutations.cpp)
 glint_test(test_cli test_cli.cpp)
 glint_test(test_package test_package.cpp)
+glint_test(test_cubemap test_cubemap.cpp)
+target_link_libraries(test_cubemap PRIVATE glint_cubemap)
+glint_test(test_reference test_reference.cpp)
+target_link_libraries(test_reference PRIVATE glint_reference)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

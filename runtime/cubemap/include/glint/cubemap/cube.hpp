@@ -1,0 +1,84 @@
+// Cube-map conventions shared by the CPU reference, the renderer and the
+// baker (shared/method.md §4 and §7): Vulkan face order and face-local
+// coordinates, texel centres and solid angles, the lat-long mapping, mip
+// sizes, and seamless bilinear/trilinear sampling of a float cube chain.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace glint::cube {
+
+// Layer order +X, -X, +Y, -Y, +Z, -Z (Vulkan / OpenGL).
+enum Face : int { pos_x = 0, neg_x = 1, pos_y = 2, neg_y = 3, pos_z = 4, neg_z = 5 };
+
+struct FaceCoord {
+  int face = 0;
+  double s = 0.5;  // [0, 1] across the face, Vulkan's major-axis table
+  double t = 0.5;
+};
+
+// Face selection and (s, t) of a direction, per the Vulkan specification's
+// cube map face selection table. Ties between axes go to x, then y. A zero
+// vector maps to the centre of +X.
+FaceCoord face_coord(const glm::dvec3& dir);
+
+// The (unnormalised) direction through (s, t) of `face`; s, t may leave
+// [0, 1], which extends the face plane (used for seamless filtering).
+glm::dvec3 direction(int face, double s, double t);
+
+// Centre of texel (i, j) of an S×S face: s = (i + 0.5)/S, t = (j + 0.5)/S.
+glm::dvec3 texel_direction(int face, int size, int i, int j);
+
+// Solid angle of texel (i, j) of an S×S face (method.md §4); the texels of
+// all six faces sum to 4π.
+double texel_solid_angle(int size, int i, int j);
+
+// Lat-long (equirectangular) mapping of method.md §7: u, v in [0, 1],
+// v = 0 is the top row (+Y), the centre looks at -Z, u = 0.75 at +X.
+glm::dvec3 latlong_direction(double u, double v);
+void latlong_uv(const glm::dvec3& dir, double& u, double& v);
+
+// Face size of mip level `level` of a chain whose level 0 has `size`.
+inline int level_size(int size, int level) { return std::max(1, size >> level); }
+// log2(size) + 1: the most levels a chain of this size can have.
+int max_levels(int size);
+
+// One mip level: six square RGBA float faces, row j = 0 first.
+struct Level {
+  int size = 0;
+  std::array<std::vector<glm::vec4>, 6> faces;
+  glm::vec4& at(int face, int i, int j) { return faces[size_t(face)][size_t(j) * size_t(size) + size_t(i)]; }
+  const glm::vec4& at(int face, int i, int j) const {
+    return faces[size_t(face)][size_t(j) * size_t(size) + size_t(i)];
+  }
+};
+
+struct Chain {
+  std::vector<Level> levels;
+  int size() const { return levels.empty() ? 0 : levels[0].size; }
+  int level_count() const { return int(levels.size()); }
+};
+
+Chain make_chain(int size, int levels);
+
+// Seamless bilinear lookup in one level: texels beyond a face edge are taken
+// from the neighbouring face, found by re-selecting the face of the extended
+// plane's direction (at a corner this picks one of the two neighbours).
+glm::dvec4 sample_bilinear(const Level& level, const glm::dvec3& dir);
+
+// Trilinear: bilinear in the two levels around `lod` (clamped to the chain),
+// linearly blended, as a linear-mipmap sampler does.
+glm::dvec4 sample_trilinear(const Chain& chain, double lod, const glm::dvec3& dir);
+
+// Procedural test environment: each face has its own colour, grid lines every
+// eighth of the face, a gradient along s and t, and a brightness that falls
+// with the level, so wrong faces, flips and wrong levels all show.
+Chain make_test_pattern(int size, int levels);
+glm::dvec4 test_pattern_texel(int face, int level, int level_count, double s, double t, int size);
+
+}  // namespace glint::cube
