@@ -8,3 +8,18 @@ add_library(glint_reference STATIC reference/src/shading.cpp)
 glint_target_defaults(glint_reference)
 target_include_directories(glint_reference PUBLIC reference/include)
 target_link_libraries(glint_reference PUBLIC glint_cubemap glint_compiler)
+
+# glint_runtime: headless Vulkan context, meshes and the offscreen renderer.
+find_package(Vulkan REQUIRED)
+add_library(glint_runtime STATIC
+  vulkan/src/context.cpp
+  vulkan/src/mesh.cpp
+  vulkan/src/uniforms.cpp
+  vulkan/src/renderer.cpp
+  vulkan/src/verify.cpp)
+glint_target_defaults(glint_runtime)
+target_include_directories(glint_runtime PUBLIC vulkan/include)
+# Vulkan structs are initialised as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`, the
+# idiomatic zero-fill; -Wextra would flag every one of them.
+target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json)

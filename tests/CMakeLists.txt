@@ -31,6 +31,8 @@ glint_test(test_cubemap test_cubemap.cpp)
 target_link_libraries(test_cubemap PRIVATE glint_cubemap)
 glint_test(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE glint_reference)
+glint_test(test_render test_render.cpp)
+target_link_libraries(test_render PRIVATE glint_runtime)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

@@ -86,10 +86,17 @@ Chain make_chain(int size, int levels) {
 }
 
 // Texel (i, j) of `face`, following the extended plane onto the neighbour
-// face when (i, j) lies outside.
+// face when (i, j) lies outside across one edge. Beyond a corner no texel
+// exists; like common seamless filtering (and llvmpipe) it is the average of
+// the three texels that meet there.
 static glm::dvec4 fetch(const Level& lv, int face, int i, int j) {
   const int n = lv.size;
-  if (i < 0 || j < 0 || i >= n || j >= n) {
+  const bool out_i = i < 0 || i >= n, out_j = j < 0 || j >= n;
+  if (out_i && out_j) {
+    const int ci = std::clamp(i, 0, n - 1), cj = std::clamp(j, 0, n - 1);
+    return (fetch(lv, face, ci, cj) + fetch(lv, face, i, cj) + fetch(lv, face, ci, j)) / 3.0;
+  }
+  if (out_i || out_j) {
     FaceCoord fc = face_coord(texel_direction(face, n, i, j));
     face = fc.face;
     i = std::clamp(int(std::floor(fc.s * n)), 0, n - 1);

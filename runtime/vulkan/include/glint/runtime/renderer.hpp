@@ -1,0 +1,64 @@
+// Offscreen renderer: one draw of one compiled variant into a float colour
+// target, plus a second pass of the same geometry that writes the AOVs
+// (world position, interpolated normal, UV, coverage) the CPU reference
+// shades from. Draws, targets and inputs are plain values.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "glint/compiler/shader_tools.hpp"
+#include "glint/cubemap/cube.hpp"
+#include "glint/reference/shading.hpp"
+#include "glint/runtime/context.hpp"
+#include "glint/runtime/mesh.hpp"
+
+namespace glint::vk {
+
+struct ImageRGBA {
+  int width = 0, height = 0;
+  std::vector<glm::vec4> pixels;  // row 0 first
+  glm::vec4& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+  const glm::vec4& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
+};
+
+struct Camera {
+  glm::dvec3 eye{0.0, 0.0, 3.0};
+  glm::dvec3 target{0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double fov_degrees = 45.0;
+  // Vulkan clip space (y down, depth 0..1) for a width/height viewport.
+  glm::mat4 view_proj(int width, int height) const;
+};
+
+struct Draw {
+  const Mesh* mesh = nullptr;
+  glm::mat4 model{1.0f};
+  Camera camera;
+  int width = 64, height = 64;
+  std::vector<reference::PointLight> lights;
+  // The compiled variant: its two SPIR-V modules and its reflection JSON.
+  SpirvWords vertex, fragment;
+  nlohmann::json reflection;
+  reference::MaterialValues material;
+  std::array<const ImageRGBA*, 4> textures{};  // per Term, for textured inputs
+  const cube::Chain* environment = nullptr;
+};
+
+struct Frame {
+  ImageRGBA color;     // the variant's output; alpha 0 where nothing was drawn
+  ImageRGBA position;  // xyz world position, w = coverage (1 or 0)
+  ImageRGBA normal;    // xyz interpolated (unnormalised) world normal
+  ImageRGBA uv;        // xy texture coordinates
+};
+
+// Renders one draw. Throws std::runtime_error on a Vulkan failure or when
+// the reflection asks for something the renderer cannot provide.
+Frame render(const Context& ctx, const Draw& draw);
+
+}  // namespace glint::vk

@@ -1,0 +1,111 @@
+#include "glint/runtime/verify.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace glint::vk {
+
+Tolerance tolerance_for(Precision p) {
+  // fp32: the GPU evaluates the same formulas in single precision against a
+  // double reference; the sample library's worst error on lavapipe is
+  // 1.3e-5, so 1e-4 leaves room for other drivers' filtering and
+  // transcendental precision while a real shading error (>= 1e-2) fails.
+  // relaxed: mediump may run in fp16 (11-bit significand, 4.9e-4 relative
+  // per step) on real hardware; ~10 rounding steps give 5e-3.
+  if (p == Precision::full) return {1e-4, 1e-4};
+  return {5e-3, 5e-3};
+}
+
+std::string Comparison::summary() const {
+  return fmt::format("{} px, max abs {:.3g}, max rel {:.3g}, RMSE {:.3g}, PSNR {:.1f} dB, {} over tolerance{}", pixels,
+                     max_abs, max_rel, rmse, psnr, over, non_finite ? fmt::format(", {} NaN/Inf", non_finite) : "");
+}
+
+glm::dvec3 sample_texture(const ImageRGBA& img, const glm::dvec2& uv) {
+  const double x = uv.x * img.width - 0.5, y = uv.y * img.height - 0.5;
+  const double fx0 = std::floor(x), fy0 = std::floor(y);
+  const double ax = x - fx0, ay = y - fy0;
+  auto wrap = [](long v, int n) { return int(((v % n) + n) % n); };
+  auto at = [&](long i, long j) { return glm::dvec3(img.at(wrap(i, img.width), wrap(j, img.height))); };
+  const long i0 = long(fx0), j0 = long(fy0);
+  return (1 - ax) * (1 - ay) * at(i0, j0) + ax * (1 - ay) * at(i0 + 1, j0) + (1 - ax) * ay * at(i0, j0 + 1) +
+         ax * ay * at(i0 + 1, j0 + 1);
+}
+
+Comparison compare(const Frame& frame, const Draw& draw, const Features& features, Tolerance tol, ImageRGBA* heat) {
+  Comparison c;
+  reference::Scene scene;
+  scene.eye = draw.camera.eye;
+  scene.lights = draw.lights;
+  scene.environment = draw.environment;
+  reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {
+    const ImageRGBA* img = draw.textures[size_t(t)];
+    return img ? sample_texture(*img, uv) : glm::dvec3(1.0);
+  };
+  if (heat) *heat = ImageRGBA{frame.color.width, frame.color.height,
+                              std::vector<glm::vec4>(frame.color.pixels.size(), glm::vec4(0.0f))};
+  double sum_sq = 0.0, peak = 0.0;
+  for (int y = 0; y < frame.color.height; ++y)
+    for (int x = 0; x < frame.color.width; ++x) {
+      const glm::vec4 pos = frame.position.at(x, y), gpu = frame.color.at(x, y);
+      if (pos.w != 1.0f || gpu.a == 0.0f) continue;
+      reference::PixelInputs px{glm::dvec3(pos), glm::dvec3(frame.normal.at(x, y)),
+                                glm::dvec2(frame.uv.at(x, y).x, frame.uv.at(x, y).y)};
+      const glm::dvec3 ref = reference::shade(features, draw.material, scene, px, lookup);
+      ++c.pixels;
+      bool bad = false;
+      double pixel_err = 0.0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double g = gpu[ch], r = ref[ch];
+        if (!std::isfinite(g)) {
+          ++c.non_finite;
+          bad = true;
+          continue;
+        }
+        const double e = std::abs(g - r);
+        pixel_err = std::max(pixel_err, e);
+        c.max_abs = std::max(c.max_abs, e);
+        c.max_rel = std::max(c.max_rel, e / std::max(std::abs(r), 1e-3));
+        sum_sq += e * e;
+        peak = std::max(peak, std::abs(r));
+        if (e > tol.abs + tol.rel * std::abs(r)) bad = true;
+      }
+      c.over += bad;
+      if (heat) heat->at(x, y) = glm::vec4(float(pixel_err), float(pixel_err), float(pixel_err), 1.0f);
+    }
+  if (c.pixels) {
+    c.rmse = std::sqrt(sum_sq / double(3 * c.pixels));
+    c.psnr = c.rmse > 0 ? 20.0 * std::log10(std::max(peak, 1e-6) / c.rmse) : INFINITY;
+  }
+  return c;
+}
+
+reference::MaterialValues material_values(const Material& m) {
+  auto scalar = [&](const ScalarInput& s) {
+    if (s.param)
+      if (const Param* p = m.find_param(*s.param)) return p->default_value.x;
+    return s.constant;
+  };
+  auto color = [&](const ColorInput& c) {
+    if (c.param)
+      if (const Param* p = m.find_param(*c.param)) return p->default_value;
+    return c.constant;
+  };
+  reference::MaterialValues v;
+  const LightTerm* terms[3] = {&m.ambient, &m.diffuse, &m.specular};
+  for (int t = 0; t < 3; ++t) {
+    v.color[size_t(t)] = color(terms[t]->color);
+    v.intensity[size_t(t)] = scalar(terms[t]->intensity);
+  }
+  v.color[3] = color(m.emissive);
+  v.power = scalar(m.power);
+  v.reflectance = m.reflection.present ? scalar(m.reflection.reflectance) : 0.0;
+  v.gloss = scalar(m.reflection.gloss);
+  v.sphere_radius = m.reflection.correction.radius;
+  v.box_min = m.reflection.correction.box_min;
+  v.box_max = m.reflection.correction.box_max;
+  return v;
+}
+
+}  // namespace glint::vk

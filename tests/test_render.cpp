@@ -1,0 +1,132 @@
+// Every variant of the sample library rendered on the Vulkan driver (lavapipe
+// here) with the validation layer on, and its pixels checked against the
+// independent CPU reference. Also: a planted bug must be caught.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "glint/compiler/emit_glsl.hpp"
+#include "glint/compiler/reflection.hpp"
+#include "glint/compiler/variant_compiler.hpp"
+#include "glint/runtime/verify.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint;
+using namespace glint::vk;
+
+namespace {
+
+Context& context() {
+  static std::unique_ptr<Context> ctx = [] {
+    std::string error;
+    ContextOptions o;
+    o.validation = true;
+    auto c = Context::create(o, error);
+    if (!c) ADD_FAILURE() << error;
+    return c;
+  }();
+  return *ctx;
+}
+
+ImageRGBA test_texture(int seed) {
+  ImageRGBA t{32, 32, std::vector<glm::vec4>(32 * 32)};
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      t.at(x, y) = glm::vec4(0.5f + 0.4f * std::sin(0.4f * float(x + seed)), 0.5f + 0.4f * std::cos(0.3f * float(y)),
+                             0.3f + 0.2f * std::sin(0.2f * float(x + y)), 1.0f);
+  return t;
+}
+
+// The scene every variant is verified in: a sphere inside the sample
+// library's bathroom box, seen from inside the room, four coloured lights.
+struct TestScene {
+  Mesh mesh = make_sphere(1.0f, 32, 16);
+  cube::Chain env = cube::make_test_pattern(32, 6);
+  std::array<ImageRGBA, 4> textures{test_texture(0), test_texture(5), test_texture(9), test_texture(13)};
+
+  Draw draw_for(const VariantArtifacts& a, const Material* m) const {
+    Draw d;
+    d.mesh = &mesh;
+    d.model = glm::mat4(0.6f);
+    d.model[3] = glm::vec4(0.0f, 1.2f, 0.0f, 1.0f);
+    d.camera.eye = {0.2, 1.4, 1.8};
+    d.camera.target = {0.0, 1.2, 0.0};
+    d.width = d.height = 48;
+    d.lights = {{{1.0, 2.2, 1.0}, {1.0, 0.9, 0.8}, {1.0, 1.0, 1.0}},
+                {{-1.2, 0.5, 0.8}, {0.2, 0.3, 0.9}, {0.5, 0.5, 0.9}},
+                {{0.0, 2.5, -1.5}, {0.6, 0.6, 0.6}, {0.3, 0.3, 0.3}},
+                {{1.4, 0.2, -0.5}, {0.8, 0.2, 0.2}, {0.9, 0.4, 0.4}}};
+    d.vertex = bytes_to_words(a.blobs.at("spv.vert"));
+    d.fragment = bytes_to_words(a.blobs.at("spv.frag"));
+    d.reflection = nlohmann::json::parse(a.blobs.at("reflection.json"));
+    if (m) d.material = material_values(*m);
+    d.material.probe_center = {0.1, 1.1, -0.2};
+    for (size_t t = 0; t < 4; ++t) d.textures[t] = &textures[t];
+    d.environment = &env;
+    return d;
+  }
+};
+
+}  // namespace
+
+TEST(Render, EverySampleVariantMatchesTheReference) {
+  DiagnosticSink sink;
+  LoadOptions load;
+  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
+  ASSERT_FALSE(sink.has_errors());
+  Plan plan = plan_variants(lib.buildable(), {});
+  BuildStats stats;
+  auto artifacts = build_variants(plan, BuildOptions{}, stats, sink);
+  ASSERT_FALSE(sink.has_errors()) << glint::test::dump(sink);
+  // A material that uses each variant supplies its uniform values.
+  std::map<uint64_t, const Material*> owner;
+  for (const auto& mp : plan.materials)
+    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+
+  TestScene scene;
+  std::map<std::string, double> worst;  // per precision
+  size_t verified = 0;
+  for (size_t i = 0; i < plan.variants.size(); ++i) {
+    const Variant& v = plan.variants[i];
+    SCOPED_TRACE(v.name);
+    Draw d = scene.draw_for(artifacts[i], owner[v.key]);
+    Frame f = render(context(), d);
+    Comparison c = compare(f, d, v.features, tolerance_for(v.features.precision));
+    EXPECT_TRUE(c.passed()) << v.name << ": " << c.summary();
+    EXPECT_GT(c.pixels, 300u) << "the sphere must cover the frame";
+    auto& w = worst[precision_name(v.features.precision)];
+    w = std::max(w, c.max_abs);
+    verified += c.passed();
+  }
+  EXPECT_TRUE(context().validation_enabled()) << "the suite must run under the validation layer";
+  EXPECT_TRUE(context().validation_messages().empty()) << fmt::format("{}", fmt::join(context().validation_messages(), "\n"));
+  fmt::print("render suite on {}: {} of {} variants verified; worst max abs error: full {:.3g}, relaxed {:.3g}\n",
+             context().device_name(), verified, plan.variants.size(), worst["full"], worst["relaxed"]);
+}
+
+// A deliberately wrong shader must fail verification: the specular lobe's
+// sign is flipped in the generated GLSL before compiling.
+TEST(Render, PlantedBugIsCaught) {
+  Features f;
+  f.term = {true, true, true, false};
+  f.lights = 2;
+  GlslSource src = emit_glsl(f);
+  const std::string good = "c_sum += c_specular";
+  auto at = src.fragment.find(good);
+  ASSERT_NE(at, std::string::npos);
+  src.fragment.replace(at, good.size(), "c_sum -= c_specular");
+  auto vs = compile_glsl_to_spirv(src.vertex, Stage::vertex);
+  auto fs = compile_glsl_to_spirv(src.fragment, Stage::fragment);
+  ASSERT_TRUE(vs.ok && fs.ok) << vs.log << fs.log;
+  VariantArtifacts a;
+  a.blobs["spv.vert"] = words_to_bytes(vs.words);
+  a.blobs["spv.frag"] = words_to_bytes(fs.words);
+  a.blobs["reflection.json"] = reflect_variant(vs.words, fs.words).dump();
+  TestScene scene;
+  Draw d = scene.draw_for(a, nullptr);
+  d.material.power = 8;
+  Comparison c = compare(render(context(), d), d, f, tolerance_for(f.precision));
+  EXPECT_FALSE(c.passed()) << c.summary();
+  EXPECT_GT(c.over, 20u) << c.summary();
+  fmt::print("planted bug (specular sign): {}\n", c.summary());
+}
