@@ -5,6 +5,20 @@ execute_process(COMMAND dpkg-query -W -f=${Version} libspirv-cross-c-shared-dev
 if(NOT GLINT_SPIRV_CROSS_VERSION)
   set(GLINT_SPIRV_CROSS_VERSION "unknown")
 endif()
+# The cache must also be invalidated by changes to glint's own emitter and
+# backend code (pass lists, SPIRV-Cross options, bindings, reflection), not
+# just by its version: fingerprint the sources, and re-run configure when
+# any of them changes.
+file(GLOB _glint_compiler_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/glint/compiler/*.hpp)
+list(SORT _glint_compiler_sources)
+set(_glint_src_fp "")
+foreach(f ${_glint_compiler_sources})
+  file(SHA256 ${f} _h)
+  string(APPEND _glint_src_fp "${_h}")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_glint_compiler_sources})
+string(SHA256 GLINT_SOURCE_FINGERPRINT "${_glint_src_fp}")
 configure_file(glint_build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glint_build_info.hpp @ONLY)
 
 add_library(glint_compiler STATIC

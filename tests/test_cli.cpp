@@ -59,6 +59,52 @@ TEST(Cli, HighBytesWithoutNulAreStrayCharacters) {
   EXPECT_NE(r.output.find("stray character byte 0x"), std::string::npos) << r.output;
 }
 
+TEST(Cli, InvalidUtf8NameIsAnErrorAndWritesNothing) {
+  TempDir dir;
+  auto f = dir.write("u.glint", "material m { diffuse { color: texture(\"alb\xe9" "do\"); } }");
+  auto out = dir.path() / "o";
+  auto r = run_glint(fmt::format("compile {} -o {} --no-cache", shell_quote(f.string()), shell_quote(out.string())));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("u.glint:1:39: error: string is not valid UTF-8"), std::string::npos) << r.output;
+  for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "u.glint") << e.path();
+}
+
+TEST(Cli, DeeplyNestedValueIsAnError) {
+  TempDir dir;
+  std::string src = "material m { diffuse { color: ";
+  for (int i = 0; i < 20000; ++i) src += "f(";
+  src += "; } }";
+  auto f = dir.write("deep.glint", src);
+  auto r = run_glint(fmt::format("compile {} -o {}", shell_quote(f.string()), shell_quote((dir.path() / "o").string())));
+  EXPECT_EQ(r.exit_code, 1) << r.output.substr(0, 500);
+  EXPECT_NE(r.output.find("nested deeper than"), std::string::npos) << r.output.substr(0, 500);
+}
+
+TEST(Cli, CaretUnderTheRightCharacterAfterUtf8) {
+  TempDir dir;
+  auto f = dir.write("c.glint", "material m { /* \xc3\xa9\xc3\xa9 */ reflect { gloss: 2; } }");
+  auto r = run_glint(fmt::format("compile {} --list", shell_quote(f.string())));
+  EXPECT_NE(r.output.find("c.glint:1:40: error: 'gloss' 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n  " + std::string(39, ' ') + "^"), std::string::npos) << r.output;
+}
+
+TEST(Cli, OutputMustBeADirectory) {
+  TempDir dir;
+  auto file = dir.write("afile", "x");
+  auto r = run_glint(fmt::format("compile {} -o {}", shell_quote((source_dir() / "materials/lighting.glint").string()),
+                                 shell_quote(file.string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("exists and is not a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(file), "x");
+}
+
+TEST(Cli, LightFilterOutsideTheAxisIsAUsageError) {
+  auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
+  EXPECT_EQ(run_glint("compile " + lamp + " --list --lights 9").exit_code, 2);
+  EXPECT_EQ(run_glint("compile " + lamp + " --list --lights 0").exit_code, 2);
+  EXPECT_EQ(run_glint("compile " + lamp + " --list --lights 6 --max-lights 6").exit_code, 0);
+}
+
 TEST(Cli, MissingFile) {
   auto r = run_glint("compile /nonexistent/x.glint -o /tmp/never-written-glint");
   EXPECT_EQ(r.exit_code, 1);

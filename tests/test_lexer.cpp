@@ -73,6 +73,20 @@ TEST(Lexer, NonAsciiByteIsReportedAsByte) {
   EXPECT_EQ(sink.error_count(), 1u) << "a run of stray bytes is one error";
 }
 
+TEST(Lexer, InvalidUtf8InString) {
+  DiagnosticSink sink;
+  auto t = lex("t.glint", "texture(\"alb\xe9" "do\")", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_string, "not valid UTF-8", 1, 9)) << glint::test::dump(sink);
+  lex("t.glint", "texture(\"alb\xc3\xa9" "do\")", sink);
+  EXPECT_EQ(sink.error_count(), 1u) << "valid UTF-8 is fine";
+}
+
+TEST(Lexer, ColumnsCountCharactersNotBytes) {
+  DiagnosticSink sink;
+  lex("t.glint", "// caf\xc3\xa9\n\"\xc3\xa9\xc3\xa9\" $", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character, "'$'", 2, 6)) << glint::test::dump(sink);
+}
+
 TEST(Lexer, BadHexColour) {
   DiagnosticSink sink;
   lex("t.glint", "color: #12345;", sink);

@@ -129,6 +129,25 @@ TEST(Package, RefusesToOverwriteOtherDirectories) {
   EXPECT_EQ(read_text(dir.path() / "precious/notes.txt"), "do not delete");
 }
 
+TEST(Package, ManifestWithOddFormatIsNotAPackage) {
+  TempDir dir;
+  dir.write("pkg/manifest.json", R"({"format": 1})");
+  auto r = compile(dir.path() / "pkg", "--no-cache --material lamp");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+}
+
+TEST(Package, ManifestSourcesDoNotDependOnTheWorkingDirectory) {
+  TempDir dir;
+  auto a = dir.path() / "a", b = dir.path() / "b";
+  ASSERT_EQ(compile(a, "--no-cache --material lamp").exit_code, 0);
+  auto r = run(fmt::format("cd / && {} compile {} -o {} -q --no-cache --material lamp", shell_quote(glint_exe()),
+                           shell_quote((source_dir() / "materials/lighting.glint").string()), shell_quote(b.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(a / "manifest.json"), read_text(b / "manifest.json"));
+  EXPECT_NE(read_text(a / "manifest.json").find("\"source\": \"lighting.glint\""), std::string::npos);
+}
+
 TEST(Package, KilledRunLeavesNothingHalfWritten) {
   TempDir dir;
   auto out = dir.path() / "pkg";
@@ -148,10 +167,18 @@ TEST(Package, KilledRunLeavesNothingHalfWritten) {
     execv(argv[0], argv.data());
     _exit(98);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, SIGKILL);
+  // Kill it while it writes: as soon as its staging directory appears.
+  bool killed_while_staging = false;
   int status = 0;
+  for (int i = 0; i < 60000; ++i) {
+    for (const auto& e : fs::directory_iterator(dir.path()))
+      if (e.path().filename().string().rfind(".pkg.glint-tmp-", 0) == 0) killed_while_staging = true;
+    if (killed_while_staging || waitpid(pid, &status, WNOHANG) == pid) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
+  std::printf("killed %s\n", killed_while_staging ? "while writing the staging directory" : "before staging began");
   EXPECT_EQ(tree(out), before) << "the old package is intact after a kill";
   // The next run clears the killed run's staging directory.
   ASSERT_EQ(compile(out, "--no-cache --material lamp").exit_code, 0);
@@ -162,9 +189,11 @@ TEST(Package, TwoProcessesShareACache) {
   TempDir dir;
   auto cache = shell_quote((dir.path() / "cache").string());
   auto a = dir.path() / "a", b = dir.path() / "b";
-  std::string cmd = fmt::format("cd {} && ( {g} compile materials/*.glint -q -o {a} --cache {c} -j 1 & "
-                                "{g} compile materials/*.glint -q -o {b} --cache {c} -j 1 & wait )",
-                                shell_quote(source_dir().string()), fmt::arg("g", shell_quote(glint_exe())),
+  std::string cmd = fmt::format("cd {} && {g} compile materials/*.glint -q -o {a} --cache {c} -j 1 & p1=$!; "
+                                "cd {} && {g} compile materials/*.glint -q -o {b} --cache {c} -j 1 & p2=$!; "
+                                "wait $p1 && wait $p2",
+                                shell_quote(source_dir().string()), shell_quote(source_dir().string()),
+                                fmt::arg("g", shell_quote(glint_exe())),
                                 fmt::arg("a", shell_quote(a.string())), fmt::arg("b", shell_quote(b.string())),
                                 fmt::arg("c", cache));
   auto r = run(cmd);

@@ -95,6 +95,26 @@ TEST(Parser, NulBytesMeanBinary) {
   EXPECT_EQ(sink.error_count(), 1u);
 }
 
+TEST(Parser, DeepNestingIsAnErrorNotAStackOverflow) {
+  std::string src = "material m { diffuse { color: ";
+  for (int i = 0; i < 20000; ++i) src += "f(";
+  src += "1";
+  for (int i = 0; i < 20000; ++i) src += ")";
+  src += "; } }";
+  DiagnosticSink sink;
+  parse_file("deep.glint", src, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::syntax, "values nested deeper than 32 levels")) << dump(sink);
+}
+
+TEST(Parser, LexerErrorsAreCappedToo) {
+  std::string src;
+  for (int i = 0; i < 5000; ++i) src += "#12 ";
+  DiagnosticSink sink;
+  parse_file("hex.glint", src, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::too_many_errors, "too many errors"));
+  EXPECT_LE(sink.error_count(), 110u);
+}
+
 TEST(Parser, ErrorCountIsCapped) {
   std::string src = "material a {\n";
   for (int i = 0; i < 500; ++i) src += "  diffuse { color ; }\n";

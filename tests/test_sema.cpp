@@ -325,12 +325,34 @@ TEST(Sema, SampleLibraryIsClean) {
 }
 
 TEST(Sema, RandomGarbageNeverCrashes) {
+  // NUL-free, so every input reaches the lexer, parser and sema.
   std::mt19937 rng(7);
   for (int round = 0; round < 200; ++round) {
-    std::string junk(size_t(rng() % 1500), ' ');
-    for (auto& c : junk) c = static_cast<char>(rng() % 2 ? (rng() & 0x7f) : "material{}:;()#*=\"abc"[rng() % 21]);
+    std::string junk(size_t(1 + rng() % 1500), ' ');
+    for (auto& c : junk) c = static_cast<char>(rng() % 2 ? 1 + rng() % 255 : "material{}:;()#*=\"abc"[rng() % 21]);
     DiagnosticSink sink;
     analyze_text(junk, sink);
+    EXPECT_TRUE(sink.has_errors()) << "garbage must not analyse cleanly";
   }
-  SUCCEED();
+}
+
+TEST(Sema, ComponentOutOfRangePointsAtTheComponent) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  diffuse { color: rgb(1, -0.5, 0); }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'color' component -0.5 is out of range", 2, 27)) << dump(sink);
+}
+
+TEST(Sema, ProxyGeometryMustFitFp32) {
+  DiagnosticSink sink;
+  analyze_text("material m {\n  reflect { correction: sphere(1e-300); }\n}\n"
+               "material n {\n  reflect { correction: box(vec3(-1e300, 0, 0), vec3(1, 1, 1)); }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "sphere radius 1e-300 is out of range", 2, 32)) << dump(sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "box coordinate -1e+300 is out of range", 5, 29)) << dump(sink);
+}
+
+TEST(Sema, SuggestionNeverNamesTheMaterialItself) {
+  DiagnosticSink sink;
+  analyze_text("material m : o { }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "unknown base material 'o'")) << dump(sink);
+  EXPECT_FALSE(has_diagnostic(sink, DiagCode::unknown_material, "did you mean 'm'")) << dump(sink);
 }

@@ -7,6 +7,9 @@
 #include <functional>
 #include <thread>
 
+#include <csignal>
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -21,6 +24,21 @@ fs::path temporary_sibling(const fs::path& path) {
   auto tid = std::hash<std::thread::id>{}(std::this_thread::get_id());
   return path.parent_path() /
          fmt::format(".{}.glint-tmp-{}-{:x}-{}", path.filename().string(), getpid(), tid & 0xffffff, counter++);
+}
+
+void remove_stale_temporaries(const fs::path& dir, const std::string& name_prefix) {
+  std::error_code ec;
+  const std::string marker = ".glint-tmp-";
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const size_t at = name.find(marker);
+    if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
+    if (!name_prefix.empty() && name.rfind("." + name_prefix + marker, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + at + marker.size(), nullptr, 10);
+    if (pid <= 0 || ::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // owner still running
+    std::error_code ignore;
+    fs::remove_all(entry.path(), ignore);
+  }
 }
 
 bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string& error) {

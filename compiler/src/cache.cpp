@@ -85,6 +85,7 @@ bool Cache::store(const std::string& key, const Blobs& blobs, std::string& error
     error = "cannot create cache directory " + p.parent_path().string() + ": " + ec.message();
     return false;
   }
+  remove_stale_temporaries(p.parent_path());
   return write_file_atomic(p, encode_blobs(blobs), error);
 }
 

@@ -67,12 +67,15 @@ std::string format_diagnostic(const Diagnostic& d, const SourceFiles* sources) {
       std::string_view src = line_of(*text, loc.line);
       std::string shown;
       std::string caret;
+      uint32_t chars = 0;
       // Tabs keep their width in the caret line; unprintable bytes become '?'.
       for (size_t i = 0; i < src.size() && i < 200; ++i) {
         unsigned char c = static_cast<unsigned char>(src[i]);
         bool printable = c == '\t' || (c >= 0x20 && c < 0x7f) || c >= 0x80;
         shown.push_back(printable ? static_cast<char>(c) : '?');
-        if (i + 1 < loc.column) caret.push_back(c == '\t' ? '\t' : ' ');
+        // Columns count characters: UTF-8 continuation bytes take no cell.
+        if ((c & 0xc0) == 0x80) continue;
+        if (++chars < loc.column) caret.push_back(c == '\t' ? '\t' : ' ');
       }
       out += fmt::format("  {}\n  {}^\n", shown, caret);
     }

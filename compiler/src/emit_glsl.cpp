@@ -213,27 +213,24 @@ std::string fragment_shader(const Features& f) {
       accumulate("    ", limit(fmt::format("{} * material.ambient_intensity", color_of(Term::ambient))));
     if (f.lit()) {
       if (f.has(Term::diffuse))
-        w.line("    {}vec3 c_diffuse = {} * material.diffuse_intensity;", cp, color_of(Term::diffuse));
+        w.line("    {}vec3 c_diffuse = {};", cp, limit(fmt::format("{} * material.diffuse_intensity", color_of(Term::diffuse))));
       if (f.has(Term::specular)) {
-        w.line("    {}vec3 c_specular = {} * material.specular_intensity;", cp, color_of(Term::specular));
+        w.line("    {}vec3 c_specular = {};", cp, limit(fmt::format("{} * material.specular_intensity", color_of(Term::specular))));
         if (f.model == SpecularModel::phong) w.line("    vec3 R_view = reflect(-V, N);  // R = -V + 2(N.V)N");
       }
       w.line("    for (int i = 0; i < {}; ++i) {{", f.lights);
       w.line("        vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);");
-      w.line("        float n_dot_l = dot(N, L);");
       if (f.has(Term::diffuse))
-        accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0)"));
+        accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)"));
       if (f.has(Term::specular)) {
-        // A light behind the surface gives no highlight, whatever the lobe.
-        w.line("        if (n_dot_l > 0.0) {{");
+        // method.md §1 exactly: max(R.L, 0)^n, with no N.L gate.
         if (f.model == SpecularModel::phong) {
-          w.line("            float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);");
+          w.line("        float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);");
         } else {
-          w.line("            vec3 H = safe_normalize(L + V, L);");
-          w.line("            float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);");
+          w.line("        vec3 H = safe_normalize(L + V, L);");
+          w.line("        float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);");
         }
-        accumulate("            ", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
-        w.line("        }}");
+        accumulate("        ", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
       }
       w.line("    }}");
     }

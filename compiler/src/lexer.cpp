@@ -32,6 +32,25 @@ bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <=
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_hex(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 
+// Well-formed UTF-8: lead byte, then the right number of continuation bytes
+// (overlong two-byte forms rejected).
+bool valid_utf8(std::string_view s) {
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t extra;
+    if (c < 0x80) extra = 0;
+    else if (c >= 0xc2 && c < 0xe0) extra = 1;
+    else if (c >= 0xe0 && c < 0xf0) extra = 2;
+    else if (c >= 0xf0 && c < 0xf5) extra = 3;
+    else return false;
+    if (i + extra >= s.size() && extra > 0) return false;  // truncated sequence
+    for (size_t k = 1; k <= extra; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
 class Lexer {
  public:
   Lexer(std::string_view file, std::string_view src, DiagnosticSink& sink)
@@ -84,7 +103,7 @@ class Lexer {
         unsigned char b = static_cast<unsigned char>(src_[start]);
         std::string shown = (b >= 0x21 && b < 0x7f) ? fmt::format("'{}'", static_cast<char>(b))
                                                      : fmt::format("byte 0x{:02x}", b);
-        sink_.error(DiagCode::stray_character, {std::string(file_), line, col},
+        report(DiagCode::stray_character, {std::string(file_), line, col},
                     fmt::format("stray character {} in material source", shown));
       }
     }
@@ -98,12 +117,21 @@ class Lexer {
            is_digit(c) || std::string_view("{}()[]:;,*=\"#-+.").find(c) != std::string_view::npos;
   }
 
+  // Every lexer error goes through here: at most kMaxErrors per file, so
+  // megabytes of garbage cannot flood the output.
+  void report(DiagCode code, SourceLocation loc, std::string message) {
+    if (errors_ == kMaxErrors)
+      sink_.error(DiagCode::too_many_errors, loc, "too many errors; giving up on this file");
+    if (errors_++ >= kMaxErrors) return;
+    sink_.error(code, std::move(loc), std::move(message));
+  }
+
   void advance() {
     if (src_[pos_] == '\n') {
       ++line_;
       col_ = 1;
-    } else {
-      ++col_;
+    } else if ((static_cast<unsigned char>(src_[pos_]) & 0xc0) != 0x80) {
+      ++col_;  // columns count characters: UTF-8 continuation bytes add none
     }
     ++pos_;
   }
@@ -130,7 +158,7 @@ class Lexer {
           advance();
         }
         if (!closed)
-          sink_.error(DiagCode::unterminated_comment, {std::string(file_), line, col},
+          report(DiagCode::unterminated_comment, {std::string(file_), line, col},
                       "unterminated block comment: '/*' has no matching '*/'");
       } else {
         return;
@@ -149,8 +177,13 @@ class Lexer {
       value.push_back(src_[pos_]);
       advance();
     }
+    if (!valid_utf8(value)) {
+      report(DiagCode::bad_string, {std::string(file_), line, col},
+                  "string is not valid UTF-8; names must be UTF-8 text");
+      value = "?";
+    }
     if (pos_ >= src_.size() || src_[pos_] == '\n') {
-      sink_.error(DiagCode::unterminated_string, {std::string(file_), line, col},
+      report(DiagCode::unterminated_string, {std::string(file_), line, col},
                   "unterminated string: missing closing '\"' before end of line");
     } else {
       advance();  // closing quote
@@ -166,7 +199,7 @@ class Lexer {
     bool ok = digits.size() == 6;
     for (char d : digits) ok = ok && is_hex(d);
     if (!ok) {
-      sink_.error(DiagCode::bad_hex_color, {std::string(file_), line, col},
+      report(DiagCode::bad_hex_color, {std::string(file_), line, col},
                   fmt::format("invalid hex colour '#{}': expected exactly six hex digits, as in #rrggbb",
                               digits));
       digits = "000000";
@@ -194,19 +227,21 @@ class Lexer {
     }
     std::string spelling(src_.substr(start, pos_ - start));
     if (!digits) {
-      sink_.error(DiagCode::bad_number, {std::string(file_), line, col},
+      report(DiagCode::bad_number, {std::string(file_), line, col},
                   fmt::format("malformed number '{}'", spelling));
       spelling = "0";
     } else if (pos_ < src_.size() && is_ident_start(src_[pos_])) {
       // "1.5abc": report once and skip the tail.
       size_t tail = pos_;
       while (pos_ < src_.size() && (is_ident_start(src_[pos_]) || is_digit(src_[pos_]))) advance();
-      sink_.error(DiagCode::bad_number, {std::string(file_), line, col},
+      report(DiagCode::bad_number, {std::string(file_), line, col},
                   fmt::format("malformed number '{}{}'", spelling, src_.substr(tail, pos_ - tail)));
     }
     out.push_back({TokenKind::number, std::move(spelling), line, col});
   }
 
+  static constexpr size_t kMaxErrors = 50;
+  size_t errors_ = 0;
   std::string_view file_;
   std::string_view src_;
   DiagnosticSink& sink_;

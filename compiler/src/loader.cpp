@@ -33,10 +33,11 @@ fs::path canonical_of(const fs::path& p) {
 }
 
 bool is_within(const fs::path& root, const fs::path& p) {
-  auto r = root.begin(), q = p.begin();
-  for (; r != root.end(); ++r, ++q) {
-    if (r->empty()) continue;  // trailing separator
+  auto q = p.begin();
+  for (auto r = root.begin(); r != root.end(); ++r) {
+    if (r->empty()) continue;  // trailing separator: nothing to match
     if (q == p.end() || *r != *q) return false;
+    ++q;
   }
   return true;
 }
@@ -63,6 +64,7 @@ class Loader {
       std::optional<size_t> idx = load(canon[i], inputs[i], SourceLocation{});
       if (idx) set_.is_input[*idx] = true;
     }
+    set_.root = root_;
     return std::move(set_);
   }
 

@@ -64,6 +64,22 @@ json features_json(const Features& f) {
   return j;
 }
 
+PropertyRange effective_range(const Material& m, const Param& p) {
+  PropertyRange r{-INFINITY, INFINITY};
+  auto narrow = [&](const std::optional<std::string>& use, PropertyRange prop) {
+    if (use && *use == p.name) r = {std::max(r.min, prop.min), std::min(r.max, prop.max)};
+  };
+  for (Term t : {Term::ambient, Term::diffuse, Term::specular}) {
+    narrow(m.term(t).color.param, kColorRange);
+    narrow(m.term(t).intensity.param, kIntensityRange);
+  }
+  narrow(m.emissive.param, kColorRange);
+  narrow(m.power.param, kPowerRange);
+  narrow(m.reflection.reflectance.param, kUnitRange);
+  narrow(m.reflection.gloss.param, kUnitRange);
+  return r;
+}
+
 }  // namespace
 
 json material_uniforms(const Material& m) {
@@ -106,10 +122,13 @@ json build_manifest(const PackageInput& in) {
   json mats = json::array();
   for (size_t i = 0; i < in.plan->materials.size(); ++i) {
     const MaterialPlan& mp = in.plan->materials[i];
+    if (mp.variants.empty()) continue;  // not drawn by the scene: not shipped
     const Material* mat = in.library->find(mp.material);
     json j;
     j["name"] = mp.material;
-    if (mat) j["source"] = mat->loc.file;
+    // Relative to the source root, so the manifest does not depend on the
+    // directory glint was run from.
+    if (mat) j["source"] = fs::path(mat->file).lexically_relative(in.library->root).generic_string();
     if (mat && mat->base) j["base"] = *mat->base;
     json params = json::array();
     if (mat)
@@ -118,8 +137,11 @@ json build_manifest(const PackageInput& in) {
         pj["name"] = p.name;
         pj["type"] = p.type == ParamType::color ? "color" : "float";
         pj["default"] = p.type == ParamType::color ? vec_json(p.default_value) : json(p.default_value.x);
-        if (std::isfinite(p.min)) pj["min"] = p.min;
-        if (std::isfinite(p.max)) pj["max"] = p.max;
+        // Without a declared range the parameter takes the range of the
+        // properties it feeds (their intersection).
+        PropertyRange eff = effective_range(*mat, p);
+        pj["min"] = std::isfinite(p.min) ? p.min : eff.min;
+        pj["max"] = std::isfinite(p.max) ? p.max : eff.max;
         params.push_back(pj);
       }
     j["params"] = params;
@@ -182,7 +204,7 @@ bool looks_like_package_or_empty(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) return false;
   if (auto text = read_file_bytes(dir / "manifest.json")) {
     auto j = json::parse(*text, nullptr, false);
-    return !j.is_discarded() && j.is_object() && j.value("format", "") == "glint-package";
+    return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == "glint-package";
   }
   return fs::is_empty(dir, ec);
 }
@@ -198,24 +220,22 @@ bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& si
   return true;
 }
 
-// Staging directories of glint runs that were killed: `.<name>.glint-tmp-<pid>-...`
-// whose process no longer exists.
-void remove_stale_staging(const fs::path& target) {
-  std::error_code ec;
-  const std::string prefix = "." + target.filename().string() + ".glint-tmp-";
-  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
-    std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM)) continue;  // still running
-    std::error_code ignore;
-    fs::remove_all(entry.path(), ignore);
+}  // namespace
+
+static bool write_package_unchecked(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink);
+
+bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
+  try {
+    return write_package_unchecked(out_dir, in, sink);
+  } catch (const std::exception& e) {
+    // The staging directory is removed by the sweep of the next run at the
+    // latest; report instead of aborting.
+    sink.error(DiagCode::output, {out_dir.string(), 0, 0}, fmt::format("cannot write the package: {}", e.what()));
+    return false;
   }
 }
 
-}  // namespace
-
-bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
+static bool write_package_unchecked(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
   if (!looks_like_package_or_empty(out_dir)) {
     sink.error(DiagCode::output, {out_dir.string(), 0, 0},
                "refusing to overwrite: the output directory exists and is not a glint package "
@@ -226,7 +246,7 @@ bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSi
   if (target.filename().empty()) target = target.parent_path();
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
-  remove_stale_staging(target);
+  remove_stale_temporaries(target.parent_path(), target.filename().string());
   fs::path staging = temporary_sibling(target);
   auto fail = [&](const std::string& msg) {
     if (!msg.empty()) sink.error(DiagCode::output, {out_dir.string(), 0, 0}, msg);
@@ -256,9 +276,23 @@ bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSi
 
   // Swap the finished package into place in one step.
   if (fs::exists(target, ec)) {
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0)
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      fs::remove_all(staging, ec);  // now holds the previous package
+    } else if (errno == EINVAL || errno == ENOSYS) {
+      // File systems without atomic exchange: move the old package aside,
+      // move the new one in, then delete the old. A crash in between leaves
+      // the old package beside OUT, never a half-written OUT.
+      fs::path aside = temporary_sibling(target);
+      if (std::rename(target.c_str(), aside.c_str()) != 0)
+        return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
+      if (std::rename(staging.c_str(), target.c_str()) != 0) {
+        std::rename(aside.c_str(), target.c_str());
+        return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
+      }
+      fs::remove_all(aside, ec);
+    } else {
       return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
-    fs::remove_all(staging, ec);  // now holds the previous package
+    }
   } else if (std::rename(staging.c_str(), target.c_str()) != 0) {
     return fail(fmt::format("cannot create {}: {}", target.string(), std::strerror(errno)));
   }

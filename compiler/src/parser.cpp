@@ -173,6 +173,14 @@ class Parser {
   }
 
   ast::Expr parse_expr() {
+    // Values nest only a few levels (box(vec3(...), ...)); a deep nest is
+    // garbage, and unbounded recursion would overflow the stack.
+    struct DepthGuard {
+      int& d;
+      explicit DepthGuard(int& depth) : d(++depth) {}
+      ~DepthGuard() { --d; }
+    } guard(depth_);
+    if (depth_ > kMaxDepth) error_here(fmt::format("values nested deeper than {} levels", kMaxDepth));
     ast::Expr lhs = parse_primary();
     if (at(TokenKind::star)) {
       const Token& star = take();
@@ -282,6 +290,8 @@ class Parser {
   }
 
   static constexpr size_t kMaxErrors = 50;
+  static constexpr int kMaxDepth = 32;
+  int depth_ = 0;
   std::string_view file_;
   std::vector<Token> toks_;
   DiagnosticSink& sink_;

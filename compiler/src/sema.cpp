@@ -1,6 +1,7 @@
 #include "glint/compiler/sema.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -152,6 +153,7 @@ class Analyzer {
       lib.materials.push_back(std::move(*m));
     }
     std::sort(lib.build_names.begin(), lib.build_names.end());
+    lib.root = src_.root;
     return lib;
   }
 
@@ -204,7 +206,7 @@ class Analyzer {
       if (it == decls_.end() || !visible_[cur.file].count(it->second.file)) {
         std::vector<std::string> names;
         for (const auto& [n, d] : decls_)
-          if (visible_[cur.file].count(d.file)) names.push_back(n);
+          if (visible_[cur.file].count(d.file) && n != cur.ast->name) names.push_back(n);
         std::string hint = suggestion(base, names);
         if (it != decls_.end())
           hint = fmt::format("; it is defined in {}, which this file does not import",
@@ -363,8 +365,10 @@ class Analyzer {
   }
 
   std::optional<glm::dvec3> triple(const ast::Expr& e, const char* ctor, const char* what) {
-    if (e.kind == ast::ExprKind::hex_color && std::string_view(ctor) == "rgb")
+    if (e.kind == ast::ExprKind::hex_color && std::string_view(ctor) == "rgb") {
+      last_triple_locs_ = {e.loc, e.loc, e.loc};
       return glm::dvec3(e.args[0].number, e.args[1].number, e.args[2].number);
+    }
     if (e.kind != ast::ExprKind::call || e.text != ctor) {
       error(DiagCode::wrong_type, e.loc, fmt::format("{} must be {}(x, y, z), got {}", what, ctor, expr_kind_name(e)));
       return std::nullopt;
@@ -380,6 +384,7 @@ class Analyzer {
       if (!n) return std::nullopt;
       v[i] = *n;
     }
+    last_triple_locs_ = {e.args[0].loc, e.args[1].loc, e.args[2].loc};
     return v;
   }
 
@@ -538,7 +543,8 @@ class Analyzer {
     }
     if (auto v = triple(*factor, "rgb", what.c_str())) {
       bool ok = true;
-      for (int i = 0; i < 3 && ok; ++i) ok = check_range((*v)[i], range, factor->loc, what + " component");
+      for (int i = 0; i < 3 && ok; ++i)
+        ok = check_range((*v)[i], range, last_triple_locs_[size_t(i)], what + " component");
       if (ok) c.constant = *v;
     }
     return c;
@@ -569,6 +575,10 @@ class Analyzer {
         if (*r <= 0.0)
           error(DiagCode::out_of_range, e.args[0].loc,
                 fmt::format("sphere radius {} must be greater than 0", fmt_num(*r)));
+        else if (*r < kProxyRange.min || *r > kProxyRange.max)
+          error(DiagCode::out_of_range, e.args[0].loc,
+                fmt::format("sphere radius {} is out of range [{}, {}] (it must survive fp32 uniforms)", fmt_num(*r),
+                            fmt_num(kProxyRange.min), fmt_num(kProxyRange.max)));
         c.kind = CorrectionKind::sphere;
         c.radius = *r;
       }
@@ -582,6 +592,14 @@ class Analyzer {
       auto lo = triple(e.args[0], "vec3", "the box minimum");
       auto hi = triple(e.args[1], "vec3", "the box maximum");
       if (!lo || !hi) return c;
+      for (const glm::dvec3* corner : {&*lo, &*hi})
+        for (int i = 0; i < 3; ++i)
+          if (std::abs((*corner)[i]) > kProxyRange.max) {
+            error(DiagCode::out_of_range, corner == &*lo ? e.args[0].loc : e.args[1].loc,
+                  fmt::format("box coordinate {} is out of range [-{}, {}] (it must survive fp32 uniforms)",
+                              fmt_num((*corner)[i]), fmt_num(kProxyRange.max), fmt_num(kProxyRange.max)));
+            return c;
+          }
       for (int i = 0; i < 3; ++i)
         if ((*lo)[i] > (*hi)[i]) {
           error(DiagCode::out_of_range, e.args[0].loc,
@@ -606,6 +624,7 @@ class Analyzer {
   std::vector<std::set<size_t>> visible_;
   std::set<std::string> reported_;
   const Material* current_ = nullptr;
+  std::array<SourceLocation, 3> last_triple_locs_;  // component positions of the last triple()
 };
 
 }  // namespace

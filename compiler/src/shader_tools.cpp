@@ -92,8 +92,13 @@ ToolResult check_gl_program(std::string_view vertex, std::string_view fragment, 
   const char* fstr[] = {ftext.c_str()};
   vs.setStrings(vstr, 1);
   fs.setStrings(fstr, 1);
+  const std::string want = es ? "#version 300 es" : "#version 330";
+  for (std::string_view text : {vertex, fragment})
+    if (text.substr(0, want.size()) != want || (text.size() > want.size() && text[want.size()] != '\n')) {
+      r.log = fmt::format("expected the source to start with '{}'", want);
+      return r;
+    }
   for (auto* s : {&vs, &fs}) {
-    // Forced version/profile: the source must declare exactly this profile.
     if (!s->parse(GetDefaultResources(), version, profile, false, true, EShMsgDefault)) {
       r.log = fmt::format("{}{}", s->getInfoLog(), s->getInfoDebugLog());
       return r;

@@ -28,7 +28,8 @@ SpirvWords bytes_to_words(std::string_view bytes) {
 std::string variant_cache_key(const Variant& v, const CompileOptions& options) {
   GlslSource src = emit_glsl(v.features);
   Hasher h;
-  h.add("glint-cache-v1").add(GLINT_VERSION).add(GLINT_TOOL_FINGERPRINT).add(tool_versions());
+  h.add("glint-cache-v1").add(GLINT_VERSION).add(GLINT_TOOL_FINGERPRINT).add(GLINT_SOURCE_FINGERPRINT);
+  h.add(tool_versions());
   h.add(opt_level_name(options.opt));
   for (Target t : options.targets) h.add(target_id(t));
   h.add(src.vertex).add(src.fragment);

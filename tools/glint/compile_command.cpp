@@ -47,6 +47,11 @@ int run_compile(const CompileArgs& a) {
 
   // Options → filter and build settings; bad values are usage errors.
   SceneFilter filter;
+  for (int n : a.lights)
+    if (n < 1 || n > a.max_lights) {
+      fmt::print(stderr, "glint: error: --lights {} is outside 1..{} (--max-lights)\n", n, a.max_lights);
+      return kExitUsage;
+    }
   if (!a.lights.empty()) filter.light_counts = std::set<int>(a.lights.begin(), a.lights.end());
   if (!a.precisions.empty()) {
     filter.precisions.emplace();
@@ -75,6 +80,11 @@ int run_compile(const CompileArgs& a) {
     }
   }
   if (!a.no_cache) build.cache = a.cache_dir.empty() ? Cache::default_dir() : std::filesystem::path(a.cache_dir);
+  if (std::error_code ec; !a.output.empty() && std::filesystem::exists(a.output, ec) &&
+                          !std::filesystem::is_directory(a.output, ec)) {
+    fmt::print(stderr, "glint: error: -o {}: exists and is not a directory\n", a.output);
+    return kExitUserError;
+  }
   if (a.output.empty() && !a.list) {
     fmt::print(stderr, "glint: error: no output directory: pass -o OUT (or --list to only plan)\n");
     return kExitUsage;

@@ -78,7 +78,7 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
     const double n_dot_l = glm::dot(N, L);
     if (f.has(Term::diffuse))  // §1: C_d I_d max(N.L, 0)
       sum += term_color(Term::diffuse) * m.intensity[1] * light.diffuse * std::max(n_dot_l, 0.0);
-    if (f.has(Term::specular) && n_dot_l > 0.0) {
+    if (f.has(Term::specular)) {  // §1: C_s I_s max(R.L, 0)^n, no N.L gate
       double lobe;
       if (f.model == SpecularModel::phong) {
         const glm::dvec3 R = -V + 2.0 * glm::dot(N, V) * N;  // reflect(-V, N)

@@ -43,157 +43,148 @@ void main()
     vec3 _232 = lighting.eye.xyz - v_position;
     float _238 = dot(v_normal, v_normal);
     bool _239 = _238 > 1.0000000031710768509710513471353e-30;
-    vec3 _719;
+    vec3 _729;
     if (_239)
     {
-        _719 = normalize(v_normal);
+        _729 = normalize(v_normal);
     }
     else
     {
-        _719 = vec3(0.0, 1.0, 0.0);
+        _729 = vec3(0.0, 1.0, 0.0);
     }
-    float _458 = dot(_232, _232);
-    vec3 _720;
-    if (_458 > 1.0000000031710768509710513471353e-30)
+    float _456 = dot(_232, _232);
+    vec3 _730;
+    if (_456 > 1.0000000031710768509710513471353e-30)
     {
-        _720 = _232 * inversesqrt(_458);
+        _730 = _232 * inversesqrt(_456);
     }
     else
     {
-        _720 = _719;
+        _730 = _729;
     }
-    vec3 _721;
+    vec3 _731;
     if (_239)
     {
-        _721 = v_normal * inversesqrt(_238);
+        _731 = v_normal * inversesqrt(_238);
     }
     else
     {
-        _721 = _720;
+        _731 = _730;
     }
     vec4 _284 = texture(diffuse_texture, v_uv);
-    vec3 _292 = (_284.xyz * material.diffuse_color) * material.diffuse_intensity;
-    vec3 _300 = material.specular_color * material.specular_intensity;
-    vec3 _723;
-    _723 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-    vec3 _743;
-    for (int _722 = 0; _722 < 2; _723 = _743, _722++)
+    vec3 _502 = clamp((_284.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _508 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _733;
+    _733 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+    vec3 _591;
+    for (int _732 = 0; _732 < 2; _733 = _591, _732++)
     {
-        vec3 _315 = lighting.lights[_722].position.xyz - v_position;
-        float _506 = dot(_315, _315);
-        vec3 _730;
-        if (_506 > 1.0000000031710768509710513471353e-30)
+        vec3 _319 = lighting.lights[_732].position.xyz - v_position;
+        float _516 = dot(_319, _319);
+        vec3 _740;
+        if (_516 > 1.0000000031710768509710513471353e-30)
         {
-            _730 = _315 * inversesqrt(_506);
+            _740 = _319 * inversesqrt(_516);
         }
         else
         {
-            _730 = _721;
+            _740 = _731;
         }
-        float _323 = dot(_721, _730);
-        vec3 _528 = clamp(_723 + clamp((_292 * lighting.lights[_722].diffuse.xyz) * max(_323, 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-        if (_323 > 0.0)
+        vec3 _344 = _740 + _730;
+        float _546 = dot(_344, _344);
+        vec3 _743;
+        if (_546 > 1.0000000031710768509710513471353e-30)
         {
-            vec3 _346 = _730 + _720;
-            float _536 = dot(_346, _346);
-            vec3 _733;
-            if (_536 > 1.0000000031710768509710513471353e-30)
+            _743 = _344 * inversesqrt(_546);
+        }
+        else
+        {
+            _743 = _740;
+        }
+        float _353 = max(dot(_731, _743), 0.0);
+        float _745;
+        do
+        {
+            if (material.specular_power <= 0.0)
             {
-                _733 = _346 * inversesqrt(_536);
+                _745 = 1.0;
+                break;
+            }
+            float _744;
+            if (_353 > 0.0)
+            {
+                _744 = exp2(material.specular_power * log2(_353));
             }
             else
             {
-                _733 = _730;
+                _744 = 0.0;
             }
-            float _355 = max(dot(_721, _733), 0.0);
-            float _735;
-            do
-            {
-                if (material.specular_power <= 0.0)
-                {
-                    _735 = 1.0;
-                    break;
-                }
-                float _734;
-                if (_355 > 0.0)
-                {
-                    _734 = exp2(material.specular_power * log2(_355));
-                }
-                else
-                {
-                    _734 = 0.0;
-                }
-                _735 = _734;
-                break;
-            } while(false);
-            _743 = clamp(_528 + clamp((_300 * lighting.lights[_722].specular.xyz) * _735, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-        }
-        else
-        {
-            _743 = _528;
-        }
+            _745 = _744;
+            break;
+        } while(false);
+        _591 = clamp(clamp(_733 + clamp((_502 * lighting.lights[_732].diffuse.xyz) * max(dot(_731, _740), 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_508 * lighting.lights[_732].specular.xyz) * _745, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
     }
-    vec3 _382 = -_720;
-    vec3 _392 = _382 - (_721 * (2.0 * dot(_721, _382)));
+    vec3 _380 = -_730;
+    vec3 _390 = _380 - (_731 * (2.0 * dot(_731, _380)));
     vec3 param = v_position;
-    vec3 param_1 = _392;
-    vec3 _729;
+    vec3 param_1 = _390;
+    vec3 _739;
     do
     {
-        vec3 _585 = material.box_min.xyz;
-        vec3 _586 = material.box_max.xyz;
-        bool _603 = any(lessThan(v_position, material.box_min.xyz));
-        bool _611;
-        if (!_603)
+        vec3 _595 = material.box_min.xyz;
+        vec3 _596 = material.box_max.xyz;
+        bool _613 = any(lessThan(v_position, material.box_min.xyz));
+        bool _621;
+        if (!_613)
         {
-            _611 = any(greaterThan(v_position, material.box_max.xyz));
+            _621 = any(greaterThan(v_position, material.box_max.xyz));
         }
         else
         {
-            _611 = _603;
+            _621 = _613;
         }
-        if (_611)
+        if (_621)
         {
-            _729 = _392;
+            _739 = _390;
             break;
         }
-        float _725;
-        _725 = 3.0000000054977557577780399428115e+38;
-        float _744;
-        for (int _724 = 0; _724 < 3; _725 = _744, _724++)
+        float _735;
+        _735 = 3.0000000054977557577780399428115e+38;
+        float _752;
+        for (int _734 = 0; _734 < 3; _735 = _752, _734++)
         {
-            if (param_1[_724] > 0.0)
+            if (param_1[_734] > 0.0)
             {
-                _744 = min(_725, (_586[_724] - param[_724]) / param_1[_724]);
+                _752 = min(_735, (_596[_734] - param[_734]) / param_1[_734]);
             }
             else
             {
-                float _745;
-                if (param_1[_724] < 0.0)
+                float _753;
+                if (param_1[_734] < 0.0)
                 {
-                    _745 = min(_725, (_585[_724] - param[_724]) / param_1[_724]);
+                    _753 = min(_735, (_595[_734] - param[_734]) / param_1[_734]);
                 }
                 else
                 {
-                    _745 = _725;
+                    _753 = _735;
                 }
-                _744 = _745;
+                _752 = _753;
             }
         }
-        vec3 _673 = (v_position + (_392 * max(_725, 0.0))) - material.probe_center.xyz;
-        float _692 = max(max(abs(_673.x), abs(_673.y)), abs(_673.z));
-        vec3 _726;
-        if (_692 > 1.0000000031710768509710513471353e-30)
+        vec3 _683 = (v_position + (_390 * max(_735, 0.0))) - material.probe_center.xyz;
+        float _702 = max(max(abs(_683.x), abs(_683.y)), abs(_683.z));
+        vec3 _736;
+        if (_702 > 1.0000000031710768509710513471353e-30)
         {
-            _726 = _673 / vec3(_692);
+            _736 = _683 / vec3(_702);
         }
         else
         {
-            _726 = _392;
+            _736 = _390;
         }
-        _729 = _726;
+        _739 = _736;
         break;
     } while(false);
-    out_color = vec4(clamp(mix(_723, clamp(textureLod(environment, _729, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
+    out_color = vec4(clamp(mix(_733, clamp(textureLod(environment, _739, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
 }
 

@@ -81,17 +81,14 @@ void main() {
     vec3 N = safe_normalize(v_normal, V);
     vec3 c_sum = vec3(0.0);
     c_sum = clamp_half(c_sum + clamp_half(material.ambient_color * material.ambient_intensity));
-    mediump vec3 c_diffuse = texture(diffuse_texture, v_uv).rgb * material.diffuse_color * material.diffuse_intensity;
-    mediump vec3 c_specular = material.specular_color * material.specular_intensity;
+    mediump vec3 c_diffuse = clamp_half(texture(diffuse_texture, v_uv).rgb * material.diffuse_color * material.diffuse_intensity);
+    mediump vec3 c_specular = clamp_half(material.specular_color * material.specular_intensity);
     for (int i = 0; i < 2; ++i) {
         vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
-        float n_dot_l = dot(N, L);
-        c_sum = clamp_half(c_sum + clamp_half(c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0)));
-        if (n_dot_l > 0.0) {
-            vec3 H = safe_normalize(L + V, L);
-            float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);
-            c_sum = clamp_half(c_sum + clamp_half(c_specular * lighting.lights[i].specular.rgb * lobe));
-        }
+        c_sum = clamp_half(c_sum + clamp_half(c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)));
+        vec3 H = safe_normalize(L + V, L);
+        float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);
+        c_sum = clamp_half(c_sum + clamp_half(c_specular * lighting.lights[i].specular.rgb * lobe));
     }
     mediump vec3 c_local = c_sum;
     vec3 I = -V;  // normalize(P - E)

@@ -79,12 +79,9 @@ void main() {
     vec3 R_view = reflect(-V, N);  // R = -V + 2(N.V)N
     for (int i = 0; i < 1; ++i) {
         vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
-        float n_dot_l = dot(N, L);
-        c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0);
-        if (n_dot_l > 0.0) {
-            float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);
-            c_sum += c_specular * lighting.lights[i].specular.rgb * lobe;
-        }
+        c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0);
+        float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);
+        c_sum += c_specular * lighting.lights[i].specular.rgb * lobe;
     }
     vec3 c_local = c_sum;
     vec3 I = -V;  // normalize(P - E)

@@ -47,8 +47,7 @@ void main() {
     vec3 c_diffuse = material.diffuse_color * material.diffuse_intensity;
     for (int i = 0; i < 1; ++i) {
         vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
-        float n_dot_l = dot(N, L);
-        c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(n_dot_l, 0.0);
+        c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0);
     }
     vec3 c_local = max(material.emissive_color, c_sum);
     vec3 c = c_local;

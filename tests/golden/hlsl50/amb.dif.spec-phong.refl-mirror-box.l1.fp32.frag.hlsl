@@ -49,147 +49,138 @@ void frag_main()
     float3 _219 = lighting_eye.xyz - v_position;
     float _225 = dot(v_normal, v_normal);
     bool _226 = _225 > 1.0000000031710768509710513471353e-30f;
-    float3 _599;
+    float3 _593;
     if (_226)
     {
-        _599 = normalize(v_normal);
+        _593 = normalize(v_normal);
     }
     else
     {
-        _599 = float3(0.0f, 1.0f, 0.0f);
+        _593 = float3(0.0f, 1.0f, 0.0f);
     }
-    float _404 = dot(_219, _219);
-    float3 _600;
-    if (_404 > 1.0000000031710768509710513471353e-30f)
+    float _398 = dot(_219, _219);
+    float3 _594;
+    if (_398 > 1.0000000031710768509710513471353e-30f)
     {
-        _600 = _219 * rsqrt(_404);
+        _594 = _219 * rsqrt(_398);
     }
     else
     {
-        _600 = _599;
+        _594 = _593;
     }
-    float3 _601;
+    float3 _595;
     if (_226)
     {
-        _601 = v_normal * rsqrt(_225);
+        _595 = v_normal * rsqrt(_225);
     }
     else
     {
-        _601 = _600;
+        _595 = _594;
     }
     float3 _264 = material_diffuse_color * material_diffuse_intensity;
     float3 _272 = material_specular_color * material_specular_intensity;
-    float3 _275 = -_600;
-    float3 _277 = reflect(_275, _601);
-    float3 _603;
-    _603 = material_ambient_color * material_ambient_intensity;
-    float3 _620;
-    for (int _602 = 0; _602 < 1; _603 = _620, _602++)
+    float3 _275 = -_594;
+    float3 _277 = reflect(_275, _595);
+    float3 _597;
+    _597 = material_ambient_color * material_ambient_intensity;
+    float3 _330;
+    for (int _596 = 0; _596 < 1; _597 = _330, _596++)
     {
-        float3 _292 = lighting_lights[_602].position.xyz - v_position;
-        float _440 = dot(_292, _292);
-        float3 _610;
-        if (_440 > 1.0000000031710768509710513471353e-30f)
+        float3 _292 = lighting_lights[_596].position.xyz - v_position;
+        float _434 = dot(_292, _292);
+        float3 _604;
+        if (_434 > 1.0000000031710768509710513471353e-30f)
         {
-            _610 = _292 * rsqrt(_440);
+            _604 = _292 * rsqrt(_434);
         }
         else
         {
-            _610 = _601;
+            _604 = _595;
         }
-        float _300 = dot(_601, _610);
-        float3 _311 = _603 + ((_264 * lighting_lights[_602].diffuse.xyz) * max(_300, 0.0f));
-        if (_300 > 0.0f)
+        float _314 = max(dot(_277, _604), 0.0f);
+        float _608;
+        do
         {
-            float _320 = max(dot(_277, _610), 0.0f);
-            float _614;
-            do
+            if (material_specular_power <= 0.0f)
             {
-                if (material_specular_power <= 0.0f)
-                {
-                    _614 = 1.0f;
-                    break;
-                }
-                float _613;
-                if (_320 > 0.0f)
-                {
-                    _613 = exp2(material_specular_power * log2(_320));
-                }
-                else
-                {
-                    _613 = 0.0f;
-                }
-                _614 = _613;
+                _608 = 1.0f;
                 break;
-            } while(false);
-            _620 = _311 + ((_272 * lighting_lights[_602].specular.xyz) * _614);
-        }
-        else
-        {
-            _620 = _311;
-        }
-    }
-    float3 _353 = _275 - (_601 * (2.0f * dot(_601, _275)));
-    float3 param = v_position;
-    float3 param_1 = _353;
-    float3 _609;
-    do
-    {
-        float3 _477 = material_box_min.xyz;
-        float3 _478 = material_box_max.xyz;
-        bool _495 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _503;
-        if (!_495)
-        {
-            _503 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
-        }
-        else
-        {
-            _503 = _495;
-        }
-        if (_503)
-        {
-            _609 = _353;
-            break;
-        }
-        float _605;
-        _605 = 3.0000000054977557577780399428115e+38f;
-        float _621;
-        for (int _604 = 0; _604 < 3; _605 = _621, _604++)
-        {
-            if (param_1[_604] > 0.0f)
+            }
+            float _607;
+            if (_314 > 0.0f)
             {
-                _621 = min(_605, (_478[_604] - param[_604]) / param_1[_604]);
+                _607 = exp2(material_specular_power * log2(_314));
             }
             else
             {
-                float _622;
-                if (param_1[_604] < 0.0f)
-                {
-                    _622 = min(_605, (_477[_604] - param[_604]) / param_1[_604]);
-                }
-                else
-                {
-                    _622 = _605;
-                }
-                _621 = _622;
+                _607 = 0.0f;
             }
-        }
-        float3 _565 = (v_position + (_353 * max(_605, 0.0f))) - material_probe_center.xyz;
-        float _584 = max(max(abs(_565.x), abs(_565.y)), abs(_565.z));
-        float3 _606;
-        if (_584 > 1.0000000031710768509710513471353e-30f)
+            _608 = _607;
+            break;
+        } while(false);
+        _330 = (_597 + ((_264 * lighting_lights[_596].diffuse.xyz) * max(dot(_595, _604), 0.0f))) + ((_272 * lighting_lights[_596].specular.xyz) * _608);
+    }
+    float3 _347 = _275 - (_595 * (2.0f * dot(_595, _275)));
+    float3 param = v_position;
+    float3 param_1 = _347;
+    float3 _603;
+    do
+    {
+        float3 _471 = material_box_min.xyz;
+        float3 _472 = material_box_max.xyz;
+        bool _489 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
+        bool _497;
+        if (!_489)
         {
-            _606 = _565 / _584.xxx;
+            _497 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
         }
         else
         {
-            _606 = _353;
+            _497 = _489;
         }
-        _609 = _606;
+        if (_497)
+        {
+            _603 = _347;
+            break;
+        }
+        float _599;
+        _599 = 3.0000000054977557577780399428115e+38f;
+        float _613;
+        for (int _598 = 0; _598 < 3; _599 = _613, _598++)
+        {
+            if (param_1[_598] > 0.0f)
+            {
+                _613 = min(_599, (_472[_598] - param[_598]) / param_1[_598]);
+            }
+            else
+            {
+                float _614;
+                if (param_1[_598] < 0.0f)
+                {
+                    _614 = min(_599, (_471[_598] - param[_598]) / param_1[_598]);
+                }
+                else
+                {
+                    _614 = _599;
+                }
+                _613 = _614;
+            }
+        }
+        float3 _559 = (v_position + (_347 * max(_599, 0.0f))) - material_probe_center.xyz;
+        float _578 = max(max(abs(_559.x), abs(_559.y)), abs(_559.z));
+        float3 _600;
+        if (_578 > 1.0000000031710768509710513471353e-30f)
+        {
+            _600 = _559 / _578.xxx;
+        }
+        else
+        {
+            _600 = _347;
+        }
+        _603 = _600;
         break;
     } while(false);
-    out_color = float4(lerp(_603, environment.SampleLevel(_environment_sampler, _609, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
+    out_color = float4(lerp(_597, environment.SampleLevel(_environment_sampler, _603, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

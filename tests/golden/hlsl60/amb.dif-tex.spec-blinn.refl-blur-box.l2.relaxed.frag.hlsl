@@ -55,158 +55,149 @@ void frag_main()
     float3 _232 = lighting_eye.xyz - v_position;
     float _238 = dot(v_normal, v_normal);
     bool _239 = _238 > 1.0000000031710768509710513471353e-30f;
-    float3 _719;
+    float3 _729;
     if (_239)
     {
-        _719 = normalize(v_normal);
+        _729 = normalize(v_normal);
     }
     else
     {
-        _719 = float3(0.0f, 1.0f, 0.0f);
+        _729 = float3(0.0f, 1.0f, 0.0f);
     }
-    float _458 = dot(_232, _232);
-    float3 _720;
-    if (_458 > 1.0000000031710768509710513471353e-30f)
+    float _456 = dot(_232, _232);
+    float3 _730;
+    if (_456 > 1.0000000031710768509710513471353e-30f)
     {
-        _720 = _232 * rsqrt(_458);
+        _730 = _232 * rsqrt(_456);
     }
     else
     {
-        _720 = _719;
+        _730 = _729;
     }
-    float3 _721;
+    float3 _731;
     if (_239)
     {
-        _721 = v_normal * rsqrt(_238);
+        _731 = v_normal * rsqrt(_238);
     }
     else
     {
-        _721 = _720;
+        _731 = _730;
     }
     float4 _284 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
-    float3 _292 = (_284.xyz * material_diffuse_color) * material_diffuse_intensity;
-    float3 _300 = material_specular_color * material_specular_intensity;
-    float3 _723;
-    _723 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-    float3 _743;
-    for (int _722 = 0; _722 < 2; _723 = _743, _722++)
+    float3 _502 = clamp((_284.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _508 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _733;
+    _733 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+    float3 _591;
+    for (int _732 = 0; _732 < 2; _733 = _591, _732++)
     {
-        float3 _315 = lighting_lights[_722].position.xyz - v_position;
-        float _506 = dot(_315, _315);
-        float3 _730;
-        if (_506 > 1.0000000031710768509710513471353e-30f)
+        float3 _319 = lighting_lights[_732].position.xyz - v_position;
+        float _516 = dot(_319, _319);
+        float3 _740;
+        if (_516 > 1.0000000031710768509710513471353e-30f)
         {
-            _730 = _315 * rsqrt(_506);
+            _740 = _319 * rsqrt(_516);
         }
         else
         {
-            _730 = _721;
+            _740 = _731;
         }
-        float _323 = dot(_721, _730);
-        float3 _528 = clamp(_723 + clamp((_292 * lighting_lights[_722].diffuse.xyz) * max(_323, 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-        if (_323 > 0.0f)
+        float3 _344 = _740 + _730;
+        float _546 = dot(_344, _344);
+        float3 _743;
+        if (_546 > 1.0000000031710768509710513471353e-30f)
         {
-            float3 _346 = _730 + _720;
-            float _536 = dot(_346, _346);
-            float3 _733;
-            if (_536 > 1.0000000031710768509710513471353e-30f)
+            _743 = _344 * rsqrt(_546);
+        }
+        else
+        {
+            _743 = _740;
+        }
+        float _353 = max(dot(_731, _743), 0.0f);
+        float _745;
+        do
+        {
+            if (material_specular_power <= 0.0f)
             {
-                _733 = _346 * rsqrt(_536);
+                _745 = 1.0f;
+                break;
+            }
+            float _744;
+            if (_353 > 0.0f)
+            {
+                _744 = exp2(material_specular_power * log2(_353));
             }
             else
             {
-                _733 = _730;
+                _744 = 0.0f;
             }
-            float _355 = max(dot(_721, _733), 0.0f);
-            float _735;
-            do
-            {
-                if (material_specular_power <= 0.0f)
-                {
-                    _735 = 1.0f;
-                    break;
-                }
-                float _734;
-                if (_355 > 0.0f)
-                {
-                    _734 = exp2(material_specular_power * log2(_355));
-                }
-                else
-                {
-                    _734 = 0.0f;
-                }
-                _735 = _734;
-                break;
-            } while(false);
-            _743 = clamp(_528 + clamp((_300 * lighting_lights[_722].specular.xyz) * _735, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-        }
-        else
-        {
-            _743 = _528;
-        }
+            _745 = _744;
+            break;
+        } while(false);
+        _591 = clamp(clamp(_733 + clamp((_502 * lighting_lights[_732].diffuse.xyz) * max(dot(_731, _740), 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_508 * lighting_lights[_732].specular.xyz) * _745, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
     }
-    float3 _382 = -_720;
-    float3 _392 = _382 - (_721 * (2.0f * dot(_721, _382)));
+    float3 _380 = -_730;
+    float3 _390 = _380 - (_731 * (2.0f * dot(_731, _380)));
     float3 param = v_position;
-    float3 param_1 = _392;
-    float3 _729;
+    float3 param_1 = _390;
+    float3 _739;
     do
     {
-        float3 _585 = material_box_min.xyz;
-        float3 _586 = material_box_max.xyz;
-        bool _603 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _611;
-        if (!_603)
+        float3 _595 = material_box_min.xyz;
+        float3 _596 = material_box_max.xyz;
+        bool _613 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
+        bool _621;
+        if (!_613)
         {
-            _611 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
+            _621 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
         }
         else
         {
-            _611 = _603;
+            _621 = _613;
         }
-        if (_611)
+        if (_621)
         {
-            _729 = _392;
+            _739 = _390;
             break;
         }
-        float _725;
-        _725 = 3.0000000054977557577780399428115e+38f;
-        float _744;
-        for (int _724 = 0; _724 < 3; _725 = _744, _724++)
+        float _735;
+        _735 = 3.0000000054977557577780399428115e+38f;
+        float _752;
+        for (int _734 = 0; _734 < 3; _735 = _752, _734++)
         {
-            if (param_1[_724] > 0.0f)
+            if (param_1[_734] > 0.0f)
             {
-                _744 = min(_725, (_586[_724] - param[_724]) / param_1[_724]);
+                _752 = min(_735, (_596[_734] - param[_734]) / param_1[_734]);
             }
             else
             {
-                float _745;
-                if (param_1[_724] < 0.0f)
+                float _753;
+                if (param_1[_734] < 0.0f)
                 {
-                    _745 = min(_725, (_585[_724] - param[_724]) / param_1[_724]);
+                    _753 = min(_735, (_595[_734] - param[_734]) / param_1[_734]);
                 }
                 else
                 {
-                    _745 = _725;
+                    _753 = _735;
                 }
-                _744 = _745;
+                _752 = _753;
             }
         }
-        float3 _673 = (v_position + (_392 * max(_725, 0.0f))) - material_probe_center.xyz;
-        float _692 = max(max(abs(_673.x), abs(_673.y)), abs(_673.z));
-        float3 _726;
-        if (_692 > 1.0000000031710768509710513471353e-30f)
+        float3 _683 = (v_position + (_390 * max(_735, 0.0f))) - material_probe_center.xyz;
+        float _702 = max(max(abs(_683.x), abs(_683.y)), abs(_683.z));
+        float3 _736;
+        if (_702 > 1.0000000031710768509710513471353e-30f)
         {
-            _726 = _673 / _692.xxx;
+            _736 = _683 / _702.xxx;
         }
         else
         {
-            _726 = _392;
+            _736 = _390;
         }
-        _729 = _726;
+        _739 = _736;
         break;
     } while(false);
-    out_color = float4(clamp(lerp(_723, clamp(environment.SampleLevel(_environment_sampler, _729, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
+    out_color = float4(clamp(lerp(_733, clamp(environment.SampleLevel(_environment_sampler, _739, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

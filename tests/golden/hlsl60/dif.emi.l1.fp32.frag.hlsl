@@ -34,36 +34,36 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float _131 = dot(v_normal, v_normal);
-    float3 _161;
-    if (_131 > 1.0000000031710768509710513471353e-30f)
+    float _129 = dot(v_normal, v_normal);
+    float3 _159;
+    if (_129 > 1.0000000031710768509710513471353e-30f)
     {
-        _161 = v_normal * rsqrt(_131);
+        _159 = v_normal * rsqrt(_129);
     }
     else
     {
-        _161 = float3(0.0f, 1.0f, 0.0f);
+        _159 = float3(0.0f, 1.0f, 0.0f);
     }
     float3 _63 = material_diffuse_color * material_diffuse_intensity;
-    float3 _163;
-    _163 = 0.0f.xxx;
-    float3 _107;
-    for (int _162 = 0; _162 < 1; _163 = _107, _162++)
+    float3 _161;
+    _161 = 0.0f.xxx;
+    float3 _105;
+    for (int _160 = 0; _160 < 1; _161 = _105, _160++)
     {
-        float3 _88 = lighting_lights[_162].position.xyz - v_position;
-        float _149 = dot(_88, _88);
-        float3 _164;
-        if (_149 > 1.0000000031710768509710513471353e-30f)
+        float3 _88 = lighting_lights[_160].position.xyz - v_position;
+        float _147 = dot(_88, _88);
+        float3 _162;
+        if (_147 > 1.0000000031710768509710513471353e-30f)
         {
-            _164 = _88 * rsqrt(_149);
+            _162 = _88 * rsqrt(_147);
         }
         else
         {
-            _164 = _161;
+            _162 = _159;
         }
-        _107 = _163 + ((_63 * lighting_lights[_162].diffuse.xyz) * max(dot(_161, _164), 0.0f));
+        _105 = _161 + ((_63 * lighting_lights[_160].diffuse.xyz) * max(dot(_159, _162), 0.0f));
     }
-    out_color = float4(max(material_emissive_color, _163), 1.0f);
+    out_color = float4(max(material_emissive_color, _161), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -51,158 +51,149 @@ fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [
     float3 _232 = lighting.eye.xyz - in.v_position;
     float _238 = dot(in.v_normal, in.v_normal);
     bool _239 = _238 > 1.0000000031710768509710513471353e-30;
-    float3 _719;
+    float3 _729;
     if (_239)
     {
-        _719 = fast::normalize(in.v_normal);
+        _729 = fast::normalize(in.v_normal);
     }
     else
     {
-        _719 = float3(0.0, 1.0, 0.0);
+        _729 = float3(0.0, 1.0, 0.0);
     }
-    float _458 = dot(_232, _232);
-    float3 _720;
-    if (_458 > 1.0000000031710768509710513471353e-30)
+    float _456 = dot(_232, _232);
+    float3 _730;
+    if (_456 > 1.0000000031710768509710513471353e-30)
     {
-        _720 = _232 * rsqrt(_458);
+        _730 = _232 * rsqrt(_456);
     }
     else
     {
-        _720 = _719;
+        _730 = _729;
     }
-    float3 _721;
+    float3 _731;
     if (_239)
     {
-        _721 = in.v_normal * rsqrt(_238);
+        _731 = in.v_normal * rsqrt(_238);
     }
     else
     {
-        _721 = _720;
+        _731 = _730;
     }
     float4 _284 = diffuse_texture.sample(diffuse_textureSmplr, in.v_uv);
-    float3 _292 = (_284.xyz * float3(material.diffuse_color)) * material.diffuse_intensity;
-    float3 _300 = float3(material.specular_color) * material.specular_intensity;
-    float3 _723;
-    _723 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-    float3 _743;
-    for (int _722 = 0; _722 < 2; _723 = _743, _722++)
+    float3 _502 = fast::clamp((_284.xyz * float3(material.diffuse_color)) * material.diffuse_intensity, float3(0.0), float3(65504.0));
+    float3 _508 = fast::clamp(float3(material.specular_color) * material.specular_intensity, float3(0.0), float3(65504.0));
+    float3 _733;
+    _733 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
+    float3 _591;
+    for (int _732 = 0; _732 < 2; _733 = _591, _732++)
     {
-        float3 _315 = lighting.lights[_722].position.xyz - in.v_position;
-        float _506 = dot(_315, _315);
-        float3 _730;
-        if (_506 > 1.0000000031710768509710513471353e-30)
+        float3 _319 = lighting.lights[_732].position.xyz - in.v_position;
+        float _516 = dot(_319, _319);
+        float3 _740;
+        if (_516 > 1.0000000031710768509710513471353e-30)
         {
-            _730 = _315 * rsqrt(_506);
+            _740 = _319 * rsqrt(_516);
         }
         else
         {
-            _730 = _721;
+            _740 = _731;
         }
-        float _323 = dot(_721, _730);
-        float3 _528 = fast::clamp(_723 + fast::clamp((_292 * lighting.lights[_722].diffuse.xyz) * fast::max(_323, 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-        if (_323 > 0.0)
+        float3 _344 = _740 + _730;
+        float _546 = dot(_344, _344);
+        float3 _743;
+        if (_546 > 1.0000000031710768509710513471353e-30)
         {
-            float3 _346 = _730 + _720;
-            float _536 = dot(_346, _346);
-            float3 _733;
-            if (_536 > 1.0000000031710768509710513471353e-30)
+            _743 = _344 * rsqrt(_546);
+        }
+        else
+        {
+            _743 = _740;
+        }
+        float _353 = fast::max(dot(_731, _743), 0.0);
+        float _745;
+        do
+        {
+            if (material.specular_power <= 0.0)
             {
-                _733 = _346 * rsqrt(_536);
+                _745 = 1.0;
+                break;
+            }
+            float _744;
+            if (_353 > 0.0)
+            {
+                _744 = exp2(material.specular_power * log2(_353));
             }
             else
             {
-                _733 = _730;
+                _744 = 0.0;
             }
-            float _355 = fast::max(dot(_721, _733), 0.0);
-            float _735;
-            do
-            {
-                if (material.specular_power <= 0.0)
-                {
-                    _735 = 1.0;
-                    break;
-                }
-                float _734;
-                if (_355 > 0.0)
-                {
-                    _734 = exp2(material.specular_power * log2(_355));
-                }
-                else
-                {
-                    _734 = 0.0;
-                }
-                _735 = _734;
-                break;
-            } while(false);
-            _743 = fast::clamp(_528 + fast::clamp((_300 * lighting.lights[_722].specular.xyz) * _735, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-        }
-        else
-        {
-            _743 = _528;
-        }
+            _745 = _744;
+            break;
+        } while(false);
+        _591 = fast::clamp(fast::clamp(_733 + fast::clamp((_502 * lighting.lights[_732].diffuse.xyz) * fast::max(dot(_731, _740), 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0)) + fast::clamp((_508 * lighting.lights[_732].specular.xyz) * _745, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
     }
-    float3 _382 = -_720;
-    float3 _392 = _382 - (_721 * (2.0 * dot(_721, _382)));
+    float3 _380 = -_730;
+    float3 _390 = _380 - (_731 * (2.0 * dot(_731, _380)));
     float3 param = in.v_position;
-    float3 param_1 = _392;
-    float3 _729;
+    float3 param_1 = _390;
+    float3 _739;
     do
     {
-        float3 _585 = material.box_min.xyz;
-        float3 _586 = material.box_max.xyz;
-        bool _603 = any(in.v_position < material.box_min.xyz);
-        bool _611;
-        if (!_603)
+        float3 _595 = material.box_min.xyz;
+        float3 _596 = material.box_max.xyz;
+        bool _613 = any(in.v_position < material.box_min.xyz);
+        bool _621;
+        if (!_613)
         {
-            _611 = any(in.v_position > material.box_max.xyz);
+            _621 = any(in.v_position > material.box_max.xyz);
         }
         else
         {
-            _611 = _603;
+            _621 = _613;
         }
-        if (_611)
+        if (_621)
         {
-            _729 = _392;
+            _739 = _390;
             break;
         }
-        float _725;
-        _725 = 3.0000000054977557577780399428115e+38;
-        float _744;
-        for (int _724 = 0; _724 < 3; _725 = _744, _724++)
+        float _735;
+        _735 = 3.0000000054977557577780399428115e+38;
+        float _752;
+        for (int _734 = 0; _734 < 3; _735 = _752, _734++)
         {
-            if (param_1[_724] > 0.0)
+            if (param_1[_734] > 0.0)
             {
-                _744 = fast::min(_725, (_586[_724] - param[_724]) / param_1[_724]);
+                _752 = fast::min(_735, (_596[_734] - param[_734]) / param_1[_734]);
             }
             else
             {
-                float _745;
-                if (param_1[_724] < 0.0)
+                float _753;
+                if (param_1[_734] < 0.0)
                 {
-                    _745 = fast::min(_725, (_585[_724] - param[_724]) / param_1[_724]);
+                    _753 = fast::min(_735, (_595[_734] - param[_734]) / param_1[_734]);
                 }
                 else
                 {
-                    _745 = _725;
+                    _753 = _735;
                 }
-                _744 = _745;
+                _752 = _753;
             }
         }
-        float3 _673 = (in.v_position + (_392 * fast::max(_725, 0.0))) - material.probe_center.xyz;
-        float _692 = fast::max(fast::max(abs(_673.x), abs(_673.y)), abs(_673.z));
-        float3 _726;
-        if (_692 > 1.0000000031710768509710513471353e-30)
+        float3 _683 = (in.v_position + (_390 * fast::max(_735, 0.0))) - material.probe_center.xyz;
+        float _702 = fast::max(fast::max(abs(_683.x), abs(_683.y)), abs(_683.z));
+        float3 _736;
+        if (_702 > 1.0000000031710768509710513471353e-30)
         {
-            _726 = _673 / float3(_692);
+            _736 = _683 / float3(_702);
         }
         else
         {
-            _726 = _392;
+            _736 = _390;
         }
-        _729 = _726;
+        _739 = _736;
         break;
     } while(false);
-    out.out_color = float4(fast::clamp(mix(_723, fast::clamp(environment.sample(environmentSmplr, _729, level((1.0 - fast::clamp(material.gloss, 0.0, 1.0)) * fast::max(material.environment_levels - 1.0, 0.0))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
+    out.out_color = float4(fast::clamp(mix(_733, fast::clamp(environment.sample(environmentSmplr, _739, level((1.0 - fast::clamp(material.gloss, 0.0, 1.0)) * fast::max(material.environment_levels - 1.0, 0.0))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
     return out;
 }
 

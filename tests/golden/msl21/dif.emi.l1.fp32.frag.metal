@@ -35,36 +35,36 @@ struct main0_in
 fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]])
 {
     main0_out out = {};
-    float _131 = dot(in.v_normal, in.v_normal);
-    float3 _161;
-    if (_131 > 1.0000000031710768509710513471353e-30)
+    float _129 = dot(in.v_normal, in.v_normal);
+    float3 _159;
+    if (_129 > 1.0000000031710768509710513471353e-30)
     {
-        _161 = in.v_normal * rsqrt(_131);
+        _159 = in.v_normal * rsqrt(_129);
     }
     else
     {
-        _161 = float3(0.0, 1.0, 0.0);
+        _159 = float3(0.0, 1.0, 0.0);
     }
     float3 _63 = float3(material.diffuse_color) * material.diffuse_intensity;
-    float3 _163;
-    _163 = float3(0.0);
-    float3 _107;
-    for (int _162 = 0; _162 < 1; _163 = _107, _162++)
+    float3 _161;
+    _161 = float3(0.0);
+    float3 _105;
+    for (int _160 = 0; _160 < 1; _161 = _105, _160++)
     {
-        float3 _88 = lighting.lights[_162].position.xyz - in.v_position;
-        float _149 = dot(_88, _88);
-        float3 _164;
-        if (_149 > 1.0000000031710768509710513471353e-30)
+        float3 _88 = lighting.lights[_160].position.xyz - in.v_position;
+        float _147 = dot(_88, _88);
+        float3 _162;
+        if (_147 > 1.0000000031710768509710513471353e-30)
         {
-            _164 = _88 * rsqrt(_149);
+            _162 = _88 * rsqrt(_147);
         }
         else
         {
-            _164 = _161;
+            _162 = _159;
         }
-        _107 = _163 + ((_63 * lighting.lights[_162].diffuse.xyz) * fast::max(dot(_161, _164), 0.0));
+        _105 = _161 + ((_63 * lighting.lights[_160].diffuse.xyz) * fast::max(dot(_159, _162), 0.0));
     }
-    out.out_color = float4(fast::max(material.emissive_color, _163), 1.0);
+    out.out_color = float4(fast::max(material.emissive_color, _161), 1.0);
     return out;
 }
 

@@ -26,6 +26,7 @@ enum class DiagCode : uint16_t {
   bad_number = 104,
   bad_hex_color = 105,
   binary_input = 106,
+  bad_string = 107,
   // parser
   syntax = 201,
   empty_file = 202,

@@ -30,6 +30,7 @@ struct SourceSet {
   std::vector<std::vector<size_t>> imports;    // direct imports per file
   std::vector<bool> is_input;                  // named on the command line
   SourceFiles texts;                           // for quoting in diagnostics
+  std::filesystem::path root;                  // canonical source-tree root
 };
 
 SourceSet load_sources(const std::vector<std::string>& inputs, const LoadOptions& options,

@@ -106,6 +106,8 @@ inline constexpr PropertyRange kIntensityRange{0.0, 1e6};
 inline constexpr PropertyRange kPowerRange{0.0, 1e6};
 inline constexpr PropertyRange kUnitRange{0.0, 1.0};
 inline constexpr PropertyRange kColorRange{0.0, 1e6};
+// Proxy radius and box coordinates: finite and normal in fp32.
+inline constexpr PropertyRange kProxyRange{1e-6, 1e30};
 
 // Default specular exponent: the original's listings use 16.
 inline constexpr double kDefaultSpecularPower = 16.0;

@@ -16,6 +16,7 @@ struct Library {
   std::vector<const Material*> buildable() const;
   const Material* find(std::string_view name) const;
   std::vector<std::string> build_names;
+  std::filesystem::path root;  // the source tree; the manifest names files relative to it
 };
 
 Library analyze(const SourceSet& sources, DiagnosticSink& sink);
