@@ -130,3 +130,49 @@ TEST(Render, PlantedBugIsCaught) {
   EXPECT_GT(c.over, 20u) << c.summary();
   fmt::print("planted bug (specular sign): {}\n", c.summary());
 }
+
+// The cross-API outputs verified by pixels: HLSL (SM 5.0 and 6.0) back
+// through glslang's HLSL front end, GLSL 330 back through glslang with
+// auto-mapped locations and bindings, each rendered and compared with the
+// same reference and tolerance as the SPIR-V. (GLSL ES 300 cannot become
+// SPIR-V through glslang; MSL has no compiler here.)
+TEST(Render, CrossApiRoundTripsMatchByPixels) {
+  DiagnosticSink sink;
+  LoadOptions load;
+  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
+  ASSERT_FALSE(sink.has_errors());
+  Plan plan = plan_variants(lib.buildable(), {});
+  BuildStats stats;
+  auto artifacts = build_variants(plan, BuildOptions{}, stats, sink);
+  ASSERT_FALSE(sink.has_errors());
+  std::map<uint64_t, const Material*> owner;
+  for (const auto& mp : plan.materials)
+    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  TestScene scene;
+  std::map<std::string, std::pair<size_t, double>> per_target;  // verified, worst max abs
+  for (size_t i = 0; i < plan.variants.size(); ++i) {
+    const Variant& v = plan.variants[i];
+    const Blobs& b = artifacts[i].blobs;
+    for (const char* target : {"hlsl50", "hlsl60", "glsl330"}) {
+      SCOPED_TRACE(fmt::format("{} {}", v.name, target));
+      const std::string& vs = b.at(fmt::format("{}.vert", target));
+      const std::string& fs = b.at(fmt::format("{}.frag", target));
+      ProgramSpirv back = std::string(target) == "glsl330" ? glsl330_program_to_spirv(vs, fs) : hlsl_program_to_spirv(vs, fs);
+      ASSERT_TRUE(back.ok) << back.log;
+      ASSERT_TRUE(validate_spirv(back.vertex).ok && validate_spirv(back.fragment).ok);
+      Draw d = scene.draw_for(artifacts[i], owner[v.key]);
+      d.vertex = back.vertex;
+      d.fragment = back.fragment;
+      d.reflection = reflect_variant(back.vertex, back.fragment);
+      Comparison c = compare(render(context(), d), d, v.features, tolerance_for(v.features.precision));
+      EXPECT_TRUE(c.passed()) << c.summary();
+      auto& [n, worst] = per_target[target];
+      n += c.passed();
+      worst = std::max(worst, c.max_abs);
+    }
+  }
+  EXPECT_TRUE(context().validation_messages().empty()) << fmt::format("{}", fmt::join(context().validation_messages(), "\n"));
+  for (const auto& [target, r] : per_target)
+    fmt::print("round trip {}: {} of {} variants verified by pixels, worst max abs error {:.3g}\n", target, r.first,
+               plan.variants.size(), r.second);
+}

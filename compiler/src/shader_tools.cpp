@@ -1,5 +1,6 @@
 #include "glint/compiler/shader_tools.hpp"
 
+#include <functional>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -113,6 +114,73 @@ ToolResult check_gl_program(std::string_view vertex, std::string_view fragment, 
   }
   r.ok = true;
   return r;
+}
+
+namespace {
+
+// Compiles a linked vertex+fragment pair to SPIR-V with the given set-up.
+ProgramSpirv program_to_spirv(std::string_view vertex, std::string_view fragment, glslang::EShSource language,
+                              int version, const std::function<void(glslang::TShader&, Stage)>& configure) {
+  init_glslang();
+  ProgramSpirv r;
+  glslang::TShader vs(EShLangVertex), fs(EShLangFragment);
+  std::string texts[2] = {std::string(vertex), std::string(fragment)};
+  glslang::TShader* shaders[2] = {&vs, &fs};
+  int flags = EShMsgSpvRules | EShMsgVulkanRules;
+  if (language == glslang::EShSourceHlsl) flags |= EShMsgReadHlsl;
+  const auto messages = static_cast<EShMessages>(flags);
+  for (int i = 0; i < 2; ++i) {
+    const char* str[] = {texts[i].c_str()};
+    glslang::TShader& s = *shaders[i];
+    s.setStrings(str, 1);
+    s.setEnvInput(language, i == 0 ? EShLangVertex : EShLangFragment, glslang::EShClientVulkan, 100);
+    s.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    s.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+    configure(s, i == 0 ? Stage::vertex : Stage::fragment);
+    if (!s.parse(GetDefaultResources(), version, false, messages)) {
+      r.log = fmt::format("{}{}", s.getInfoLog(), s.getInfoDebugLog());
+      return r;
+    }
+  }
+  glslang::TProgram program;
+  program.addShader(&vs);
+  program.addShader(&fs);
+  if (!program.link(messages) || !program.mapIO()) {
+    r.log = fmt::format("{}{}", program.getInfoLog(), program.getInfoDebugLog());
+    return r;
+  }
+  glslang::SpvOptions options;
+  options.disableOptimizer = true;
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangVertex), r.vertex, &options);
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), r.fragment, &options);
+  r.ok = !r.vertex.empty() && !r.fragment.empty();
+  return r;
+}
+
+}  // namespace
+
+ProgramSpirv hlsl_program_to_spirv(std::string_view vertex, std::string_view fragment) {
+  return program_to_spirv(vertex, fragment, glslang::EShSourceHlsl, 100, [](glslang::TShader& s, Stage) {
+    s.setEntryPoint("main");
+    s.setTextureSamplerTransformMode(EShTexSampTransUpgradeTextureRemoveSampler);
+    s.setShiftBinding(glslang::EResTexture, 16);
+    s.setShiftBinding(glslang::EResSampler, 16);
+  });
+}
+
+ProgramSpirv glsl330_program_to_spirv(std::string_view vertex, std::string_view fragment) {
+  return program_to_spirv(vertex, fragment, glslang::EShSourceGlsl, 330, [](glslang::TShader& s, Stage stage) {
+    s.setAutoMapLocations(true);
+    s.setAutoMapBindings(true);
+    // Auto-mapping numbers each stage from 0, so the vertex Transform block
+    // and the fragment Material block would share binding 0: give the
+    // fragment stage its own range.
+    if (stage == Stage::fragment) {
+      s.setShiftBinding(glslang::EResUbo, 8);
+      s.setShiftBinding(glslang::EResTexture, 16);
+      s.setShiftBinding(glslang::EResSampler, 16);
+    }
+  });
 }
 
 ToolResult validate_spirv(const SpirvWords& words) {

@@ -385,13 +385,20 @@ Pipeline make_pipeline(Scope& s, const Draw& d, const SpirvWords& vs, const Spir
   // Vertex inputs: only the attributes the shader declares, one buffer each.
   std::vector<VkVertexInputBindingDescription> vb;
   std::vector<VkVertexInputAttributeDescription> va;
+  // Attributes are matched by name, since a round-tripped module (HLSL or
+  // GLSL 330 through glslang) may number its inputs differently.
   for (const auto& in : refl["vertex_inputs"]) {
-    uint32_t loc = in["location"];
-    if (loc > 2) throw std::runtime_error(fmt::format("unexpected vertex input at location {}", loc));
+    const uint32_t loc = in["location"];
+    const std::string name = in["name"];
+    auto ends_with = [&](std::string_view suffix) {
+      return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    uint32_t attr = ends_with("position") ? 0u : ends_with("normal") ? 1u : ends_with("uv") ? 2u : 99u;
+    if (attr == 99u) throw std::runtime_error(fmt::format("unknown vertex input '{}'", name));
     uint32_t binding = uint32_t(vb.size());
-    vb.push_back({binding, loc == 2 ? 8u : 12u, VK_VERTEX_INPUT_RATE_VERTEX});
-    va.push_back({loc, binding, loc == 2 ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT, 0});
-    p.vertex_locations.push_back(loc);
+    vb.push_back({binding, attr == 2 ? 8u : 12u, VK_VERTEX_INPUT_RATE_VERTEX});
+    va.push_back({loc, binding, attr == 2 ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT, 0});
+    p.vertex_locations.push_back(attr);
   }
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vi.vertexBindingDescriptionCount = uint32_t(vb.size());

@@ -1,5 +1,6 @@
 #include "glint/runtime/uniforms.hpp"
 
+#include <cctype>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -35,8 +36,13 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
   std::vector<unsigned char> bytes(block["size"].get<size_t>(), 0);
   Writer w{bytes};
   const std::string name = block["block"];
+  // HLSL cbuffers carry their members flattened as "<instance>_<member>".
+  std::string prefix = name;
+  for (auto& ch : prefix) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  prefix += "_";
   for (const auto& member : block["members"]) {
-    const std::string n = member["name"];
+    std::string n = member["name"];
+    if (n.rfind(prefix, 0) == 0) n = n.substr(prefix.size());
     const size_t off = member["offset"];
     if (name == "Transform") {
       if (n == "model") w.mat4(off, frame.model);

@@ -38,6 +38,19 @@ SpirvResult compile_hlsl_to_spirv(std::string_view source, Stage stage);
 // the two, so interface mismatches are caught too.
 ToolResult check_gl_program(std::string_view vertex, std::string_view fragment, bool es);
 
+// Round trips for pixel verification: a cross-compiled vertex/fragment pair
+// back to Vulkan SPIR-V, so the renderer can draw it.
+//  - HLSL: glslang's HLSL front end; texture/sampler pairs become combined
+//    samplers (bindings shifted by 16 so they cannot collide with cbuffers).
+//  - GLSL 330: glslang with auto-mapped locations and bindings, both stages
+//    linked in one program; fragment bindings start at 8 (blocks) and 16
+//    (samplers) so they never collide with the vertex stage's.
+struct ProgramSpirv : ToolResult {
+  SpirvWords vertex, fragment;
+};
+ProgramSpirv hlsl_program_to_spirv(std::string_view vertex, std::string_view fragment);
+ProgramSpirv glsl330_program_to_spirv(std::string_view vertex, std::string_view fragment);
+
 ToolResult validate_spirv(const SpirvWords& words);
 SpirvResult optimize_spirv(const SpirvWords& words, OptLevel level);
 std::string disassemble_spirv(const SpirvWords& words);
