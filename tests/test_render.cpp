@@ -176,3 +176,96 @@ TEST(Render, CrossApiRoundTripsMatchByPixels) {
     fmt::print("round trip {}: {} of {} variants verified by pixels, worst max abs error {:.3g}\n", target, r.first,
                plan.variants.size(), r.second);
 }
+
+namespace {
+VariantArtifacts compile_features(const Features& f) {
+  BuildStats stats;
+  std::string log;
+  VariantArtifacts a = compile_variant({f.key(), f.name(), f}, CompileOptions{{}, {Target::spirv}}, stats, log);
+  EXPECT_TRUE(a.ok) << log;
+  return a;
+}
+bool all_finite(const ImageRGBA& img) {
+  for (const auto& p : img.pixels)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+  return true;
+}
+}  // namespace
+
+// Extreme parameters are defined behaviour: GPU and CPU agree and no NaN or
+// Inf reaches the output (docs/shading.md lists the rules).
+TEST(Render, ExtremeCasesAgreeAndStayFinite) {
+  TestScene scene;
+  struct Case {
+    const char* what;
+    std::function<void(Draw&)> tweak;
+  };
+  const Case cases[] = {
+      {"gloss 0", [](Draw& d) { d.material.gloss = 0.0; }},
+      {"gloss 1", [](Draw& d) { d.material.gloss = 1.0; }},
+      {"power 0 (pow(0,0) = 1)", [](Draw& d) { d.material.power = 0.0; }},
+      {"power 1", [](Draw& d) { d.material.power = 1.0; }},
+      {"power 1e6", [](Draw& d) { d.material.power = 1e6; }},
+      {"intensities 0", [](Draw& d) { d.material.intensity = {0.0, 0.0, 0.0}; }},
+      {"intensities 1e6", [](Draw& d) { d.material.intensity = {1e6, 1e6, 1e6}; }},
+      {"lights behind the surface", [](Draw& d) {
+         for (auto& l : d.lights) l.position = glm::dvec3(0.0, 1.2, 0.0) - 0.1 * (l.position - glm::dvec3(0.0, 1.2, 0.0));
+       }},
+      {"light at the centre", [](Draw& d) { d.lights[0].position = {0.0, 1.2, 0.0}; }},
+  };
+  for (Precision prec : {Precision::full, Precision::relaxed}) {
+    Features f;
+    f.term = {true, true, true, true};
+    f.reflection = ReflectionMode::blurred;
+    f.correction = CorrectionKind::box;
+    f.lights = 4;
+    f.precision = prec;
+    VariantArtifacts a = compile_features(f);
+    for (const Case& c : cases) {
+      SCOPED_TRACE(fmt::format("{} {}", c.what, precision_name(prec)));
+      Draw d = scene.draw_for(a, nullptr);
+      d.material.color = {glm::dvec3(0.1), glm::dvec3(0.6, 0.5, 0.4), glm::dvec3(1.0), glm::dvec3(0.05)};
+      d.material.reflectance = 0.3;
+      d.material.gloss = 0.5;
+      d.material.box_min = {-1.5, 0.0, -2.0};
+      d.material.box_max = {1.5, 2.6, 2.0};
+      c.tweak(d);
+      Frame fr = render(context(), d);
+      EXPECT_TRUE(all_finite(fr.color));
+      // Past fp16 range relaxed variants clamp (documented); compare fp32 only then.
+      bool huge = d.material.intensity[0] > 1e5;
+      if (prec == Precision::relaxed && huge) {
+        for (const auto& p : fr.color.pixels) EXPECT_LE(p.x, 65504.0f);
+        continue;
+      }
+      Comparison cmp = compare(fr, d, f, tolerance_for(prec));
+      EXPECT_TRUE(cmp.passed()) << cmp.summary();
+    }
+  }
+}
+
+// Grazing light (N.L = 1e-7) and a zero-length interpolated normal, on a
+// plane whose normals are all zero.
+TEST(Render, DegenerateNormalsAndGrazingLight) {
+  TestScene scene;
+  Features f;
+  f.term = {true, true, true, false};
+  f.reflection = ReflectionMode::mirror;
+  f.lights = 1;
+  VariantArtifacts a = compile_features(f);
+  Mesh plane = make_plane(0.8f);
+  Draw d = scene.draw_for(a, nullptr);
+  d.mesh = &plane;
+  d.model = glm::mat4(1.0f);
+  d.model[3] = glm::vec4(0.0f, 1.0f, 0.0f, 1.0f);
+  d.material.reflectance = 0.4;
+  d.lights = {{{5.0, 1.0 + 5.0 * 1e-7, 0.0}, {1, 1, 1}, {1, 1, 1}}};  // grazing: N.L ~ 1e-7
+  Comparison grazing = compare(render(context(), d), d, f, tolerance_for(f.precision));
+  EXPECT_TRUE(grazing.passed()) << "grazing: " << grazing.summary();
+  for (auto& n : plane.normals) n = glm::vec3(0.0f);
+  Frame fr = render(context(), d);
+  EXPECT_TRUE(all_finite(fr.color));
+  Comparison zero = compare(fr, d, f, tolerance_for(f.precision));
+  EXPECT_TRUE(zero.passed()) << "zero normal: " << zero.summary();
+  fmt::print("grazing light: {}\nzero normal: {}\n", grazing.summary(), zero.summary());
+}
