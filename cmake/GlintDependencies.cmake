@@ -13,6 +13,10 @@ find_package(fmt REQUIRED CONFIG)
 # libxxhash-dev has a pkg-config file but no CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# OpenImageIO's CMake config names /usr/include/opencv4, absent without
+# OpenCV: go through pkg-config instead.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(TinyGLTF REQUIRED CONFIG)
 
 # SPIRV-Cross ships static libraries and no CMake config. Link order matters:
 # hlsl/msl before glsl before core.

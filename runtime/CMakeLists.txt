@@ -16,10 +16,14 @@ add_library(glint_runtime STATIC
   vulkan/src/mesh.cpp
   vulkan/src/uniforms.cpp
   vulkan/src/renderer.cpp
-  vulkan/src/verify.cpp)
+  vulkan/src/verify.cpp
+  vulkan/src/verify_scene.cpp
+  vulkan/src/image_io.cpp
+  vulkan/src/gltf.cpp)
 glint_target_defaults(glint_runtime)
 target_include_directories(glint_runtime PUBLIC vulkan/include)
 # Vulkan structs are initialised as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`, the
 # idiomatic zero-fill; -Wextra would flag every one of them.
 target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
-target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF)

@@ -1,6 +1,7 @@
 # Unit tests per compiler stage, golden backend outputs, the permutation
 # suite over the sample library, and end-to-end CLI/package tests.
 find_package(GTest REQUIRED)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
 
 add_library(glint_test_support STATIC support/test_support.cpp)
 glint_target_defaults(glint_test_support)
@@ -15,7 +16,9 @@ function(glint_test name)
   target_link_libraries(${name} PRIVATE glint_test_support GTest::gtest_main)
   add_dependencies(${name} glint)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "GLINT_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-cache")
+  # Vulkan loaders want XDG_RUNTIME_DIR; tests get their own.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "GLINT_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/test-cache;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime")
 endfunction()
 
 glint_test(test_lexer test_lexer.cpp)
@@ -33,6 +36,7 @@ glint_test(test_reference test_reference.cpp)
 target_link_libraries(test_reference PRIVATE glint_reference)
 glint_test(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE glint_runtime)
+glint_test(test_render_cli test_render_cli.cpp)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

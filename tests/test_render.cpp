@@ -9,6 +9,7 @@
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/runtime/verify.hpp"
+#include "glint/runtime/verify_scene.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;
@@ -28,42 +29,12 @@ Context& context() {
   return *ctx;
 }
 
-ImageRGBA test_texture(int seed) {
-  ImageRGBA t{32, 32, std::vector<glm::vec4>(32 * 32)};
-  for (int y = 0; y < 32; ++y)
-    for (int x = 0; x < 32; ++x)
-      t.at(x, y) = glm::vec4(0.5f + 0.4f * std::sin(0.4f * float(x + seed)), 0.5f + 0.4f * std::cos(0.3f * float(y)),
-                             0.3f + 0.2f * std::sin(0.2f * float(x + y)), 1.0f);
-  return t;
-}
-
-// The scene every variant is verified in: a sphere inside the sample
-// library's bathroom box, seen from inside the room, four coloured lights.
-struct TestScene {
-  Mesh mesh = make_sphere(1.0f, 32, 16);
-  cube::Chain env = cube::make_test_pattern(32, 6);
-  std::array<ImageRGBA, 4> textures{test_texture(0), test_texture(5), test_texture(9), test_texture(13)};
-
+// The shared verification scene, with a helper for compiled artifacts.
+struct TestScene : VerificationScene {
   Draw draw_for(const VariantArtifacts& a, const Material* m) const {
-    Draw d;
-    d.mesh = &mesh;
-    d.model = glm::mat4(0.6f);
-    d.model[3] = glm::vec4(0.0f, 1.2f, 0.0f, 1.0f);
-    d.camera.eye = {0.2, 1.4, 1.8};
-    d.camera.target = {0.0, 1.2, 0.0};
-    d.width = d.height = 48;
-    d.lights = {{{1.0, 2.2, 1.0}, {1.0, 0.9, 0.8}, {1.0, 1.0, 1.0}},
-                {{-1.2, 0.5, 0.8}, {0.2, 0.3, 0.9}, {0.5, 0.5, 0.9}},
-                {{0.0, 2.5, -1.5}, {0.6, 0.6, 0.6}, {0.3, 0.3, 0.3}},
-                {{1.4, 0.2, -0.5}, {0.8, 0.2, 0.2}, {0.9, 0.4, 0.4}}};
-    d.vertex = bytes_to_words(a.blobs.at("spv.vert"));
-    d.fragment = bytes_to_words(a.blobs.at("spv.frag"));
-    d.reflection = nlohmann::json::parse(a.blobs.at("reflection.json"));
-    if (m) d.material = material_values(*m);
-    d.material.probe_center = {0.1, 1.1, -0.2};
-    for (size_t t = 0; t < 4; ++t) d.textures[t] = &textures[t];
-    d.environment = &env;
-    return d;
+    return draw(bytes_to_words(a.blobs.at("spv.vert")), bytes_to_words(a.blobs.at("spv.frag")),
+                nlohmann::json::parse(a.blobs.at("reflection.json")),
+                m ? material_values(*m) : reference::MaterialValues{});
   }
 };
 

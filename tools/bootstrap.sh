@@ -54,6 +54,19 @@ if [[ ! -f "$assets_dir/package.json" ]]; then
   rm -rf "$tmp"
 fi
 
+# Decode the base64 data-URI modules into plain .glb / .exr files.
+decoded="$root/.cache/assets/decoded"
+if [[ -f "$assets_dir/package.json" && ! -f "$decoded/.complete-$assets_version" ]]; then
+  mkdir -p "$decoded"
+  for js in "$assets_dir"/models/*.glb.js "$assets_dir"/hdri/*.exr.js; do
+    [[ -f "$js" ]] || continue
+    out="$decoded/$(basename "${js%.js}")"
+    sed -e "s/^export default '[^,]*,//" -e "s/'[[:space:]]*;\{0,1\}[[:space:]]*\$//" "$js" | base64 -d >"$out.tmp"
+    mv "$out.tmp" "$out"
+  done
+  touch "$decoded/.complete-$assets_version"
+fi
+
 # --- build ---------------------------------------------------------------------
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", fmt::format("glint {}", glint::version()));
   glint::cli::Runner compile = glint::cli::add_compile_command(app);
+  glint::cli::Runner render = glint::cli::add_render_command(app);
+  glint::cli::Runner verify = glint::cli::add_verify_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -18,5 +20,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : glint::cli::kExitUsage;
   }
   if (app.got_subcommand("compile")) return compile();
+  if (app.got_subcommand("render")) return render();
+  if (app.got_subcommand("verify")) return verify();
   return glint::cli::kExitUsage;
 }

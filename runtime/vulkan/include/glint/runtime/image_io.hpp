@@ -1,0 +1,24 @@
+// Image files through OpenImageIO: EXR holds linear float RGBA; PNG is an
+// 8-bit sRGB-encoded preview. Writes go to a temporary and are renamed, so
+// no half-written image is ever left behind.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "glint/runtime/renderer.hpp"
+
+namespace glint::vk {
+
+// Format by extension: .exr (linear, 32-bit float) or .png (sRGB preview).
+bool write_image(const std::filesystem::path& path, const ImageRGBA& image, std::string& error);
+
+// Linear → sRGB transfer function (IEC 61966-2-1), for previews.
+double linear_to_srgb(double v);
+
+// Loads a glTF 2.0 binary (.glb) through tinygltf: every triangle primitive
+// of every mesh, with positions, normals (computed flat when absent) and
+// UVs (zero when absent).
+bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error);
+
+}  // namespace glint::vk

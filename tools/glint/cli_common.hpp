@@ -1,0 +1,28 @@
+// Helpers shared by the CLI subcommands: loading materials, Vulkan start-up
+// and small value parsers. Every failure prints one message and yields an
+// exit code.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "glint/compiler/sema.hpp"
+#include "glint/runtime/context.hpp"
+
+namespace glint::cli {
+
+// Loads and analyses the files; prints diagnostics. nullopt on any error.
+std::optional<Library> load_library(const std::vector<std::string>& files, SourceFiles* texts = nullptr);
+
+// "x,y,z" → vector; false on anything else.
+bool parse_vec3(const std::string& s, glm::dvec3& out);
+bool parse_numbers(const std::string& s, std::vector<double>& out);
+
+// Vulkan context or a printed error (naming the package to install).
+std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validation);
+
+}  // namespace glint::cli

@@ -1,0 +1,230 @@
+// `glint render`: one material on one mesh, rendered on Vulkan, written as
+// EXR (linear) plus a PNG preview, optionally with the AOVs and every value
+// the shading used (params.json, docs/cli.md), so anyone can recompute it.
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/planner.hpp"
+#include "glint/compiler/reflection.hpp"
+#include "glint/compiler/variant_compiler.hpp"
+#include "glint/runtime/image_io.hpp"
+#include "glint/runtime/verify.hpp"
+#include "glint/runtime/verify_scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace glint::cli {
+namespace {
+
+struct RenderArgs {
+  std::string material;
+  std::string mesh = "sphere";
+  std::string env = "pattern";
+  std::string eye = "0,0,3", target = "0,0,0";
+  double fov = 45.0;
+  std::vector<std::string> lights;
+  std::vector<std::string> params;
+  std::string size = "512x512";
+  std::string output;
+  std::string aov;
+  std::string precision = "full";
+  std::string device;
+  bool debug = false;
+};
+
+int fail(const std::string& msg) {
+  fmt::print(stderr, "glint: error: {}\n", msg);
+  return kExitUserError;
+}
+
+// --param name=value or name=r,g,b onto a copy of the material's defaults.
+bool apply_param(Material& m, const std::string& spec, std::string& error) {
+  auto eq = spec.find('=');
+  if (eq == std::string::npos) return error = fmt::format("--param '{}': expected name=value", spec), false;
+  std::string name = spec.substr(0, eq);
+  std::vector<double> v;
+  for (auto& p : m.params) {
+    if (p.name != name) continue;
+    if (!parse_numbers(spec.substr(eq + 1), v) || v.size() != (p.type == ParamType::color ? 3u : 1u))
+      return error = fmt::format("--param {}: expected {}", name, p.type == ParamType::color ? "r,g,b" : "one number"),
+             false;
+    for (double x : v)
+      if (std::isfinite(p.min) && (x < p.min || x > p.max))
+        return error = fmt::format("--param {}: {} is outside the declared range [{}, {}]", name, x, p.min, p.max),
+               false;
+    p.default_value = v.size() == 3 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(v[0]);
+    return true;
+  }
+  error = fmt::format("--param {}: material '{}' has no such parameter", name, m.name);
+  return false;
+}
+
+bool parse_light(const std::string& s, reference::PointLight& l) {
+  std::vector<double> v;
+  if (!parse_numbers(s, v) || v.size() != 6) return false;
+  l.position = {v[0], v[1], v[2]};
+  l.diffuse = l.specular = {v[3], v[4], v[5]};
+  return true;
+}
+
+nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+int run_render(const RenderArgs& a) {
+  // material
+  auto colon = a.material.rfind(':');
+  if (colon == std::string::npos) return fail("--material expects FILE.glint:NAME");
+  auto lib = load_library({a.material.substr(0, colon)});
+  if (!lib) return kExitUserError;
+  const Material* found = lib->find(a.material.substr(colon + 1));
+  if (!found) return fail(fmt::format("no material '{}' in {}", a.material.substr(colon + 1), a.material.substr(0, colon)));
+  Material m = *found;
+  for (const auto& p : a.params) {
+    std::string error;
+    if (!apply_param(m, p, error)) return fail(error);
+  }
+  // scene values
+  vk::Draw d;
+  int w = 0, h = 0;
+  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 8192 || h > 8192)
+    return fail(fmt::format("--size '{}': expected WxH with 1 <= W, H <= 8192", a.size));
+  d.width = w;
+  d.height = h;
+  if (!parse_vec3(a.eye, d.camera.eye) || !parse_vec3(a.target, d.camera.target))
+    return fail("--eye and --target expect x,y,z");
+  if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be between 0 and 180 degrees");
+  for (const auto& ls : a.lights) {
+    reference::PointLight l;
+    if (!parse_light(ls, l)) return fail(fmt::format("--light '{}': expected x,y,z,r,g,b", ls));
+    d.lights.push_back(l);
+  }
+  if (d.lights.size() > 16) return fail("at most 16 lights");
+  d.camera.fov_degrees = a.fov;
+  Features f = fold_material(m);
+  if (f.lit() && d.lights.empty()) d.lights.push_back({{2.0, 3.0, 4.0}, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}});
+  f.lights = f.lit() ? int(d.lights.size()) : 0;
+  f.precision = a.precision == "relaxed" ? Precision::relaxed : Precision::full;
+  if (!f.consistent(16)) return fail(fmt::format("material '{}' draws nothing: every term folds away", m.name));
+  // mesh and environment
+  vk::Mesh mesh;
+  if (!vk::make_named_mesh(a.mesh, mesh)) {
+    std::string error;
+    if (fs::path(a.mesh).extension() != ".glb") return fail(fmt::format("--mesh '{}': expected sphere, plane, box, torus or FILE.glb", a.mesh));
+    if (!vk::load_glb(a.mesh, mesh, error)) return fail(error);
+  }
+  if (a.env != "pattern")
+    return fail(fmt::format("--env '{}': only the procedural 'pattern' is supported so far (KTX2 input arrives with the baker)", a.env));
+  cube::Chain env = cube::make_test_pattern(64, 7);
+  // compile the variant
+  BuildStats stats;
+  std::string log;
+  Variant v{f.key(), f.name(), f};
+  VariantArtifacts art = compile_variant(v, CompileOptions{OptLevel::performance, {Target::spirv}}, stats, log);
+  if (!art.ok) return fmt::print(stderr, "glint: error: internal compiler error in variant {}: {}\n", v.name, log), kExitInternal;
+  d.mesh = &mesh;
+  d.vertex = bytes_to_words(art.blobs.at("spv.vert"));
+  d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
+  d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
+  d.material = vk::material_values(m);
+  d.material.probe_center = d.camera.target;
+  d.environment = &env;
+  vk::VerificationScene textures;
+  for (size_t t = 0; t < 4; ++t) d.textures[t] = &textures.textures[t];
+  // render
+  auto ctx = open_vulkan(a.device, a.debug);
+  if (!ctx) return kExitUserError;
+  vk::Frame frame;
+  try {
+    frame = vk::render(*ctx, d);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  for (const auto& msg : ctx->validation_messages()) fmt::print(stderr, "glint: {}\n", msg);
+  if (!ctx->validation_messages().empty()) return kExitInternal;
+  // write
+  std::string error;
+  if (std::error_code ec; fs::path(a.output).has_parent_path()) fs::create_directories(fs::path(a.output).parent_path(), ec);
+  if (!vk::write_image(a.output, frame.color, error)) return fail(error);
+  if (fs::path(a.output).extension() == ".exr") {
+    fs::path preview = fs::path(a.output).replace_extension(".png");
+    if (!vk::write_image(preview, frame.color, error)) return fail(error);
+  }
+  if (!a.aov.empty()) {
+    fs::create_directories(a.aov);
+    vk::ImageRGBA normal = frame.normal, mask = frame.position;
+    for (size_t i = 0; i < normal.pixels.size(); ++i) {
+      glm::vec3 n(normal.pixels[i]);
+      float len = glm::length(n);
+      normal.pixels[i] = glm::vec4(len > 0.0f ? n / len : n, frame.position.pixels[i].w);
+      float c = frame.position.pixels[i].w;
+      mask.pixels[i] = glm::vec4(c, c, c, 1.0f);
+    }
+    for (auto& [name, img] : {std::pair{"position.exr", &frame.position}, std::pair{"normal.exr", &normal},
+                              std::pair{"mask.exr", &mask}, std::pair{"uv.exr", &frame.uv}})
+      if (!vk::write_image(fs::path(a.aov) / name, *img, error)) return fail(error);
+    nlohmann::ordered_json p;
+    p["schema"] = "glint.params.v1";
+    p["material"] = m.name;
+    p["variant"] = {{"key", key_hex(v.key)}, {"name", v.name}};
+    nlohmann::ordered_json terms;
+    const char* names[] = {"ambient", "diffuse", "specular", "emissive"};
+    for (int t = 0; t < 4; ++t) {
+      nlohmann::ordered_json tj;
+      tj["on"] = f.term[size_t(t)];
+      tj["color"] = vec(d.material.color[size_t(t)]);
+      if (t < 3) tj["intensity"] = d.material.intensity[size_t(t)];
+      if (f.textured[size_t(t)]) tj["texture"] = "procedural (glint::vk::procedural_texture, see docs/cli.md)";
+      terms[names[t]] = tj;
+    }
+    p["terms"] = terms;
+    p["specular"] = {{"power", d.material.power}, {"model", specular_model_name(f.model)}};
+    p["reflection"] = {{"mode", reflection_mode_name(f.reflection)},
+                       {"reflectance", d.material.reflectance},
+                       {"gloss", d.material.gloss},
+                       {"levels", env.level_count()},
+                       {"correction", correction_name(f.correction)},
+                       {"probe_center", vec(d.material.probe_center)},
+                       {"sphere_radius", d.material.sphere_radius},
+                       {"box_min", vec(d.material.box_min)},
+                       {"box_max", vec(d.material.box_max)},
+                       {"environment", "pattern (glint::cube::make_test_pattern 64, 7 levels)"}};
+    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+    for (const auto& l : d.lights) lights.push_back({{"position", vec(l.position)}, {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
+    p["lights"] = lights;
+    p["eye"] = vec(d.camera.eye);
+    p["precision"] = precision_name(f.precision);
+    p["size"] = {w, h};
+    if (!write_file_atomic(fs::path(a.aov) / "params.json", p.dump(2) + "\n", error)) return fail(error);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_render_command(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* c = app.add_subcommand("render", "Render one material on Vulkan into an EXR (plus PNG preview)");
+  c->add_option("--material", a->material, "FILE.glint:NAME")->required();
+  c->add_option("--mesh", a->mesh, "sphere, plane, box, torus or FILE.glb");
+  c->add_option("--env", a->env, "Environment: pattern (procedural test cube)");
+  c->add_option("--eye", a->eye, "Camera position x,y,z");
+  c->add_option("--target", a->target, "Camera target x,y,z (also the probe's capture point)");
+  c->add_option("--fov", a->fov, "Vertical field of view in degrees");
+  c->add_option("--light", a->lights, "Point light x,y,z,r,g,b (repeatable)")->take_all();
+  c->add_option("--param", a->params, "Material parameter name=value or name=r,g,b (repeatable)")->take_all();
+  c->add_option("--size", a->size, "Image size WxH");
+  c->add_option("--precision", a->precision, "full or relaxed")->check(CLI::IsMember({"full", "relaxed"}));
+  c->add_option("-o,--output", a->output, "Output image (.exr or .png)")->required();
+  c->add_option("--aov", a->aov, "Also write position/normal/mask/uv EXRs and params.json here");
+  c->add_option("--device", a->device, "Vulkan device: index or name substring (default: the first)");
+  c->add_flag("--debug", a->debug, "Enable the Khronos validation layer; any message fails the run");
+  return [a] { return run_render(*a); };
+}
+
+}  // namespace glint::cli
