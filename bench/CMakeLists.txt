@@ -4,3 +4,8 @@ add_executable(bench_compile bench_compile.cpp)
 glint_target_defaults(bench_compile)
 target_link_libraries(bench_compile PRIVATE glint_compiler benchmark::benchmark fmt::fmt)
 target_compile_definitions(bench_compile PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_render bench_render.cpp)
+glint_target_defaults(bench_render)
+target_link_libraries(bench_render PRIVATE glint_runtime benchmark::benchmark fmt::fmt)
+target_compile_definitions(bench_render PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,6 +17,8 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # OpenCV: go through pkg-config instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(TinyGLTF REQUIRED CONFIG)
+# The @pmndrs/assets models are Draco-compressed glTF.
+find_package(draco REQUIRED CONFIG)
 
 # SPIRV-Cross ships static libraries and no CMake config. Link order matters:
 # hlsl/msl before glsl before core.

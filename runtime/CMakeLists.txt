@@ -26,4 +26,4 @@ target_include_directories(glint_runtime PUBLIC vulkan/include)
 # idiomatic zero-fill; -Wextra would flag every one of them.
 target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF)
+                      PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF draco::draco)

@@ -9,11 +9,13 @@
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/runtime/verify.hpp"
+#include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify_scene.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;
 using namespace glint::vk;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -239,4 +241,71 @@ TEST(Render, DegenerateNormalsAndGrazingLight) {
   Comparison zero = compare(fr, d, f, tolerance_for(f.precision));
   EXPECT_TRUE(zero.passed()) << "zero normal: " << zero.summary();
   fmt::print("grazing light: {}\nzero normal: {}\n", grazing.summary(), zero.summary());
+}
+
+// Unoptimised SPIR-V (-O0) draws the same pixels as the optimised modules.
+TEST(Render, UnoptimisedModulesMatchOptimised) {
+  DiagnosticSink sink;
+  LoadOptions load;
+  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
+  SceneFilter filter;
+  filter.light_counts = std::set<int>{2};
+  Plan plan = plan_variants(lib.buildable(), filter);
+  std::map<uint64_t, const Material*> owner;
+  for (const auto& mp : plan.materials)
+    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  BuildOptions o0;
+  o0.compile = CompileOptions{OptLevel::none, {Target::spirv}};
+  BuildOptions perf;
+  perf.compile = CompileOptions{OptLevel::performance, {Target::spirv}};
+  BuildStats stats;
+  auto a0 = build_variants(plan, o0, stats, sink);
+  auto a2 = build_variants(plan, perf, stats, sink);
+  ASSERT_FALSE(sink.has_errors());
+  TestScene scene;
+  double worst = 0;
+  for (size_t i = 0; i < plan.variants.size(); ++i) {
+    SCOPED_TRACE(plan.variants[i].name);
+    Frame f0 = render(context(), scene.draw_for(a0[i], owner[plan.variants[i].key]));
+    Frame f2 = render(context(), scene.draw_for(a2[i], owner[plan.variants[i].key]));
+    Tolerance tol = tolerance_for(plan.variants[i].features.precision);
+    size_t over = 0;
+    for (size_t p = 0; p < f0.color.pixels.size(); ++p)
+      for (int c = 0; c < 3; ++c) {
+        double e = std::abs(double(f0.color.pixels[p][c]) - double(f2.color.pixels[p][c]));
+        worst = std::max(worst, e);
+        over += e > tol.abs + tol.rel * std::abs(double(f2.color.pixels[p][c]));
+      }
+    EXPECT_EQ(over, 0u);
+  }
+  fmt::print("-O0 vs -O: {} variants, worst pixel difference {:.3g}\n", plan.variants.size(), worst);
+}
+
+// The real test meshes from @pmndrs/assets (Draco-compressed glTF, decoded
+// by the set-up into .cache/assets/decoded).
+TEST(Render, RealGltfMeshesVerify) {
+  const fs::path dir = glint::test::source_dir() / ".cache" / "assets" / "decoded";
+  Features f;
+  f.term = {true, true, true, false};
+  f.model = SpecularModel::blinn;
+  f.reflection = ReflectionMode::blurred;
+  f.correction = CorrectionKind::sphere;
+  f.lights = 2;
+  VariantArtifacts a = compile_features(f);
+  for (const char* name : {"bunny.glb", "suzi.glb"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(fs::exists(dir / name)) << "run tools/bootstrap.sh: it fetches and decodes the npm fixtures";
+    TestScene scene;
+    std::string error;
+    ASSERT_TRUE(load_glb(dir / name, scene.mesh, error)) << error;
+    EXPECT_GT(scene.mesh.indices.size(), 300u);
+    Draw d = scene.draw_for(a, nullptr);
+    d.material.reflectance = 0.3;
+    d.material.gloss = 0.7;
+    d.material.sphere_radius = 2.5;
+    Comparison c = compare(render(context(), d), d, f, tolerance_for(f.precision));
+    EXPECT_TRUE(c.passed()) << c.summary();
+    EXPECT_GT(c.pixels, 100u);
+    fmt::print("{}: {} triangles, {}\n", name, scene.mesh.indices.size() / 3, c.summary());
+  }
 }

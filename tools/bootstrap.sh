@@ -23,7 +23,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross spirv-headers
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libglm-dev libopenimageio-dev openimageio-tools
-  libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libxxhash-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libdraco-dev libxxhash-dev
   libgtest-dev libbenchmark-dev libegl-dev libgles-dev
 )
 missing=()

@@ -1,4 +1,6 @@
+#include <draco/compression/decode.h>
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
@@ -44,25 +46,113 @@ bool read_indices(const tinygltf::Model& m, int index, std::vector<uint32_t>& ou
   return true;
 }
 
+// glTF binary whose primitives carry KHR_draco_mesh_compression: decode each
+// primitive's Draco buffer (node transforms are not applied).
+bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes, const nlohmann::json& j,
+                    uint32_t json_len, Mesh& out, std::string& error) {
+  const size_t bin_header = 20 + size_t(json_len);
+  if (bytes.size() < bin_header + 8) {
+    error = fmt::format("{}: no binary chunk", path.string());
+    return false;
+  }
+  uint32_t bin_len = 0;
+  std::memcpy(&bin_len, bytes.data() + bin_header, 4);
+  const size_t bin_start = bin_header + 8;
+  if (bin_start + bin_len > bytes.size()) {
+    error = fmt::format("{}: truncated binary chunk", path.string());
+    return false;
+  }
+  out = Mesh{};
+  try {
+    for (const auto& mesh : j.at("meshes"))
+      for (const auto& prim : mesh.at("primitives")) {
+        if (!prim.contains("extensions") || !prim["extensions"].contains("KHR_draco_mesh_compression")) continue;
+        const auto& ext = prim["extensions"]["KHR_draco_mesh_compression"];
+        const auto& view = j.at("bufferViews").at(ext.at("bufferView").get<size_t>());
+        const size_t off = view.value("byteOffset", size_t(0)), len = view.at("byteLength").get<size_t>();
+        if (off + len > bin_len) {
+          error = fmt::format("{}: Draco buffer view out of range", path.string());
+          return false;
+        }
+        draco::DecoderBuffer buffer;
+        buffer.Init(bytes.data() + bin_start + off, len);
+        draco::Decoder decoder;
+        auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+        if (!decoded.ok()) {
+          error = fmt::format("{}: Draco decoding failed: {}", path.string(), decoded.status().error_msg_string());
+          return false;
+        }
+        const std::unique_ptr<draco::Mesh> dm = std::move(decoded).value();
+        const auto& attrs = ext.at("attributes");
+        auto attribute = [&](const char* name) -> const draco::PointAttribute* {
+          return attrs.contains(name) ? dm->GetAttributeByUniqueId(attrs[name].get<uint32_t>()) : nullptr;
+        };
+        const draco::PointAttribute* pos = attribute("POSITION");
+        const draco::PointAttribute* nrm = attribute("NORMAL");
+        const draco::PointAttribute* uv = attribute("TEXCOORD_0");
+        if (!pos) {
+          error = fmt::format("{}: Draco primitive without POSITION", path.string());
+          return false;
+        }
+        const uint32_t base = uint32_t(out.positions.size());
+        for (uint32_t i = 0; i < dm->num_points(); ++i) {
+          const draco::PointIndex pi(i);
+          float p[3] = {0, 0, 0}, n[3] = {0, 0, 0}, t[2] = {0, 0};
+          pos->ConvertValue<float, 3>(pos->mapped_index(pi), p);
+          if (nrm) nrm->ConvertValue<float, 3>(nrm->mapped_index(pi), n);
+          if (uv) uv->ConvertValue<float, 2>(uv->mapped_index(pi), t);
+          out.positions.push_back({p[0], p[1], p[2]});
+          out.normals.push_back({n[0], n[1], n[2]});
+          out.uvs.push_back({t[0], t[1]});
+        }
+        for (draco::FaceIndex f(0); f < dm->num_faces(); ++f) {
+          const auto& face = dm->face(f);
+          for (int k = 0; k < 3; ++k) out.indices.push_back(base + face[k].value());
+        }
+        if (!nrm)  // accumulate face normals
+          for (size_t t = 0; t + 2 < out.indices.size(); t += 3) {
+            glm::vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]],
+                      c = out.positions[out.indices[t + 2]];
+            glm::vec3 fn = glm::cross(b - a, c - a);
+            for (int k = 0; k < 3; ++k) out.normals[out.indices[t + size_t(k)]] += fn;
+          }
+      }
+  } catch (const nlohmann::json::exception& e) {
+    error = fmt::format("{}: malformed glTF JSON: {}", path.string(), e.what());
+    return false;
+  }
+  if (out.indices.empty()) {
+    error = fmt::format("{}: no triangle mesh found", path.string());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string warn;
-  // Name required extensions glint cannot decode before tinygltf reports a
-  // less helpful accessor error (all @pmndrs/assets models use Draco).
+  // Draco-compressed files (every @pmndrs/assets model) go through libdraco;
+  // tinygltf cannot read their accessors.
   if (auto bytes = read_file_bytes(path); bytes && bytes->size() >= 20 && bytes->compare(0, 4, "glTF") == 0) {
     uint32_t json_len = 0;
     std::memcpy(&json_len, bytes->data() + 12, 4);
-    auto j = nlohmann::json::parse(bytes->substr(20, json_len), nullptr, false);
-    if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array())
-      for (const auto& ext : j["extensionsRequired"])
-        if (ext.is_string() && ext != "KHR_materials_emissive_strength" && ext != "KHR_texture_transform") {
-          error = fmt::format("{}: requires the glTF extension {}, which glint cannot decode yet", path.string(),
+    auto j = nlohmann::json::parse(bytes->substr(20, std::min<size_t>(json_len, bytes->size() - 20)), nullptr, false);
+    if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array()) {
+      bool draco = false;
+      for (const auto& ext : j["extensionsRequired"]) {
+        if (ext == "KHR_draco_mesh_compression") {
+          draco = true;
+        } else if (ext.is_string() && ext != "KHR_materials_emissive_strength" && ext != "KHR_texture_transform") {
+          error = fmt::format("{}: requires the glTF extension {}, which glint cannot decode", path.string(),
                               ext.get<std::string>());
           return false;
         }
+      }
+      if (draco) return load_draco_glb(path, *bytes, j, json_len, out, error);
+    }
   }
   if (!loader.LoadBinaryFromFile(&model, &error, &warn, path.string())) {
     error = fmt::format("{}: not a readable glTF binary: {}", path.string(), error);

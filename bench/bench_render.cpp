@@ -1,0 +1,144 @@
+// Runtime figures (docs/performance.md): a 512x512 render with read-back,
+// verified variants per second over the sample library, a pruned variant
+// against the full one, and -O0 against -O. Ratios are printed against a
+// baseline measured in the same run.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "glint/compiler/loader.hpp"
+#include "glint/compiler/sema.hpp"
+#include "glint/compiler/variant_compiler.hpp"
+#include "glint/runtime/verify.hpp"
+#include "glint/runtime/verify_scene.hpp"
+
+namespace fs = std::filesystem;
+using namespace glint;
+using namespace glint::vk;
+
+namespace {
+
+Context& context() {
+  static std::unique_ptr<Context> ctx = [] {
+    std::string error;
+    auto c = Context::create({}, error);
+    if (!c) {
+      fmt::print(stderr, "{}\n", error);
+      std::abort();
+    }
+    return c;
+  }();
+  return *ctx;
+}
+
+VariantArtifacts compile(const Features& f, OptLevel opt) {
+  BuildStats stats;
+  std::string log;
+  auto a = compile_variant({f.key(), f.name(), f}, CompileOptions{opt, {Target::spirv}}, stats, log);
+  if (!a.ok) std::abort();
+  return a;
+}
+
+Features full_variant() {
+  Features f;
+  f.term = {true, true, true, true};
+  f.textured = {false, true, true, false};
+  f.reflection = ReflectionMode::blurred;
+  f.correction = CorrectionKind::box;
+  f.lights = 4;
+  return f;
+}
+
+Features pruned_variant() {  // no emissive, no reflection, no textures
+  Features f;
+  f.term = {true, true, true, false};
+  f.lights = 4;
+  return f;
+}
+
+void render_frame(benchmark::State& state, const Features& f, OptLevel opt, int size) {
+  VerificationScene scene;
+  scene.size = size;
+  VariantArtifacts a = compile(f, opt);
+  reference::MaterialValues m;
+  m.reflectance = 0.4;
+  m.gloss = 0.6;
+  m.box_min = {-1.5, 0.0, -2.0};
+  m.box_max = {1.5, 2.6, 2.0};
+  Draw d = scene.draw(bytes_to_words(a.blobs.at("spv.vert")), bytes_to_words(a.blobs.at("spv.frag")),
+                      nlohmann::json::parse(a.blobs.at("reflection.json")), m);
+  for (auto _ : state) {
+    Frame fr = render(context(), d);
+    benchmark::DoNotOptimize(fr.color.pixels.data());
+  }
+}
+
+void BM_Render512_Full(benchmark::State& s) { render_frame(s, full_variant(), OptLevel::performance, 512); }
+void BM_Render512_Pruned(benchmark::State& s) { render_frame(s, pruned_variant(), OptLevel::performance, 512); }
+void BM_Render512_Full_O0(benchmark::State& s) { render_frame(s, full_variant(), OptLevel::none, 512); }
+BENCHMARK(BM_Render512_Full)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_Render512_Pruned)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_Render512_Full_O0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// The whole verification of the sample library: render + reference + compare.
+void BM_VerifySampleLibrary(benchmark::State& state) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(fs::path(GLINT_SOURCE_DIR) / "materials"))
+    if (e.path().extension() == ".glint") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  DiagnosticSink sink;
+  LoadOptions load;
+  Library lib = analyze(load_sources(files, load, sink), sink);
+  Plan plan = plan_variants(lib.buildable(), {});
+  BuildStats stats;
+  auto arts = build_variants(plan, BuildOptions{}, stats, sink);
+  std::map<uint64_t, const Material*> owner;
+  for (const auto& mp : plan.materials)
+    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  VerificationScene scene;
+  for (auto _ : state) {
+    size_t ok = 0;
+    for (size_t i = 0; i < plan.variants.size(); ++i) {
+      const auto& v = plan.variants[i];
+      Draw d = scene.draw(bytes_to_words(arts[i].blobs.at("spv.vert")), bytes_to_words(arts[i].blobs.at("spv.frag")),
+                          nlohmann::json::parse(arts[i].blobs.at("reflection.json")), material_values(*owner[v.key]));
+      ok += compare(render(context(), d), d, v.features, tolerance_for(v.features.precision)).passed();
+    }
+    if (ok != plan.variants.size()) state.SkipWithError("a variant failed verification");
+  }
+  state.counters["variants_per_s"] =
+      benchmark::Counter(double(plan.variants.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_VerifySampleLibrary)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& r : runs)
+      if (!r.error_occurred) ms_[r.run_name.function_name] = r.GetAdjustedRealTime();
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    auto full = ms_.find("BM_Render512_Full");
+    if (full == ms_.end()) return;
+    fmt::print("\n512x512 render + read-back, relative to the full variant ({:.1f} ms):\n", full->second);
+    for (const char* n : {"BM_Render512_Pruned", "BM_Render512_Full_O0"})
+      if (auto it = ms_.find(n); it != ms_.end()) fmt::print("  {:<24} {:>8.1f} ms  {:>6.2f}x\n", n, it->second, it->second / full->second);
+  }
+
+ private:
+  std::map<std::string, double> ms_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+}
