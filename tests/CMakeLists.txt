@@ -37,6 +37,9 @@ target_link_libraries(test_reference PRIVATE glint_reference)
 glint_test(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE glint_runtime)
 glint_test(test_render_cli test_render_cli.cpp)
+target_link_libraries(test_render_cli PRIVATE glint_cubemap)
+glint_test(test_ktx2 test_ktx2.cpp)
+target_link_libraries(test_ktx2 PRIVATE glint_cubemap)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

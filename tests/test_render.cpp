@@ -9,6 +9,7 @@
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/runtime/verify.hpp"
+#include "glint/cubemap/ktx2.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify_scene.hpp"
 #include "support/test_support.hpp"
@@ -308,4 +309,25 @@ TEST(Render, RealGltfMeshesVerify) {
     EXPECT_GT(c.pixels, 100u);
     fmt::print("{}: {} triangles, {}\n", name, scene.mesh.indices.size() / 3, c.summary());
   }
+}
+
+// An environment that went through a KTX2 file (RGBA16F) verifies like the
+// in-memory one: the renderer and the reference sample the same chain.
+TEST(Render, Ktx2EnvironmentVerifies) {
+  Features f;
+  f.term = {true, true, false, false};
+  f.reflection = ReflectionMode::blurred;
+  f.lights = 1;
+  VariantArtifacts a = compile_features(f);
+  TestScene scene;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::decode_ktx2(cube::encode_ktx2(cube::make_test_pattern(32, 6), {cube::Ktx2Format::rgba16f, {}}),
+                                scene.environment, kv, error))
+      << error;
+  Draw d = scene.draw_for(a, nullptr);
+  d.material.reflectance = 0.6;
+  d.material.gloss = 0.35;
+  Comparison c = compare(render(context(), d), d, f, tolerance_for(f.precision));
+  EXPECT_TRUE(c.passed()) << c.summary();
 }

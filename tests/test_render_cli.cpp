@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/cubemap/ktx2.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint::test;
@@ -72,7 +73,8 @@ TEST(RenderCli, BadInputsAreClearErrors) {
       {"--material " + material("metals.glint", "chrome") + " --mesh cube -o " + o, "expected sphere, plane, box, torus or FILE.glb"},
       {"--material " + material("metals.glint", "chrome") + " --size 0x10 -o " + o, "expected WxH"},
       {"--material " + material("metals.glint", "chrome") + " --light 1,2,3 -o " + o, "expected x,y,z,r,g,b"},
-      {"--material " + material("metals.glint", "chrome") + " --env room.ktx2 -o " + o, "only the procedural 'pattern'"},
+      {"--material " + material("metals.glint", "chrome") + " --env room.ktx2 -o " + o, "cannot read room.ktx2"},
+      {"--material " + material("metals.glint", "chrome") + " --env room.hdr -o " + o, "expected pattern or FILE.ktx2"},
       {"--material " + material("metals.glint", "chrome") + " --mesh /nonexistent.glb -o " + o, "not a readable glTF binary"},
       {"--material " + material("metals.glint", "chrome") + " -o " + shell_quote((dir.path() / "x.tiff").string()), "unsupported image type"},
   };
@@ -97,4 +99,26 @@ TEST(RenderCli, VerifyPrintsMetricsAndHeatMaps) {
   size_t maps = 0;
   for (const auto& e : fs::directory_iterator(heat)) maps += e.path().extension() == ".png";
   EXPECT_EQ(maps, 32u);
+}
+
+TEST(RenderCli, Ktx2Environment) {
+  TempDir dir;
+  auto env = dir.path() / "env.ktx2";
+  std::string error;
+  ASSERT_TRUE(glint::cube::write_ktx2(env, glint::cube::make_test_pattern(16, 5), {glint::cube::Ktx2Format::rgba16f, {}}, error))
+      << error;
+  auto aov = dir.path() / "aov";
+  auto r = run_glint(fmt::format("render --material {} --env {} --size 32x32 -o {} --aov {}", material("metals.glint", "chrome_dark"),
+                                 shell_quote(env.string()), shell_quote((dir.path() / "o.exr").string()), shell_quote(aov.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto p = nlohmann::json::parse(read_text(aov / "params.json"));
+  EXPECT_EQ(p["reflection"]["levels"], 5);
+  EXPECT_EQ(p["reflection"]["environment"], env.string());
+  std::string bad = read_text(env);
+  bad[36] = 1;
+  dir.write("bad.ktx2", bad);
+  auto b = run_glint(fmt::format("render --material {} --env {} -o {}", material("metals.glint", "chrome"),
+                                 shell_quote((dir.path() / "bad.ktx2").string()), shell_quote((dir.path() / "b.exr").string())));
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_NE(b.output.find("not a cube map"), std::string::npos) << b.output;
 }

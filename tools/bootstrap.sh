@@ -67,6 +67,15 @@ if [[ -f "$assets_dir/package.json" && ! -f "$decoded/.complete-$assets_version"
   touch "$decoded/.complete-$assets_version"
 fi
 
+# ktx-parse: an independent KTX 2.0 reader the tests check glint's files with.
+node_dir="$root/.cache/node"
+if [[ ! -f "$node_dir/node_modules/ktx-parse/package.json" ]]; then
+  say "installing ktx-parse@2"
+  mkdir -p "$node_dir"
+  npm install --silent --no-audit --no-fund --prefix "$node_dir" ktx-parse@2 >/dev/null 2>&1 ||
+    say "warning: could not install ktx-parse (offline?); the KTX2 read-back test will say so"
+fi
+
 # --- build ---------------------------------------------------------------------
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null

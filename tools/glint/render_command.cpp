@@ -14,6 +14,7 @@
 #include "glint/compiler/planner.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
+#include "glint/cubemap/ktx2.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
@@ -118,9 +119,18 @@ int run_render(const RenderArgs& a) {
     if (fs::path(a.mesh).extension() != ".glb") return fail(fmt::format("--mesh '{}': expected sphere, plane, box, torus or FILE.glb", a.mesh));
     if (!vk::load_glb(a.mesh, mesh, error)) return fail(error);
   }
-  if (a.env != "pattern")
-    return fail(fmt::format("--env '{}': only the procedural 'pattern' is supported so far (KTX2 input arrives with the baker)", a.env));
-  cube::Chain env = cube::make_test_pattern(64, 7);
+  cube::Chain env;
+  std::string env_source = "pattern (glint::cube::make_test_pattern 64, 7 levels)";
+  if (a.env == "pattern") {
+    env = cube::make_test_pattern(64, 7);
+  } else if (fs::path(a.env).extension() == ".ktx2") {
+    std::map<std::string, std::string> kv;
+    std::string error;
+    if (!cube::read_ktx2(a.env, env, kv, error)) return fail(error);
+    env_source = a.env;
+  } else {
+    return fail(fmt::format("--env '{}': expected pattern or FILE.ktx2", a.env));
+  }
   // compile the variant
   BuildStats stats;
   std::string log;
@@ -193,7 +203,7 @@ int run_render(const RenderArgs& a) {
                        {"sphere_radius", d.material.sphere_radius},
                        {"box_min", vec(d.material.box_min)},
                        {"box_max", vec(d.material.box_max)},
-                       {"environment", "pattern (glint::cube::make_test_pattern 64, 7 levels)"}};
+                       {"environment", env_source}};
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const auto& l : d.lights) lights.push_back({{"position", vec(l.position)}, {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
     p["lights"] = lights;
@@ -212,7 +222,7 @@ Runner add_render_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("render", "Render one material on Vulkan into an EXR (plus PNG preview)");
   c->add_option("--material", a->material, "FILE.glint:NAME")->required();
   c->add_option("--mesh", a->mesh, "sphere, plane, box, torus or FILE.glb");
-  c->add_option("--env", a->env, "Environment: pattern (procedural test cube)");
+  c->add_option("--env", a->env, "Environment: pattern (procedural test cube) or FILE.ktx2 (cube, RGBA16F/32F, mips)");
   c->add_option("--eye", a->eye, "Camera position x,y,z");
   c->add_option("--target", a->target, "Camera target x,y,z (also the probe's capture point)");
   c->add_option("--fov", a->fov, "Vertical field of view in degrees");

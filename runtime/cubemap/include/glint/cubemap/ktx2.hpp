@@ -1,0 +1,34 @@
+// KTX 2.0 cube maps with full mip chains, written and read by hand (Debian
+// 12 has no libktx): RGBA16F or RGBA32F, no supercompression, a basic Data
+// Format Descriptor, key/value data, and level data smallest level first,
+// as the KTX 2.0 specification lays it out.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "glint/cubemap/cube.hpp"
+
+namespace glint::cube {
+
+enum class Ktx2Format { rgba16f, rgba32f };
+
+struct Ktx2Options {
+  Ktx2Format format = Ktx2Format::rgba32f;
+  std::map<std::string, std::string> key_values;  // written sorted, NUL-terminated values
+};
+
+// Encodes a chain. RGBA16F clamps values to ±65504 (fp16's finite range).
+std::string encode_ktx2(const Chain& chain, const Ktx2Options& options);
+bool write_ktx2(const std::filesystem::path& path, const Chain& chain, const Ktx2Options& options,
+                std::string& error);
+
+// Decodes a cube chain; rejects anything else (2D, arrays, other formats,
+// supercompression, truncation, NaN/Inf texels) with a message.
+bool decode_ktx2(const std::string& bytes, Chain& out, std::map<std::string, std::string>& key_values,
+                 std::string& error);
+bool read_ktx2(const std::filesystem::path& path, Chain& out, std::map<std::string, std::string>& key_values,
+               std::string& error);
+
+}  // namespace glint::cube

@@ -1,0 +1,229 @@
+#include "glint/cubemap/ktx2.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include <glm/gtc/packing.hpp>
+
+namespace glint::cube {
+namespace {
+
+constexpr unsigned char kIdentifier[12] = {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32, 0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
+constexpr uint32_t kVkR16G16B16A16Sfloat = 97;
+constexpr uint32_t kVkR32G32B32A32Sfloat = 109;
+constexpr size_t kHeaderEnd = 80;  // identifier, header and index
+constexpr int kMaxSize = 16384;
+
+void put32(std::string& s, uint32_t v) {
+  for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
+}
+void set32(std::string& s, size_t at, uint32_t v) {
+  for (int i = 0; i < 4; ++i) s[at + size_t(i)] = char((v >> (8 * i)) & 0xff);
+}
+void set64(std::string& s, size_t at, uint64_t v) {
+  for (int i = 0; i < 8; ++i) s[at + size_t(i)] = char((v >> (8 * i)) & 0xff);
+}
+uint32_t get32(const std::string& s, size_t at) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= uint32_t(static_cast<unsigned char>(s[at + size_t(i)])) << (8 * i);
+  return v;
+}
+uint64_t get64(const std::string& s, size_t at) { return uint64_t(get32(s, at)) | uint64_t(get32(s, at + 4)) << 32; }
+void pad_to(std::string& s, size_t align) {
+  while (s.size() % align) s.push_back('\0');
+}
+
+// Basic DFD block: RGBSDA, BT.709 primaries, linear transfer, one float
+// sample per channel (R, G, B, A = channel ids 0, 1, 2, 15).
+std::string data_format_descriptor(bool half) {
+  const uint32_t channel_bytes = half ? 2 : 4, samples = 4;
+  std::string block;
+  put32(block, 0);                                     // vendorId 0, descriptorType 0
+  put32(block, 2u | ((24u + 16u * samples) << 16));    // version 2, block size
+  put32(block, 1u | (1u << 8) | (1u << 16) | (0u << 24));  // RGBSDA, BT709, LINEAR, straight alpha
+  put32(block, 0);                                     // texel block 1x1x1x1
+  put32(block, channel_bytes * 4);                     // bytesPlane0
+  put32(block, 0);
+  const uint32_t ids[4] = {0, 1, 2, 15};
+  for (uint32_t c = 0; c < samples; ++c) {
+    const uint32_t qualifiers = 0x80 | 0x40;  // FLOAT | SIGNED
+    put32(block, (c * channel_bytes * 8) | ((channel_bytes * 8 - 1) << 16) | ((ids[c] | qualifiers) << 24));
+    put32(block, 0);           // sample position
+    put32(block, 0xBF800000);  // sampleLower: -1.0f
+    put32(block, 0x3F800000);  // sampleUpper:  1.0f
+  }
+  std::string dfd;
+  put32(dfd, uint32_t(4 + block.size()));
+  return dfd + block;
+}
+
+}  // namespace
+
+std::string encode_ktx2(const Chain& chain, const Ktx2Options& o) {
+  const bool half = o.format == Ktx2Format::rgba16f;
+  const uint32_t levels = uint32_t(chain.level_count());
+  const size_t texel = half ? 8 : 16;
+  std::string f(reinterpret_cast<const char*>(kIdentifier), 12);
+  put32(f, half ? kVkR16G16B16A16Sfloat : kVkR32G32B32A32Sfloat);
+  put32(f, half ? 2 : 4);  // typeSize
+  put32(f, uint32_t(chain.size()));
+  put32(f, uint32_t(chain.size()));
+  put32(f, 0);  // pixelDepth
+  put32(f, 0);  // layerCount: not an array
+  put32(f, 6);  // faceCount
+  put32(f, levels);
+  put32(f, 0);  // no supercompression
+  const size_t index_at = f.size();
+  f.append(32, '\0');                 // dfd/kvd/sgd offsets, filled below
+  const size_t levels_at = f.size();
+  f.append(size_t(levels) * 24, '\0');  // level index, filled below
+  const size_t dfd_at = f.size();
+  f += data_format_descriptor(half);
+  const size_t dfd_len = f.size() - dfd_at;
+  const size_t kvd_at = f.size();
+  for (const auto& [key, value] : o.key_values) {  // std::map: sorted by key
+    std::string kv = key + '\0' + value + '\0';
+    put32(f, uint32_t(kv.size()));
+    f += kv;
+    pad_to(f, 4);
+  }
+  const size_t kvd_len = f.size() - kvd_at;
+  set32(f, index_at + 0, uint32_t(dfd_at));
+  set32(f, index_at + 4, uint32_t(dfd_len));
+  set32(f, index_at + 8, kvd_len ? uint32_t(kvd_at) : 0);
+  set32(f, index_at + 12, uint32_t(kvd_len));
+  // Level data, smallest level first, each aligned to the texel size.
+  for (int l = int(levels) - 1; l >= 0; --l) {
+    pad_to(f, texel);
+    const size_t start = f.size();
+    const Level& lv = chain.levels[size_t(l)];
+    for (int face = 0; face < 6; ++face)
+      for (const glm::vec4& t : lv.faces[size_t(face)])
+        for (int c = 0; c < 4; ++c) {
+          if (half) {
+            const uint16_t h = glm::packHalf1x16(std::clamp(t[c], -65504.0f, 65504.0f));
+            f.push_back(char(h & 0xff));
+            f.push_back(char(h >> 8));
+          } else {
+            uint32_t bits;
+            std::memcpy(&bits, &t[c], 4);
+            put32(f, bits);
+          }
+        }
+    const size_t len = f.size() - start;
+    set64(f, levels_at + size_t(l) * 24 + 0, start);
+    set64(f, levels_at + size_t(l) * 24 + 8, len);
+    set64(f, levels_at + size_t(l) * 24 + 16, len);
+  }
+  return f;
+}
+
+bool write_ktx2(const std::filesystem::path& path, const Chain& chain, const Ktx2Options& o, std::string& error) {
+  const std::string bytes = encode_ktx2(chain, o);
+  const std::filesystem::path tmp = path.parent_path() / ("." + path.filename().string() + ".glint-tmp-" + std::to_string(getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    if (!out) {
+      error = "cannot write " + tmp.string();
+      std::filesystem::remove(tmp);
+      return false;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    error = "cannot write " + path.string() + ": " + ec.message();
+    std::filesystem::remove(tmp, ec);
+    return false;
+  }
+  return true;
+}
+
+bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::string>& kv, std::string& error) {
+  if (b.size() < kHeaderEnd || std::memcmp(b.data(), kIdentifier, 12) != 0)
+    return error = "not a KTX 2.0 file (bad identifier)", false;
+  const uint32_t vk_format = get32(b, 12), width = get32(b, 20), height = get32(b, 24), depth = get32(b, 28),
+                 layers = get32(b, 32), faces = get32(b, 36), levels = get32(b, 40), scheme = get32(b, 44);
+  if (vk_format != kVkR16G16B16A16Sfloat && vk_format != kVkR32G32B32A32Sfloat)
+    return error = "unsupported vkFormat " + std::to_string(vk_format) + ": expected RGBA16F (97) or RGBA32F (109)", false;
+  if (faces != 6 || depth != 0 || layers > 1 || width != height)
+    return error = "not a cube map: need 6 square faces, no depth, no array layers", false;
+  if (scheme != 0) return error = "supercompressed KTX2 is not supported", false;
+  if (width < 1 || width > uint32_t(kMaxSize)) return error = "face size " + std::to_string(width) + " outside 1..16384", false;
+  const uint32_t level_count = std::max(levels, 1u);
+  if (level_count > uint32_t(max_levels(int(width))))
+    return error = "levelCount " + std::to_string(levels) + " exceeds log2(size)+1", false;
+  if (b.size() < kHeaderEnd + size_t(level_count) * 24) return error = "truncated level index", false;
+  const size_t dfd_at = get32(b, 48), kvd_at = get32(b, 56), kvd_len = get32(b, 60);
+  if (dfd_at == 0 || dfd_at + 4 > b.size()) return error = "missing Data Format Descriptor", false;
+  if (kvd_len && kvd_at + kvd_len <= b.size()) {
+    size_t p = kvd_at;
+    while (p + 4 <= kvd_at + kvd_len) {
+      const uint32_t n = get32(b, p);
+      if (n == 0 || p + 4 + n > kvd_at + kvd_len) break;
+      std::string entry = b.substr(p + 4, n);
+      const size_t nul = entry.find('\0');
+      if (nul != std::string::npos) {
+        std::string value = entry.substr(nul + 1);
+        if (!value.empty() && value.back() == '\0') value.pop_back();
+        kv[entry.substr(0, nul)] = value;
+      }
+      p += 4 + n;
+      p = (p + 3) & ~size_t(3);
+    }
+  }
+  const bool half = vk_format == kVkR16G16B16A16Sfloat;
+  const size_t texel = half ? 8 : 16;
+  Chain c = make_chain(int(width), int(level_count));
+  for (uint32_t l = 0; l < level_count; ++l) {
+    const uint64_t off = get64(b, kHeaderEnd + size_t(l) * 24), len = get64(b, kHeaderEnd + size_t(l) * 24 + 8);
+    Level& lv = c.levels[l];
+    const uint64_t want = uint64_t(lv.size) * uint64_t(lv.size) * 6 * texel;
+    if (len != want || off + len > b.size())
+      return error = "level " + std::to_string(l) + " data is truncated or has the wrong size", false;
+    size_t p = size_t(off);
+    for (int face = 0; face < 6; ++face)
+      for (size_t t = 0; t < lv.faces[size_t(face)].size(); ++t)
+        for (int ch = 0; ch < 4; ++ch) {
+          float v;
+          if (half) {
+            v = glm::unpackHalf1x16(uint16_t(static_cast<unsigned char>(b[p]) | static_cast<unsigned char>(b[p + 1]) << 8));
+            p += 2;
+          } else {
+            uint32_t bits = get32(b, p);
+            std::memcpy(&v, &bits, 4);
+            p += 4;
+          }
+          if (!std::isfinite(v)) {
+            std::ostringstream m;
+            m << "non-finite texel at level " << l << ", face " << face << ", texel (" << t % size_t(lv.size) << ", "
+              << t / size_t(lv.size) << ")";
+            error = m.str();
+            return false;
+          }
+          lv.faces[size_t(face)][t][ch] = v;
+        }
+  }
+  out = std::move(c);
+  return true;
+}
+
+bool read_ktx2(const std::filesystem::path& path, Chain& out, std::map<std::string, std::string>& kv,
+               std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return error = "cannot read " + path.string(), false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (!decode_ktx2(ss.str(), out, kv, error)) {
+    error = path.string() + ": " + error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace glint::cube

@@ -1,0 +1,120 @@
+// KTX 2.0 cube chains: glint's writer and reader, and an independent reader
+// (ktx-parse, run by node) on glint's files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "glint/cubemap/ktx2.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint;
+using namespace glint::cube;
+using glint::test::TempDir;
+
+namespace {
+Chain sample_chain(int size, int levels) {
+  Chain c = make_test_pattern(size, levels);
+  c.levels[0].at(2, 0, 0) = glm::vec4(1e5f, -3.0f, 0.0f, 1.0f);  // HDR past fp16 and a negative
+  return c;
+}
+}  // namespace
+
+TEST(Ktx2, Rgba32fRoundTripIsExact) {
+  Chain c = sample_chain(16, 5);
+  Chain back;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(decode_ktx2(encode_ktx2(c, {Ktx2Format::rgba32f, {{"glint.gloss_scale", "10"}}}), back, kv, error)) << error;
+  ASSERT_EQ(back.level_count(), 5);
+  for (int l = 0; l < 5; ++l)
+    for (int f = 0; f < 6; ++f) EXPECT_EQ(back.levels[size_t(l)].faces[size_t(f)], c.levels[size_t(l)].faces[size_t(f)]);
+  EXPECT_EQ(kv.at("glint.gloss_scale"), "10");
+}
+
+TEST(Ktx2, Rgba16fRoundTripWithinHalfPrecisionAndClamps) {
+  Chain c = sample_chain(8, 4);
+  Chain back;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(decode_ktx2(encode_ktx2(c, {Ktx2Format::rgba16f, {}}), back, kv, error)) << error;
+  EXPECT_EQ(back.levels[0].at(2, 0, 0).x, 65504.0f) << "past fp16 range: clamped, never inf";
+  EXPECT_EQ(back.levels[0].at(2, 0, 0).y, -3.0f);
+  for (int f = 0; f < 6; ++f)
+    for (size_t t = 1; t < back.levels[1].faces[size_t(f)].size(); ++t)
+      for (int ch = 0; ch < 3; ++ch) {
+        float a = c.levels[1].faces[size_t(f)][t][ch], b = back.levels[1].faces[size_t(f)][t][ch];
+        EXPECT_NEAR(b, a, std::abs(a) * 1e-3 + 1e-7);
+      }
+}
+
+TEST(Ktx2, OneTexelFaces) {
+  Chain c = make_test_pattern(1, 1);
+  Chain back;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(decode_ktx2(encode_ktx2(c, {}), back, kv, error)) << error;
+  EXPECT_EQ(back.size(), 1);
+}
+
+TEST(Ktx2, MalformedFilesAreRejectedWithAMessage) {
+  const std::string good = encode_ktx2(sample_chain(8, 4), {});
+  struct Case {
+    std::string bytes, message;
+  };
+  std::string nan_file = good;
+  {  // poison the first texel of level 0 (its offset is in the level index)
+    uint64_t off = 0;
+    for (int i = 0; i < 8; ++i) off |= uint64_t(static_cast<unsigned char>(good[80 + size_t(i)])) << (8 * i);
+    const float nan = std::nanf("");
+    std::memcpy(&nan_file[size_t(off)], &nan, 4);
+  }
+  std::string two_d = good;
+  two_d[36] = 1;  // faceCount 1
+  std::string levels = good;
+  levels[40] = 9;  // more levels than log2(8)+1
+  const Case cases[] = {
+      {"", "bad identifier"},
+      {"KTX 11 nope", "bad identifier"},
+      {good.substr(0, good.size() - 7), "truncated or has the wrong size"},
+      {two_d, "not a cube map"},
+      {levels, "exceeds log2(size)+1"},
+      {nan_file, "non-finite texel at level 0, face 0, texel (0, 0)"},
+  };
+  for (const auto& c : cases) {
+    Chain out;
+    std::map<std::string, std::string> kv;
+    std::string error;
+    EXPECT_FALSE(decode_ktx2(c.bytes, out, kv, error));
+    EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  }
+}
+
+TEST(Ktx2, IndependentReaderAcceptsGlintFiles) {
+  const auto script = glint::test::source_dir() / "tests" / "ktx_read.mjs";
+  ASSERT_TRUE(std::filesystem::exists(glint::test::source_dir() / ".cache/node/node_modules/ktx-parse"))
+      << "run tools/bootstrap.sh: it installs ktx-parse";
+  TempDir dir;
+  for (Ktx2Format fmt : {Ktx2Format::rgba16f, Ktx2Format::rgba32f}) {
+    auto path = dir.path() / "env.ktx2";
+    std::string error;
+    ASSERT_TRUE(write_ktx2(path, sample_chain(16, 5), {fmt, {{"glint.gloss_bias", "1"}, {"KTXwriter", "glint"}}}, error))
+        << error;
+    auto r = glint::test::run("node " + glint::test::shell_quote(script.string()) + " " +
+                              glint::test::shell_quote(path.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["vkFormat"], fmt == Ktx2Format::rgba16f ? 97 : 109);
+    EXPECT_EQ(j["faceCount"], 6);
+    EXPECT_EQ(j["levelCount"], 5);
+    EXPECT_EQ(j["pixelWidth"], 16);
+    EXPECT_EQ(j["levelBytes"][0], 16 * 16 * 6 * (fmt == Ktx2Format::rgba16f ? 8 : 16));
+    EXPECT_EQ(j["colorModel"], 1);
+    EXPECT_EQ(j["transferFunction"], 1) << "linear";
+    EXPECT_EQ(j["samples"], 4);
+    EXPECT_EQ(j["keyValue"]["glint.gloss_bias"], "1");
+    EXPECT_EQ(j["keyValue"]["KTXwriter"], "glint");
+  }
+}
