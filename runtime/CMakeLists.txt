@@ -27,3 +27,11 @@ target_include_directories(glint_runtime PUBLIC vulkan/include)
 target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF draco::draco)
+
+# glint_gl: the EGL/GL route that draws the GLSL 330 and ES 300 outputs.
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl glesv2)
+add_library(glint_gl STATIC gl/src/gl_renderer.cpp)
+glint_target_defaults(glint_gl)
+target_compile_options(glint_gl PRIVATE -Wno-missing-field-initializers)
+target_include_directories(glint_gl PUBLIC gl/include)
+target_link_libraries(glint_gl PUBLIC glint_runtime PRIVATE PkgConfig::EGL)

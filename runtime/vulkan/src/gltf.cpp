@@ -95,6 +95,7 @@ bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes,
           return false;
         }
         const uint32_t base = uint32_t(out.positions.size());
+        const size_t first_index = out.indices.size();
         for (uint32_t i = 0; i < dm->num_points(); ++i) {
           const draco::PointIndex pi(i);
           float p[3] = {0, 0, 0}, n[3] = {0, 0, 0}, t[2] = {0, 0};
@@ -109,8 +110,8 @@ bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes,
           const auto& face = dm->face(f);
           for (int k = 0; k < 3; ++k) out.indices.push_back(base + face[k].value());
         }
-        if (!nrm)  // accumulate face normals
-          for (size_t t = 0; t + 2 < out.indices.size(); t += 3) {
+        if (!nrm)  // accumulate face normals of this primitive only
+          for (size_t t = first_index; t + 2 < out.indices.size(); t += 3) {
             glm::vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]],
                       c = out.positions[out.indices[t + 2]];
             glm::vec3 fn = glm::cross(b - a, c - a);

@@ -16,9 +16,10 @@ bool write_image(const std::filesystem::path& path, const ImageRGBA& image, std:
 // Linear → sRGB transfer function (IEC 61966-2-1), for previews.
 double linear_to_srgb(double v);
 
-// Loads a glTF 2.0 binary (.glb) through tinygltf: every triangle primitive
-// of every mesh, with positions, normals (computed flat when absent) and
-// UVs (zero when absent).
+// Loads a glTF 2.0 binary (.glb): every triangle primitive of every mesh,
+// through tinygltf, or through libdraco when the file requires
+// KHR_draco_mesh_compression; positions, normals (accumulated face normals
+// when absent) and UVs (zero when absent). Node transforms are not applied.
 bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error);
 
 }  // namespace glint::vk
