@@ -122,3 +122,17 @@ TEST(RenderCli, Ktx2Environment) {
   EXPECT_EQ(b.exit_code, 1);
   EXPECT_NE(b.output.find("not a cube map"), std::string::npos) << b.output;
 }
+
+TEST(RenderCli, NoDriverOrUnknownDeviceIsAClearError) {
+  TempDir dir;
+  auto o = shell_quote((dir.path() / "x.exr").string());
+  auto none = run("VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json " + shell_quote(glint_exe()) +
+                  " render --material " + material("lighting.glint", "lamp") + " -o " + o);
+  EXPECT_EQ(none.exit_code, 1) << none.output;
+  EXPECT_NE(none.output.find("install mesa-vulkan-drivers"), std::string::npos) << none.output;
+  auto dev = run_glint("render --material " + material("lighting.glint", "lamp") + " --device nosuchgpu -o " + o);
+  EXPECT_EQ(dev.exit_code, 1) << dev.output;
+  EXPECT_NE(dev.output.find("no Vulkan device matches 'nosuchgpu'; available: "), std::string::npos) << dev.output;
+  EXPECT_NE(dev.output.find("llvmpipe"), std::string::npos) << "lavapipe is always installed";
+  EXPECT_FALSE(fs::exists(dir.path() / "x.exr"));
+}
