@@ -96,8 +96,7 @@ void BM_VerifySampleLibrary(benchmark::State& state) {
   BuildStats stats;
   auto arts = build_variants(plan, BuildOptions{}, stats, sink);
   std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  for (const auto& [key, name] : first_material_per_variant(plan)) owner[key] = lib.find(name);
   VerificationScene scene;
   for (auto _ : state) {
     size_t ok = 0;

@@ -15,17 +15,10 @@
 using namespace glint;
 
 TEST(Gl, Glsl330AndEssl300MatchByPixels) {
-  DiagnosticSink sink;
-  LoadOptions load;
-  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
-  ASSERT_FALSE(sink.has_errors());
-  Plan plan = plan_variants(lib.buildable(), {});
-  BuildStats stats;
-  auto artifacts = build_variants(plan, BuildOptions{}, stats, sink);
-  ASSERT_FALSE(sink.has_errors());
-  std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  glint::test::SampleBuild samples = glint::test::build_samples();
+  const Plan& plan = samples.plan;
+  const auto& artifacts = samples.artifacts;
+  auto& owner = samples.owner;
   std::string error;
   auto vk_ctx = vk::Context::create({}, error);
   ASSERT_TRUE(vk_ctx) << error;

@@ -44,18 +44,10 @@ struct TestScene : VerificationScene {
 }  // namespace
 
 TEST(Render, EverySampleVariantMatchesTheReference) {
-  DiagnosticSink sink;
-  LoadOptions load;
-  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
-  ASSERT_FALSE(sink.has_errors());
-  Plan plan = plan_variants(lib.buildable(), {});
-  BuildStats stats;
-  auto artifacts = build_variants(plan, BuildOptions{}, stats, sink);
-  ASSERT_FALSE(sink.has_errors()) << glint::test::dump(sink);
-  // A material that uses each variant supplies its uniform values.
-  std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  glint::test::SampleBuild samples = glint::test::build_samples();
+  const Plan& plan = samples.plan;
+  const auto& artifacts = samples.artifacts;
+  auto& owner = samples.owner;  // a material that uses each variant supplies its values
 
   TestScene scene;
   std::map<std::string, double> worst;  // per precision
@@ -111,17 +103,10 @@ TEST(Render, PlantedBugIsCaught) {
 // same reference and tolerance as the SPIR-V. (GLSL ES 300 cannot become
 // SPIR-V through glslang; MSL has no compiler here.)
 TEST(Render, CrossApiRoundTripsMatchByPixels) {
-  DiagnosticSink sink;
-  LoadOptions load;
-  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
-  ASSERT_FALSE(sink.has_errors());
-  Plan plan = plan_variants(lib.buildable(), {});
-  BuildStats stats;
-  auto artifacts = build_variants(plan, BuildOptions{}, stats, sink);
-  ASSERT_FALSE(sink.has_errors());
-  std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
+  glint::test::SampleBuild samples = glint::test::build_samples();
+  const Plan& plan = samples.plan;
+  const auto& artifacts = samples.artifacts;
+  auto& owner = samples.owner;  // a material that uses each variant supplies its values
   TestScene scene;
   std::map<std::string, std::pair<size_t, double>> per_target;  // verified, worst max abs
   for (size_t i = 0; i < plan.variants.size(); ++i) {
@@ -246,23 +231,19 @@ TEST(Render, DegenerateNormalsAndGrazingLight) {
 
 // Unoptimised SPIR-V (-O0) draws the same pixels as the optimised modules.
 TEST(Render, UnoptimisedModulesMatchOptimised) {
-  DiagnosticSink sink;
-  LoadOptions load;
-  Library lib = analyze(load_sources(glint::test::sample_files(), load, sink), sink);
   SceneFilter filter;
   filter.light_counts = std::set<int>{2};
-  Plan plan = plan_variants(lib.buildable(), filter);
-  std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib.find(mp.material));
   BuildOptions o0;
   o0.compile = CompileOptions{OptLevel::none, {Target::spirv}};
   BuildOptions perf;
   perf.compile = CompileOptions{OptLevel::performance, {Target::spirv}};
-  BuildStats stats;
-  auto a0 = build_variants(plan, o0, stats, sink);
-  auto a2 = build_variants(plan, perf, stats, sink);
-  ASSERT_FALSE(sink.has_errors());
+  glint::test::SampleBuild s0 = glint::test::build_samples(filter, o0);
+  glint::test::SampleBuild s2 = glint::test::build_samples(filter, perf);
+  const Plan& plan = s2.plan;
+  const auto& a0 = s0.artifacts;
+  const auto& a2 = s2.artifacts;
+  auto& owner = s2.owner;
+  ASSERT_EQ(s0.plan.variants.size(), plan.variants.size());
   TestScene scene;
   double worst = 0;
   for (size_t i = 0; i < plan.variants.size(); ++i) {

@@ -87,8 +87,10 @@ cmake --build "$build" -j "$jobs" -- --no-print-directory >/dev/null 2>"$build/b
 
 case "$mode" in
   run)
-    # The main job: compile the whole sample library into a package.
+    # The main job: compile the whole sample library into a package, then
+    # render every variant on Vulkan and verify it against the CPU reference.
     "$build/tools/glint/glint" compile "$root"/materials/*.glint -o "$build/package" --list
+    "$build/tools/glint/glint" verify "$root"/materials/*.glint --heatmaps "$build/verify"
     ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j "$jobs"

@@ -19,6 +19,13 @@ const Variant* Plan::find(uint64_t key) const {
   return it != variants.end() && it->key == key ? &*it : nullptr;
 }
 
+std::map<uint64_t, std::string> first_material_per_variant(const Plan& plan) {
+  std::map<uint64_t, std::string> out;
+  for (const auto& mp : plan.materials)
+    for (uint64_t k : mp.variants) out.emplace(k, mp.material);
+  return out;
+}
+
 Features fold_material(const Material& m) {
   Features f;
   const Reflection& r = m.reflection;

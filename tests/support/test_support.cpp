@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 namespace fs = std::filesystem;
 
@@ -87,6 +88,19 @@ std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+SampleBuild build_samples(const SceneFilter& filter, const BuildOptions& options) {
+  SampleBuild b;
+  DiagnosticSink sink;
+  LoadOptions load;
+  b.library = analyze(load_sources(sample_files(), load, sink), sink);
+  b.plan = plan_variants(b.library.buildable(), filter);
+  BuildStats stats;
+  if (!sink.has_errors()) b.artifacts = build_variants(b.plan, options, stats, sink);
+  if (sink.has_errors()) ADD_FAILURE() << dump(sink);
+  for (const auto& [key, name] : first_material_per_variant(b.plan)) b.owner[key] = b.library.find(name);
+  return b;
 }
 
 std::vector<Features> feature_sweep() {

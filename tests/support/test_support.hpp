@@ -9,6 +9,9 @@
 #include "glint/compiler/diagnostics.hpp"
 #include "glint/compiler/features.hpp"
 #include "glint/compiler/sema.hpp"
+#include "glint/compiler/variant_compiler.hpp"
+
+#include <map>
 
 namespace glint::test {
 
@@ -45,6 +48,17 @@ std::filesystem::path source_dir();
 std::vector<std::string> sample_files();  // materials/*.glint, sorted
 std::string read_text(const std::filesystem::path& p);
 std::string shell_quote(const std::string& s);
+
+// The sample library analysed, planned (with `filter`) and compiled, plus
+// the material that supplies each variant's values.
+struct SampleBuild {
+  Library library;
+  Plan plan;
+  std::vector<VariantArtifacts> artifacts;  // per plan.variants
+  std::map<uint64_t, const Material*> owner;
+};
+// Fails the calling test (ADD_FAILURE) on any diagnostic.
+SampleBuild build_samples(const SceneFilter& filter = {}, const BuildOptions& options = {});
 
 // A structured sweep over the feature space: every term subset, textured or
 // not, four reflection set-ups, with the specular model, light count and

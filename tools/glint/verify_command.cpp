@@ -65,8 +65,7 @@ int run_verify(const VerifyArgs& a) {
   Plan plan = plan_variants(lib->buildable(), filter);
   if (plan.variants.empty()) return fmt::print(stderr, "glint: error: no variant selected\n"), kExitUserError;
   std::map<uint64_t, const Material*> owner;
-  for (const auto& mp : plan.materials)
-    for (uint64_t k : mp.variants) owner.emplace(k, lib->find(mp.material));
+  for (const auto& [key, name] : first_material_per_variant(plan)) owner[key] = lib->find(name);
 
   DiagnosticSink sink;
   BuildStats stats;

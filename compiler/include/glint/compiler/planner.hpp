@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -57,6 +58,10 @@ struct Plan {
 // The static features a material implies after constant folding. Light
 // count and precision are left at 0 / full: they are the scene's axes.
 Features fold_material(const Material& m);
+
+// For each selected variant, the first material (by name) that uses it: the
+// material whose values a verification or preview of the variant uses.
+std::map<uint64_t, std::string> first_material_per_variant(const Plan& plan);
 
 Plan plan_variants(const std::vector<const Material*>& materials, const SceneFilter& filter,
                    const PlanOptions& options = {});
