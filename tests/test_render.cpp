@@ -221,6 +221,12 @@ TEST(Render, DegenerateNormalsAndGrazingLight) {
   d.lights = {{{5.0, 1.0 + 5.0 * 1e-7, 0.0}, {1, 1, 1}, {1, 1, 1}}};  // grazing: N.L ~ 1e-7
   Comparison grazing = compare(render(context(), d), d, f, tolerance_for(f.precision));
   EXPECT_TRUE(grazing.passed()) << "grazing: " << grazing.summary();
+  // The eye in the plane of the surface: grazing view everywhere, and the
+  // eye on the surface itself at the plane's centre (V = 0 there).
+  d.shading_eye = glm::dvec3(0.0, 1.0, 0.0);
+  Comparison eye_on_surface = compare(render(context(), d), d, f, tolerance_for(f.precision));
+  EXPECT_TRUE(eye_on_surface.passed()) << "eye on the surface: " << eye_on_surface.summary();
+  d.shading_eye.reset();
   for (auto& n : plane.normals) n = glm::vec3(0.0f);
   Frame fr = render(context(), d);
   EXPECT_TRUE(all_finite(fr.color));

@@ -111,7 +111,7 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
   glm::mat4 view = glm::lookAtRH(glm::vec3(d.camera.eye), glm::vec3(d.camera.target), glm::vec3(d.camera.up));
   frame.view_proj = glm::perspectiveRH_NO(float(glm::radians(d.camera.fov_degrees)), float(d.width) / float(d.height),
                                           0.05f, 100.0f) * view;
-  frame.eye = d.camera.eye;
+  frame.eye = d.eye();
   frame.lights = d.lights;
   frame.environment_levels = d.environment ? d.environment->level_count() : 1;
   GLuint binding = 0;

@@ -349,7 +349,7 @@ Pipeline make_pipeline(Scope& s, const Draw& d, const SpirvWords& vs, const Spir
   FrameValues frame;
   frame.model = d.model;
   frame.view_proj = d.camera.view_proj(d.width, d.height);
-  frame.eye = d.camera.eye;
+  frame.eye = d.eye();
   frame.lights = d.lights;
   frame.environment_levels = d.environment ? d.environment->level_count() : 1;
   std::vector<VkDescriptorBufferInfo> buffer_infos(ubo_count);

@@ -36,7 +36,7 @@ glm::dvec3 sample_texture(const ImageRGBA& img, const glm::dvec2& uv) {
 Comparison compare(const Frame& frame, const Draw& draw, const Features& features, Tolerance tol, ImageRGBA* heat) {
   Comparison c;
   reference::Scene scene;
-  scene.eye = draw.camera.eye;
+  scene.eye = draw.eye();
   scene.lights = draw.lights;
   scene.environment = draw.environment;
   reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ struct Draw {
   const Mesh* mesh = nullptr;
   glm::mat4 model{1.0f};
   Camera camera;
+  // The eye E the shading uses; unset: the camera's. Set apart from the
+  // camera only to test degenerate views (an eye on the surface).
+  std::optional<glm::dvec3> shading_eye;
+  glm::dvec3 eye() const { return shading_eye.value_or(camera.eye); }
   int width = 64, height = 64;
   std::vector<reference::PointLight> lights;
   // The compiled variant: its two SPIR-V modules and its reflection JSON.
