@@ -94,11 +94,12 @@ TEST(RenderCli, VerifyPrintsMetricsAndHeatMaps) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("max abs"), std::string::npos);
   EXPECT_NE(r.output.find("PSNR"), std::string::npos);
-  EXPECT_NE(r.output.find("32 of 32 checks passed"), std::string::npos) << r.output;  // 8 variants x 4 targets
+  EXPECT_NE(r.output.find("48 of 48 checks passed"), std::string::npos) << r.output;  // 8 variants x 6 targets
+  EXPECT_NE(r.output.find("gl-essl300"), std::string::npos);
   EXPECT_NE(r.output.find("hlsl60"), std::string::npos);
   size_t maps = 0;
   for (const auto& e : fs::directory_iterator(heat)) maps += e.path().extension() == ".png";
-  EXPECT_EQ(maps, 32u);
+  EXPECT_EQ(maps, 48u);
 }
 
 TEST(RenderCli, Ktx2Environment) {

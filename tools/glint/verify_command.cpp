@@ -13,6 +13,7 @@
 #include "glint/compiler/planner.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
+#include "glint/gl/gl_renderer.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
@@ -52,8 +53,9 @@ int run_verify(const VerifyArgs& a) {
     if (t == "spv") targets.push_back("spv");
     else if (t == "hlsl") targets.insert(targets.end(), {"hlsl50", "hlsl60"});
     else if (t == "glsl") targets.push_back("glsl330");
-    else if (t == "all") targets.insert(targets.end(), {"spv", "hlsl50", "hlsl60", "glsl330"});
-    else return fmt::print(stderr, "glint: error: unknown --target '{}': expected spv, hlsl, glsl or all\n", t), kExitUsage;
+    else if (t == "gl") targets.insert(targets.end(), {"gl-essl300", "gl-glsl330"});
+    else if (t == "all") targets.insert(targets.end(), {"spv", "hlsl50", "hlsl60", "glsl330", "gl-essl300", "gl-glsl330"});
+    else return fmt::print(stderr, "glint: error: unknown --target '{}': expected spv, hlsl, glsl, gl or all\n", t), kExitUsage;
   }
   auto lib = load_library(a.inputs);
   if (!lib) return kExitUserError;
@@ -79,6 +81,7 @@ int run_verify(const VerifyArgs& a) {
   if (!ctx) return kExitUserError;
   fs::create_directories(a.heatmaps);
   vk::VerificationScene scene;
+  std::unique_ptr<gl::Context> gl_es, gl_core;  // opened on first use
   size_t failed = 0, checked = 0;
   fmt::print("{:<16} {:<44} {:<8} {:>9} {:>9} {:>9} {:>7} {:>10}  result\n", "key", "variant", "target", "max abs",
              "max rel", "RMSE", "PSNR", "over/px");
@@ -88,7 +91,10 @@ int run_verify(const VerifyArgs& a) {
       SpirvWords vs, fs;
       std::string log;
       ++checked;
-      if (!modules_for(target, artifacts[i].blobs, vs, fs, log)) {
+      // GL targets draw the GL source on a GL driver; the AOVs come from the
+      // SPIR-V draw of the same variant.
+      const bool on_gl = target.rfind("gl-", 0) == 0;
+      if (!modules_for(on_gl ? "spv" : target, artifacts[i].blobs, vs, fs, log)) {
         fmt::print("{:<16} {:<44} {:<8} round trip failed: {}\n", key_hex(v.key), v.name, target, log);
         ++failed;
         continue;
@@ -97,7 +103,19 @@ int run_verify(const VerifyArgs& a) {
       vk::Comparison c;
       vk::ImageRGBA heat;
       try {
-        c = vk::compare(vk::render(*ctx, d), d, v.features, vk::tolerance_for(v.features.precision), &heat);
+        vk::Frame frame = vk::render(*ctx, d);
+        if (on_gl) {
+          const bool es = target == "gl-essl300";
+          auto& gl_ctx = es ? gl_es : gl_core;
+          if (!gl_ctx) {
+            std::string error;
+            gl_ctx = gl::Context::create(es, error);
+            if (!gl_ctx) throw std::runtime_error(error);
+          }
+          const std::string id = es ? "essl300" : "glsl330";
+          frame.color = gl::render(*gl_ctx, d, artifacts[i].blobs.at(id + ".vert"), artifacts[i].blobs.at(id + ".frag"));
+        }
+        c = vk::compare(frame, d, v.features, vk::tolerance_for(v.features.precision), &heat);
       } catch (const std::exception& e) {
         fmt::print("{:<16} {:<44} {:<8} render failed: {}\n", key_hex(v.key), v.name, target, e.what());
         ++failed;
@@ -129,7 +147,9 @@ Runner add_verify_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("verify", "Render every variant on Vulkan and compare with the CPU reference");
   c->add_option("inputs", a->inputs, "Material files (.glint)")->required();
   c->add_option("--variant", a->variants, "Only these variant keys (hex)")->delimiter(',');
-  c->add_option("--target", a->targets, "spv, hlsl, glsl or all (default spv)")->delimiter(',');
+  c->add_option("--target", a->targets,
+                "spv; hlsl (5.0 + 6.0 via glslang); glsl (330 via glslang); gl (ES 300 + 330 on a GL driver); all")
+      ->delimiter(',');
   c->add_option("--heatmaps", a->heatmaps, "Directory for diff heat maps (default ./glint-verify)");
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   return [a] { return run_verify(*a); };
