@@ -136,7 +136,9 @@ TEST(Cube, SeamlessAcrossFaceEdges) {
       glm::dvec4 a = sample_bilinear(c.levels[0], inside), b = sample_bilinear(c.levels[0], outside);
       worst = std::max(worst, glm::length(a - b));
     }
-  EXPECT_LT(worst, 2.0 / n) << "a seam would jump by a whole texel's worth";
+  // Clamp-to-edge (no seamless filtering) jumps by ~0.5/n here; seamless
+  // lookups agree to rounding.
+  EXPECT_LT(worst, 0.05 / n) << "a seam between faces";
 }
 
 TEST(Cube, TestPatternDistinguishesFacesAndLevels) {

@@ -191,12 +191,10 @@ TEST(Render, ExtremeCasesAgreeAndStayFinite) {
       c.tweak(d);
       Frame fr = render(context(), d);
       EXPECT_TRUE(all_finite(fr.color));
-      // Past fp16 range relaxed variants clamp (documented); compare fp32 only then.
-      bool huge = d.material.intensity[0] > 1e5;
-      if (prec == Precision::relaxed && huge) {
+      // Relaxed variants clamp to fp16's range (documented); the reference
+      // models the same clamps, so they are compared like the rest.
+      if (prec == Precision::relaxed)
         for (const auto& p : fr.color.pixels) EXPECT_LE(p.x, 65504.0f);
-        continue;
-      }
       Comparison cmp = compare(fr, d, f, tolerance_for(prec));
       EXPECT_TRUE(cmp.passed()) << cmp.summary();
     }
@@ -218,12 +216,18 @@ TEST(Render, DegenerateNormalsAndGrazingLight) {
   d.model = glm::mat4(1.0f);
   d.model[3] = glm::vec4(0.0f, 1.0f, 0.0f, 1.0f);
   d.material.reflectance = 0.4;
-  d.lights = {{{5.0, 1.0 + 5.0 * 1e-7, 0.0}, {1, 1, 1}, {1, 1, 1}}};  // grazing: N.L ~ 1e-7
+  // Grazing: N.L ~ 1e-7, scaled by an intensity of 1e6 so a wrong clamp or
+  // a lost term shows far above the tolerance.
+  d.lights = {{{5.0, 1.0 + 5.0 * 1e-7, 0.0}, {1e6, 1e6, 1e6}, {1, 1, 1}}};
   Comparison grazing = compare(render(context(), d), d, f, tolerance_for(f.precision));
   EXPECT_TRUE(grazing.passed()) << "grazing: " << grazing.summary();
-  // The eye in the plane of the surface: grazing view everywhere, and the
-  // eye on the surface itself at the plane's centre (V = 0 there).
-  d.shading_eye = glm::dvec3(0.0, 1.0, 0.0);
+  // The eye on the surface: exactly at the position one pixel rasterised
+  // (V = 0 there, grazing everywhere else).
+  Frame probe = render(context(), d);
+  auto covered = std::find_if(probe.position.pixels.begin(), probe.position.pixels.end(),
+                              [](const glm::vec4& p) { return p.w == 1.0f; });
+  ASSERT_NE(covered, probe.position.pixels.end());
+  d.shading_eye = glm::dvec3(glm::vec3(*covered));
   Comparison eye_on_surface = compare(render(context(), d), d, f, tolerance_for(f.precision));
   EXPECT_TRUE(eye_on_surface.passed()) << "eye on the surface: " << eye_on_surface.summary();
   d.shading_eye.reset();
@@ -318,3 +322,27 @@ TEST(Render, Ktx2EnvironmentVerifies) {
   Comparison c = compare(render(context(), d), d, f, tolerance_for(f.precision));
   EXPECT_TRUE(c.passed()) << c.summary();
 }
+
+// A variant without an eye (diffuse only) and a zero normal: N falls back to
+// +Y on both sides.
+TEST(Render, ZeroNormalWithoutEye) {
+  Features f;
+  f.term = {true, true, false, false};
+  f.lights = 2;
+  VariantArtifacts a = compile_features(f);
+  TestScene scene;
+  for (auto& n : scene.mesh.normals) n = glm::vec3(0.0f);
+  Draw d = scene.draw_for(a, nullptr);
+  Comparison c = compare(render(context(), d), d, f, tolerance_for(f.precision));
+  EXPECT_TRUE(c.passed()) << c.summary();
+}
+
+// Any validation message from any test fails the suite.
+class ValidationClean : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    EXPECT_TRUE(context().validation_messages().empty())
+        << fmt::format("{}", fmt::join(context().validation_messages(), "\n"));
+  }
+};
+const auto* const kValidationClean = ::testing::AddGlobalTestEnvironment(new ValidationClean);

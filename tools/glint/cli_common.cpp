@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -27,7 +28,8 @@ bool parse_numbers(const std::string& s, std::vector<double>& out) {
   while (std::getline(ss, part, ',')) {
     char* end = nullptr;
     double v = std::strtod(part.c_str(), &end);
-    if (part.empty() || *end != '\0' || !std::isfinite(v)) return false;
+    // Values go into fp32 uniforms: beyond ±1e30 they would overflow there.
+    if (part.empty() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e30) return false;
     out.push_back(v);
   }
   return true;

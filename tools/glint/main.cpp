@@ -19,8 +19,14 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : glint::cli::kExitUsage;
   }
-  if (app.got_subcommand("compile")) return compile();
-  if (app.got_subcommand("render")) return render();
-  if (app.got_subcommand("verify")) return verify();
+  // A library exception reaching here is a glint bug; say so, never abort.
+  try {
+    if (app.got_subcommand("compile")) return compile();
+    if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("verify")) return verify();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "glint: internal error: {}\n", e.what());
+    return glint::cli::kExitInternal;
+  }
   return glint::cli::kExitUsage;
 }

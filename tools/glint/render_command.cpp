@@ -1,6 +1,8 @@
 // `glint render`: one material on one mesh, rendered on Vulkan, written as
 // EXR (linear) plus a PNG preview, optionally with the AOVs and every value
 // the shading used (params.json, docs/cli.md), so anyone can recompute it.
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -93,13 +95,26 @@ int run_render(const RenderArgs& a) {
   // scene values
   vk::Draw d;
   int w = 0, h = 0;
-  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 8192 || h > 8192)
-    return fail(fmt::format("--size '{}': expected WxH with 1 <= W, H <= 8192", a.size));
+  {
+    const auto x = a.size.find('x');
+    const char* s = a.size.c_str();
+    auto r1 = x == std::string::npos ? std::from_chars_result{s, std::errc::invalid_argument} : std::from_chars(s, s + x, w);
+    auto r2 = x == std::string::npos ? r1 : std::from_chars(s + x + 1, s + a.size.size(), h);
+    if (x == std::string::npos || r1.ec != std::errc{} || r1.ptr != s + x || r2.ec != std::errc{} ||
+        r2.ptr != s + a.size.size() || w < 1 || h < 1 || w > 8192 || h > 8192)
+      return fail(fmt::format("--size '{}': expected WxH with 1 <= W, H <= 8192", a.size));
+  }
+  if (const auto ext = fs::path(a.output).extension(); ext != ".exr" && ext != ".png")
+    return fail(fmt::format("{}: unsupported image type '{}': use .exr or .png", a.output, ext.string()));
   d.width = w;
   d.height = h;
   if (!parse_vec3(a.eye, d.camera.eye) || !parse_vec3(a.target, d.camera.target))
     return fail("--eye and --target expect x,y,z");
   if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be between 0 and 180 degrees");
+  if (glm::length(d.camera.target - d.camera.eye) < 1e-9) return fail("--eye and --target must differ");
+  // Looking straight up or down: +Y cannot be the up vector.
+  const glm::dvec3 dir = glm::normalize(d.camera.target - d.camera.eye);
+  if (std::abs(dir.y) > 0.999999) d.camera.up = {0.0, 0.0, -1.0};
   for (const auto& ls : a.lights) {
     reference::PointLight l;
     if (!parse_light(ls, l)) return fail(fmt::format("--light '{}': expected x,y,z,r,g,b", ls));
@@ -144,6 +159,7 @@ int run_render(const RenderArgs& a) {
   d.material = vk::material_values(m);
   d.material.probe_center = d.camera.target;
   d.environment = &env;
+  d.aovs = !a.aov.empty();
   vk::VerificationScene textures;
   for (size_t t = 0; t < 4; ++t) d.textures[t] = &textures.textures[t];
   // render
@@ -157,6 +173,9 @@ int run_render(const RenderArgs& a) {
   }
   for (const auto& msg : ctx->validation_messages()) fmt::print(stderr, "glint: {}\n", msg);
   if (!ctx->validation_messages().empty()) return kExitInternal;
+  for (const auto& p : frame.color.pixels)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return fail("the render has non-finite pixels: an input exceeds fp32 range (intensities, light colours)");
   // write
   std::string error;
   if (std::error_code ec; fs::path(a.output).has_parent_path()) fs::create_directories(fs::path(a.output).parent_path(), ec);
@@ -166,7 +185,7 @@ int run_render(const RenderArgs& a) {
     if (!vk::write_image(preview, frame.color, error)) return fail(error);
   }
   if (!a.aov.empty()) {
-    fs::create_directories(a.aov);
+    if (std::error_code ec; !fs::create_directories(a.aov, ec) && ec) return fail(fmt::format("--aov {}: {}", a.aov, ec.message()));
     vk::ImageRGBA normal = frame.normal, mask = frame.position;
     for (size_t i = 0; i < normal.pixels.size(); ++i) {
       glm::vec3 n(normal.pixels[i]);

@@ -79,7 +79,8 @@ int run_verify(const VerifyArgs& a) {
 
   auto ctx = open_vulkan(a.device, true);
   if (!ctx) return kExitUserError;
-  fs::create_directories(a.heatmaps);
+  if (std::error_code ec; !fs::create_directories(a.heatmaps, ec) && ec)
+    return fmt::print(stderr, "glint: error: --heatmaps {}: {}\n", a.heatmaps, ec.message()), kExitUserError;
   vk::VerificationScene scene;
   std::unique_ptr<gl::Context> gl_es, gl_core;  // opened on first use
   size_t failed = 0, checked = 0;

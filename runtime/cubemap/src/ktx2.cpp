@@ -179,6 +179,14 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
   }
   const bool half = vk_format == kVkR16G16B16A16Sfloat;
   const size_t texel = half ? 8 : 16;
+  // Every level's size and range first, so a lying header cannot make us
+  // allocate more than the file holds (and offsets cannot wrap).
+  for (uint32_t l = 0; l < level_count; ++l) {
+    const uint64_t off = get64(b, kHeaderEnd + size_t(l) * 24), len = get64(b, kHeaderEnd + size_t(l) * 24 + 8);
+    const uint64_t s = uint64_t(level_size(int(width), int(l)));
+    if (len != s * s * 6 * texel || off > b.size() || len > b.size() - off)
+      return error = "level " + std::to_string(l) + " data is truncated or has the wrong size", false;
+  }
   Chain c = make_chain(int(width), int(level_count));
   for (uint32_t l = 0; l < level_count; ++l) {
     const uint64_t off = get64(b, kHeaderEnd + size_t(l) * 24), len = get64(b, kHeaderEnd + size_t(l) * 24 + 8);

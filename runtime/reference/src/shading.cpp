@@ -61,7 +61,12 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   const glm::dvec3 up(0.0, 1.0, 0.0);
   const glm::dvec3 n_or_up = unit_or(px.normal, up);
   const glm::dvec3 V = unit_or(scene.eye - P, n_or_up);
-  const glm::dvec3 N = unit_or(px.normal, V);
+  // Variants without an eye fall back to +Y directly (they have no V).
+  const glm::dvec3 N = f.needs_eye() ? unit_or(px.normal, V) : n_or_up;
+  // Relaxed variants keep every colour in fp16's finite range at the same
+  // points the generated shader does (docs/shading.md).
+  const bool relaxed = f.precision == Precision::relaxed;
+  auto limit = [&](const glm::dvec3& c) { return relaxed ? glm::clamp(c, glm::dvec3(0.0), glm::dvec3(65504.0)) : c; };
 
   auto term_color = [&](Term t) {
     glm::dvec3 c = m.color[size_t(t)];
@@ -71,13 +76,14 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
 
   const bool local = f.has(Term::ambient) || f.has(Term::diffuse) || f.has(Term::specular) || f.has(Term::emissive);
   glm::dvec3 sum(0.0);
-  if (f.has(Term::ambient)) sum += term_color(Term::ambient) * m.intensity[0];  // §1: C_a I_a
+  if (f.has(Term::ambient)) sum = limit(sum + limit(term_color(Term::ambient) * m.intensity[0]));  // §1: C_a I_a
+  const glm::dvec3 c_diffuse = limit(term_color(Term::diffuse) * m.intensity[1]);
+  const glm::dvec3 c_specular = limit(term_color(Term::specular) * m.intensity[2]);
   for (int i = 0; i < f.lights && i < int(scene.lights.size()); ++i) {
     const PointLight& light = scene.lights[size_t(i)];
     const glm::dvec3 L = unit_or(light.position - P, N);
-    const double n_dot_l = glm::dot(N, L);
     if (f.has(Term::diffuse))  // §1: C_d I_d max(N.L, 0)
-      sum += term_color(Term::diffuse) * m.intensity[1] * light.diffuse * std::max(n_dot_l, 0.0);
+      sum = limit(sum + limit(c_diffuse * light.diffuse * std::max(glm::dot(N, L), 0.0)));
     if (f.has(Term::specular)) {  // §1: C_s I_s max(R.L, 0)^n, no N.L gate
       double lobe;
       if (f.model == SpecularModel::phong) {
@@ -87,13 +93,13 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
         const glm::dvec3 H = unit_or(L + V, L);
         lobe = lobe_power(std::max(glm::dot(N, H), 0.0), m.power);
       }
-      sum += term_color(Term::specular) * m.intensity[2] * light.specular * lobe;
+      sum = limit(sum + limit(c_specular * light.specular * lobe));
     }
   }
   glm::dvec3 c_local = sum;
-  if (f.has(Term::emissive)) c_local = glm::max(term_color(Term::emissive), sum);  // §1: component-wise max
+  if (f.has(Term::emissive)) c_local = glm::max(limit(term_color(Term::emissive)), sum);  // §1: component-wise max
 
-  if (f.reflection == ReflectionMode::off || !scene.environment) return c_local;
+  if (f.reflection == ReflectionMode::off || !scene.environment) return limit(c_local);
 
   // §2: mirror direction of the incident ray, in world space.
   const glm::dvec3 I = -V;
@@ -105,10 +111,10 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   const int levels = scene.environment->level_count();
   const double gloss = std::clamp(m.gloss, 0.0, 1.0);
   const double lod = f.reflection == ReflectionMode::blurred ? (1.0 - gloss) * std::max(levels - 1, 0) : 0.0;
-  const glm::dvec3 env = glm::dvec3(cube::sample_trilinear(*scene.environment, lod, R));
+  const glm::dvec3 env = limit(glm::dvec3(cube::sample_trilinear(*scene.environment, lod, R)));
   // §5: mix by reflectance; without local terms the local colour is 0.
   const double k = std::clamp(m.reflectance, 0.0, 1.0);
-  return local ? c_local * (1.0 - k) + env * k : env * k;
+  return limit(local ? c_local * (1.0 - k) + env * k : env * k);
 }
 
 }  // namespace glint::reference

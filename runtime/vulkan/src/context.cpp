@@ -120,7 +120,7 @@ std::unique_ptr<Context> Context::create(const ContextOptions& options, std::str
   size_t pick = devices.size();
   if (options.device.empty()) {
     pick = 0;
-  } else if (options.device.find_first_not_of("0123456789") == std::string::npos) {
+  } else if (options.device.size() < 6 && options.device.find_first_not_of("0123456789") == std::string::npos) {
     pick = std::stoul(options.device);
   } else {
     for (size_t i = 0; i < names.size() && pick == devices.size(); ++i)

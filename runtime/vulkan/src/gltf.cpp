@@ -14,21 +14,31 @@ namespace {
 bool read_floats(const tinygltf::Model& m, int index, int n, std::vector<float>& out) {
   if (index < 0 || size_t(index) >= m.accessors.size()) return false;
   const auto& acc = m.accessors[size_t(index)];
-  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.bufferView < 0) return false;
+  const int want_type = n == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+  if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || acc.type != want_type || acc.bufferView < 0 ||
+      size_t(acc.bufferView) >= m.bufferViews.size())
+    return false;
   const auto& view = m.bufferViews[size_t(acc.bufferView)];
+  if (view.buffer < 0 || size_t(view.buffer) >= m.buffers.size()) return false;
   const auto& buf = m.buffers[size_t(view.buffer)];
   const size_t stride = view.byteStride ? view.byteStride : size_t(n) * 4;
   const size_t start = view.byteOffset + acc.byteOffset;
-  if (start + (acc.count ? (acc.count - 1) * stride + size_t(n) * 4 : 0) > buf.data.size()) return false;
+  // Overflow-safe: the last element must end inside the buffer.
+  if (start > buf.data.size() || stride < size_t(n) * 4) return false;
+  if (acc.count && (acc.count - 1 > (buf.data.size() - start) / stride ||
+                    (acc.count - 1) * stride + size_t(n) * 4 > buf.data.size() - start))
+    return false;
   out.resize(acc.count * size_t(n));
   for (size_t i = 0; i < acc.count; ++i) std::memcpy(&out[i * size_t(n)], &buf.data[start + i * stride], size_t(n) * 4);
   return true;
 }
 
 bool read_indices(const tinygltf::Model& m, int index, std::vector<uint32_t>& out) {
+  if (index < 0 || size_t(index) >= m.accessors.size()) return false;
   const auto& acc = m.accessors[size_t(index)];
-  if (acc.bufferView < 0) return false;
+  if (acc.bufferView < 0 || size_t(acc.bufferView) >= m.bufferViews.size()) return false;
   const auto& view = m.bufferViews[size_t(acc.bufferView)];
+  if (view.buffer < 0 || size_t(view.buffer) >= m.buffers.size()) return false;
   const auto& buf = m.buffers[size_t(view.buffer)];
   const int size = acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ? 4
                    : acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
@@ -36,7 +46,10 @@ bool read_indices(const tinygltf::Model& m, int index, std::vector<uint32_t>& ou
   if (!size) return false;
   const size_t stride = view.byteStride ? view.byteStride : size_t(size);
   const size_t start = view.byteOffset + acc.byteOffset;
-  if (acc.count && start + (acc.count - 1) * stride + size_t(size) > buf.data.size()) return false;
+  if (start > buf.data.size() || stride < size_t(size)) return false;
+  if (acc.count && (acc.count - 1 > (buf.data.size() - start) / stride ||
+                    (acc.count - 1) * stride + size_t(size) > buf.data.size() - start))
+    return false;
   out.resize(acc.count);
   for (size_t i = 0; i < acc.count; ++i) {
     uint32_t v = 0;

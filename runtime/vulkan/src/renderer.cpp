@@ -513,6 +513,25 @@ Frame render(const Context& ctx, const Draw& d) {
   if (!d.mesh || d.mesh->indices.empty()) throw std::runtime_error("render: no mesh");
   if (d.width <= 0 || d.height <= 0 || d.width > 8192 || d.height > 8192)
     throw std::runtime_error(fmt::format("render: size {}x{} outside 1..8192", d.width, d.height));
+  {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx.physical_device(), &props);
+    const auto& lim = props.limits;
+    if (uint32_t(d.width) > std::min(lim.maxImageDimension2D, lim.maxFramebufferWidth) ||
+        uint32_t(d.height) > std::min(lim.maxImageDimension2D, lim.maxFramebufferHeight))
+      throw std::runtime_error(fmt::format("{}x{} exceeds this device's limit of {}x{}", d.width, d.height,
+                                           std::min(lim.maxImageDimension2D, lim.maxFramebufferWidth),
+                                           std::min(lim.maxImageDimension2D, lim.maxFramebufferHeight)));
+    if (d.environment && uint32_t(d.environment->size()) > lim.maxImageDimensionCube)
+      throw std::runtime_error(fmt::format("cube faces of {} exceed this device's limit of {}", d.environment->size(),
+                                           lim.maxImageDimensionCube));
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), kColorFormat, &fp);
+    const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                                      VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    if ((fp.optimalTilingFeatures & need) != need)
+      throw std::runtime_error("this device cannot render to and linearly filter RGBA32F images, which verification needs");
+  }
   Scope s(ctx);
   const uint32_t w = uint32_t(d.width), h = uint32_t(d.height);
 
@@ -556,10 +575,14 @@ Frame render(const Context& ctx, const Draw& d) {
   Buffer index = make_buffer(s, m.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, m.indices.data());
 
   Target shaded = make_target(s, w, h, 1);
-  Target aov = make_target(s, w, h, 3);
   Pipeline variant = make_pipeline(s, d, d.vertex, d.fragment, d.reflection, shaded, 1, bind);
-  const auto& [aov_vs, aov_fs] = aov_shaders();
-  Pipeline aov_pipe = make_pipeline(s, d, aov_vs, aov_fs, reflect_variant(aov_vs, aov_fs), aov, 3, bind);
+  Target aov;
+  Pipeline aov_pipe;
+  if (d.aovs) {
+    aov = make_target(s, w, h, 3);
+    const auto& [aov_vs, aov_fs] = aov_shaders();
+    aov_pipe = make_pipeline(s, d, aov_vs, aov_fs, reflect_variant(aov_vs, aov_fs), aov, 3, bind);
+  }
 
   ctx.submit_and_wait([&](VkCommandBuffer cb) {
     auto pass = [&](const Target& t, const Pipeline& p, uint32_t colors) {
@@ -592,14 +615,21 @@ Frame render(const Context& ctx, const Draw& d) {
       }
     };
     pass(shaded, variant, 1);
-    pass(aov, aov_pipe, 3);
+    if (d.aovs) pass(aov, aov_pipe, 3);
+    // Make the copies visible to the host reads below (a fence alone does not).
+    VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
   });
 
   Frame f;
   f.color = read_image(s, shaded.readback[0], d.width, d.height);
-  f.position = read_image(s, aov.readback[0], d.width, d.height);
-  f.normal = read_image(s, aov.readback[1], d.width, d.height);
-  f.uv = read_image(s, aov.readback[2], d.width, d.height);
+  if (d.aovs) {
+    f.position = read_image(s, aov.readback[0], d.width, d.height);
+    f.normal = read_image(s, aov.readback[1], d.width, d.height);
+    f.uv = read_image(s, aov.readback[2], d.width, d.height);
+  }
   return f;
 }
 

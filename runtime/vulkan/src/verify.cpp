@@ -18,8 +18,9 @@ Tolerance tolerance_for(Precision p) {
 }
 
 std::string Comparison::summary() const {
-  return fmt::format("{} px, max abs {:.3g}, max rel {:.3g}, RMSE {:.3g}, PSNR {:.1f} dB, {} over tolerance{}", pixels,
-                     max_abs, max_rel, rmse, psnr, over, non_finite ? fmt::format(", {} NaN/Inf", non_finite) : "");
+  return fmt::format("{} px, max abs {:.3g}, max rel {:.3g}, RMSE {:.3g}, PSNR {:.1f} dB, {} over tolerance{}{}", pixels,
+                     max_abs, max_rel, rmse, psnr, over, non_finite ? fmt::format(", {} NaN/Inf", non_finite) : "",
+                     coverage_mismatch ? fmt::format(", {} pixels covered by one pass only", coverage_mismatch) : "");
 }
 
 glm::dvec3 sample_texture(const ImageRGBA& img, const glm::dvec2& uv) {
@@ -35,10 +36,24 @@ glm::dvec3 sample_texture(const ImageRGBA& img, const glm::dvec2& uv) {
 
 Comparison compare(const Frame& frame, const Draw& draw, const Features& features, Tolerance tol, ImageRGBA* heat) {
   Comparison c;
+  // The reference gets the inputs the GPU received: uniforms are fp32, so
+  // round them the same way (a grazing light's N.L depends on it).
+  auto f32 = [](const glm::dvec3& v) { return glm::dvec3(glm::vec3(v)); };
   reference::Scene scene;
-  scene.eye = draw.eye();
+  scene.eye = f32(draw.eye());
   scene.lights = draw.lights;
+  for (auto& l : scene.lights) l = {f32(l.position), f32(l.diffuse), f32(l.specular)};
   scene.environment = draw.environment;
+  reference::MaterialValues material = draw.material;
+  for (auto& c : material.color) c = f32(c);
+  for (auto& i : material.intensity) i = double(float(i));
+  material.power = double(float(material.power));
+  material.reflectance = double(float(material.reflectance));
+  material.gloss = double(float(material.gloss));
+  material.probe_center = f32(material.probe_center);
+  material.sphere_radius = double(float(material.sphere_radius));
+  material.box_min = f32(material.box_min);
+  material.box_max = f32(material.box_max);
   reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {
     const ImageRGBA* img = draw.textures[size_t(t)];
     return img ? sample_texture(*img, uv) : glm::dvec3(1.0);
@@ -49,10 +64,12 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
   for (int y = 0; y < frame.color.height; ++y)
     for (int x = 0; x < frame.color.width; ++x) {
       const glm::vec4 pos = frame.position.at(x, y), gpu = frame.color.at(x, y);
+      // The variant must draw exactly the pixels the AOV pass covers.
+      if ((pos.w == 1.0f) != (gpu.a != 0.0f)) ++c.coverage_mismatch;
       if (pos.w != 1.0f || gpu.a == 0.0f) continue;
       reference::PixelInputs px{glm::dvec3(pos), glm::dvec3(frame.normal.at(x, y)),
                                 glm::dvec2(frame.uv.at(x, y).x, frame.uv.at(x, y).y)};
-      const glm::dvec3 ref = reference::shade(features, draw.material, scene, px, lookup);
+      const glm::dvec3 ref = reference::shade(features, material, scene, px, lookup);
       ++c.pixels;
       bool bad = false;
       double pixel_err = 0.0;
@@ -61,6 +78,7 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
         if (!std::isfinite(g)) {
           ++c.non_finite;
           bad = true;
+          pixel_err = INFINITY;  // shows as the hottest pixel in the heat map
           continue;
         }
         const double e = std::abs(g - r);

@@ -40,151 +40,151 @@ layout(location = 0) out vec4 out_color;
 
 void main()
 {
-    vec3 _232 = lighting.eye.xyz - v_position;
-    float _238 = dot(v_normal, v_normal);
-    bool _239 = _238 > 1.0000000031710768509710513471353e-30;
-    vec3 _729;
-    if (_239)
-    {
-        _729 = normalize(v_normal);
-    }
-    else
-    {
-        _729 = vec3(0.0, 1.0, 0.0);
-    }
-    float _456 = dot(_232, _232);
-    vec3 _730;
-    if (_456 > 1.0000000031710768509710513471353e-30)
-    {
-        _730 = _232 * inversesqrt(_456);
-    }
-    else
-    {
-        _730 = _729;
-    }
+    vec3 _233 = lighting.eye.xyz - v_position;
+    float _239 = dot(v_normal, v_normal);
+    bool _240 = _239 > 1.0000000031710768509710513471353e-30;
     vec3 _731;
-    if (_239)
+    if (_240)
     {
-        _731 = v_normal * inversesqrt(_238);
+        _731 = normalize(v_normal);
     }
     else
     {
-        _731 = _730;
+        _731 = vec3(0.0, 1.0, 0.0);
     }
-    vec4 _284 = texture(diffuse_texture, v_uv);
-    vec3 _502 = clamp((_284.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _508 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _733;
-    _733 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-    vec3 _591;
-    for (int _732 = 0; _732 < 2; _733 = _591, _732++)
+    float _457 = dot(_233, _233);
+    vec3 _732;
+    if (_457 > 1.0000000031710768509710513471353e-30)
     {
-        vec3 _319 = lighting.lights[_732].position.xyz - v_position;
-        float _516 = dot(_319, _319);
-        vec3 _740;
-        if (_516 > 1.0000000031710768509710513471353e-30)
+        _732 = _233 * inversesqrt(_457);
+    }
+    else
+    {
+        _732 = _731;
+    }
+    vec3 _733;
+    if (_240)
+    {
+        _733 = v_normal * inversesqrt(_239);
+    }
+    else
+    {
+        _733 = _732;
+    }
+    vec4 _285 = texture(diffuse_texture, v_uv);
+    vec3 _503 = clamp((_285.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _509 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _735;
+    _735 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+    vec3 _593;
+    for (int _734 = 0; _734 < 2; _735 = _593, _734++)
+    {
+        vec3 _320 = lighting.lights[_734].position.xyz - v_position;
+        float _517 = dot(_320, _320);
+        vec3 _742;
+        if (_517 > 1.0000000031710768509710513471353e-30)
         {
-            _740 = _319 * inversesqrt(_516);
+            _742 = _320 * inversesqrt(_517);
         }
         else
         {
-            _740 = _731;
+            _742 = _733;
         }
-        vec3 _344 = _740 + _730;
-        float _546 = dot(_344, _344);
-        vec3 _743;
-        if (_546 > 1.0000000031710768509710513471353e-30)
+        vec3 _345 = _742 + _732;
+        float _547 = dot(_345, _345);
+        vec3 _745;
+        if (_547 > 1.0000000031710768509710513471353e-30)
         {
-            _743 = _344 * inversesqrt(_546);
+            _745 = _345 * inversesqrt(_547);
         }
         else
         {
-            _743 = _740;
+            _745 = _742;
         }
-        float _353 = max(dot(_731, _743), 0.0);
-        float _745;
+        float _354 = max(dot(_733, _745), 0.0);
+        float _747;
         do
         {
             if (material.specular_power <= 0.0)
             {
-                _745 = 1.0;
+                _747 = 1.0;
                 break;
             }
-            float _744;
-            if (_353 > 0.0)
+            float _746;
+            if (_354 > 0.0)
             {
-                _744 = exp2(material.specular_power * log2(_353));
+                _746 = exp2(material.specular_power * log2(min(_354, 1.0)));
             }
             else
             {
-                _744 = 0.0;
+                _746 = 0.0;
             }
-            _745 = _744;
+            _747 = _746;
             break;
         } while(false);
-        _591 = clamp(clamp(_733 + clamp((_502 * lighting.lights[_732].diffuse.xyz) * max(dot(_731, _740), 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_508 * lighting.lights[_732].specular.xyz) * _745, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+        _593 = clamp(clamp(_735 + clamp((_503 * lighting.lights[_734].diffuse.xyz) * max(dot(_733, _742), 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_509 * lighting.lights[_734].specular.xyz) * _747, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
     }
-    vec3 _380 = -_730;
-    vec3 _390 = _380 - (_731 * (2.0 * dot(_731, _380)));
+    vec3 _381 = -_732;
+    vec3 _391 = _381 - (_733 * (2.0 * dot(_733, _381)));
     vec3 param = v_position;
-    vec3 param_1 = _390;
-    vec3 _739;
+    vec3 param_1 = _391;
+    vec3 _741;
     do
     {
-        vec3 _595 = material.box_min.xyz;
-        vec3 _596 = material.box_max.xyz;
-        bool _613 = any(lessThan(v_position, material.box_min.xyz));
-        bool _621;
-        if (!_613)
+        vec3 _597 = material.box_min.xyz;
+        vec3 _598 = material.box_max.xyz;
+        bool _615 = any(lessThan(v_position, material.box_min.xyz));
+        bool _623;
+        if (!_615)
         {
-            _621 = any(greaterThan(v_position, material.box_max.xyz));
+            _623 = any(greaterThan(v_position, material.box_max.xyz));
         }
         else
         {
-            _621 = _613;
+            _623 = _615;
         }
-        if (_621)
+        if (_623)
         {
-            _739 = _390;
+            _741 = _391;
             break;
         }
-        float _735;
-        _735 = 3.0000000054977557577780399428115e+38;
-        float _752;
-        for (int _734 = 0; _734 < 3; _735 = _752, _734++)
+        float _737;
+        _737 = 3.0000000054977557577780399428115e+38;
+        float _754;
+        for (int _736 = 0; _736 < 3; _737 = _754, _736++)
         {
-            if (param_1[_734] > 0.0)
+            if (param_1[_736] > 0.0)
             {
-                _752 = min(_735, (_596[_734] - param[_734]) / param_1[_734]);
+                _754 = min(_737, (_598[_736] - param[_736]) / param_1[_736]);
             }
             else
             {
-                float _753;
-                if (param_1[_734] < 0.0)
+                float _755;
+                if (param_1[_736] < 0.0)
                 {
-                    _753 = min(_735, (_595[_734] - param[_734]) / param_1[_734]);
+                    _755 = min(_737, (_597[_736] - param[_736]) / param_1[_736]);
                 }
                 else
                 {
-                    _753 = _735;
+                    _755 = _737;
                 }
-                _752 = _753;
+                _754 = _755;
             }
         }
-        vec3 _683 = (v_position + (_390 * max(_735, 0.0))) - material.probe_center.xyz;
-        float _702 = max(max(abs(_683.x), abs(_683.y)), abs(_683.z));
-        vec3 _736;
-        if (_702 > 1.0000000031710768509710513471353e-30)
+        vec3 _685 = (v_position + (_391 * max(_737, 0.0))) - material.probe_center.xyz;
+        float _704 = max(max(abs(_685.x), abs(_685.y)), abs(_685.z));
+        vec3 _738;
+        if (_704 > 1.0000000031710768509710513471353e-30)
         {
-            _736 = _683 / vec3(_702);
+            _738 = _685 / vec3(_704);
         }
         else
         {
-            _736 = _390;
+            _738 = _391;
         }
-        _739 = _736;
+        _741 = _738;
         break;
     } while(false);
-    out_color = vec4(clamp(mix(_733, clamp(textureLod(environment, _739, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
+    out_color = vec4(clamp(mix(_735, clamp(textureLod(environment, _741, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
 }
 

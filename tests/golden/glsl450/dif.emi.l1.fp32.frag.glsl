@@ -30,7 +30,9 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
 // x^n for x in [0, 1], with pow(0, 0) = 1 and no NaN for any n >= 0.
 float safe_pow(float x, float n) {
     if (n <= 0.0) return 1.0;
-    return x > 0.0 ? exp2(n * log2(x)) : 0.0;
+    // min(x, 1): a float dot of unit vectors can exceed 1 by an ulp, which a
+    // huge n would amplify.
+    return x > 0.0 ? exp2(n * log2(min(x, 1.0))) : 0.0;
 }
 
 // Rescale a lookup direction by its largest component, so huge proxies

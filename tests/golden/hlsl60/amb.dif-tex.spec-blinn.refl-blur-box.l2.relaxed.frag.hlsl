@@ -52,152 +52,152 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _232 = lighting_eye.xyz - v_position;
-    float _238 = dot(v_normal, v_normal);
-    bool _239 = _238 > 1.0000000031710768509710513471353e-30f;
-    float3 _729;
-    if (_239)
-    {
-        _729 = normalize(v_normal);
-    }
-    else
-    {
-        _729 = float3(0.0f, 1.0f, 0.0f);
-    }
-    float _456 = dot(_232, _232);
-    float3 _730;
-    if (_456 > 1.0000000031710768509710513471353e-30f)
-    {
-        _730 = _232 * rsqrt(_456);
-    }
-    else
-    {
-        _730 = _729;
-    }
+    float3 _233 = lighting_eye.xyz - v_position;
+    float _239 = dot(v_normal, v_normal);
+    bool _240 = _239 > 1.0000000031710768509710513471353e-30f;
     float3 _731;
-    if (_239)
+    if (_240)
     {
-        _731 = v_normal * rsqrt(_238);
+        _731 = normalize(v_normal);
     }
     else
     {
-        _731 = _730;
+        _731 = float3(0.0f, 1.0f, 0.0f);
     }
-    float4 _284 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
-    float3 _502 = clamp((_284.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _508 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _733;
-    _733 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-    float3 _591;
-    for (int _732 = 0; _732 < 2; _733 = _591, _732++)
+    float _457 = dot(_233, _233);
+    float3 _732;
+    if (_457 > 1.0000000031710768509710513471353e-30f)
     {
-        float3 _319 = lighting_lights[_732].position.xyz - v_position;
-        float _516 = dot(_319, _319);
-        float3 _740;
-        if (_516 > 1.0000000031710768509710513471353e-30f)
+        _732 = _233 * rsqrt(_457);
+    }
+    else
+    {
+        _732 = _731;
+    }
+    float3 _733;
+    if (_240)
+    {
+        _733 = v_normal * rsqrt(_239);
+    }
+    else
+    {
+        _733 = _732;
+    }
+    float4 _285 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
+    float3 _503 = clamp((_285.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _509 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _735;
+    _735 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+    float3 _593;
+    for (int _734 = 0; _734 < 2; _735 = _593, _734++)
+    {
+        float3 _320 = lighting_lights[_734].position.xyz - v_position;
+        float _517 = dot(_320, _320);
+        float3 _742;
+        if (_517 > 1.0000000031710768509710513471353e-30f)
         {
-            _740 = _319 * rsqrt(_516);
+            _742 = _320 * rsqrt(_517);
         }
         else
         {
-            _740 = _731;
+            _742 = _733;
         }
-        float3 _344 = _740 + _730;
-        float _546 = dot(_344, _344);
-        float3 _743;
-        if (_546 > 1.0000000031710768509710513471353e-30f)
+        float3 _345 = _742 + _732;
+        float _547 = dot(_345, _345);
+        float3 _745;
+        if (_547 > 1.0000000031710768509710513471353e-30f)
         {
-            _743 = _344 * rsqrt(_546);
+            _745 = _345 * rsqrt(_547);
         }
         else
         {
-            _743 = _740;
+            _745 = _742;
         }
-        float _353 = max(dot(_731, _743), 0.0f);
-        float _745;
+        float _354 = max(dot(_733, _745), 0.0f);
+        float _747;
         do
         {
             if (material_specular_power <= 0.0f)
             {
-                _745 = 1.0f;
+                _747 = 1.0f;
                 break;
             }
-            float _744;
-            if (_353 > 0.0f)
+            float _746;
+            if (_354 > 0.0f)
             {
-                _744 = exp2(material_specular_power * log2(_353));
+                _746 = exp2(material_specular_power * log2(min(_354, 1.0f)));
             }
             else
             {
-                _744 = 0.0f;
+                _746 = 0.0f;
             }
-            _745 = _744;
+            _747 = _746;
             break;
         } while(false);
-        _591 = clamp(clamp(_733 + clamp((_502 * lighting_lights[_732].diffuse.xyz) * max(dot(_731, _740), 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_508 * lighting_lights[_732].specular.xyz) * _745, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+        _593 = clamp(clamp(_735 + clamp((_503 * lighting_lights[_734].diffuse.xyz) * max(dot(_733, _742), 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_509 * lighting_lights[_734].specular.xyz) * _747, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
     }
-    float3 _380 = -_730;
-    float3 _390 = _380 - (_731 * (2.0f * dot(_731, _380)));
+    float3 _381 = -_732;
+    float3 _391 = _381 - (_733 * (2.0f * dot(_733, _381)));
     float3 param = v_position;
-    float3 param_1 = _390;
-    float3 _739;
+    float3 param_1 = _391;
+    float3 _741;
     do
     {
-        float3 _595 = material_box_min.xyz;
-        float3 _596 = material_box_max.xyz;
-        bool _613 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _621;
-        if (!_613)
+        float3 _597 = material_box_min.xyz;
+        float3 _598 = material_box_max.xyz;
+        bool _615 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
+        bool _623;
+        if (!_615)
         {
-            _621 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
+            _623 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
         }
         else
         {
-            _621 = _613;
+            _623 = _615;
         }
-        if (_621)
+        if (_623)
         {
-            _739 = _390;
+            _741 = _391;
             break;
         }
-        float _735;
-        _735 = 3.0000000054977557577780399428115e+38f;
-        float _752;
-        for (int _734 = 0; _734 < 3; _735 = _752, _734++)
+        float _737;
+        _737 = 3.0000000054977557577780399428115e+38f;
+        float _754;
+        for (int _736 = 0; _736 < 3; _737 = _754, _736++)
         {
-            if (param_1[_734] > 0.0f)
+            if (param_1[_736] > 0.0f)
             {
-                _752 = min(_735, (_596[_734] - param[_734]) / param_1[_734]);
+                _754 = min(_737, (_598[_736] - param[_736]) / param_1[_736]);
             }
             else
             {
-                float _753;
-                if (param_1[_734] < 0.0f)
+                float _755;
+                if (param_1[_736] < 0.0f)
                 {
-                    _753 = min(_735, (_595[_734] - param[_734]) / param_1[_734]);
+                    _755 = min(_737, (_597[_736] - param[_736]) / param_1[_736]);
                 }
                 else
                 {
-                    _753 = _735;
+                    _755 = _737;
                 }
-                _752 = _753;
+                _754 = _755;
             }
         }
-        float3 _683 = (v_position + (_390 * max(_735, 0.0f))) - material_probe_center.xyz;
-        float _702 = max(max(abs(_683.x), abs(_683.y)), abs(_683.z));
-        float3 _736;
-        if (_702 > 1.0000000031710768509710513471353e-30f)
+        float3 _685 = (v_position + (_391 * max(_737, 0.0f))) - material_probe_center.xyz;
+        float _704 = max(max(abs(_685.x), abs(_685.y)), abs(_685.z));
+        float3 _738;
+        if (_704 > 1.0000000031710768509710513471353e-30f)
         {
-            _736 = _683 / _702.xxx;
+            _738 = _685 / _704.xxx;
         }
         else
         {
-            _736 = _390;
+            _738 = _391;
         }
-        _739 = _736;
+        _741 = _738;
         break;
     } while(false);
-    out_color = float4(clamp(lerp(_733, clamp(environment.SampleLevel(_environment_sampler, _739, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
+    out_color = float4(clamp(lerp(_735, clamp(environment.SampleLevel(_environment_sampler, _741, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -46,141 +46,141 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _219 = lighting_eye.xyz - v_position;
-    float _225 = dot(v_normal, v_normal);
-    bool _226 = _225 > 1.0000000031710768509710513471353e-30f;
-    float3 _593;
-    if (_226)
-    {
-        _593 = normalize(v_normal);
-    }
-    else
-    {
-        _593 = float3(0.0f, 1.0f, 0.0f);
-    }
-    float _398 = dot(_219, _219);
-    float3 _594;
-    if (_398 > 1.0000000031710768509710513471353e-30f)
-    {
-        _594 = _219 * rsqrt(_398);
-    }
-    else
-    {
-        _594 = _593;
-    }
+    float3 _220 = lighting_eye.xyz - v_position;
+    float _226 = dot(v_normal, v_normal);
+    bool _227 = _226 > 1.0000000031710768509710513471353e-30f;
     float3 _595;
-    if (_226)
+    if (_227)
     {
-        _595 = v_normal * rsqrt(_225);
+        _595 = normalize(v_normal);
     }
     else
     {
-        _595 = _594;
+        _595 = float3(0.0f, 1.0f, 0.0f);
     }
-    float3 _264 = material_diffuse_color * material_diffuse_intensity;
-    float3 _272 = material_specular_color * material_specular_intensity;
-    float3 _275 = -_594;
-    float3 _277 = reflect(_275, _595);
-    float3 _597;
-    _597 = material_ambient_color * material_ambient_intensity;
-    float3 _330;
-    for (int _596 = 0; _596 < 1; _597 = _330, _596++)
+    float _399 = dot(_220, _220);
+    float3 _596;
+    if (_399 > 1.0000000031710768509710513471353e-30f)
     {
-        float3 _292 = lighting_lights[_596].position.xyz - v_position;
-        float _434 = dot(_292, _292);
-        float3 _604;
-        if (_434 > 1.0000000031710768509710513471353e-30f)
+        _596 = _220 * rsqrt(_399);
+    }
+    else
+    {
+        _596 = _595;
+    }
+    float3 _597;
+    if (_227)
+    {
+        _597 = v_normal * rsqrt(_226);
+    }
+    else
+    {
+        _597 = _596;
+    }
+    float3 _265 = material_diffuse_color * material_diffuse_intensity;
+    float3 _273 = material_specular_color * material_specular_intensity;
+    float3 _276 = -_596;
+    float3 _278 = reflect(_276, _597);
+    float3 _599;
+    _599 = material_ambient_color * material_ambient_intensity;
+    float3 _331;
+    for (int _598 = 0; _598 < 1; _599 = _331, _598++)
+    {
+        float3 _293 = lighting_lights[_598].position.xyz - v_position;
+        float _435 = dot(_293, _293);
+        float3 _606;
+        if (_435 > 1.0000000031710768509710513471353e-30f)
         {
-            _604 = _292 * rsqrt(_434);
+            _606 = _293 * rsqrt(_435);
         }
         else
         {
-            _604 = _595;
+            _606 = _597;
         }
-        float _314 = max(dot(_277, _604), 0.0f);
-        float _608;
+        float _315 = max(dot(_278, _606), 0.0f);
+        float _610;
         do
         {
             if (material_specular_power <= 0.0f)
             {
-                _608 = 1.0f;
+                _610 = 1.0f;
                 break;
             }
-            float _607;
-            if (_314 > 0.0f)
+            float _609;
+            if (_315 > 0.0f)
             {
-                _607 = exp2(material_specular_power * log2(_314));
+                _609 = exp2(material_specular_power * log2(min(_315, 1.0f)));
             }
             else
             {
-                _607 = 0.0f;
+                _609 = 0.0f;
             }
-            _608 = _607;
+            _610 = _609;
             break;
         } while(false);
-        _330 = (_597 + ((_264 * lighting_lights[_596].diffuse.xyz) * max(dot(_595, _604), 0.0f))) + ((_272 * lighting_lights[_596].specular.xyz) * _608);
+        _331 = (_599 + ((_265 * lighting_lights[_598].diffuse.xyz) * max(dot(_597, _606), 0.0f))) + ((_273 * lighting_lights[_598].specular.xyz) * _610);
     }
-    float3 _347 = _275 - (_595 * (2.0f * dot(_595, _275)));
+    float3 _348 = _276 - (_597 * (2.0f * dot(_597, _276)));
     float3 param = v_position;
-    float3 param_1 = _347;
-    float3 _603;
+    float3 param_1 = _348;
+    float3 _605;
     do
     {
-        float3 _471 = material_box_min.xyz;
-        float3 _472 = material_box_max.xyz;
-        bool _489 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _497;
-        if (!_489)
+        float3 _473 = material_box_min.xyz;
+        float3 _474 = material_box_max.xyz;
+        bool _491 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
+        bool _499;
+        if (!_491)
         {
-            _497 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
+            _499 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
         }
         else
         {
-            _497 = _489;
+            _499 = _491;
         }
-        if (_497)
+        if (_499)
         {
-            _603 = _347;
+            _605 = _348;
             break;
         }
-        float _599;
-        _599 = 3.0000000054977557577780399428115e+38f;
-        float _613;
-        for (int _598 = 0; _598 < 3; _599 = _613, _598++)
+        float _601;
+        _601 = 3.0000000054977557577780399428115e+38f;
+        float _615;
+        for (int _600 = 0; _600 < 3; _601 = _615, _600++)
         {
-            if (param_1[_598] > 0.0f)
+            if (param_1[_600] > 0.0f)
             {
-                _613 = min(_599, (_472[_598] - param[_598]) / param_1[_598]);
+                _615 = min(_601, (_474[_600] - param[_600]) / param_1[_600]);
             }
             else
             {
-                float _614;
-                if (param_1[_598] < 0.0f)
+                float _616;
+                if (param_1[_600] < 0.0f)
                 {
-                    _614 = min(_599, (_471[_598] - param[_598]) / param_1[_598]);
+                    _616 = min(_601, (_473[_600] - param[_600]) / param_1[_600]);
                 }
                 else
                 {
-                    _614 = _599;
+                    _616 = _601;
                 }
-                _613 = _614;
+                _615 = _616;
             }
         }
-        float3 _559 = (v_position + (_347 * max(_599, 0.0f))) - material_probe_center.xyz;
-        float _578 = max(max(abs(_559.x), abs(_559.y)), abs(_559.z));
-        float3 _600;
-        if (_578 > 1.0000000031710768509710513471353e-30f)
+        float3 _561 = (v_position + (_348 * max(_601, 0.0f))) - material_probe_center.xyz;
+        float _580 = max(max(abs(_561.x), abs(_561.y)), abs(_561.z));
+        float3 _602;
+        if (_580 > 1.0000000031710768509710513471353e-30f)
         {
-            _600 = _559 / _578.xxx;
+            _602 = _561 / _580.xxx;
         }
         else
         {
-            _600 = _347;
+            _602 = _348;
         }
-        _603 = _600;
+        _605 = _602;
         break;
     } while(false);
-    out_color = float4(lerp(_597, environment.SampleLevel(_environment_sampler, _603, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
+    out_color = float4(lerp(_599, environment.SampleLevel(_environment_sampler, _605, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -45,141 +45,141 @@ struct main0_in
 fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], texturecube<float> environment [[texture(5)]], sampler environmentSmplr [[sampler(5)]])
 {
     main0_out out = {};
-    float3 _219 = lighting.eye.xyz - in.v_position;
-    float _225 = dot(in.v_normal, in.v_normal);
-    bool _226 = _225 > 1.0000000031710768509710513471353e-30;
-    float3 _593;
-    if (_226)
-    {
-        _593 = fast::normalize(in.v_normal);
-    }
-    else
-    {
-        _593 = float3(0.0, 1.0, 0.0);
-    }
-    float _398 = dot(_219, _219);
-    float3 _594;
-    if (_398 > 1.0000000031710768509710513471353e-30)
-    {
-        _594 = _219 * rsqrt(_398);
-    }
-    else
-    {
-        _594 = _593;
-    }
+    float3 _220 = lighting.eye.xyz - in.v_position;
+    float _226 = dot(in.v_normal, in.v_normal);
+    bool _227 = _226 > 1.0000000031710768509710513471353e-30;
     float3 _595;
-    if (_226)
+    if (_227)
     {
-        _595 = in.v_normal * rsqrt(_225);
+        _595 = fast::normalize(in.v_normal);
     }
     else
     {
-        _595 = _594;
+        _595 = float3(0.0, 1.0, 0.0);
     }
-    float3 _264 = float3(material.diffuse_color) * material.diffuse_intensity;
-    float3 _272 = float3(material.specular_color) * material.specular_intensity;
-    float3 _275 = -_594;
-    float3 _277 = reflect(_275, _595);
-    float3 _597;
-    _597 = float3(material.ambient_color) * material.ambient_intensity;
-    float3 _330;
-    for (int _596 = 0; _596 < 1; _597 = _330, _596++)
+    float _399 = dot(_220, _220);
+    float3 _596;
+    if (_399 > 1.0000000031710768509710513471353e-30)
     {
-        float3 _292 = lighting.lights[_596].position.xyz - in.v_position;
-        float _434 = dot(_292, _292);
-        float3 _604;
-        if (_434 > 1.0000000031710768509710513471353e-30)
+        _596 = _220 * rsqrt(_399);
+    }
+    else
+    {
+        _596 = _595;
+    }
+    float3 _597;
+    if (_227)
+    {
+        _597 = in.v_normal * rsqrt(_226);
+    }
+    else
+    {
+        _597 = _596;
+    }
+    float3 _265 = float3(material.diffuse_color) * material.diffuse_intensity;
+    float3 _273 = float3(material.specular_color) * material.specular_intensity;
+    float3 _276 = -_596;
+    float3 _278 = reflect(_276, _597);
+    float3 _599;
+    _599 = float3(material.ambient_color) * material.ambient_intensity;
+    float3 _331;
+    for (int _598 = 0; _598 < 1; _599 = _331, _598++)
+    {
+        float3 _293 = lighting.lights[_598].position.xyz - in.v_position;
+        float _435 = dot(_293, _293);
+        float3 _606;
+        if (_435 > 1.0000000031710768509710513471353e-30)
         {
-            _604 = _292 * rsqrt(_434);
+            _606 = _293 * rsqrt(_435);
         }
         else
         {
-            _604 = _595;
+            _606 = _597;
         }
-        float _314 = fast::max(dot(_277, _604), 0.0);
-        float _608;
+        float _315 = fast::max(dot(_278, _606), 0.0);
+        float _610;
         do
         {
             if (material.specular_power <= 0.0)
             {
-                _608 = 1.0;
+                _610 = 1.0;
                 break;
             }
-            float _607;
-            if (_314 > 0.0)
+            float _609;
+            if (_315 > 0.0)
             {
-                _607 = exp2(material.specular_power * log2(_314));
+                _609 = exp2(material.specular_power * log2(fast::min(_315, 1.0)));
             }
             else
             {
-                _607 = 0.0;
+                _609 = 0.0;
             }
-            _608 = _607;
+            _610 = _609;
             break;
         } while(false);
-        _330 = (_597 + ((_264 * lighting.lights[_596].diffuse.xyz) * fast::max(dot(_595, _604), 0.0))) + ((_272 * lighting.lights[_596].specular.xyz) * _608);
+        _331 = (_599 + ((_265 * lighting.lights[_598].diffuse.xyz) * fast::max(dot(_597, _606), 0.0))) + ((_273 * lighting.lights[_598].specular.xyz) * _610);
     }
-    float3 _347 = _275 - (_595 * (2.0 * dot(_595, _275)));
+    float3 _348 = _276 - (_597 * (2.0 * dot(_597, _276)));
     float3 param = in.v_position;
-    float3 param_1 = _347;
-    float3 _603;
+    float3 param_1 = _348;
+    float3 _605;
     do
     {
-        float3 _471 = material.box_min.xyz;
-        float3 _472 = material.box_max.xyz;
-        bool _489 = any(in.v_position < material.box_min.xyz);
-        bool _497;
-        if (!_489)
+        float3 _473 = material.box_min.xyz;
+        float3 _474 = material.box_max.xyz;
+        bool _491 = any(in.v_position < material.box_min.xyz);
+        bool _499;
+        if (!_491)
         {
-            _497 = any(in.v_position > material.box_max.xyz);
+            _499 = any(in.v_position > material.box_max.xyz);
         }
         else
         {
-            _497 = _489;
+            _499 = _491;
         }
-        if (_497)
+        if (_499)
         {
-            _603 = _347;
+            _605 = _348;
             break;
         }
-        float _599;
-        _599 = 3.0000000054977557577780399428115e+38;
-        float _613;
-        for (int _598 = 0; _598 < 3; _599 = _613, _598++)
+        float _601;
+        _601 = 3.0000000054977557577780399428115e+38;
+        float _615;
+        for (int _600 = 0; _600 < 3; _601 = _615, _600++)
         {
-            if (param_1[_598] > 0.0)
+            if (param_1[_600] > 0.0)
             {
-                _613 = fast::min(_599, (_472[_598] - param[_598]) / param_1[_598]);
+                _615 = fast::min(_601, (_474[_600] - param[_600]) / param_1[_600]);
             }
             else
             {
-                float _614;
-                if (param_1[_598] < 0.0)
+                float _616;
+                if (param_1[_600] < 0.0)
                 {
-                    _614 = fast::min(_599, (_471[_598] - param[_598]) / param_1[_598]);
+                    _616 = fast::min(_601, (_473[_600] - param[_600]) / param_1[_600]);
                 }
                 else
                 {
-                    _614 = _599;
+                    _616 = _601;
                 }
-                _613 = _614;
+                _615 = _616;
             }
         }
-        float3 _559 = (in.v_position + (_347 * fast::max(_599, 0.0))) - material.probe_center.xyz;
-        float _578 = fast::max(fast::max(abs(_559.x), abs(_559.y)), abs(_559.z));
-        float3 _600;
-        if (_578 > 1.0000000031710768509710513471353e-30)
+        float3 _561 = (in.v_position + (_348 * fast::max(_601, 0.0))) - material.probe_center.xyz;
+        float _580 = fast::max(fast::max(abs(_561.x), abs(_561.y)), abs(_561.z));
+        float3 _602;
+        if (_580 > 1.0000000031710768509710513471353e-30)
         {
-            _600 = _559 / float3(_578);
+            _602 = _561 / float3(_580);
         }
         else
         {
-            _600 = _347;
+            _602 = _348;
         }
-        _603 = _600;
+        _605 = _602;
         break;
     } while(false);
-    out.out_color = float4(mix(_597, environment.sample(environmentSmplr, _603, level(0.0)).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
+    out.out_color = float4(mix(_599, environment.sample(environmentSmplr, _605, level(0.0)).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
     return out;
 }
 

@@ -53,6 +53,7 @@ struct Draw {
   reference::MaterialValues material;
   std::array<const ImageRGBA*, 4> textures{};  // per Term, for textured inputs
   const cube::Chain* environment = nullptr;
+  bool aovs = true;  // also draw the AOV pass (verification and --aov need it)
 };
 
 struct Frame {

@@ -22,11 +22,15 @@ struct Comparison {
   size_t pixels = 0;       // covered in both the frame and the AOVs
   size_t over = 0;         // pixels over tolerance
   size_t non_finite = 0;   // NaN or Inf in the GPU output
+  size_t coverage_mismatch = 0;  // drawn by the variant xor by the AOV pass
+  size_t allowed_coverage_mismatch = 0;  // another API's rasteriser may differ at edges
   double max_abs = 0.0;
   double max_rel = 0.0;    // relative to max(|ref|, 1e-3)
   double rmse = 0.0;
   double psnr = 0.0;       // against the reference's peak value
-  bool passed() const { return pixels > 0 && over == 0 && non_finite == 0; }
+  bool passed() const {
+    return pixels > 0 && over == 0 && non_finite == 0 && coverage_mismatch <= allowed_coverage_mismatch;
+  }
   std::string summary() const;
 };
 
