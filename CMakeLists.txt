@@ -17,6 +17,7 @@ include(GlintDependencies)
 
 add_subdirectory(compiler)
 add_subdirectory(runtime)
+add_subdirectory(baker)
 add_subdirectory(tools/glint)
 
 if(GLINT_BUILD_TESTS)

@@ -40,6 +40,8 @@ glint_test(test_render_cli test_render_cli.cpp)
 target_link_libraries(test_render_cli PRIVATE glint_cubemap)
 glint_test(test_gl test_gl.cpp)
 target_link_libraries(test_gl PRIVATE glint_gl)
+glint_test(test_baker test_baker.cpp)
+target_link_libraries(test_baker PRIVATE glint_baker glint_runtime)
 glint_test(test_ktx2 test_ktx2.cpp)
 target_link_libraries(test_ktx2 PRIVATE glint_cubemap)
 

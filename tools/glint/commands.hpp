@@ -13,6 +13,7 @@ using Runner = std::function<int()>;
 Runner add_compile_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
+Runner add_bake_command(CLI::App& app);
 
 // Exit codes, documented in docs/cli.md.
 inline constexpr int kExitOk = 0;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   glint::cli::Runner compile = glint::cli::add_compile_command(app);
   glint::cli::Runner render = glint::cli::add_render_command(app);
   glint::cli::Runner verify = glint::cli::add_verify_command(app);
+  glint::cli::Runner bake = glint::cli::add_bake_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("compile")) return compile();
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("verify")) return verify();
+    if (app.got_subcommand("bake")) return bake();
   } catch (const std::exception& e) {
     fmt::print(stderr, "glint: internal error: {}\n", e.what());
     return glint::cli::kExitInternal;

@@ -1,0 +1,167 @@
+// The exact baker: conventions of the conversion, and the numerical
+// stability cases of the baker issue.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glint/baker/baker.hpp"
+#include "glint/cubemap/ktx2.hpp"
+#include "glint/runtime/image_io.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint;
+using namespace glint::bake;
+
+namespace {
+cube::Level constant_level(int n, glm::vec3 c) {
+  cube::Level lv;
+  lv.size = n;
+  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
+  return lv;
+}
+double energy(const cube::Level& lv, int ch) {
+  double e = 0;
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < lv.size; ++j)
+      for (int i = 0; i < lv.size; ++i) e += double(lv.at(f, i, j)[ch]) * cube::texel_solid_angle(lv.size, i, j);
+  return e;
+}
+}  // namespace
+
+TEST(Baker, WhiteFurnaceStaysConstantAtEveryLevel) {
+  cube::Chain c = filter_exact(constant_level(8, glm::vec3(0.7f, 2.0f, 1e4f)), 4, {});
+  for (const auto& lv : c.levels)
+    for (const auto& face : lv.faces)
+      for (const auto& t : face) {
+        EXPECT_NEAR(t.x, 0.7, 0.7 * 1e-5);
+        EXPECT_NEAR(t.z, 1e4, 1e4 * 1e-5);
+      }
+}
+
+TEST(Baker, HotTexelConservesEnergy) {
+  cube::Level lv = constant_level(8, glm::vec3(0.0f));
+  lv.at(cube::pos_z, 3, 4) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
+  const double e0 = energy(lv, 0);
+  cube::Chain c = filter_exact(lv, 4, {});
+  for (int l = 1; l < 4; ++l) {
+    const double e = energy(c.levels[size_t(l)], 0);
+    EXPECT_NEAR(e / e0, 1.0, 0.03) << "level " << l;
+    fmt::print("level {}: energy ratio {:.4f}\n", l, e / e0);
+  }
+}
+
+TEST(Baker, ExponentsFollowTheDocumentedMapping) {
+  EXPECT_TRUE(std::isinf(level_exponent(0, 9, 10, 1))) << "level 0 is the mirror";
+  EXPECT_DOUBLE_EQ(level_exponent(8, 9, 10, 1), 2.0) << "gloss 0: 2^bias";
+  EXPECT_DOUBLE_EQ(level_exponent(1, 9, 10, 1), std::exp2(10.0 * 7.0 / 8.0 + 1.0));
+  EXPECT_TRUE(std::isinf(level_exponent(1, 3, 1e5, 1))) << "a scale that overflows the exponent";
+}
+
+TEST(Baker, HugeAndOverflowingExponentsStayFinite) {
+  cube::Level lv = cube::make_test_pattern(8, 1).levels[0];
+  for (double scale : {19.0, 1e5}) {  // 2^20 and +inf
+    FilterOptions o;
+    o.gloss_scale = scale;
+    o.gloss_bias = 1.0;
+    cube::Chain c = filter_exact(lv, 3, o);
+    for (const auto& face : c.levels[1].faces)
+      for (const auto& t : face) EXPECT_TRUE(std::isfinite(t.x) && t.x > 0.0f) << scale;
+  }
+}
+
+TEST(Baker, TinyAndNonPowerOfTwoFaces) {
+  for (int n : {1, 2, 3, 6}) {
+    cube::Level lv = cube::make_test_pattern(n, 1).levels[0];
+    cube::Chain c = filter_exact(lv, cube::max_levels(n), {});
+    EXPECT_EQ(c.level_count(), cube::max_levels(n));
+    for (const auto& level : c.levels)
+      for (const auto& face : level.faces)
+        for (const auto& t : face) EXPECT_TRUE(std::isfinite(t.x)) << n;
+  }
+}
+
+TEST(Baker, BitIdenticalForOneAndTwoThreads) {
+  cube::Level lv = cube::make_test_pattern(8, 1).levels[0];
+  FilterOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  cube::Chain a = filter_exact(lv, 4, one), b = filter_exact(lv, 4, two);
+  for (int l = 0; l < 4; ++l)
+    for (int f = 0; f < 6; ++f) EXPECT_EQ(a.levels[size_t(l)].faces[size_t(f)], b.levels[size_t(l)].faces[size_t(f)]);
+}
+
+TEST(Baker, ConversionFollowsTheLatLongConvention) {
+  // A lat-long map whose texels store their own direction: the cube texel
+  // must hold (nearly) its own direction too.
+  LatLong src{256, 128, std::vector<glm::vec3>(256 * 128), 0};
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 256; ++x)
+      src.pixels[size_t(y) * 256 + size_t(x)] = glm::vec3(cube::latlong_direction((x + 0.5) / 256, (y + 0.5) / 128) + 1.0);
+  cube::Level lv = latlong_to_cube(src, 8);
+  double worst = 0;
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 8; ++i) {
+        glm::dvec3 want = glm::normalize(cube::texel_direction(f, 8, i, j));
+        glm::dvec3 got = glm::dvec3(lv.at(f, i, j)) - 1.0;
+        worst = std::max(worst, glm::length(glm::normalize(got) - want));
+      }
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(Baker, RealMapsNegativeTexelsAreClampedAndCounted) {
+  const auto path = glint::test::source_dir() / ".cache/assets/decoded/studio.exr";
+  ASSERT_TRUE(std::filesystem::exists(path)) << "run tools/bootstrap.sh: it fetches and decodes the npm fixtures";
+  LatLong map;
+  std::string error;
+  ASSERT_TRUE(load_latlong(path, NegativeRule::clamp, map, error)) << error;
+  EXPECT_EQ(map.width, 512);
+  EXPECT_EQ(map.height, 256);
+  EXPECT_GT(map.negatives_clamped, 0u);
+  fmt::print("studio.exr: {} texels with a negative channel clamped\n", map.negatives_clamped);
+  for (const auto& p : map.pixels) ASSERT_TRUE(p.x >= 0 && p.y >= 0 && p.z >= 0);
+  LatLong strict;
+  EXPECT_FALSE(load_latlong(path, NegativeRule::error, strict, error));
+  EXPECT_NE(error.find("negative texel at pixel"), std::string::npos) << error;
+}
+
+TEST(Baker, NonFiniteTexelsAreRejectedNamingThePixel) {
+  glint::test::TempDir dir;
+  vk::ImageRGBA img{8, 4, std::vector<glm::vec4>(32, glm::vec4(1.0f))};
+  img.at(5, 2).y = std::nanf("");
+  std::string error;
+  ASSERT_TRUE(vk::write_image(dir.path() / "bad.exr", img, error)) << error;
+  LatLong map;
+  EXPECT_FALSE(load_latlong(dir.path() / "bad.exr", NegativeRule::clamp, map, error));
+  EXPECT_NE(error.find("non-finite texel at pixel (5, 2)"), std::string::npos) << error;
+  EXPECT_FALSE(load_latlong(dir.path() / "missing.exr", NegativeRule::clamp, map, error));
+  EXPECT_NE(error.find("cannot read image"), std::string::npos) << error;
+}
+
+TEST(BakeCli, RealMapToKtx2ReadBackByKtxParse) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
+  ASSERT_TRUE(std::filesystem::exists(map)) << "run tools/bootstrap.sh";
+  auto out = dir.path() / "venice.ktx2";
+  auto r = run(fmt::format("{} bake {} -o {} --size 8 --threads 2", shell_quote(glint_exe()), shell_quote(map.string()),
+                           shell_quote(out.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("\"levelCount\":4"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("\"glint.gloss_scale\":\"10\""), std::string::npos) << check.output;
+  cube::Chain chain;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  EXPECT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
+  EXPECT_EQ(chain.level_count(), 4);
+  auto too_many = run(fmt::format("{} bake {} -o {} --size 8 --levels 5", shell_quote(glint_exe()),
+                                  shell_quote(map.string()), shell_quote((dir.path() / "x.ktx2").string())));
+  EXPECT_EQ(too_many.exit_code, 1);
+  EXPECT_NE(too_many.output.find("--levels 5 is outside 1..4"), std::string::npos) << too_many.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.ktx2"));
+}
