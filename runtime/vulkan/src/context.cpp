@@ -196,6 +196,18 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   ai.commandBufferCount = 1;
   VkCommandBuffer cb;
   check(vkAllocateCommandBuffers(device_, &ai, &cb), "vkAllocateCommandBuffers");
+  VkFence fence = VK_NULL_HANDLE;
+  // Freed on every path, including a throwing record() or a failed submit.
+  struct Release {
+    VkDevice device;
+    VkCommandPool pool;
+    VkCommandBuffer& cb;
+    VkFence& fence;
+    ~Release() {
+      if (fence) vkDestroyFence(device, fence, nullptr);
+      vkFreeCommandBuffers(device, pool, 1, &cb);
+    }
+  } release{device_, pool_, cb, fence};
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   check(vkBeginCommandBuffer(cb, &bi), "vkBeginCommandBuffer");
@@ -205,12 +217,9 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cb;
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence;
   check(vkCreateFence(device_, &fi, nullptr, &fence), "vkCreateFence");
   check(vkQueueSubmit(queue_, 1, &si, fence), "vkQueueSubmit");
   check(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-  vkDestroyFence(device_, fence, nullptr);
-  vkFreeCommandBuffers(device_, pool_, 1, &cb);
 }
 
 }  // namespace glint::vk
