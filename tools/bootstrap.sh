@@ -24,7 +24,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libglm-dev libopenimageio-dev openimageio-tools
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libdraco-dev libxxhash-dev
-  libgtest-dev libbenchmark-dev libegl-dev libgles-dev
+  libgtest-dev libbenchmark-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do
