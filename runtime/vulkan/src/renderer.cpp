@@ -209,6 +209,20 @@ struct Target {
   VkFramebuffer framebuffer = VK_NULL_HANDLE;
 };
 
+// A single-sample attachment cleared at the start of the pass.
+VkAttachmentDescription attachment(VkFormat format, VkAttachmentStoreOp store, VkImageLayout final_layout) {
+  VkAttachmentDescription a{};
+  a.format = format;
+  a.samples = VK_SAMPLE_COUNT_1_BIT;
+  a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  a.storeOp = store;
+  a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  a.finalLayout = final_layout;
+  return a;
+}
+
 Target make_target(Scope& s, uint32_t w, uint32_t h, uint32_t color_count) {
   Target t;
   std::vector<VkAttachmentDescription> atts;
@@ -218,30 +232,12 @@ Target make_target(Scope& s, uint32_t w, uint32_t h, uint32_t color_count) {
     t.colors.push_back(make_image(s, kColorFormat, w, h, 1, 1,
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, false));
     t.readback.push_back(make_buffer(s, VkDeviceSize(w) * h * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT));
-    VkAttachmentDescription a{};
-    a.format = kColorFormat;
-    a.samples = VK_SAMPLE_COUNT_1_BIT;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    a.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    atts.push_back(a);
+    atts.push_back(attachment(kColorFormat, VK_ATTACHMENT_STORE_OP_STORE, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL));
     refs.push_back({i, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
     views.push_back(t.colors.back().view);
   }
   Image depth = make_image(s, kDepthFormat, w, h, 1, 1, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, false);
-  VkAttachmentDescription d{};
-  d.format = kDepthFormat;
-  d.samples = VK_SAMPLE_COUNT_1_BIT;
-  d.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  d.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  d.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-  d.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  d.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  d.finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-  atts.push_back(d);
+  atts.push_back(attachment(kDepthFormat, VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL));
   views.push_back(depth.view);
   VkAttachmentReference depth_ref{color_count, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
   VkSubpassDescription sub{};
