@@ -2,6 +2,7 @@
 add_library(glint_cubemap STATIC cubemap/src/cube.cpp cubemap/src/ktx2.cpp)
 glint_target_defaults(glint_cubemap)
 target_include_directories(glint_cubemap PUBLIC cubemap/include)
+target_link_libraries(glint_cubemap PRIVATE glint_compiler)  # write_file_atomic
 
 # glint_reference: the independent double-precision CPU reference shading.
 add_library(glint_reference STATIC reference/src/shading.cpp)

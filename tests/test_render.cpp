@@ -193,8 +193,9 @@ TEST(Render, ExtremeCasesAgreeAndStayFinite) {
       EXPECT_TRUE(all_finite(fr.color));
       // Relaxed variants clamp to fp16's range (documented); the reference
       // models the same clamps, so they are compared like the rest.
-      if (prec == Precision::relaxed)
+      if (prec == Precision::relaxed) {
         for (const auto& p : fr.color.pixels) EXPECT_LE(p.x, 65504.0f);
+      }
       Comparison cmp = compare(fr, d, f, tolerance_for(prec));
       EXPECT_TRUE(cmp.passed()) << cmp.summary();
     }

@@ -28,23 +28,15 @@ json vec_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 json scalar_json(const ScalarInput& s, const Material& m) {
   json j;
-  if (s.param) {
-    j["param"] = *s.param;
-    if (const Param* p = m.find_param(*s.param)) j["default"] = p->default_value.x;
-  } else {
-    j["value"] = s.constant;
-  }
+  if (s.param) j["param"] = *s.param;
+  j[s.param ? "default" : "value"] = m.value(s);
   return j;
 }
 
 json color_json(const ColorInput& c, const Material& m) {
   json j;
-  if (c.param) {
-    j["param"] = *c.param;
-    if (const Param* p = m.find_param(*c.param)) j["default"] = vec_json(p->default_value);
-  } else {
-    j["value"] = vec_json(c.constant);
-  }
+  if (c.param) j["param"] = *c.param;
+  j[c.param ? "default" : "value"] = vec_json(m.value(c));
   if (c.texture) j["texture"] = *c.texture;
   return j;
 }

@@ -30,6 +30,16 @@ const Param* Material::find_param(std::string_view n) const {
   return nullptr;
 }
 
+double Material::value(const ScalarInput& s) const {
+  const Param* p = s.param ? find_param(*s.param) : nullptr;
+  return p ? p->default_value.x : s.constant;
+}
+
+glm::dvec3 Material::value(const ColorInput& c) const {
+  const Param* p = c.param ? find_param(*c.param) : nullptr;
+  return p ? p->default_value : c.constant;
+}
+
 const LightTerm& Material::term(Term t) const {
   static const LightTerm none;
   switch (t) {

@@ -9,6 +9,8 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "glint/compiler/atomic_file.hpp"
+
 namespace glint::cube {
 namespace {
 
@@ -123,25 +125,7 @@ std::string encode_ktx2(const Chain& chain, const Ktx2Options& o) {
 }
 
 bool write_ktx2(const std::filesystem::path& path, const Chain& chain, const Ktx2Options& o, std::string& error) {
-  const std::string bytes = encode_ktx2(chain, o);
-  const std::filesystem::path tmp = path.parent_path() / ("." + path.filename().string() + ".glint-tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
-    if (!out) {
-      error = "cannot write " + tmp.string();
-      std::filesystem::remove(tmp);
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = "cannot write " + path.string() + ": " + ec.message();
-    std::filesystem::remove(tmp, ec);
-    return false;
-  }
-  return true;
+  return write_file_atomic(path, encode_ktx2(chain, o), error);
 }
 
 bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::string>& kv, std::string& error) {

@@ -106,14 +106,10 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
   glUseProgram(o.program);
 
   // Uniform blocks by name; GL's clip space: y up, depth -1..1.
-  vk::FrameValues frame;
-  frame.model = d.model;
   glm::mat4 view = glm::lookAtRH(glm::vec3(d.camera.eye), glm::vec3(d.camera.target), glm::vec3(d.camera.up));
-  frame.view_proj = glm::perspectiveRH_NO(float(glm::radians(d.camera.fov_degrees)), float(d.width) / float(d.height),
-                                          0.05f, 100.0f) * view;
-  frame.eye = d.eye();
-  frame.lights = d.lights;
-  frame.environment_levels = d.environment ? d.environment->level_count() : 1;
+  const vk::FrameValues frame = vk::frame_values(
+      d, glm::perspectiveRH_NO(float(glm::radians(d.camera.fov_degrees)), float(d.width) / float(d.height), 0.05f, 100.0f) *
+             view);
   GLuint binding = 0;
   for (const auto& block : d.reflection["uniform_blocks"]) {
     std::string error;

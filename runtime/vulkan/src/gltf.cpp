@@ -10,6 +10,16 @@
 namespace glint::vk {
 namespace {
 
+// Adds each triangle's (area-weighted) face normal to its vertices, for the
+// triangles from `first_index` on: meshes that carry no normals.
+void accumulate_face_normals(Mesh& m, size_t first_index) {
+  for (size_t t = first_index; t + 2 < m.indices.size(); t += 3) {
+    const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::vec3 fn = glm::cross(b - a, c - a);
+    for (int k = 0; k < 3; ++k) m.normals[m.indices[t + size_t(k)]] += fn;
+  }
+}
+
 // Reads accessor `index` as `n` floats per element.
 bool read_floats(const tinygltf::Model& m, int index, int n, std::vector<float>& out) {
   if (index < 0 || size_t(index) >= m.accessors.size()) return false;
@@ -123,13 +133,7 @@ bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes,
           const auto& face = dm->face(f);
           for (int k = 0; k < 3; ++k) out.indices.push_back(base + face[k].value());
         }
-        if (!nrm)  // accumulate face normals of this primitive only
-          for (size_t t = first_index; t + 2 < out.indices.size(); t += 3) {
-            glm::vec3 a = out.positions[out.indices[t]], b = out.positions[out.indices[t + 1]],
-                      c = out.positions[out.indices[t + 2]];
-            glm::vec3 fn = glm::cross(b - a, c - a);
-            for (int k = 0; k < 3; ++k) out.normals[out.indices[t + size_t(k)]] += fn;
-          }
+        if (!nrm) accumulate_face_normals(out, first_index);
       }
   } catch (const nlohmann::json::exception& e) {
     error = fmt::format("{}: malformed glTF JSON: {}", path.string(), e.what());
@@ -198,6 +202,7 @@ bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) 
         for (uint32_t i = 0; i < count; ++i) idx.push_back(i);
       }
       const uint32_t base = uint32_t(out.positions.size());
+      const size_t first_index = out.indices.size();
       for (size_t i = 0; i < count; ++i) {
         out.positions.push_back({p[i * 3], p[i * 3 + 1], p[i * 3 + 2]});
         out.normals.push_back(n.size() == count * 3 ? glm::vec3(n[i * 3], n[i * 3 + 1], n[i * 3 + 2]) : glm::vec3(0.0f));
@@ -210,12 +215,7 @@ bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) 
         }
         out.indices.push_back(base + i);
       }
-      if (n.size() != count * 3)  // no normals: accumulate face normals
-        for (size_t t = 0; t + 2 < idx.size(); t += 3) {
-          glm::vec3 a = out.positions[base + idx[t]], b = out.positions[base + idx[t + 1]], c = out.positions[base + idx[t + 2]];
-          glm::vec3 fn = glm::cross(b - a, c - a);
-          for (int k = 0; k < 3; ++k) out.normals[base + idx[t + size_t(k)]] += fn;
-        }
+      if (n.size() != count * 3) accumulate_face_normals(out, first_index);
     }
   if (out.indices.empty()) {
     error = fmt::format("{}: no triangle mesh found", path.string());

@@ -21,6 +21,16 @@ glm::mat4 Camera::view_proj(int width, int height) const {
   return proj * view;
 }
 
+FrameValues frame_values(const Draw& d, const glm::mat4& view_proj) {
+  FrameValues f;
+  f.model = d.model;
+  f.view_proj = view_proj;
+  f.eye = d.eye();
+  f.lights = d.lights;
+  f.environment_levels = d.environment ? d.environment->level_count() : 1;
+  return f;
+}
+
 namespace {
 
 using json = nlohmann::json;
@@ -342,12 +352,7 @@ Pipeline make_pipeline(Scope& s, const Draw& d, const SpirvWords& vs, const Spir
   }
 
   // Uniform values, written through the reflection's offsets.
-  FrameValues frame;
-  frame.model = d.model;
-  frame.view_proj = d.camera.view_proj(d.width, d.height);
-  frame.eye = d.eye();
-  frame.lights = d.lights;
-  frame.environment_levels = d.environment ? d.environment->level_count() : 1;
+  const FrameValues frame = frame_values(d, d.camera.view_proj(d.width, d.height));
   std::vector<VkDescriptorBufferInfo> buffer_infos(ubo_count);
   std::vector<VkDescriptorImageInfo> image_infos(sampler_count);
   std::vector<VkWriteDescriptorSet> writes;

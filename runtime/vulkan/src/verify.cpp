@@ -45,7 +45,7 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
   for (auto& l : scene.lights) l = {f32(l.position), f32(l.diffuse), f32(l.specular)};
   scene.environment = draw.environment;
   reference::MaterialValues material = draw.material;
-  for (auto& c : material.color) c = f32(c);
+  for (auto& color : material.color) color = f32(color);
   for (auto& i : material.intensity) i = double(float(i));
   material.power = double(float(material.power));
   material.reflectance = double(float(material.reflectance));
@@ -100,26 +100,16 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
 }
 
 reference::MaterialValues material_values(const Material& m) {
-  auto scalar = [&](const ScalarInput& s) {
-    if (s.param)
-      if (const Param* p = m.find_param(*s.param)) return p->default_value.x;
-    return s.constant;
-  };
-  auto color = [&](const ColorInput& c) {
-    if (c.param)
-      if (const Param* p = m.find_param(*c.param)) return p->default_value;
-    return c.constant;
-  };
   reference::MaterialValues v;
   const LightTerm* terms[3] = {&m.ambient, &m.diffuse, &m.specular};
   for (int t = 0; t < 3; ++t) {
-    v.color[size_t(t)] = color(terms[t]->color);
-    v.intensity[size_t(t)] = scalar(terms[t]->intensity);
+    v.color[size_t(t)] = m.value(terms[t]->color);
+    v.intensity[size_t(t)] = m.value(terms[t]->intensity);
   }
-  v.color[3] = color(m.emissive);
-  v.power = scalar(m.power);
-  v.reflectance = m.reflection.present ? scalar(m.reflection.reflectance) : 0.0;
-  v.gloss = scalar(m.reflection.gloss);
+  v.color[3] = m.value(m.emissive);
+  v.power = m.value(m.power);
+  v.reflectance = m.reflection.present ? m.value(m.reflection.reflectance) : 0.0;
+  v.gloss = m.value(m.reflection.gloss);
   v.sphere_radius = m.reflection.correction.radius;
   v.box_min = m.reflection.correction.box_min;
   v.box_max = m.reflection.correction.box_max;

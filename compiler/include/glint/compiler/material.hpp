@@ -93,6 +93,10 @@ struct Material {
   Reflection reflection;
 
   const Param* find_param(std::string_view n) const;
+  // The value an input has when nothing overrides it: its parameter's
+  // default, else its constant.
+  double value(const ScalarInput& s) const;
+  glm::dvec3 value(const ColorInput& c) const;
   const LightTerm& term(Term t) const;
 };
 

@@ -18,6 +18,7 @@
 #include "glint/reference/shading.hpp"
 #include "glint/runtime/context.hpp"
 #include "glint/runtime/mesh.hpp"
+#include "glint/runtime/uniforms.hpp"
 
 namespace glint::vk {
 
@@ -62,6 +63,10 @@ struct Frame {
   ImageRGBA normal;    // xyz interpolated (unnormalised) world normal
   ImageRGBA uv;        // xy texture coordinates
 };
+
+// The per-draw uniform values of `d` with the given clip-space transform
+// (Vulkan's from Camera::view_proj, or another API's).
+FrameValues frame_values(const Draw& d, const glm::mat4& view_proj);
 
 // Renders one draw. Throws std::runtime_error on a Vulkan failure or when
 // the reflection asks for something the renderer cannot provide.
