@@ -1,5 +1,14 @@
-# glint_baker: lat-long HDR → gloss-blurred cube mip chains (method.md §4).
-add_library(glint_baker STATIC src/baker.cpp)
+# glint_baker: environment maps → gloss-blurred cube mip chains (method.md §4).
+add_library(glint_baker STATIC
+  src/source.cpp
+  src/lobe.cpp
+  src/pyramid.cpp
+  src/filter.cpp
+  src/filter_exact.cpp
+  src/filter_cone.cpp
+  src/filter_fast.cpp
+  src/filter_importance.cpp
+  src/filter_vulkan.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
 target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler PkgConfig::OIIO fmt::fmt)

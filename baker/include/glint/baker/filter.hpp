@@ -1,0 +1,73 @@
+// Mip-chain filters (method.md §4, §7): level ℓ ≥ 1 is level 0 convolved with
+// the normalised, solid-angle-weighted lobe of level_exponent(ℓ). Each method
+// trades run time for error; `glint bake --report` measures both.
+//   exact       every output texel, integrated over its footprint, against
+//               every level-0 texel, in double precision: the ground truth.
+//   cone        every level-0 texel inside the lobe's cut-off cone, at the
+//               output texel's centre (what cmft does): the baseline.
+//   fast        the cut-off cone over a pre-downsampled pyramid level whose
+//               texels are `quality` times narrower than the lobe, with each
+//               coarse texel placed at its energy centroid: ~constant taps.
+//   importance  `samples` lobe-distributed directions per texel read with
+//               mip-filtered trilinear lookups (GPU Gems 3, ch. 20).
+//   vulkan      importance sampling in a Vulkan compute shader.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "glint/baker/lobe.hpp"
+#include "glint/cubemap/cube.hpp"
+
+namespace glint::bake {
+
+enum class Method { exact, cone, fast, importance, vulkan };
+const char* method_name(Method m);
+std::optional<Method> parse_method(const std::string& name);
+
+struct FilterOptions {
+  Method method = Method::fast;
+  LobeKind lobe = LobeKind::phong;
+  double gloss_scale = 10.0;
+  double gloss_bias = 1.0;
+  // cone: the lobe is cut where its weight falls below 10^-quality.
+  // fast: pyramid texels are at most 1/quality of the lobe's width
+  // (1/sqrt(phong_equivalent)); its cut-off is cone's default.
+  // 0 picks the method's default (see default_quality).
+  double quality = 0.0;
+  int samples = 0;   // importance / vulkan: lobe samples per texel (0: default)
+  int threads = 0;   // 0: core count; results do not depend on it
+  std::string device;  // vulkan: as --device
+  std::function<void(size_t done, size_t total)> progress;  // called from worker threads, serialised
+};
+
+double default_quality(Method m);
+int default_samples();
+
+// The lobe of level `level` of a `levels` chain under these options.
+Lobe level_lobe(int level, int levels, const FilterOptions& o);
+
+struct FilterResult {
+  cube::Chain chain;
+  std::string error;  // set (and chain empty) when the method could not run
+};
+
+// Builds levels 1..levels-1 from level 0 with o.method.
+FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOptions& o);
+
+// The individual methods (filter_chain dispatches to them).
+cube::Chain filter_exact(const cube::Level& level0, int levels, const FilterOptions& o);
+cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptions& o);
+cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptions& o);
+cube::Chain filter_importance(const cube::Level& level0, int levels, const FilterOptions& o);
+// Vulkan compute; error set when no device or the shader fails.
+FilterResult filter_vulkan(const cube::Level& level0, int levels, const FilterOptions& o);
+
+// The exact value of one output texel (f, i, j) of level `level`: the
+// reference for sizes where a full exact chain is unaffordable.
+glm::dvec3 exact_texel(const cube::Level& level0, int level, int levels, int face, int i, int j,
+                       const FilterOptions& o);
+
+}  // namespace glint::bake

@@ -1,0 +1,51 @@
+// Environment sources for the baker: lat-long (equirectangular) HDR maps read
+// through OpenImageIO and their area-integrated conversion to cube level 0
+// (method.md §7). Every reader applies the same texel rule: NaN/Inf is
+// refused naming the first pixel; negative channels (DWAB ringing, common in
+// real maps) are clamped to 0 and counted, or refused with NegativeRule::error.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "glint/cubemap/cube.hpp"
+
+namespace glint::bake {
+
+enum class NegativeRule { clamp, error };
+
+struct LatLong {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> pixels;  // row 0 = top (+Y)
+  size_t negatives_clamped = 0;   // texels with a negative channel, set to 0
+};
+
+// An RGB float image as read from disk, already checked by the texel rule.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> pixels;  // row 0 first
+  size_t negatives_clamped = 0;
+};
+
+// Reads any OpenImageIO format with at least three channels (extra channels
+// are dropped), refusing images larger than `max_pixels`.
+bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbImage& out, std::string& error,
+                    size_t max_pixels = size_t(1) << 31);
+
+// Reads an EXR/HDR lat-long map (any width:height; 2:1 is usual).
+bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error);
+
+// Level 0 of a cube with `size`² faces: each texel averages samples² bilinear
+// lat-long lookups spread over its footprint, weighted by solid angle.
+// samples = 0 picks enough to cover the source's own texels (at least 4), so
+// downsampling a large map never aliases.
+cube::Level latlong_to_cube(const LatLong& src, int size, int samples = 0);
+
+// Resamples a cube level to another face size the same way (seamless
+// bilinear lookups over each output footprint); the identity when sizes match.
+cube::Level resample_cube(const cube::Level& src, int size, int samples = 0);
+
+}  // namespace glint::bake

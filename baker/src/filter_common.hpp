@@ -1,0 +1,57 @@
+// Pieces every CPU filter shares: the per-texel driver (threads, progress,
+// deterministic output) and the footprint subdivision rule.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+
+#include <glm/vec3.hpp>
+
+#include "glint/baker/filter.hpp"
+#include "glint/compiler/thread_pool.hpp"
+
+namespace glint::bake {
+
+// k for a k×k subdivision of an output texel of an n² face, so that
+// sub-texels are at most 1/per_width of the lobe's width 1/sqrt(e) (a lobe
+// much narrower than its texel would otherwise be point-sampled and lose or
+// gain energy). The mirror needs no subdivision.
+inline int footprint_subdivisions(const Lobe& lobe, int n, double per_width) {
+  if (lobe.is_mirror()) return 1;
+  return std::clamp(int(std::ceil(per_width * std::sqrt(lobe.phong_equivalent()) / n)), 1, 24);
+}
+
+// Runs value(lobe, n, f, i, j) for every texel of levels 1..levels-1 on
+// o.threads workers. Each texel is computed independently, so the chain is
+// bit-identical for any thread count.
+template <class Value>
+cube::Chain filter_per_texel(const cube::Level& level0, int levels, const FilterOptions& o, const Value& value) {
+  const int n0 = level0.size;
+  cube::Chain chain = cube::make_chain(n0, levels);
+  chain.levels[0] = level0;
+  size_t total = 0;
+  for (int l = 1; l < levels; ++l) total += size_t(6) * size_t(cube::level_size(n0, l)) * size_t(cube::level_size(n0, l));
+  std::atomic<size_t> done{0};
+  std::mutex progress_mutex;
+  for (int l = 1; l < levels; ++l) {
+    cube::Level& out = chain.levels[size_t(l)];
+    const int n = out.size;
+    const Lobe lobe = level_lobe(l, levels, o);
+    parallel_for(size_t(6) * size_t(n) * size_t(n), o.threads, [&](size_t k) {
+      const int f = int(k / (size_t(n) * size_t(n))), j = int(k / size_t(n) % size_t(n)), i = int(k % size_t(n));
+      out.at(f, i, j) = glm::vec4(glm::vec3(value(lobe, n, f, i, j)), 1.0f);
+      if (o.progress) {
+        const size_t d = ++done;
+        if (d % 256 == 0 || d == total) {
+          std::lock_guard lock(progress_mutex);
+          o.progress(d, total);
+        }
+      }
+    });
+  }
+  return chain;
+}
+
+}  // namespace glint::bake

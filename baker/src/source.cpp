@@ -1,0 +1,116 @@
+#include "glint/baker/source.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+namespace glint::bake {
+
+bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbImage& out, std::string& error,
+                    size_t max_pixels) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) return error = fmt::format("{}: cannot read image: {}", path.string(), OIIO::geterror()), false;
+  const OIIO::ImageSpec& spec = in->spec();
+  const size_t pixels = size_t(std::max(spec.width, 0)) * size_t(std::max(spec.height, 0));
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 3 || pixels > max_pixels)
+    return error = fmt::format("{}: {}x{} with {} channels is not a usable RGB image (at least 3 channels, at most "
+                               "{} pixels)",
+                               path.string(), spec.width, spec.height, spec.nchannels, max_pixels),
+           false;
+  // Only the first three channels, converted to float by OpenImageIO.
+  std::vector<float> data(pixels * 3);
+  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, data.data()))
+    return error = fmt::format("{}: {}", path.string(), in->geterror()), false;
+  out = RgbImage{spec.width, spec.height, {}, 0};
+  out.pixels.resize(pixels);
+  for (size_t i = 0; i < pixels; ++i) {
+    glm::vec3 p(data[i * 3], data[i * 3 + 1], data[i * 3 + 2]);
+    const int x = int(i % size_t(spec.width)), y = int(i / size_t(spec.width));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return error = fmt::format("{}: non-finite texel at pixel ({}, {})", path.string(), x, y), false;
+    if (p.x < 0 || p.y < 0 || p.z < 0) {
+      if (rule == NegativeRule::error)
+        return error = fmt::format("{}: negative texel at pixel ({}, {}) (--negative=clamp accepts it)", path.string(),
+                                   x, y),
+               false;
+      ++out.negatives_clamped;
+      p = glm::max(p, glm::vec3(0.0f));
+    }
+    out.pixels[i] = p;
+  }
+  return true;
+}
+
+bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error) {
+  RgbImage img;
+  if (!read_rgb_image(path, rule, img, error, size_t(65536) * 32768)) return false;
+  if (img.width < 2) return error = fmt::format("{}: a lat-long map needs at least 2 columns", path.string()), false;
+  out = LatLong{img.width, img.height, std::move(img.pixels), img.negatives_clamped};
+  return true;
+}
+
+namespace {
+
+// Bilinear lat-long lookup: u wraps around, v clamps at the poles.
+glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
+  double u, v;
+  cube::latlong_uv(dir, u, v);
+  const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int i, int j) {
+    i = ((i % src.width) + src.width) % src.width;
+    j = std::clamp(j, 0, src.height - 1);
+    return glm::dvec3(src.pixels[size_t(j) * size_t(src.width) + size_t(i)]);
+  };
+  return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) + (1 - fx) * fy * at(x0, y0 + 1) +
+         fx * fy * at(x0 + 1, y0 + 1);
+}
+
+// Fills a level by averaging samples² lookups over each texel's footprint,
+// each weighted by its solid angle on the face plane.
+template <class Lookup>
+cube::Level integrate_footprints(int size, int samples, const Lookup& lookup) {
+  cube::Level lv;
+  lv.size = size;
+  for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(0.0f));
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        glm::dvec3 sum(0.0);
+        double wsum = 0.0;
+        for (int sj = 0; sj < samples; ++sj)
+          for (int si = 0; si < samples; ++si) {
+            const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / samples) / size, (j + (sj + 0.5) / samples) / size);
+            const double w = 1.0 / std::pow(glm::dot(d, d), 1.5);
+            sum += w * lookup(d);
+            wsum += w;
+          }
+        lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
+      }
+  return lv;
+}
+
+// Enough samples per output texel that each source texel is visited:
+// `ratio` is output texel width over source texel width at the face centre.
+int footprint_samples(double ratio) { return std::clamp(int(std::ceil(2.0 * ratio)), 4, 64); }
+
+}  // namespace
+
+cube::Level latlong_to_cube(const LatLong& src, int size, int samples) {
+  // A face centre texel spans 2/size radians; a lat-long texel 2π/width.
+  if (samples <= 0) samples = footprint_samples((2.0 / size) / (2.0 * M_PI / src.width));
+  return integrate_footprints(size, samples, [&](const glm::dvec3& d) { return sample_latlong(src, d); });
+}
+
+cube::Level resample_cube(const cube::Level& src, int size, int samples) {
+  if (src.size == size) return src;
+  if (samples <= 0) samples = footprint_samples(double(src.size) / size);
+  return integrate_footprints(size, samples,
+                              [&](const glm::dvec3& d) { return glm::dvec3(cube::sample_bilinear(src, d)); });
+}
+
+}  // namespace glint::bake
