@@ -78,11 +78,17 @@ cube::Chain filter_exact(const cube::Level& level0, int levels, const FilterOpti
   });
 }
 
-glm::dvec3 exact_texel(const cube::Level& level0, int level, int levels, int face, int i, int j,
-                       const FilterOptions& o) {
-  if (level == 0) return glm::dvec3(level0.at(face, i, j));
+std::vector<glm::dvec3> exact_texels(const cube::Level& level0, int levels, const std::vector<TexelRef>& texels,
+                                     const FilterOptions& o) {
   const SourceTexels src(level0);
-  return exact_value(src, level_lobe(level, levels, o), cube::level_size(level0.size, level), face, i, j);
+  std::vector<glm::dvec3> out(texels.size());
+  parallel_for(texels.size(), o.threads, [&](size_t k) {
+    const TexelRef& t = texels[k];
+    out[k] = t.level == 0 ? glm::dvec3(level0.at(t.face, t.i, t.j))
+                          : exact_value(src, level_lobe(t.level, levels, o), cube::level_size(level0.size, t.level),
+                                        t.face, t.i, t.j);
+  });
+  return out;
 }
 
 }  // namespace glint::bake

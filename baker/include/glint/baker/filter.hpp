@@ -17,6 +17,9 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "glint/baker/lobe.hpp"
 #include "glint/cubemap/cube.hpp"
@@ -65,9 +68,12 @@ cube::Chain filter_importance(const cube::Level& level0, int levels, const Filte
 // Vulkan compute; error set when no device or the shader fails.
 FilterResult filter_vulkan(const cube::Level& level0, int levels, const FilterOptions& o);
 
-// The exact value of one output texel (f, i, j) of level `level`: the
+// Exact values of chosen output texels (on o.threads workers): the
 // reference for sizes where a full exact chain is unaffordable.
-glm::dvec3 exact_texel(const cube::Level& level0, int level, int levels, int face, int i, int j,
-                       const FilterOptions& o);
+struct TexelRef {
+  int level = 0, face = 0, i = 0, j = 0;
+};
+std::vector<glm::dvec3> exact_texels(const cube::Level& level0, int levels, const std::vector<TexelRef>& texels,
+                                     const FilterOptions& o);
 
 }  // namespace glint::bake
