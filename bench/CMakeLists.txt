@@ -9,3 +9,8 @@ add_executable(bench_render bench_render.cpp)
 glint_target_defaults(bench_render)
 target_link_libraries(bench_render PRIVATE glint_runtime benchmark::benchmark fmt::fmt)
 target_compile_definitions(bench_render PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_bake bench_bake.cpp)
+glint_target_defaults(bench_bake)
+target_link_libraries(bench_bake PRIVATE glint_baker glint_compiler fmt::fmt)
+target_compile_definitions(bench_bake PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,104 @@
+// Enumerating the texels of a cube level that lie inside a cone (a spherical
+// cap) around a direction, face by face and row by row, without visiting the
+// rest of the sphere: the inner loop of the cone and fast filters.
+//
+// On face f a texel centre is the direction ma + sc·su + tc·tv (sc, tc in
+// [-1, 1], method.md §7). A point (sc, tc) lies in the cap {ω : r·ω ≥ c0}
+// when a + b·sc ≥ c0·sqrt(q + sc²) with a = r·ma + tc·(r·tv), b = r·su and
+// q = 1 + tc². Solving that for sc gives each row's span; the same form, with
+// the row's best column substituted, gives the span of rows.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "glint/cubemap/cube.hpp"
+
+namespace glint::bake {
+
+struct FaceFrame {
+  glm::dvec3 ma, su, tv;  // direction(f, s, t) = ma + (2s−1)·su + (2t−1)·tv
+};
+
+inline const std::array<FaceFrame, 6>& face_frames() {
+  static const std::array<FaceFrame, 6> frames = [] {
+    std::array<FaceFrame, 6> a{};
+    for (int f = 0; f < 6; ++f) {
+      const glm::dvec3 c = cube::direction(f, 0.5, 0.5);
+      a[size_t(f)] = {c, cube::direction(f, 1.0, 0.5) - c, cube::direction(f, 0.5, 1.0) - c};
+    }
+    return a;
+  }();
+  return frames;
+}
+
+struct Span {
+  double lo = -INFINITY, hi = INFINITY;
+  bool empty() const { return !(lo <= hi); }
+};
+
+// The x with a + b·x ≥ c0·sqrt(q + x²), for 0 < c0 ≤ 1 (a convex cone cut
+// by a line: one interval, possibly unbounded). Degenerate cases return the
+// whole line: callers still test each texel, so erring wide is safe.
+inline Span cap_span(double a, double b, double c0, double q) {
+  const double k = c0 * c0;
+  const double A = b * b - k, B = 2.0 * a * b, C = a * a - k * q;
+  const double disc = B * B - 4.0 * A * C;
+  if (std::abs(A) < 1e-12) return {};
+  if (disc < 0.0) return A < 0.0 ? Span{1.0, -1.0} : Span{};
+  const double sq = std::sqrt(disc);
+  double x1 = (-B - sq) / (2.0 * A), x2 = (-B + sq) / (2.0 * A);
+  if (x1 > x2) std::swap(x1, x2);
+  if (A < 0.0) {
+    // Between the roots, on the nappe facing r (a + b·x > 0).
+    const double mid = 0.5 * (x1 + x2);
+    return a + b * mid > 0.0 ? Span{x1, x2} : Span{1.0, -1.0};
+  }
+  // The line's direction lies inside the cone: a ray towards it.
+  return b > 0.0 ? Span{x2, INFINITY} : Span{-INFINITY, x1};
+}
+
+// Index range [first, last] of an n-texel axis whose centres may fall in
+// span (one texel of margin for rounding); first > last when none.
+inline void span_indices(const Span& s, int n, int& first, int& last) {
+  if (s.empty()) {
+    first = 1, last = 0;
+    return;
+  }
+  const double lo = std::max(s.lo, -2.0), hi = std::min(s.hi, 2.0);
+  first = std::max(0, int(std::floor((lo + 1.0) * 0.5 * n - 0.5)) - 1);
+  last = std::min(n - 1, int(std::ceil((hi + 1.0) * 0.5 * n - 0.5)) + 1);
+}
+
+// Calls row(face, j, i_first, i_last) for every row of an n² level with
+// texels that may lie within angle acos(c0) of unit direction r.
+template <class Row>
+void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row) {
+  // A face is reachable when r is within acos(c0) + (centre-to-corner
+  // angle, acos(1/√3)) of its centre.
+  const double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));
+  const double reach = theta + 0.9553166181245093;  // acos(1/√3)
+  for (int f = 0; f < 6; ++f) {
+    const FaceFrame& fr = face_frames()[size_t(f)];
+    const double rw = glm::dot(r, fr.ma), ru = glm::dot(r, fr.su), rv = glm::dot(r, fr.tv);
+    if (reach < M_PI && rw < std::cos(reach) - 1e-9) continue;
+    int j0 = 0, j1 = n - 1;
+    if (c0 > 0.0 && ru * ru < c0 * c0) {
+      // Rows meeting the cap: the row's best column turns the condition into
+      // rw + tc·rv ≥ sqrt(c0² − ru²)·sqrt(1 + tc²).
+      span_indices(cap_span(rw, rv, std::sqrt(c0 * c0 - ru * ru), 1.0), n, j0, j1);
+    }
+    for (int j = j0; j <= j1; ++j) {
+      const double tc = (2.0 * j + 1.0) / n - 1.0;
+      int i0 = 0, i1 = n - 1;
+      if (c0 > 0.0) span_indices(cap_span(rw + tc * rv, ru, c0, 1.0 + tc * tc), n, i0, i1);
+      if (i0 <= i1) row(f, j, i0, i1);
+    }
+  }
+}
+
+}  // namespace glint::bake

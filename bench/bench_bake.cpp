@@ -1,0 +1,180 @@
+// Baker figures (docs/performance.md), all ratios measured in one run on real
+// maps from @pmndrs/assets: the fast method against cone at 256² faces and
+// the full chain, its error against exact on a texel subset per level, 2
+// threads against 1, and the peak heap of a whole bake (load → convert →
+// filter → encode) against the output chain plus the decoded source.
+//
+//   build/bench/bench_bake [--size 256] [--subset 48] [--quality Q] [map.exr ...]
+#include <malloc.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glint/baker/baker.hpp"
+#include "glint/compiler/thread_pool.hpp"
+#include "glint/cubemap/ktx2.hpp"
+
+namespace fs = std::filesystem;
+using namespace glint;
+using namespace glint::bake;
+
+// Heap accounting: every operator new/delete of this process.
+namespace {
+std::atomic<size_t> g_live{0}, g_peak{0};
+void note_alloc(void* p) {
+  if (!p) return;
+  const size_t now = g_live += malloc_usable_size(p);
+  size_t peak = g_peak.load();
+  while (now > peak && !g_peak.compare_exchange_weak(peak, now)) {
+  }
+}
+}  // namespace
+void* operator new(size_t n) {
+  void* p = std::malloc(n ? n : 1);
+  if (!p) throw std::bad_alloc();
+  note_alloc(p);
+  return p;
+}
+void operator delete(void* p) noexcept {
+  if (p) g_live -= malloc_usable_size(p);
+  std::free(p);
+}
+void operator delete(void* p, size_t) noexcept { operator delete(p); }
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <class F>
+double timed(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return seconds_since(t0);
+}
+
+struct Subset {
+  std::vector<TexelRef> texels;
+  std::vector<glm::dvec3> values;
+};
+
+// Per level: every face's corners and edge midpoints plus a fixed stride.
+std::vector<TexelRef> subset_texels(int size, int levels, int per_level) {
+  std::vector<TexelRef> out;
+  for (int l = 0; l < levels; ++l) {
+    const int n = cube::level_size(size, l);
+    const size_t all = size_t(6) * size_t(n) * size_t(n);
+    const size_t stride = std::max<size_t>(1, all / size_t(per_level));
+    for (size_t k = 0; k < all; k += stride)
+      out.push_back({l, int(k / (size_t(n) * size_t(n))), int(k % size_t(n)), int(k / size_t(n) % size_t(n))});
+    for (int f = 0; f < 6; ++f)
+      for (int c : {0, n / 2, n - 1}) {
+        out.push_back({l, f, c, 0});
+        out.push_back({l, f, 0, c});
+        out.push_back({l, f, c, n - 1});
+        out.push_back({l, f, n - 1, c});
+      }
+  }
+  return out;
+}
+
+std::vector<double> level_rel_rmse(const cube::Chain& got, const Subset& ref, int levels) {
+  std::vector<double> num(size_t(levels), 0.0), den(size_t(levels), 0.0);
+  for (size_t k = 0; k < ref.texels.size(); ++k) {
+    const TexelRef& t = ref.texels[k];
+    const glm::dvec3 g(got.levels[size_t(t.level)].at(t.face, t.i, t.j));
+    const glm::dvec3 d = g - ref.values[k];
+    num[size_t(t.level)] += glm::dot(d, d);
+    den[size_t(t.level)] += glm::dot(ref.values[k], ref.values[k]);
+  }
+  for (int l = 0; l < levels; ++l) num[size_t(l)] = std::sqrt(num[size_t(l)] / den[size_t(l)]);
+  return num;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int size = 256, per_level = 48;
+  double quality = 0;
+  std::vector<fs::path> maps;
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    if (s == "--size" && a + 1 < argc) size = std::atoi(argv[++a]);
+    else if (s == "--subset" && a + 1 < argc) per_level = std::atoi(argv[++a]);
+    else if (s == "--quality" && a + 1 < argc) quality = std::atof(argv[++a]);
+    else maps.emplace_back(s);
+  }
+  if (maps.empty())
+    for (const char* m : {"venice.exr", "studio.exr"}) maps.push_back(fs::path(GLINT_SOURCE_DIR) / ".cache/assets/decoded" / m);
+  const int levels = cube::max_levels(size);
+  fmt::print("bench_bake: {}² faces, {} levels, {} hardware threads\n", size, levels, default_thread_count());
+  for (const fs::path& map : maps) {
+    LatLong src;
+    std::string error;
+    if (!load_latlong(map, NegativeRule::clamp, src, error)) return fmt::print(stderr, "{}\n", error), 1;
+    const cube::Level level0 = latlong_to_cube(src, size);
+    FilterOptions o;
+    o.threads = 2;
+    Subset ref;
+    ref.texels = subset_texels(size, levels, per_level);
+    const double t_ref = timed([&] { ref.values = exact_texels(level0, levels, ref.texels, o); });
+    fmt::print("\n{} ({}x{}): exact on {} texels took {:.1f} s\n", map.filename().string(), src.width, src.height,
+               ref.texels.size(), t_ref);
+    auto run = [&](Method m, double q, int threads, cube::Chain* keep = nullptr) {
+      FilterOptions fo;
+      fo.method = m;
+      fo.quality = q;
+      fo.threads = threads;
+      cube::Chain c;
+      const double t = timed([&] { c = filter_chain(level0, levels, fo).chain; });
+      const auto err = level_rel_rmse(c, ref, levels);
+      double worst = 0;
+      std::string per;
+      for (int l = 1; l < levels; ++l) {
+        worst = std::max(worst, err[size_t(l)]);
+        per += fmt::format(" {:.2f}", 100 * err[size_t(l)]);
+      }
+      fmt::print("  {:<10} q={:<4} threads={} {:8.3f} s  worst level rel RMSE {:6.3f} %  per level %:{}\n", method_name(m),
+                 q > 0 ? q : default_quality(m), threads, t, 100 * worst, per);
+      if (keep) *keep = std::move(c);
+      return t;
+    };
+    const double t_cone = run(Method::cone, 0, 2);
+    const double t_fast = run(Method::fast, quality, 2);
+    const double t_fast1 = run(Method::fast, quality, 1);
+    fmt::print("  fast is {:.1f}x faster than cone; 2 threads are {:.2f}x faster than 1\n", t_cone / t_fast,
+               t_fast1 / t_fast);
+  }
+  // Peak heap of one whole bake of the first map with the default method.
+  {
+    const size_t before = g_live.load();
+    g_peak = before;
+    LatLong src;
+    std::string error;
+    load_latlong(maps[0], NegativeRule::clamp, src, error);
+    const size_t source_bytes = src.pixels.size() * sizeof(glm::vec3);
+    cube::Level level0 = latlong_to_cube(src, size);
+    src = LatLong{};
+    FilterOptions fo;
+    cube::Chain chain = filter_chain(level0, levels, fo).chain;
+    level0 = cube::Level{};
+    cube::Ktx2Options k;
+    k.format = cube::Ktx2Format::rgba16f;
+    const std::string bytes = cube::encode_ktx2(chain, k);
+    const size_t peak = g_peak.load() - before;
+    fmt::print("\npeak heap of a {}² bake of {}: {:.1f} MiB = {:.2f}x (KTX2 chain {:.1f} MiB + source {:.1f} MiB)\n", size,
+               maps[0].filename().string(), double(peak) / (1 << 20), double(peak) / double(bytes.size() + source_bytes),
+               double(bytes.size()) / (1 << 20), double(source_bytes) / (1 << 20));
+  }
+  return 0;
+}
