@@ -1,6 +1,7 @@
 # glint_baker: environment maps → gloss-blurred cube mip chains (method.md §4).
 add_library(glint_baker STATIC
   src/source.cpp
+  src/cube_io.cpp
   src/lobe.cpp
   src/pyramid.cpp
   src/filter.cpp
@@ -11,4 +12,4 @@ add_library(glint_baker STATIC
   src/filter_vulkan.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
-target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler PkgConfig::OIIO fmt::fmt)
+target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime PkgConfig::OIIO fmt::fmt)

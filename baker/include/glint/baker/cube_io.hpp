@@ -1,0 +1,71 @@
+// Cube maps as ordinary image files, for artists and for checking a bake by
+// eye: reading a level from a cross image or from six face files, and writing
+// a chain as per-face EXRs, as cross EXRs, or as sRGB PNG previews. Inputs
+// go through read_rgb_image, so they follow the baker's texel rule; outputs
+// go through glint::vk::write_image, so no half-written file is left behind.
+//
+// Cross layouts (cells of S×S, faces in Vulkan order and orientation,
+// method.md §7: each face is placed with s to the right and t down, which
+// makes the unfolding continuous across every edge two cells share):
+//
+//   horizontal (4×3)        vertical (3×4)
+//   .  +Y  .   .            .  +Y  .
+//   -X +Z  +X  -Z           -X +Z  +X
+//   .  -Y  .   .            .  -Y  .
+//                           .  -Z  .     (-Z turned 180° to meet -Y)
+//
+// Unused cells are black with alpha 0.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "glint/baker/source.hpp"
+#include "glint/cubemap/cube.hpp"
+#include "glint/runtime/renderer.hpp"
+
+namespace glint::bake {
+
+enum class CrossLayout { horizontal, vertical };
+
+// The level laid out as a cross of (4S × 3S) or (3S × 4S) pixels; texels
+// are copied bit for bit, alpha included.
+glint::vk::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout);
+
+// The inverse of cross_image. The image must be exactly 4S × 3S
+// (horizontal) or 3S × 4S (vertical) with S ≥ 1; otherwise the result is an
+// empty level (size 0). Unused cells are ignored.
+cube::Level level_from_cross(const glint::vk::ImageRGBA& image, CrossLayout layout);
+
+// Reads a cross image, the layout told by its aspect: 4:3 is horizontal,
+// 3:4 vertical. Loaded texels have alpha 1; `negatives` is set to the number
+// of texels whose negative channels were clamped.
+bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Level& out, size_t& negatives,
+                std::string& error);
+
+// True when `pattern` names six face files: it contains "{face}".
+bool is_face_pattern(const std::string& pattern);
+
+// Reads six square faces of one size from `pattern` with every "{face}"
+// replaced by px, nx, py, ny, pz, nz (layers 0..5). Texels have alpha 1;
+// `negatives` is the total over the six files.
+bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out, size_t& negatives, std::string& error);
+
+// `dir`/level{l}_{face}.exr for every level and face (px nx py ny pz nz),
+// linear float RGBA. The directory is created when missing.
+bool write_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, std::string& error);
+
+// `dir`/level{l}_cross.exr for every level, linear float RGBA.
+bool write_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
+                      std::string& error);
+
+// sRGB previews: `dir`/level{l}.png, each level's horizontal cross with
+// colours × 2^exposure (write_image clamps to [0, 1] and sRGB-encodes; face
+// cells are opaque, unused cells transparent), and `dir`/chain.png, every
+// level's cross scaled up (nearest) to level 0's in a grid, left to right
+// then top to bottom. chain.png tiles have faces of at most
+// kChainPreviewFace pixels, so a large chain keeps its preview small.
+inline constexpr int kChainPreviewFace = 256;
+bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error);
+
+}  // namespace glint::bake

@@ -1,0 +1,223 @@
+#include "glint/baker/cube_io.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "glint/runtime/image_io.hpp"
+
+namespace glint::bake {
+
+namespace {
+
+// File-name tags per layer, in Vulkan order.
+constexpr std::array<const char*, 6> kFaceNames{"px", "nx", "py", "ny", "pz", "nz"};
+
+// One face's place in a cross: its cell, and whether it is turned 180°.
+struct Cell {
+  int face, col, row;
+  bool turned;
+};
+struct Layout {
+  int cols, rows;
+  std::array<Cell, 6> cells;
+};
+
+// The one definition of both layouts; cross_image and level_from_cross
+// both walk it, so they cannot disagree.
+constexpr Layout kHorizontal{4,
+                             3,
+                             {{{cube::pos_x, 2, 1, false},
+                               {cube::neg_x, 0, 1, false},
+                               {cube::pos_y, 1, 0, false},
+                               {cube::neg_y, 1, 2, false},
+                               {cube::pos_z, 1, 1, false},
+                               {cube::neg_z, 3, 1, false}}}};
+// -Z below -Y: turning it 180° brings its t = 1 edge (y = -1) up against
+// -Y's t = 1 edge (z = -1), with x running the same way along both.
+constexpr Layout kVertical{3,
+                           4,
+                           {{{cube::pos_x, 2, 1, false},
+                             {cube::neg_x, 0, 1, false},
+                             {cube::pos_y, 1, 0, false},
+                             {cube::neg_y, 1, 2, false},
+                             {cube::pos_z, 1, 1, false},
+                             {cube::neg_z, 1, 3, true}}}};
+
+const Layout& layout_of(CrossLayout l) { return l == CrossLayout::horizontal ? kHorizontal : kVertical; }
+
+// Calls fn(face, i, j, x, y) for every texel (i, j) of every face and its
+// cross pixel (x, y).
+template <class Fn>
+void for_each_texel(const Layout& layout, int size, const Fn& fn) {
+  for (const Cell& c : layout.cells)
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        const int di = c.turned ? size - 1 - i : i, dj = c.turned ? size - 1 - j : j;
+        fn(c.face, i, j, c.col * size + di, c.row * size + dj);
+      }
+}
+
+bool ensure_dir(const std::filesystem::path& dir, std::string& error) {
+  if (dir.empty()) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return error = fmt::format("cannot create directory {}: {}", dir.string(), ec.message()), false;
+  return true;
+}
+
+bool check_chain(const cube::Chain& chain, std::string& error) {
+  if (chain.levels.empty()) return error = "nothing to write: the cube chain has no levels", false;
+  return true;
+}
+
+}  // namespace
+
+glint::vk::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout) {
+  const Layout& l = layout_of(layout);
+  const int s = level.size;
+  glint::vk::ImageRGBA img{l.cols * s, l.rows * s, {}};
+  img.pixels.assign(size_t(img.width) * size_t(img.height), glm::vec4(0.0f));
+  for_each_texel(l, s, [&](int f, int i, int j, int x, int y) { img.at(x, y) = level.at(f, i, j); });
+  return img;
+}
+
+cube::Level level_from_cross(const glint::vk::ImageRGBA& image, CrossLayout layout) {
+  const Layout& l = layout_of(layout);
+  const int s = image.width / l.cols;
+  if (s < 1 || image.width != l.cols * s || image.height != l.rows * s ||
+      image.pixels.size() != size_t(image.width) * size_t(image.height))
+    return {};
+  cube::Level level;
+  level.size = s;
+  for (auto& face : level.faces) face.resize(size_t(s) * size_t(s));
+  for_each_texel(l, s, [&](int f, int i, int j, int x, int y) { level.at(f, i, j) = image.at(x, y); });
+  return level;
+}
+
+bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Level& out, size_t& negatives,
+                std::string& error) {
+  RgbImage rgb;
+  if (!read_rgb_image(path, rule, rgb, error)) return false;
+  // 64-bit products: a 2^31-pixel strip would overflow int.
+  const int64_t w = rgb.width, h = rgb.height;
+  CrossLayout layout;
+  if (w * 3 == h * 4)
+    layout = CrossLayout::horizontal;
+  else if (w * 4 == h * 3)
+    layout = CrossLayout::vertical;
+  else
+    return error = fmt::format(
+               "{}: {}x{} is not a cube cross: expected 4:3 (horizontal cross) or 3:4 (vertical "
+               "cross) of square faces",
+               path.string(), w, h),
+           false;
+  glint::vk::ImageRGBA img{rgb.width, rgb.height, {}};
+  img.pixels.reserve(rgb.pixels.size());
+  for (const glm::vec3& p : rgb.pixels) img.pixels.emplace_back(p, 1.0f);
+  out = level_from_cross(img, layout);
+  negatives = rgb.negatives_clamped;
+  return true;
+}
+
+bool is_face_pattern(const std::string& pattern) { return pattern.find("{face}") != std::string::npos; }
+
+bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out, size_t& negatives,
+                std::string& error) {
+  static const std::string kTag = "{face}";
+  if (!is_face_pattern(pattern))
+    return error = fmt::format("face pattern '{}' has no {{face}} (it is replaced by px nx py ny pz nz)", pattern),
+           false;
+  cube::Level level;
+  size_t total_negatives = 0;
+  std::string first;
+  for (int f = 0; f < 6; ++f) {
+    std::string name = pattern;
+    for (size_t at = name.find(kTag); at != std::string::npos; at = name.find(kTag, at))
+      name.replace(at, kTag.size(), kFaceNames[size_t(f)]);
+    std::error_code ec;
+    // Said plainly: OpenImageIO's own message for a missing file varies.
+    if (!std::filesystem::exists(name, ec))
+      return error = fmt::format("{}: missing face file ({} from pattern '{}')", name, kFaceNames[size_t(f)], pattern),
+             false;
+    RgbImage rgb;
+    if (!read_rgb_image(name, rule, rgb, error)) return false;
+    if (rgb.width != rgb.height)
+      return error = fmt::format("{}: face is {}x{}, not square", name, rgb.width, rgb.height), false;
+    if (f == 0) {
+      level.size = rgb.width;
+      first = name;
+    } else if (rgb.width != level.size) {
+      return error = fmt::format("{}: face is {}x{} but {} is {}x{}; all six faces must be the same size", name,
+                                 rgb.width, rgb.height, first, level.size, level.size),
+             false;
+    }
+    auto& face = level.faces[size_t(f)];
+    face.reserve(rgb.pixels.size());
+    for (const glm::vec3& p : rgb.pixels) face.emplace_back(p, 1.0f);
+    total_negatives += rgb.negatives_clamped;
+  }
+  out = std::move(level);
+  negatives = total_negatives;
+  return true;
+}
+
+bool write_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, std::string& error) {
+  if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
+  for (int l = 0; l < chain.level_count(); ++l) {
+    const cube::Level& level = chain.levels[size_t(l)];
+    for (int f = 0; f < 6; ++f) {
+      const glint::vk::ImageRGBA img{level.size, level.size, level.faces[size_t(f)]};
+      if (!glint::vk::write_image(dir / fmt::format("level{}_{}.exr", l, kFaceNames[size_t(f)]), img, error))
+        return false;
+    }
+  }
+  return true;
+}
+
+bool write_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
+                      std::string& error) {
+  if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
+  for (int l = 0; l < chain.level_count(); ++l)
+    if (!glint::vk::write_image(dir / fmt::format("level{}_cross.exr", l), cross_image(chain.levels[size_t(l)], layout),
+                                error))
+      return false;
+  return true;
+}
+
+bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error) {
+  if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
+  const float scale = float(std::exp2(exposure));
+  // chain.png: a grid of equal tiles, a transparent gap between them so
+  // neighbouring crosses do not read as one image.
+  const int tile_face = std::min(chain.size(), kChainPreviewFace);
+  const int tile_w = kHorizontal.cols * tile_face, tile_h = kHorizontal.rows * tile_face;
+  const int gap = std::max(2, tile_face / 8);
+  const int n = chain.level_count();
+  const int cols = int(std::ceil(std::sqrt(double(n)))), rows = (n + cols - 1) / cols;
+  glint::vk::ImageRGBA grid{cols * tile_w + (cols - 1) * gap, rows * tile_h + (rows - 1) * gap, {}};
+  grid.pixels.assign(size_t(grid.width) * size_t(grid.height), glm::vec4(0.0f));
+
+  for (int l = 0; l < n; ++l) {
+    // Colours scaled, faces opaque; write_image's PNG path clamps to [0, 1]
+    // (and maps non-finite values to 0) before the sRGB encoding.
+    cube::Level level = chain.levels[size_t(l)];
+    for (auto& face : level.faces)
+      for (auto& t : face) t = glm::vec4(glm::vec3(t) * scale, 1.0f);
+    const glint::vk::ImageRGBA cross = cross_image(level, CrossLayout::horizontal);
+    if (!glint::vk::write_image(dir / fmt::format("level{}.png", l), cross, error)) return false;
+    // Nearest scaling: tile pixel (x, y) takes cross pixel (x, y)·s/tile_face.
+    const int64_t s = level.size;
+    const int ox = (l % cols) * (tile_w + gap), oy = (l / cols) * (tile_h + gap);
+    for (int y = 0; y < tile_h; ++y)
+      for (int x = 0; x < tile_w; ++x)
+        grid.at(ox + x, oy + y) = cross.at(int(x * s / tile_face), int(y * s / tile_face));
+  }
+  return glint::vk::write_image(dir / "chain.png", grid, error);
+}
+
+}  // namespace glint::bake
