@@ -8,7 +8,9 @@ add_library(glint_baker STATIC
   src/filter_cone.cpp
   src/filter_fast.cpp
   src/filter_importance.cpp
-  src/filter_vulkan.cpp)
+  src/filter_vulkan.cpp
+  src/metrics.cpp
+  src/report.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
 target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler PkgConfig::OIIO fmt::fmt)
