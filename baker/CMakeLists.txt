@@ -10,6 +10,7 @@ add_library(glint_baker STATIC
   src/filter_fast.cpp
   src/filter_importance.cpp
   src/filter_vulkan.cpp
+  src/report_sweep.cpp
   src/metrics.cpp
   src/report.cpp)
 glint_target_defaults(glint_baker)

@@ -20,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/baker/baker.hpp"
+#include "glint/baker/metrics.hpp"
 #include "glint/compiler/thread_pool.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
@@ -68,37 +69,26 @@ struct Subset {
   std::vector<glm::dvec3> values;
 };
 
-// Per level: every face's corners and edge midpoints plus a fixed stride.
-std::vector<TexelRef> subset_texels(int size, int levels, int per_level) {
-  std::vector<TexelRef> out;
-  for (int l = 0; l < levels; ++l) {
-    const int n = cube::level_size(size, l);
-    const size_t all = size_t(6) * size_t(n) * size_t(n);
-    const size_t stride = std::max<size_t>(1, all / size_t(per_level));
-    for (size_t k = 0; k < all; k += stride)
-      out.push_back({l, int(k / (size_t(n) * size_t(n))), int(k % size_t(n)), int(k / size_t(n) % size_t(n))});
-    for (int f = 0; f < 6; ++f)
-      for (int c : {0, n / 2, n - 1}) {
-        out.push_back({l, f, c, 0});
-        out.push_back({l, f, 0, c});
-        out.push_back({l, f, c, n - 1});
-        out.push_back({l, f, n - 1, c});
-      }
+// The exact reference is the slow part; it is cached per map, size and subset.
+Subset reference(const fs::path& map, const cube::Level& level0, int levels, int per_level, double& seconds) {
+  Subset ref;
+  ref.texels = reference_subset(level0.size, levels, per_level, 1);
+  const fs::path cache = fs::path(GLINT_SOURCE_DIR) / ".cache/bench" /
+                         fmt::format("exact-{}-{}-{}.bin", map.stem().string(), level0.size, per_level);
+  if (FILE* f = std::fopen(cache.c_str(), "rb")) {
+    ref.values.resize(ref.texels.size());
+    const size_t got = std::fread(ref.values.data(), sizeof(glm::dvec3), ref.values.size(), f);
+    std::fclose(f);
+    if (got == ref.values.size()) return seconds = 0, ref;
   }
-  return out;
-}
-
-std::vector<double> level_rel_rmse(const cube::Chain& got, const Subset& ref, int levels) {
-  std::vector<double> num(size_t(levels), 0.0), den(size_t(levels), 0.0);
-  for (size_t k = 0; k < ref.texels.size(); ++k) {
-    const TexelRef& t = ref.texels[k];
-    const glm::dvec3 g(got.levels[size_t(t.level)].at(t.face, t.i, t.j));
-    const glm::dvec3 d = g - ref.values[k];
-    num[size_t(t.level)] += glm::dot(d, d);
-    den[size_t(t.level)] += glm::dot(ref.values[k], ref.values[k]);
+  FilterOptions o;
+  seconds = timed([&] { ref.values = exact_texels(level0, levels, ref.texels, o); });
+  fs::create_directories(cache.parent_path());
+  if (FILE* f = std::fopen(cache.c_str(), "wb")) {
+    std::fwrite(ref.values.data(), sizeof(glm::dvec3), ref.values.size(), f);
+    std::fclose(f);
   }
-  for (int l = 0; l < levels; ++l) num[size_t(l)] = std::sqrt(num[size_t(l)] / den[size_t(l)]);
-  return num;
+  return ref;
 }
 
 }  // namespace
@@ -106,12 +96,14 @@ std::vector<double> level_rel_rmse(const cube::Chain& got, const Subset& ref, in
 int main(int argc, char** argv) {
   int size = 256, per_level = 48;
   double quality = 0;
+  bool with_cone = true;
   std::vector<fs::path> maps;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     if (s == "--size" && a + 1 < argc) size = std::atoi(argv[++a]);
     else if (s == "--subset" && a + 1 < argc) per_level = std::atoi(argv[++a]);
     else if (s == "--quality" && a + 1 < argc) quality = std::atof(argv[++a]);
+    else if (s == "--no-cone") with_cone = false;
     else maps.emplace_back(s);
   }
   if (maps.empty())
@@ -123,13 +115,10 @@ int main(int argc, char** argv) {
     std::string error;
     if (!load_latlong(map, NegativeRule::clamp, src, error)) return fmt::print(stderr, "{}\n", error), 1;
     const cube::Level level0 = latlong_to_cube(src, size);
-    FilterOptions o;
-    o.threads = 2;
-    Subset ref;
-    ref.texels = subset_texels(size, levels, per_level);
-    const double t_ref = timed([&] { ref.values = exact_texels(level0, levels, ref.texels, o); });
-    fmt::print("\n{} ({}x{}): exact on {} texels took {:.1f} s\n", map.filename().string(), src.width, src.height,
-               ref.texels.size(), t_ref);
+    double t_ref = 0;
+    const Subset ref = reference(map, level0, levels, per_level, t_ref);
+    fmt::print("\n{} ({}x{}): exact on {} texels took {:.1f} s{}\n", map.filename().string(), src.width, src.height,
+               ref.texels.size(), t_ref, t_ref == 0 ? " (cached)" : "");
     auto run = [&](Method m, double q, int threads, cube::Chain* keep = nullptr) {
       FilterOptions fo;
       fo.method = m;
@@ -137,18 +126,22 @@ int main(int argc, char** argv) {
       fo.threads = threads;
       cube::Chain c;
       const double t = timed([&] { c = filter_chain(level0, levels, fo).chain; });
-      const auto err = level_rel_rmse(c, ref, levels);
       double worst = 0;
       std::string per;
       for (int l = 1; l < levels; ++l) {
-        worst = std::max(worst, err[size_t(l)]);
-        per += fmt::format(" {:.2f}", 100 * err[size_t(l)]);
+        const double e = compare_texels(c, ref.texels, ref.values, l).rel_rmse;
+        worst = std::max(worst, e);
+        per += fmt::format(" {:.2f}", 100 * e);
       }
       fmt::print("  {:<10} q={:<4} threads={} {:8.3f} s  worst level rel RMSE {:6.3f} %  per level %:{}\n", method_name(m),
                  q > 0 ? q : default_quality(m), threads, t, 100 * worst, per);
       if (keep) *keep = std::move(c);
       return t;
     };
+    if (!with_cone) {
+      run(Method::fast, quality, 2);
+      continue;
+    }
     const double t_cone = run(Method::cone, 0, 2);
     const double t_fast = run(Method::fast, quality, 2);
     const double t_fast1 = run(Method::fast, quality, 1);
@@ -162,6 +155,8 @@ int main(int argc, char** argv) {
     LatLong src;
     std::string error;
     load_latlong(maps[0], NegativeRule::clamp, src, error);
+    const size_t after_load = g_peak.load() - before;
+    g_peak = g_live.load();
     const size_t source_bytes = src.pixels.size() * sizeof(glm::vec3);
     cube::Level level0 = latlong_to_cube(src, size);
     src = LatLong{};
@@ -172,6 +167,8 @@ int main(int argc, char** argv) {
     k.format = cube::Ktx2Format::rgba16f;
     const std::string bytes = cube::encode_ktx2(chain, k);
     const size_t peak = g_peak.load() - before;
+    fmt::print("\npeak heap while OpenImageIO reads the map: {:.1f} MiB; live after: {:.1f} MiB\n",
+               double(after_load) / (1 << 20), double(g_live.load() - before) / (1 << 20));
     fmt::print("\npeak heap of a {}² bake of {}: {:.1f} MiB = {:.2f}x (KTX2 chain {:.1f} MiB + source {:.1f} MiB)\n", size,
                maps[0].filename().string(), double(peak) / (1 << 20), double(peak) / double(bytes.size() + source_bytes),
                double(bytes.size()) / (1 << 20), double(source_bytes) / (1 << 20));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <system_error>
 
+#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "glint/runtime/image_io.hpp"
@@ -218,6 +219,36 @@ bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, 
         grid.at(ox + x, oy + y) = cross.at(int(x * s / tile_face), int(y * s / tile_face));
   }
   return glint::vk::write_image(dir / "chain.png", grid, error);
+}
+
+}  // namespace glint::bake
+
+namespace glint::bake {
+
+bool load_environment(const std::string& input, NegativeRule rule, int size, cube::Level& level0, size_t& negatives,
+                      std::string& error) {
+  negatives = 0;
+  cube::Level native;
+  if (is_face_pattern(input)) {
+    if (!load_faces(input, rule, native, negatives, error)) return false;
+  } else {
+    auto in = OIIO::ImageInput::open(input);
+    if (!in) return error = fmt::format("{}: cannot read image: {}", input, OIIO::geterror()), false;
+    const int w = in->spec().width, h = in->spec().height;
+    in.reset();
+    const bool cross = (w * 3 == h * 4 && w % 4 == 0) || (w * 4 == h * 3 && w % 3 == 0);
+    if (cross) {
+      if (!load_cross(input, rule, native, negatives, error)) return false;
+    } else {
+      LatLong src;
+      if (!load_latlong(input, rule, src, error)) return false;
+      negatives = src.negatives_clamped;
+      level0 = latlong_to_cube(src, size);
+      return true;
+    }
+  }
+  level0 = resample_cube(native, size);
+  return true;
 }
 
 }  // namespace glint::bake

@@ -107,11 +107,63 @@ int pyramid_level_for(int n0, double sigma, double quality) {
   return p;
 }
 
+// The cut-off: bright lights are thousands of times the mean in real maps, so
+// the tails matter well below cone's default 1e-4.
+constexpr double kFastCutoff = 1e-6;
+
+// How finely one level samples: its pyramid texels are at most σ/pyramid
+// wide, and its footprint sub-directions at most σ/footprint apart.
+struct LevelPlan {
+  double pyramid = 1.0, footprint = 2.0;
+};
+
+// Relative work of one level: sub-directions × taps per sub-direction.
+double level_cost(int n0, int n, const Lobe& lobe, const LevelPlan& plan) {
+  const double sigma = 1.0 / std::sqrt(lobe.phong_equivalent());
+  const int m = cube::level_size(n0, pyramid_level_for(n0, sigma, plan.pyramid));
+  const int ks = footprint_subdivisions(lobe, n, plan.footprint);
+  const double theta = std::acos(std::max(-1.0, lobe.cutoff_cos(kFastCutoff)));
+  const double cap = std::min(4.0 * M_PI, 2.0 * M_PI * (1.0 - std::cos(theta)));
+  const double taps = cap / (4.0 * M_PI) * 6.0 * m * m;
+  return 6.0 * double(n * ks) * double(n * ks) * std::max(1.0, taps);
+}
+
+// Per-level plans: `quality` sets the base (pyramid σ/quality, footprint
+// σ/(2·quality)). Levels with few texels are then refined, greedily by the
+// cheaper of a finer pyramid or a denser footprint (each up to 4×), while
+// each costs at most half of level 1: coarse levels have wide texels
+// next to sharp lobes, and there accuracy is cheap. The plan depends only on
+// sizes and exponents, never on threads.
+std::vector<LevelPlan> level_plans(int n0, int levels, const FilterOptions& o, double quality) {
+  const LevelPlan base{quality, 2.0 * quality};
+  std::vector<LevelPlan> plans(size_t(levels), base);
+  if (levels < 2) return plans;
+  const double budget = level_cost(n0, cube::level_size(n0, 1), level_lobe(1, levels, o), base) / 2.0;
+  for (int l = 2; l < levels; ++l) {
+    const Lobe lobe = level_lobe(l, levels, o);
+    if (lobe.is_mirror()) continue;
+    const int n = cube::level_size(n0, l);
+    LevelPlan& p = plans[size_t(l)];
+    for (;;) {
+      LevelPlan finer = p, denser = p;
+      finer.pyramid *= 2.0;
+      denser.footprint *= 2.0;
+      const bool can_finer = finer.pyramid <= 4.0 * base.pyramid, can_denser = denser.footprint <= 4.0 * base.footprint;
+      const double c_finer = can_finer ? level_cost(n0, n, lobe, finer) : INFINITY;
+      const double c_denser = can_denser ? level_cost(n0, n, lobe, denser) : INFINITY;
+      const double best = std::min(c_finer, c_denser);
+      if (!(best <= budget)) break;
+      p = c_finer <= c_denser ? finer : denser;
+    }
+  }
+  return plans;
+}
+
 }  // namespace
 
 cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptions& o) {
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::fast);
-  const double eps = std::pow(10.0, -default_quality(Method::cone));
+  const std::vector<LevelPlan> plans = level_plans(level0.size, levels, o, quality);
   const int n0 = level0.size;
   // Pyramid levels are built on first use, once, by whichever worker needs
   // them first (the result does not depend on which).
@@ -130,19 +182,20 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
       return glm::dvec3(lv.energy[k]) / double(lv.omega[k]);
     }
+    const LevelPlan& plan = plans[size_t(cube::max_levels(n0) - cube::max_levels(n))];
     const double var = 1.0 / lobe.phong_equivalent();
     const double sigma = std::sqrt(var);
-    const CentroidLevel& src = level(pyramid_level_for(n0, sigma, quality));
+    const CentroidLevel& src = level(pyramid_level_for(n0, sigma, plan.pyramid));
     const int m = src.n;
-    // Sub-directions at most half a lobe width apart integrate the output
+    // Sub-directions a fraction of the lobe's width apart integrate the output
     // texel's footprint (only wide texels of small levels need them).
-    const int ks = footprint_subdivisions(lobe, n, 2.0);
+    const int ks = footprint_subdivisions(lobe, n, plan.footprint);
     // In log form the weight is e·g(c): phong g = log c, e = 1/var;
     // blinn g = log((1 + c)/2), e = 2/var (n/2 with n = 4/var).
     const bool phong = lobe.kind == LobeKind::phong;
     const double kappa = phong ? 1.0 : 2.0;
     // The cut-off of the widest lobe any tap uses (spreads only widen it).
-    const double c0 = Lobe{lobe.kind, lobe.exponent}.cutoff_cos(eps);
+    const double c0 = lobe.cutoff_cos(kFastCutoff);
     glm::dvec3 texel(0.0);
     double texel_w = 0.0;
     for (int sj = 0; sj < ks; ++sj)

@@ -1,4 +1,6 @@
-// `glint bake`: lat-long HDR map → gloss-blurred cube mip chain → KTX2.
+// `glint bake`: an environment map (lat-long, cross or six faces) → cube
+// level 0 → gloss-blurred mip chain → KTX2, with optional EXR/PNG views; and
+// `glint bake --report DIR`, the error-against-run-time sweep.
 #include <filesystem>
 #include <memory>
 
@@ -7,6 +9,9 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/baker/baker.hpp"
+#include "glint/baker/cube_io.hpp"
+#include "glint/baker/report.hpp"
+#include "glint/compiler/atomic_file.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
 namespace fs = std::filesystem;
@@ -16,13 +21,22 @@ namespace {
 
 struct BakeArgs {
   std::string input, output;
-  int size = 64;
+  int size = 256;
   int levels = 0;  // 0: the full chain
-  std::string method = "exact";
+  std::string method = "fast";
+  double quality = 0;
+  int samples = 0;
+  std::string lobe = "phong";
   int threads = 0;
   double gloss_scale = 10.0, gloss_bias = 1.0;
   std::string negative = "clamp";
   std::string format = "rgba16f";
+  std::string exr_dir, cross_dir, preview_dir;
+  double exposure = 0;
+  std::string device;
+  std::string report_dir, update_doc;
+  std::vector<std::string> report_maps;
+  int report_small = 32, report_subset = 32;
   bool quiet = false;
 };
 
@@ -30,42 +44,100 @@ struct BakeArgs {
 // reference, affordable only for small faces.
 constexpr int kExactMaxSize = 64;
 
+int fail(const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; }
+
+int run_report(const BakeArgs& a) {
+  bake::SweepOptions so;
+  for (const auto& m : a.report_maps) so.maps.emplace_back(m);
+  if (so.maps.empty() && !a.input.empty()) so.maps.emplace_back(a.input);
+  if (so.maps.empty()) return fail("--report needs a map: give INPUT or --report-map");
+  so.small_size = a.report_small;
+  so.size = a.size;
+  so.subset_per_level = a.report_subset;
+  so.threads = a.threads;
+  Progress progress("report", a.quiet);
+  so.progress = [&](const std::string& what, size_t done, size_t total) { progress.update(done, total, what); };
+  std::vector<bake::ReportRun> runs;
+  std::string error;
+  if (!bake::run_sweep(so, runs, error)) return fail(error);
+  progress.finish();
+  std::string command = "glint bake --report " + a.report_dir;
+  for (const auto& m : so.maps) command += " --report-map " + m.string();
+  command += fmt::format(" --size {} --report-small {} --report-subset {}", so.size, so.small_size, so.subset_per_level);
+  if (a.threads) command += fmt::format(" --threads {}", a.threads);
+  if (!bake::write_report(a.report_dir, runs, command, error)) return fail(error);
+  if (!a.update_doc.empty()) {
+    const fs::path doc(a.update_doc);
+    // The doc embeds its own copy of the plot, next to it.
+    const fs::path svg = doc.parent_path() / "img" / "bake-report.svg";
+    std::error_code ec;
+    fs::create_directories(svg.parent_path(), ec);
+    if (!write_file_atomic(svg, bake::report_svg(runs, "glint bake: error against run time"), error)) return fail(error);
+    const std::string section =
+        bake::report_markdown(runs, fs::relative(svg, doc.parent_path()).generic_string(), command);
+    if (!bake::update_marked_section(doc, section, error)) return fail(error);
+  }
+  if (!a.quiet) fmt::print("glint: report of {} runs in {}\n", runs.size(), a.report_dir);
+  return kExitOk;
+}
+
 int run_bake(const BakeArgs& a) {
-  auto fail = [](const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; };
   if (a.size < 1 || a.size > 16384) return fail(fmt::format("--size {} is outside 1..16384", a.size));
+  if (!a.report_dir.empty()) return run_report(a);
+  if (a.input.empty()) return fail("an input map is required");
+  if (a.output.empty()) return fail("-o OUT.ktx2 is required");
   const int max_levels = cube::max_levels(a.size);
   const int levels = a.levels == 0 ? max_levels : a.levels;
   if (levels < 1 || levels > max_levels)
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", levels, max_levels, a.size));
-  if (a.method == "exact" && a.size > kExactMaxSize)
-    return fail(fmt::format("--method exact is the brute-force reference, for faces up to {}²; the fast methods "
-                            "of the baker are not available yet",
+  const bake::Method method = *bake::parse_method(a.method);
+  if (method == bake::Method::exact && a.size > kExactMaxSize)
+    return fail(fmt::format("--method exact is the brute-force reference, for faces up to {}²; use --method fast "
+                            "(the default), cone or importance",
                             kExactMaxSize));
+  if (a.samples < 0 || a.samples > 65536) return fail(fmt::format("--samples {} is outside 1..65536", a.samples));
+  if (a.quality < 0 || a.quality > 16) return fail(fmt::format("--quality {} is outside 0..16", a.quality));
   if (fs::path(a.output).extension() != ".ktx2") return fail(fmt::format("-o {}: expected a .ktx2 file", a.output));
-  bake::LatLong src;
+
+  cube::Level level0;
+  size_t negatives = 0;
   std::string error;
-  if (!bake::load_latlong(a.input, a.negative == "error" ? bake::NegativeRule::error : bake::NegativeRule::clamp, src, error))
-    return fail(error);
-  if (src.negatives_clamped && !a.quiet)
+  const auto rule = a.negative == "error" ? bake::NegativeRule::error : bake::NegativeRule::clamp;
+  if (!bake::load_environment(a.input, rule, a.size, level0, negatives, error)) return fail(error);
+  if (negatives && !a.quiet)
     fmt::print(stderr, "glint: warning: {}: {} texels with negative values clamped to 0 (--negative=error refuses them)\n",
-               a.input, src.negatives_clamped);
+               a.input, negatives);
+
   Progress progress("baking", a.quiet);
   bake::FilterOptions o;
+  o.method = method;
+  o.quality = a.quality;
+  o.samples = a.samples;
+  o.lobe = a.lobe == "blinn" ? bake::LobeKind::blinn : bake::LobeKind::phong;
   o.gloss_scale = a.gloss_scale;
   o.gloss_bias = a.gloss_bias;
   o.threads = a.threads;
+  o.device = a.device;
   o.progress = [&](size_t done, size_t total) { progress.update(done, total, "texels"); };
-  cube::Chain chain = bake::filter_exact(bake::latlong_to_cube(src, a.size), levels, o);
+  bake::FilterResult filtered = bake::filter_chain(level0, levels, o);
   progress.finish();
+  if (!filtered.error.empty()) return fail(filtered.error);
+  const cube::Chain& chain = filtered.chain;
+
   cube::Ktx2Options k;
   k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
   k.key_values = {{"KTXwriter", "glint"},
                   {"glint.gloss_scale", fmt::format("{}", a.gloss_scale)},
                   {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
-                  {"glint.lobe", "phong"},
+                  {"glint.lobe", a.lobe},
                   {"glint.method", a.method}};
   if (!cube::write_ktx2(a.output, chain, k, error)) return fail(error);
-  if (!a.quiet) fmt::print("glint: {} -> {} ({}², {} levels, {})\n", a.input, a.output, a.size, levels, a.format);
+  if (!a.exr_dir.empty() && !bake::write_face_exrs(a.exr_dir, chain, error)) return fail(error);
+  if (!a.cross_dir.empty() && !bake::write_cross_exrs(a.cross_dir, chain, bake::CrossLayout::horizontal, error))
+    return fail(error);
+  if (!a.preview_dir.empty() && !bake::write_previews(a.preview_dir, chain, a.exposure, error)) return fail(error);
+  if (!a.quiet)
+    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method, a.format);
   return kExitOk;
 }
 
@@ -73,17 +145,35 @@ int run_bake(const BakeArgs& a) {
 
 Runner add_bake_command(CLI::App& app) {
   auto a = std::make_shared<BakeArgs>();
-  CLI::App* c = app.add_subcommand("bake", "Bake a lat-long HDR map into a gloss-blurred cube mip chain (KTX2)");
-  c->add_option("input", a->input, "Lat-long EXR or HDR")->required();
-  c->add_option("-o,--output", a->output, "Output .ktx2")->required();
-  c->add_option("--size", a->size, "Face size of level 0");
+  CLI::App* c = app.add_subcommand(
+      "bake", "Bake an environment map (lat-long, cross, or six faces via {face}) into a gloss-blurred cube mip chain");
+  c->add_option("input", a->input, "Lat-long EXR/HDR, a 4:3 or 3:4 cross, or a pattern with {face} (px nx py ny pz nz)");
+  c->add_option("-o,--output", a->output, "Output .ktx2");
+  c->add_option("--size", a->size, "Face size of level 0 (default 256)");
   c->add_option("--levels", a->levels, "Mip levels (default: the full chain, log2(size) + 1)");
-  c->add_option("--method", a->method, "exact (brute-force fp64 reference)")->check(CLI::IsMember({"exact"}));
+  c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")
+      ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
+  c->add_option("--quality", a->quality,
+                "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 1)");
+  c->add_option("--samples", a->samples, "importance, vulkan: lobe samples per texel (default 256)");
+  c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
+      ->check(CLI::IsMember({"phong", "blinn"}));
   c->add_option("--threads", a->threads, "Worker threads (0: core count); output does not depend on it");
   c->add_option("--gloss-scale", a->gloss_scale, "n = 2^(scale * gloss + bias)");
   c->add_option("--gloss-bias", a->gloss_bias, "n = 2^(scale * gloss + bias)");
-  c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")->check(CLI::IsMember({"clamp", "error"}));
+  c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")
+      ->check(CLI::IsMember({"clamp", "error"}));
   c->add_option("--format", a->format, "rgba16f (default) or rgba32f")->check(CLI::IsMember({"rgba16f", "rgba32f"}));
+  c->add_option("--exr", a->exr_dir, "Also write DIR/level{l}_{face}.exr");
+  c->add_option("--cross", a->cross_dir, "Also write DIR/level{l}_cross.exr (horizontal cross)");
+  c->add_option("--preview", a->preview_dir, "Also write sRGB PNG previews DIR/level{l}.png and DIR/chain.png");
+  c->add_option("--exposure", a->exposure, "Preview exposure in stops (default 0)");
+  c->add_option("--device", a->device, "vulkan: device index or name substring");
+  c->add_option("--report", a->report_dir, "Run every method at several qualities; write CSV, SVG and markdown to DIR");
+  c->add_option("--report-map", a->report_maps, "Maps for --report (default: INPUT)");
+  c->add_option("--report-small", a->report_small, "--report: the size with a full exact reference (default 32)");
+  c->add_option("--report-subset", a->report_subset, "--report: exact texels per level at --size (default 32)");
+  c->add_option("--update-doc", a->update_doc, "--report: also replace the marked section of this markdown file");
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_bake(*a); };
 }

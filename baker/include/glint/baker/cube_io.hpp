@@ -69,3 +69,14 @@ inline constexpr int kChainPreviewFace = 256;
 bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error);
 
 }  // namespace glint::bake
+
+namespace glint::bake {
+
+// Any supported environment as cube level 0 with `size`² faces: a pattern
+// with {face} reads six face files; an image of 4:3 or 3:4 square cells is a
+// cross; anything else is a lat-long map. Conversion integrates over each
+// output texel's footprint (latlong_to_cube / resample_cube).
+bool load_environment(const std::string& input, NegativeRule rule, int size, cube::Level& level0, size_t& negatives,
+                      std::string& error);
+
+}  // namespace glint::bake

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,5 +76,32 @@ bool update_marked_section(const std::filesystem::path& doc, const std::string& 
 // (the markdown links the SVG beside it), each atomically, creating `dir`.
 bool write_report(const std::filesystem::path& dir, const std::vector<ReportRun>& runs,
                   const std::string& reproduce_command, std::string& error);
+
+}  // namespace glint::bake
+
+namespace glint::bake {
+
+// The sweep behind `glint bake --report`: every method at several qualities
+// on each map, at `small_size` (reference: a full exact chain) and at `size`
+// (reference: exact on reference_subset texels), timed on `threads`.
+struct SweepOptions {
+  std::vector<std::filesystem::path> maps;
+  int small_size = 32;
+  int size = 256;
+  int subset_per_level = 32;
+  int threads = 0;
+  bool vulkan = true;  // include the Vulkan compute runs
+  std::function<void(const std::string& what, size_t done, size_t total)> progress;
+};
+
+// One method and setting of the sweep.
+struct SweepSetting {
+  Method method;
+  double quality = 0;
+  int samples = 0;
+};
+std::vector<SweepSetting> sweep_settings(bool vulkan);
+
+bool run_sweep(const SweepOptions& options, std::vector<ReportRun>& runs, std::string& error);
 
 }  // namespace glint::bake
