@@ -11,4 +11,6 @@ add_library(glint_baker STATIC
   src/filter_vulkan.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
-target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler PkgConfig::OIIO fmt::fmt)
+# The vulkan filter fills Vulkan structs as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`.
+target_compile_options(glint_baker PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime PkgConfig::OIIO fmt::fmt)

@@ -42,6 +42,8 @@ glint_test(test_gl test_gl.cpp)
 target_link_libraries(test_gl PRIVATE glint_gl)
 glint_test(test_baker test_baker.cpp)
 target_link_libraries(test_baker PRIVATE glint_baker glint_runtime)
+glint_test(test_bake_importance test_bake_importance.cpp)
+target_link_libraries(test_bake_importance PRIVATE glint_baker glint_runtime)
 glint_test(test_ktx2 test_ktx2.cpp)
 target_link_libraries(test_ktx2 PRIVATE glint_cubemap)
 

@@ -14,7 +14,14 @@
 
 namespace glint {
 
-const char* stage_name(Stage s) { return s == Stage::vertex ? "vert" : "frag"; }
+const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::vertex: return "vert";
+    case Stage::fragment: return "frag";
+    case Stage::compute: return "comp";
+  }
+  return "?";
+}
 const char* opt_level_name(OptLevel o) {
   return o == OptLevel::none ? "O0" : o == OptLevel::size ? "Os" : "O";
 }
@@ -31,7 +38,14 @@ void init_glslang() {
   std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
-EShLanguage to_glslang(Stage s) { return s == Stage::vertex ? EShLangVertex : EShLangFragment; }
+EShLanguage to_glslang(Stage s) {
+  switch (s) {
+    case Stage::vertex: return EShLangVertex;
+    case Stage::fragment: return EShLangFragment;
+    case Stage::compute: return EShLangCompute;
+  }
+  return EShLangVertex;
+}
 
 SpirvResult to_spirv(std::string_view source, Stage stage, glslang::EShSource language) {
   init_glslang();

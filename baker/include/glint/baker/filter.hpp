@@ -43,6 +43,7 @@ struct FilterOptions {
   int samples = 0;   // importance / vulkan: lobe samples per texel (0: default)
   int threads = 0;   // 0: core count; results do not depend on it
   std::string device;  // vulkan: as --device
+  bool validation = false;  // vulkan: run under the Khronos validation layer (tests)
   std::function<void(size_t done, size_t total)> progress;  // called from worker threads, serialised
 };
 
@@ -55,6 +56,9 @@ Lobe level_lobe(int level, int levels, const FilterOptions& o);
 struct FilterResult {
   cube::Chain chain;
   std::string error;  // set (and chain empty) when the method could not run
+  // vulkan with o.validation: the layer's warnings and errors (tests want none).
+  // `= {}` so that `{chain, error}` initialisers need not name it.
+  std::vector<std::string> validation_messages = {};
 };
 
 // Builds levels 1..levels-1 from level 0 with o.method.

@@ -13,8 +13,8 @@
 
 namespace glint {
 
-enum class Stage { vertex, fragment };
-const char* stage_name(Stage s);  // "vert" / "frag"
+enum class Stage { vertex, fragment, compute };
+const char* stage_name(Stage s);  // "vert" / "frag" / "comp"
 
 enum class OptLevel { none, size, performance };
 const char* opt_level_name(OptLevel o);  // "O0" / "Os" / "O"
