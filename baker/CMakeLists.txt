@@ -15,4 +15,6 @@ add_library(glint_baker STATIC
   src/report.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
+# The vulkan filter fills Vulkan structs as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`.
+set_source_files_properties(src/filter_vulkan.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime PkgConfig::OIIO fmt::fmt)
