@@ -82,10 +82,11 @@ void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row) {
   // angle, acos(1/√3)) of its centre.
   const double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));
   const double reach = theta + 0.9553166181245093;  // acos(1/√3)
+  const double min_rw = reach < M_PI ? std::cos(reach) - 1e-9 : -2.0;
   for (int f = 0; f < 6; ++f) {
     const FaceFrame& fr = face_frames()[size_t(f)];
     const double rw = glm::dot(r, fr.ma), ru = glm::dot(r, fr.su), rv = glm::dot(r, fr.tv);
-    if (reach < M_PI && rw < std::cos(reach) - 1e-9) continue;
+    if (rw < min_rw) continue;
     int j0 = 0, j1 = n - 1;
     if (c0 > 0.0 && ru * ru < c0 * c0) {
       // Rows meeting the cap: the row's best column turns the condition into

@@ -18,85 +18,147 @@
 // sub-directions of spacing d is, per sub-direction, the lobe broadened by
 // d²/12.
 #include <cmath>
-#include <memory>
-#include <mutex>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
 #include "cap.hpp"
+#include "fast_math.hpp"
 #include "filter_common.hpp"
 
 namespace glint::bake {
 namespace {
 
-// One pyramid level as structure-of-arrays, index (f·n + j)·n + i.
+// One pyramid level as structure-of-arrays, index (f·n + j)·n + i, padded
+// by kLanes so the tap loop may read whole lane groups past a row's end.
+constexpr size_t kLanes = 4;
 struct CentroidLevel {
   int n = 0;
-  std::vector<glm::vec3> energy;    // Σ ω·L over the covered level-0 texels
-  std::vector<float> omega;         // Σ ω
-  std::vector<glm::vec3> centroid;  // luminance-weighted mean direction (unit)
-  std::vector<glm::vec3> centre;    // solid-angle-weighted mean direction (unit)
-  std::vector<float> spread;        // luminance-weighted mean angle² about centroid
-  std::vector<float> centre_spread; // solid-angle-weighted mean angle² about centre
+  std::vector<float> er, eg, eb;  // energy Σ ω·L over the covered level-0 texels
+  std::vector<float> omega;       // Σ ω
+  std::vector<float> cx, cy, cz;  // luminance-weighted mean direction (unit)
+  std::vector<float> gx, gy, gz;  // solid-angle-weighted mean direction (unit)
+  std::vector<float> spread;         // luminance-weighted mean angle² about the centroid
+  std::vector<float> centre_spread;  // solid-angle-weighted mean angle² about the centre
+  glm::dvec3 energy(size_t k) const { return {er[k], eg[k], eb[k]}; }
 };
 
-CentroidLevel build_level(const cube::Level& level0, int n) {
+// Builds the pyramid levels flagged in `wanted` in one pass over level 0.
+// Every coarse texel is a sum over the level-0 texels it covers, so the
+// spreads come from the sums too: the weighted mean of 2(1 − d·ȳ) about the
+// normalised mean ȳ = Y/|Y| is 2(1 − |Y|/Σw).
+std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::vector<bool>& wanted, int threads) {
   const int n0 = level0.size;
-  const size_t count = size_t(6) * size_t(n) * size_t(n);
-  std::vector<glm::dvec3> e(count, glm::dvec3(0.0)), y(count, glm::dvec3(0.0)), g(count, glm::dvec3(0.0));
-  std::vector<double> om(count, 0.0);
-  for (int f = 0; f < 6; ++f)
+  struct Sums {
+    std::vector<glm::dvec3> e, y, g;
+    std::vector<double> om, lum;
+  };
+  std::vector<CentroidLevel> out(wanted.size());
+  std::vector<Sums> sums(wanted.size());
+  for (size_t p = 0; p < wanted.size(); ++p) {
+    if (!wanted[p]) continue;
+    const int n = cube::level_size(n0, int(p));
+    const size_t count = size_t(6) * size_t(n) * size_t(n);
+    sums[p] = {std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count),
+               std::vector<double>(count), std::vector<double>(count)};
+  }
+  // Faces map onto the same face at every level: one worker per face.
+  parallel_for(6, threads, [&](size_t face) {
+    const int f = int(face);
     for (int j = 0; j < n0; ++j)
       for (int i = 0; i < n0; ++i) {
-        const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
         const double w = cube::texel_solid_angle(n0, i, j);
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
         const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
-        e[k] += w * v;
-        om[k] += w;
-        y[k] += w * lum * d;
-        g[k] += w * d;
+        for (size_t p = 0; p < wanted.size(); ++p) {
+          if (!wanted[p]) continue;
+          const int n = cube::level_size(n0, int(p));
+          const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
+          Sums& s = sums[p];
+          s.e[k] += w * v;
+          s.om[k] += w;
+          s.y[k] += w * lum * d;
+          s.lum[k] += w * lum;
+          s.g[k] += w * d;
+        }
       }
-  CentroidLevel lv;
-  lv.n = n;
-  lv.energy.resize(count);
-  lv.omega.resize(count);
-  lv.centroid.resize(count);
-  lv.centre.resize(count);
-  lv.spread.assign(count, 0.0f);
-  lv.centre_spread.assign(count, 0.0f);
-  std::vector<double> lum_sum(count, 0.0);
-  for (size_t k = 0; k < count; ++k) {
-    lv.energy[k] = glm::vec3(e[k]);
-    lv.omega[k] = float(om[k]);
-    lv.centre[k] = glm::vec3(glm::normalize(g[k]));
-    // A black texel has no luminance centroid; its energy is zero anyway.
-    lv.centroid[k] = glm::length(y[k]) > 0.0 ? glm::vec3(glm::normalize(y[k])) : lv.centre[k];
+  });
+  for (size_t p = 0; p < wanted.size(); ++p) {
+    if (!wanted[p]) continue;
+    const Sums& s = sums[p];
+    CentroidLevel& lv = out[p];
+    lv.n = cube::level_size(n0, int(p));
+    const size_t count = s.om.size();
+    for (auto* v : {&lv.er, &lv.eg, &lv.eb, &lv.omega, &lv.cx, &lv.cy, &lv.cz, &lv.gx, &lv.gy, &lv.gz, &lv.spread,
+                    &lv.centre_spread})
+      v->assign(count + kLanes, 0.0f);
+    for (size_t k = 0; k < count; ++k) {
+      lv.er[k] = float(s.e[k].x), lv.eg[k] = float(s.e[k].y), lv.eb[k] = float(s.e[k].z);
+      lv.omega[k] = float(s.om[k]);
+      const double gl = glm::length(s.g[k]), yl = glm::length(s.y[k]);
+      const glm::dvec3 centre = s.g[k] / gl;
+      // A black texel has no luminance centroid; its energy is zero anyway.
+      const bool lit = yl > 0.0 && s.lum[k] > 0.0;
+      const glm::dvec3 centroid = lit ? s.y[k] / yl : centre;
+      lv.cx[k] = float(centroid.x), lv.cy[k] = float(centroid.y), lv.cz[k] = float(centroid.z);
+      lv.gx[k] = float(centre.x), lv.gy[k] = float(centre.y), lv.gz[k] = float(centre.z);
+      lv.centre_spread[k] = float(std::max(0.0, 2.0 * (1.0 - gl / s.om[k])));
+      lv.spread[k] = lit ? float(std::max(0.0, 2.0 * (1.0 - yl / s.lum[k]))) : lv.centre_spread[k];
+    }
   }
-  if (n == n0) return lv;  // level-0 texels are points: no spread
-  // Second pass: spreads about the centroids, 2(1 − cos) ≈ angle².
-  std::fill(om.begin(), om.end(), 0.0);
-  std::vector<double> sp(count, 0.0), csp(count, 0.0);
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < n0; ++j)
-      for (int i = 0; i < n0; ++i) {
-        const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
-        const double w = cube::texel_solid_angle(n0, i, j);
-        const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
-        const glm::dvec3 v(level0.at(f, i, j));
-        const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
-        sp[k] += w * lum * 2.0 * (1.0 - glm::dot(d, glm::dvec3(lv.centroid[k])));
-        lum_sum[k] += w * lum;
-        csp[k] += w * 2.0 * (1.0 - glm::dot(d, glm::dvec3(lv.centre[k])));
-        om[k] += w;
-      }
-  for (size_t k = 0; k < count; ++k) {
-    lv.centre_spread[k] = float(csp[k] / om[k]);
-    // Equal to centre_spread for uniform content, so the furnace stays exact.
-    lv.spread[k] = lum_sum[k] > 0.0 ? float(sp[k] / lum_sum[k]) : lv.centre_spread[k];
-  }
-  return lv;
+  return out;
+}
+
+struct TapSums {
+  glm::dvec3 energy{0.0};  // Σ w(centroid)·E
+  double weight = 0.0;     // Σ w(centre)·Ω
+};
+
+// The taps of one sub-direction r over the cap c ≥ c0 of a pyramid level.
+// A tap's lobe is broadened by its texel's spread, e = κ/(var + s²), and
+// scaled by e so it keeps its mass; in log form the weight is e·g(c) with
+// phong g = log c, κ = 1, and blinn g = log((1 + c)/2), κ = 2 (n/2, n = 4/var).
+// Rows run in lanes of kLanes independent accumulators (vector extensions),
+// summed in a fixed order: results do not depend on the machine or threads.
+template <bool kPhong>
+TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
+  using simd::f8;
+  const f8 kappa = simd::splat(kPhong ? 1.0f : 2.0f), c0 = simd::splat(float(c0d));
+  const f8 lane = {0, 1, 2, 3};
+  auto load = [](const std::vector<float>& v, size_t k) {
+    f8 x;
+    std::memcpy(&x, v.data() + k, sizeof x);
+    return x;
+  };
+  auto weight = [&](f8 c, f8 spread, f8 live) {
+    const f8 e = kappa / (base_var + spread);
+    const f8 g = kPhong ? c : 0.5f * (1.0f + c);
+    const f8 w = e * simd::exp(e * simd::log(simd::max(g, simd::splat(1e-30f))));
+    return simd::select(c >= c0, w * live, simd::splat(0.0f));
+  };
+  TapSums out;
+  const int m = src.n;
+  for_each_cap_row(m, glm::dvec3(r), c0d, [&](int face, int row, int i0, int i1) {
+    f8 ar{}, ag{}, ab{}, aw{};
+    const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
+    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
+    for (size_t k = first; k <= last; k += kLanes) {
+      const f8 live = simd::select(lane <= simd::splat(float(last - k)), simd::splat(1.0f), simd::splat(0.0f));
+      const f8 ce = r.x * load(src.cx, k) + r.y * load(src.cy, k) + r.z * load(src.cz, k);
+      const f8 cg = r.x * load(src.gx, k) + r.y * load(src.gy, k) + r.z * load(src.gz, k);
+      const f8 we = weight(ce, load(src.spread, k), live), wg = weight(cg, load(src.centre_spread, k), live);
+      ar += we * load(src.er, k);
+      ag += we * load(src.eg, k);
+      ab += we * load(src.eb, k);
+      aw += wg * load(src.omega, k);
+    }
+    for (size_t l = 0; l < kLanes; ++l) {
+      out.energy += glm::dvec3(ar[l], ag[l], ab[l]);
+      out.weight += aw[l];
+    }
+  });
+  return out;
 }
 
 // The coarsest pyramid level (face max(1, n0 >> p)) whose centre texels,
@@ -165,22 +227,22 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::fast);
   const std::vector<LevelPlan> plans = level_plans(level0.size, levels, o, quality);
   const int n0 = level0.size;
-  // Pyramid levels are built on first use, once, by whichever worker needs
-  // them first (the result does not depend on which).
-  std::vector<std::unique_ptr<CentroidLevel>> pyramid(size_t(cube::max_levels(n0)));
-  std::vector<std::once_flag> built(pyramid.size());
-  auto level = [&](int p) -> const CentroidLevel& {
-    std::call_once(built[size_t(p)], [&] {
-      pyramid[size_t(p)] = std::make_unique<CentroidLevel>(build_level(level0, cube::level_size(n0, p)));
-    });
-    return *pyramid[size_t(p)];
-  };
+  // The pyramid levels the plans read, built once up front.
+  std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
+  for (int l = 1; l < levels; ++l) {
+    const Lobe lobe = level_lobe(l, levels, o);
+    wanted[size_t(lobe.is_mirror() ? l
+                                   : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
+                                                       plans[size_t(l)].pyramid))] = true;
+  }
+  const std::vector<CentroidLevel> pyramid = build_pyramid(level0, wanted, o.threads);
+  auto level = [&](int p) -> const CentroidLevel& { return pyramid[size_t(p)]; };
   return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int n, int f, int i, int j) -> glm::dvec3 {
     if (lobe.is_mirror()) {
       // The footprint average of level 0: exactly the pyramid texel below.
       const CentroidLevel& lv = level(cube::max_levels(n0) - cube::max_levels(n));
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
-      return glm::dvec3(lv.energy[k]) / double(lv.omega[k]);
+      return lv.energy(k) / double(lv.omega[k]);
     }
     const LevelPlan& plan = plans[size_t(cube::max_levels(n0) - cube::max_levels(n))];
     const double var = 1.0 / lobe.phong_equivalent();
@@ -190,10 +252,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
     // Sub-directions a fraction of the lobe's width apart integrate the output
     // texel's footprint (only wide texels of small levels need them).
     const int ks = footprint_subdivisions(lobe, n, plan.footprint);
-    // In log form the weight is e·g(c): phong g = log c, e = 1/var;
-    // blinn g = log((1 + c)/2), e = 2/var (n/2 with n = 4/var).
     const bool phong = lobe.kind == LobeKind::phong;
-    const double kappa = phong ? 1.0 : 2.0;
     // The cut-off of the widest lobe any tap uses (spreads only widen it).
     const double c0 = lobe.cutoff_cos(kFastCutoff);
     glm::dvec3 texel(0.0);
@@ -206,28 +265,16 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
         // Angular sub-spacing here: 2/(n·ks) on the plane, times |d|^-3/2.
         const double d = 2.0 / (n * ks) * std::sqrt(std::sqrt(w));
         const float base_var = float(var + d * d / 12.0);
-        glm::dvec3 sum(0.0);
-        double wsum = 0.0;
-        auto weight = [&](float c, float spread) {
-          const float e = float(kappa) / (base_var + spread);
-          const float g = phong ? std::log(c) : std::log(0.5f * (1.0f + c));
-          return e * std::exp(e * g);  // e: the broadened lobe keeps its mass
-        };
-        for_each_cap_row(m, glm::dvec3(r), c0, [&](int face, int row, int i0, int i1) {
-          const size_t base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
-          for (size_t k = base + size_t(i0); k <= base + size_t(i1); ++k) {
-            const float ce = glm::dot(r, src.centroid[k]), cg = glm::dot(r, src.centre[k]);
-            if (ce >= c0) sum += double(weight(ce, src.spread[k])) * glm::dvec3(src.energy[k]);
-            if (cg >= c0) wsum += double(weight(cg, src.centre_spread[k])) * double(src.omega[k]);
-          }
-        });
+        const TapSums sums = phong ? cap_taps<true>(src, r, c0, base_var) : cap_taps<false>(src, r, c0, base_var);
+        const glm::dvec3 sum = sums.energy;
+        const double wsum = sums.weight;
         if (wsum > 0.0) {
           texel += w * sum / wsum;
         } else {  // a lobe narrower than its nearest texel: that texel
           const cube::FaceCoord c = cube::face_coord(raw);
           const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
                            size_t(std::min(m - 1, int(c.s * m)));
-          texel += w * glm::dvec3(src.energy[k]) / double(src.omega[k]);
+          texel += w * src.energy(k) / double(src.omega[k]);
         }
         texel_w += w;
       }
