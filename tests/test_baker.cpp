@@ -96,7 +96,7 @@ TEST(Baker, BitIdenticalForOneAndTwoThreads) {
 TEST(Baker, ConversionFollowsTheLatLongConvention) {
   // A lat-long map whose texels store their own direction: the cube texel
   // must hold (nearly) its own direction too.
-  LatLong src{256, 128, std::vector<glm::vec3>(256 * 128), 0};
+  LatLong src{256, 128, std::vector<glm::vec3>(256 * 128), 0, 0};
   for (int y = 0; y < 128; ++y)
     for (int x = 0; x < 256; ++x)
       src.pixels[size_t(y) * 256 + size_t(x)] = glm::vec3(cube::latlong_direction((x + 0.5) / 256, (y + 0.5) / 128) + 1.0);
@@ -121,7 +121,11 @@ TEST(Baker, RealMapsNegativeTexelsAreClampedAndCounted) {
   EXPECT_EQ(map.width, 512);
   EXPECT_EQ(map.height, 256);
   EXPECT_GT(map.negatives_clamped, 0u);
-  fmt::print("studio.exr: {} texels with a negative channel clamped\n", map.negatives_clamped);
+  // The baker issue counts 2,028 negatives in studio.exr: channel values.
+  EXPECT_EQ(map.negative_values, 2028u);
+  EXPECT_LE(map.negatives_clamped, map.negative_values);
+  fmt::print("studio.exr: {} texels with a negative channel ({} channel values) clamped\n", map.negatives_clamped,
+             map.negative_values);
   for (const auto& p : map.pixels) ASSERT_TRUE(p.x >= 0 && p.y >= 0 && p.z >= 0);
   LatLong strict;
   EXPECT_FALSE(load_latlong(path, NegativeRule::error, strict, error));
@@ -164,4 +168,109 @@ TEST(BakeCli, RealMapToKtx2ReadBackByKtxParse) {
   EXPECT_EQ(too_many.exit_code, 1);
   EXPECT_NE(too_many.output.find("--levels 5 is outside 1..4"), std::string::npos) << too_many.output;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.ktx2"));
+}
+
+TEST(BakeCli, TheIssueInvocationBakesA256ChainWithProgress) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/studio.exr";
+  ASSERT_TRUE(std::filesystem::exists(map)) << "run tools/bootstrap.sh";
+  const auto out = dir.path() / "studio.ktx2";
+  auto r = run(fmt::format("{} bake {} -o {} --size 256", shell_quote(glint_exe()), shell_quote(map.string()),
+                           shell_quote(out.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("baking ["), std::string::npos) << "progress on stderr: " << r.output;
+  EXPECT_NE(r.output.find("negative values clamped"), std::string::npos) << r.output;
+  cube::Chain chain;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
+  EXPECT_EQ(chain.size(), 256);
+  EXPECT_EQ(chain.level_count(), 9);
+  EXPECT_EQ(kv["glint.method"], "fast");
+  auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
+  ASSERT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("\"levelCount\":9"), std::string::npos) << check.output;
+
+  // --levels, --method, --threads and --quiet.
+  const auto small = dir.path() / "small.ktx2";
+  auto q = run(fmt::format("{} bake {} -o {} --size 16 --levels 3 --method cone --threads 1 --quiet",
+                           shell_quote(glint_exe()), shell_quote(map.string()), shell_quote(small.string())));
+  ASSERT_EQ(q.exit_code, 0) << q.output;
+  EXPECT_EQ(q.output, "") << "--quiet prints nothing";
+  ASSERT_TRUE(cube::read_ktx2(small, chain, kv, error)) << error;
+  EXPECT_EQ(chain.level_count(), 3);
+  EXPECT_EQ(kv["glint.method"], "cone");
+}
+
+TEST(BakeCli, ExactIsRefusedAboveItsSizeAndUnknownMethodsNamed) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
+  auto r = run(fmt::format("{} bake {} -o {} --size 128 --method exact", shell_quote(glint_exe()),
+                           shell_quote(map.string()), shell_quote((dir.path() / "x.ktx2").string())));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--method exact is the brute-force reference"), std::string::npos) << r.output;
+  auto m = run(fmt::format("{} bake {} -o {} --method nearest", shell_quote(glint_exe()), shell_quote(map.string()),
+                           shell_quote((dir.path() / "x.ktx2").string())));
+  EXPECT_NE(m.exit_code, 0);
+  EXPECT_NE(m.output.find("nearest"), std::string::npos) << m.output;
+  auto missing = run(fmt::format("{} bake {} -o {}", shell_quote(glint_exe()),
+                                 shell_quote((dir.path() / "none.exr").string()), shell_quote((dir.path() / "x.ktx2").string())));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("cannot read image"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "x.ktx2"));
+}
+
+TEST(BakeCli, CrossInputAndViewingOutputs) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
+  const auto first = dir.path() / "a.ktx2";
+  auto r = run(fmt::format("{} bake {} -o {} --size 8 --cross {} --exr {} --preview {} -q", shell_quote(glint_exe()),
+                           shell_quote(map.string()), shell_quote(first.string()),
+                           shell_quote((dir.path() / "cross").string()), shell_quote((dir.path() / "faces").string()),
+                           shell_quote((dir.path() / "preview").string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "cross/level0_cross.exr"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "faces/level3_nz.exr"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "preview/chain.png"));
+  // The level-0 cross read back as an input gives the same level 0.
+  const auto second = dir.path() / "b.ktx2";
+  auto again = run(fmt::format("{} bake {} -o {} --size 8 -q --format rgba32f", shell_quote(glint_exe()),
+                               shell_quote((dir.path() / "cross/level0_cross.exr").string()),
+                               shell_quote(second.string())));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  cube::Chain a, b;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::read_ktx2(first, a, kv, error)) << error;
+  ASSERT_TRUE(cube::read_ktx2(second, b, kv, error)) << error;
+  double worst = 0;
+  for (int f = 0; f < 6; ++f)
+    for (size_t k = 0; k < 64; ++k)
+      worst = std::max(worst, double(std::abs(a.levels[0].faces[size_t(f)][k].x - b.levels[0].faces[size_t(f)][k].x)) /
+                                  (1e-3 + std::abs(a.levels[0].faces[size_t(f)][k].x)));
+  EXPECT_LT(worst, 2e-3) << "fp16 rounding of the first bake only";
+}
+
+TEST(BakeCli, ReportWritesCsvPlotAndMarkdown) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
+  const auto doc = dir.write("doc.md", "# Doc\n<!-- bake-report:begin -->\nold\n<!-- bake-report:end -->\ntail\n");
+  auto r = run(fmt::format("{} bake --report {} --report-map {} --size 8 --report-small 4 --report-subset 8 "
+                           "--update-doc {}",
+                           shell_quote(glint_exe()), shell_quote((dir.path() / "report").string()),
+                           shell_quote(map.string()), shell_quote(doc.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = read_text(dir.path() / "report/bake-report.csv");
+  for (const char* m : {"exact", "cone", "fast", "importance", "vulkan"})
+    EXPECT_NE(csv.find(std::string(",") + m + ","), std::string::npos) << m << "\n" << csv.substr(0, 400);
+  EXPECT_NE(read_text(dir.path() / "report/bake-report.svg").find("<svg"), std::string::npos);
+  const std::string md = read_text(doc);
+  EXPECT_EQ(md.find("old"), std::string::npos);
+  EXPECT_NE(md.find("tail"), std::string::npos);
+  EXPECT_NE(md.find("img/bake-report.svg"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "img/bake-report.svg"));
 }

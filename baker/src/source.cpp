@@ -24,7 +24,7 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
   std::vector<float> data(pixels * 3);
   if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, data.data()))
     return error = fmt::format("{}: {}", path.string(), in->geterror()), false;
-  out = RgbImage{spec.width, spec.height, {}, 0};
+  out = RgbImage{spec.width, spec.height, {}, 0, 0};
   out.pixels.resize(pixels);
   for (size_t i = 0; i < pixels; ++i) {
     glm::vec3 p(data[i * 3], data[i * 3 + 1], data[i * 3 + 2]);
@@ -37,6 +37,7 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
                                    x, y),
                false;
       ++out.negatives_clamped;
+      out.negative_values += size_t(p.x < 0) + size_t(p.y < 0) + size_t(p.z < 0);
       p = glm::max(p, glm::vec3(0.0f));
     }
     out.pixels[i] = p;
@@ -48,7 +49,7 @@ bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong&
   RgbImage img;
   if (!read_rgb_image(path, rule, img, error, size_t(65536) * 32768)) return false;
   if (img.width < 2) return error = fmt::format("{}: a lat-long map needs at least 2 columns", path.string()), false;
-  out = LatLong{img.width, img.height, std::move(img.pixels), img.negatives_clamped};
+  out = LatLong{img.width, img.height, std::move(img.pixels), img.negatives_clamped, img.negative_values};
   return true;
 }
 

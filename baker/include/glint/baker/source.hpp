@@ -21,13 +21,15 @@ struct LatLong {
   int width = 0, height = 0;
   std::vector<glm::vec3> pixels;  // row 0 = top (+Y)
   size_t negatives_clamped = 0;   // texels with a negative channel, set to 0
+  size_t negative_values = 0;     // channel values below 0 among them
 };
 
 // An RGB float image as read from disk, already checked by the texel rule.
 struct RgbImage {
   int width = 0, height = 0;
   std::vector<glm::vec3> pixels;  // row 0 first
-  size_t negatives_clamped = 0;
+  size_t negatives_clamped = 0;   // texels with a negative channel
+  size_t negative_values = 0;     // channel values below 0
 };
 
 // Reads any OpenImageIO format with at least three channels (extra channels

@@ -1,0 +1,219 @@
+// The cone and fast filters: the cap enumeration they share, the vector
+// log/exp, and the baker issue's stability cases for both, with fast
+// measured against exact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "../baker/src/cap.hpp"
+#include "../baker/src/fast_math.hpp"
+#include "glint/baker/baker.hpp"
+#include "glint/baker/metrics.hpp"
+
+using namespace glint;
+using namespace glint::bake;
+
+namespace {
+
+cube::Level constant_level(int n, glm::vec3 c) {
+  cube::Level lv;
+  lv.size = n;
+  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
+  return lv;
+}
+
+double energy(const cube::Level& lv, int ch) {
+  double e = 0;
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < lv.size; ++j)
+      for (int i = 0; i < lv.size; ++i) e += double(lv.at(f, i, j)[ch]) * cube::texel_solid_angle(lv.size, i, j);
+  return e;
+}
+
+// A sharp environment: the test pattern plus a small light 200× brighter
+// straddling the +X/+Z edge, where seams would show.
+cube::Level sharp_level(int n) {
+  cube::Level lv = cube::make_test_pattern(n, 1).levels[0];
+  for (int j = n / 2 - 1; j <= n / 2; ++j) {
+    lv.at(cube::pos_x, 0, j) = glm::vec4(200.0f, 180.0f, 150.0f, 1.0f);
+    lv.at(cube::pos_z, n - 1, j) = glm::vec4(200.0f, 180.0f, 150.0f, 1.0f);
+  }
+  return lv;
+}
+
+FilterOptions with(Method m, LobeKind lobe = LobeKind::phong) {
+  FilterOptions o;
+  o.method = m;
+  o.lobe = lobe;
+  return o;
+}
+
+}  // namespace
+
+TEST(Cap, RowSpansHoldEveryTexelInsideTheCone) {
+  // Brute force: every texel centre with r·d ≥ c0 must be visited, on every
+  // face, for directions at face centres, edges, corners and at random.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  std::vector<glm::dvec3> dirs = {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0, -1, 0}, {-0.2, 0.1, -1}};
+  for (int k = 0; k < 40; ++k) dirs.push_back({g(rng), g(rng), g(rng)});
+  for (int n : {1, 3, 16}) {
+    for (glm::dvec3 r : dirs) {
+      r = glm::normalize(r);
+      for (double c0 : {0.999, 0.99, 0.9, 0.5, 0.1, -0.5}) {
+        std::vector<char> visited(size_t(6 * n * n), 0);
+        for_each_cap_row(n, r, c0, [&](int f, int j, int i0, int i1) {
+          for (int i = i0; i <= i1; ++i) visited[size_t((f * n + j) * n + i)] = 1;
+        });
+        for (int f = 0; f < 6; ++f)
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+              if (glm::dot(r, glm::normalize(cube::texel_direction(f, n, i, j))) >= c0) {
+                ASSERT_TRUE(visited[size_t((f * n + j) * n + i)])
+                    << "n " << n << " c0 " << c0 << " face " << f << " texel " << i << "," << j;
+              }
+      }
+    }
+  }
+}
+
+TEST(Cap, NarrowCapsVisitFewTexels) {
+  int visited = 0;
+  for_each_cap_row(256, glm::dvec3(0, 0, 1), std::cos(0.05), [&](int, int, int i0, int i1) { visited += i1 - i0 + 1; });
+  // The cap holds ~π(0.05·128)² ≈ 129 texels; margins add a ring.
+  EXPECT_GT(visited, 100);
+  EXPECT_LT(visited, 260);
+}
+
+TEST(FastMath, LogAndExpAreAccurate) {
+  double worst_log = 0, worst_exp = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const float x = std::exp(-20.0f * float(k) / 20000.0f) * (1.0f - 1e-7f * float(k % 7));
+    const float y = -87.0f * float(k) / 20000.0f;
+    simd::f8 vx = simd::splat(x), vy = simd::splat(y);
+    const double l = simd::log(vx)[0], e = simd::exp(vy)[0];
+    worst_log = std::max(worst_log, std::abs(l - std::log(double(x))) / std::max(1e-3, std::abs(std::log(double(x)))));
+    // The float argument itself carries |y|·6e-8 of relative error.
+    worst_exp = std::max(worst_exp, std::abs(e - std::exp(double(y))) / std::exp(double(y)) / (1.0 + std::abs(y)));
+  }
+  fmt::print("fast log: worst relative error {:.2e}; fast exp: {:.2e}\n", worst_log, worst_exp);
+  EXPECT_LT(worst_log, 1e-6);
+  EXPECT_LT(worst_exp, 2e-7);
+  EXPECT_EQ(simd::exp(simd::splat(-100.0f))[0], 0.0f) << "flushes below e^-87";
+  EXPECT_NEAR(simd::exp(simd::splat(0.0f))[0], 1.0f, 2e-7f);
+}
+
+TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {
+  for (Method m : {Method::cone, Method::fast})
+    for (LobeKind lobe : {LobeKind::phong, LobeKind::blinn}) {
+      cube::Chain c = filter_chain(constant_level(16, glm::vec3(0.7f, 2.0f, 1e4f)), 5, with(m, lobe)).chain;
+      double worst = 0;
+      for (const auto& lv : c.levels)
+        for (const auto& face : lv.faces)
+          for (const auto& t : face) worst = std::max(worst, std::abs(t.z - 1e4) / 1e4);
+      fmt::print("{} {}: furnace worst relative error {:.1e}\n", method_name(m), lobe_name(lobe), worst);
+      EXPECT_LT(worst, 1e-5) << method_name(m) << " " << lobe_name(lobe);
+    }
+}
+
+TEST(Filters, FastHotTexelConservesEnergy) {
+  cube::Level lv = constant_level(16, glm::vec3(0.0f));
+  lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
+  const double e0 = energy(lv, 0);
+  cube::Chain c = filter_chain(lv, 5, with(Method::fast)).chain;
+  for (int l = 1; l < 5; ++l) {
+    const double e = energy(c.levels[size_t(l)], 0);
+    fmt::print("fast level {}: energy ratio {:.4f}\n", l, e / e0);
+    EXPECT_NEAR(e / e0, 1.0, 0.02) << "level " << l;
+  }
+}
+
+TEST(Filters, FastMatchesExactOnASharpEnvironment) {
+  const cube::Level lv = sharp_level(16);
+  const cube::Chain exact = filter_exact(lv, 5, {});
+  for (LobeKind lobe : {LobeKind::phong, LobeKind::blinn}) {
+    FilterOptions eo;
+    eo.lobe = lobe;
+    const cube::Chain ref = lobe == LobeKind::phong ? exact : filter_exact(lv, 5, eo);
+    const cube::Chain fast = filter_chain(lv, 5, with(Method::fast, lobe)).chain;
+    for (int l = 1; l < 5; ++l) {
+      const ErrorStats e = compare_level(fast.levels[size_t(l)], ref.levels[size_t(l)]);
+      fmt::print("fast {} level {}: rel RMSE {:.3f} %, max rel {:.2f} %\n", lobe_name(lobe), l, 100 * e.rel_rmse,
+                 100 * e.max_rel);
+      // Blinn's tails are heavier than the Gaussian the corrections assume.
+      EXPECT_LT(e.rel_rmse, lobe == LobeKind::phong ? 0.01 : 0.02) << lobe_name(lobe) << " level " << l;
+    }
+  }
+}
+
+TEST(Filters, ConePointSamplingIsCloseOnlyWhereLobesAreWide) {
+  // cone point-samples each output texel at its centre (as cmft does): close
+  // to exact on fine levels, off on coarse ones; the report shows by how much.
+  const cube::Level lv = sharp_level(16);
+  FilterOptions wide = with(Method::cone);
+  wide.gloss_scale = 2.0;  // level 1: n ≈ 5.7, σ ≈ 0.42 rad against 0.25 rad texels
+  const cube::Chain exact = filter_exact(lv, 5, wide);
+  const cube::Chain cone = filter_chain(lv, 5, wide).chain;
+  const ErrorStats fine = compare_level(cone.levels[1], exact.levels[1]);
+  fmt::print("cone, wide lobes, level 1: rel RMSE {:.3f} %\n", 100 * fine.rel_rmse);
+  EXPECT_LT(fine.rel_rmse, 0.02);
+  // Narrow lobes on wide texels are where point sampling fails.
+  const cube::Chain exact_default = filter_exact(lv, 5, {});
+  const cube::Chain cone_default = filter_chain(lv, 5, with(Method::cone)).chain;
+  const ErrorStats coarse = compare_level(cone_default.levels[1], exact_default.levels[1]);
+  fmt::print("cone, default lobes, level 1: rel RMSE {:.3f} %\n", 100 * coarse.rel_rmse);
+  EXPECT_GT(coarse.rel_rmse, 2 * fine.rel_rmse);
+}
+
+TEST(Filters, BlinnExponentMapsToAQuarterPhongExponent) {
+  // cos(θ/2)^(4n) and cos^n θ agree near the peak, so their chains are close.
+  const cube::Level lv = cube::make_test_pattern(16, 1).levels[0];
+  FilterOptions phong = with(Method::fast), blinn = with(Method::fast, LobeKind::blinn);
+  blinn.gloss_bias = phong.gloss_bias + 2.0;  // ×4
+  const cube::Chain a = filter_chain(lv, 5, phong).chain, b = filter_chain(lv, 5, blinn).chain;
+  const ErrorStats e = compare_level(b.levels[1], a.levels[1]);
+  fmt::print("blinn 4n vs phong n, level 1: rel RMSE {:.3f} %\n", 100 * e.rel_rmse);
+  EXPECT_LT(e.rel_rmse, 0.03);
+  EXPECT_DOUBLE_EQ(Lobe({LobeKind::blinn, 400.0}).phong_equivalent(), 100.0);
+}
+
+TEST(Filters, ExtremeExponentsStayFinite) {
+  const cube::Level lv = cube::make_test_pattern(8, 1).levels[0];
+  for (Method m : {Method::cone, Method::fast})
+    for (double scale : {0.0, 19.0, 1e5}) {  // gloss-independent 2^bias, 2^20, +inf
+      FilterOptions o = with(m);
+      o.gloss_scale = scale;
+      const cube::Chain c = filter_chain(lv, 4, o).chain;
+      for (const auto& level : c.levels)
+        for (const auto& face : level.faces)
+          for (const auto& t : face) ASSERT_TRUE(std::isfinite(t.x) && t.x > 0.0f) << method_name(m) << " " << scale;
+    }
+}
+
+TEST(Filters, TinyAndNonPowerOfTwoFaces) {
+  for (Method m : {Method::cone, Method::fast})
+    for (int n : {1, 2, 3, 6}) {
+      const cube::Chain c = filter_chain(constant_level(n, glm::vec3(2.0f)), cube::max_levels(n), with(m)).chain;
+      ASSERT_EQ(c.level_count(), cube::max_levels(n));
+      for (const auto& level : c.levels)
+        for (const auto& face : level.faces)
+          for (const auto& t : face) EXPECT_NEAR(t.x, 2.0, 2e-5) << method_name(m) << " " << n;
+    }
+}
+
+TEST(Filters, BitIdenticalForOneAndTwoThreads) {
+  const cube::Level lv = sharp_level(16);
+  for (Method m : {Method::cone, Method::fast}) {
+    FilterOptions one = with(m), two = with(m);
+    one.threads = 1;
+    two.threads = 2;
+    const cube::Chain a = filter_chain(lv, 5, one).chain, b = filter_chain(lv, 5, two).chain;
+    for (int l = 0; l < 5; ++l)
+      for (int f = 0; f < 6; ++f)
+        EXPECT_EQ(a.levels[size_t(l)].faces[size_t(f)], b.levels[size_t(l)].faces[size_t(f)]) << method_name(m);
+  }
+}
