@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <new>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -28,28 +28,36 @@ namespace fs = std::filesystem;
 using namespace glint;
 using namespace glint::bake;
 
-// Heap accounting: every operator new/delete of this process.
+// Heap in use (glibc: every arena plus mmap'ed blocks), polled by a thread
+// while a stage runs, so its peak is seen.
 namespace {
-std::atomic<size_t> g_live{0}, g_peak{0};
-void note_alloc(void* p) {
-  if (!p) return;
-  const size_t now = g_live += malloc_usable_size(p);
-  size_t peak = g_peak.load();
-  while (now > peak && !g_peak.compare_exchange_weak(peak, now)) {
+size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+class HeapPeak {
+ public:
+  HeapPeak() : base_(heap_in_use()), peak_(base_), thread_([this] {
+    while (!stop_) {
+      const size_t now = heap_in_use();
+      if (now > peak_) peak_ = now;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }) {}
+  // Peak above the heap in use when the measurement started.
+  size_t stop() {
+    stop_ = true;
+    thread_.join();
+    return std::max(peak_.load(), heap_in_use()) - base_;
   }
-}
+
+ private:
+  size_t base_;
+  std::atomic<size_t> peak_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
 }  // namespace
-void* operator new(size_t n) {
-  void* p = std::malloc(n ? n : 1);
-  if (!p) throw std::bad_alloc();
-  note_alloc(p);
-  return p;
-}
-void operator delete(void* p) noexcept {
-  if (p) g_live -= malloc_usable_size(p);
-  std::free(p);
-}
-void operator delete(void* p, size_t) noexcept { operator delete(p); }
 
 namespace {
 
@@ -97,6 +105,8 @@ int main(int argc, char** argv) {
   int size = 256, per_level = 48;
   double quality = 0;
   bool with_cone = true;
+  Method candidate = Method::fast;
+  int samples = 0;
   std::vector<fs::path> maps;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
@@ -104,6 +114,8 @@ int main(int argc, char** argv) {
     else if (s == "--subset" && a + 1 < argc) per_level = std::atoi(argv[++a]);
     else if (s == "--quality" && a + 1 < argc) quality = std::atof(argv[++a]);
     else if (s == "--no-cone") with_cone = false;
+    else if (s == "--method" && a + 1 < argc) candidate = *parse_method(argv[++a]);
+    else if (s == "--samples" && a + 1 < argc) samples = std::atoi(argv[++a]);
     else maps.emplace_back(s);
   }
   if (maps.empty())
@@ -123,6 +135,7 @@ int main(int argc, char** argv) {
       FilterOptions fo;
       fo.method = m;
       fo.quality = q;
+      fo.samples = samples;
       fo.threads = threads;
       cube::Chain c;
       const double t = timed([&] { c = filter_chain(level0, levels, fo).chain; });
@@ -139,7 +152,7 @@ int main(int argc, char** argv) {
       return t;
     };
     if (!with_cone) {
-      run(Method::fast, quality, 2);
+      run(candidate, quality, 2);
       continue;
     }
     const double t_cone = run(Method::cone, 0, 2);
@@ -148,30 +161,32 @@ int main(int argc, char** argv) {
     fmt::print("  fast is {:.1f}x faster than cone; 2 threads are {:.2f}x faster than 1\n", t_cone / t_fast,
                t_fast1 / t_fast);
   }
-  // Peak heap of one whole bake of the first map with the default method.
+  // Peak heap of one bake of the first map with the default method: the
+  // image library's decode on its own (OpenEXR's DWAB decoder has large
+  // tables of its own), then conversion → filtering → encoding above the
+  // decoded source, against 4× (KTX2 chain + decoded source).
   {
-    const size_t before = g_live.load();
-    g_peak = before;
     LatLong src;
     std::string error;
+    HeapPeak decode;
     load_latlong(maps[0], NegativeRule::clamp, src, error);
-    const size_t after_load = g_peak.load() - before;
-    g_peak = g_live.load();
+    const size_t decode_peak = decode.stop();
     const size_t source_bytes = src.pixels.size() * sizeof(glm::vec3);
+    HeapPeak bake;
     cube::Level level0 = latlong_to_cube(src, size);
     src = LatLong{};
-    FilterOptions fo;
-    cube::Chain chain = filter_chain(level0, levels, fo).chain;
+    cube::Chain chain = filter_chain(level0, levels, FilterOptions{}).chain;
     level0 = cube::Level{};
     cube::Ktx2Options k;
     k.format = cube::Ktx2Format::rgba16f;
     const std::string bytes = cube::encode_ktx2(chain, k);
-    const size_t peak = g_peak.load() - before;
-    fmt::print("\npeak heap while OpenImageIO reads the map: {:.1f} MiB; live after: {:.1f} MiB\n",
-               double(after_load) / (1 << 20), double(g_live.load() - before) / (1 << 20));
-    fmt::print("\npeak heap of a {}² bake of {}: {:.1f} MiB = {:.2f}x (KTX2 chain {:.1f} MiB + source {:.1f} MiB)\n", size,
-               maps[0].filename().string(), double(peak) / (1 << 20), double(peak) / double(bytes.size() + source_bytes),
-               double(bytes.size()) / (1 << 20), double(source_bytes) / (1 << 20));
+    const size_t peak = bake.stop() + source_bytes;
+    const double budget = double(bytes.size() + source_bytes);
+    fmt::print("\npeak heap of a {}² bake of {}: {:.1f} MiB (convert, filter, encode, with the decoded source) = "
+               "{:.2f}x (KTX2 chain {:.1f} MiB + decoded source {:.1f} MiB); the EXR decode alone peaked at {:.1f} "
+               "MiB\n",
+               size, maps[0].filename().string(), double(peak) / (1 << 20), double(peak) / budget,
+               double(bytes.size()) / (1 << 20), double(source_bytes) / (1 << 20), double(decode_peak) / (1 << 20));
   }
   return 0;
 }

@@ -94,8 +94,13 @@ TEST(FastMath, LogAndExpAreAccurate) {
   for (int k = 0; k < 20000; ++k) {
     const float x = std::exp(-20.0f * float(k) / 20000.0f) * (1.0f - 1e-7f * float(k % 7));
     const float y = -87.0f * float(k) / 20000.0f;
-    simd::f8 vx = simd::splat(x), vy = simd::splat(y);
+    using F = simd::Lanes<4>::F;
+    F vx = simd::splat<F>(x), vy = simd::splat<F>(y), l2, l3;
+    const float x2 = 0.5f * x + 0.25f;
+    simd::log2x(vx, simd::splat<F>(x2), l2, l3);
     const double l = simd::log(vx)[0], e = simd::exp(vy)[0];
+    ASSERT_NEAR(l2[0], l, 3e-7 * std::max(1e-3, std::abs(l))) << "log2x agrees with log";
+    ASSERT_NEAR(l3[0], std::log(double(x2)), 3e-7 * std::max(1e-3, std::abs(std::log(double(x2)))));
     worst_log = std::max(worst_log, std::abs(l - std::log(double(x))) / std::max(1e-3, std::abs(std::log(double(x)))));
     // The float argument itself carries |y|·6e-8 of relative error.
     worst_exp = std::max(worst_exp, std::abs(e - std::exp(double(y))) / std::exp(double(y)) / (1.0 + std::abs(y)));
@@ -103,8 +108,9 @@ TEST(FastMath, LogAndExpAreAccurate) {
   fmt::print("fast log: worst relative error {:.2e}; fast exp: {:.2e}\n", worst_log, worst_exp);
   EXPECT_LT(worst_log, 1e-6);
   EXPECT_LT(worst_exp, 2e-7);
-  EXPECT_EQ(simd::exp(simd::splat(-100.0f))[0], 0.0f) << "flushes below e^-87";
-  EXPECT_NEAR(simd::exp(simd::splat(0.0f))[0], 1.0f, 2e-7f);
+  using F = simd::Lanes<4>::F;
+  EXPECT_EQ(simd::exp(simd::splat<F>(-100.0f))[0], 0.0f) << "flushes below e^-87";
+  EXPECT_NEAR(simd::exp(simd::splat<F>(0.0f))[0], 1.0f, 2e-7f);
 }
 
 TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {

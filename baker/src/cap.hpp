@@ -77,7 +77,7 @@ inline void span_indices(const Span& s, int n, int& first, int& last) {
 // Calls row(face, j, i_first, i_last) for every row of an n² level with
 // texels that may lie within angle acos(c0) of unit direction r.
 template <class Row>
-void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row) {
+inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row) {
   // A face is reachable when r is within acos(c0) + (centre-to-corner
   // angle, acos(1/√3)) of its centre.
   const double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));

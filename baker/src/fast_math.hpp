@@ -1,46 +1,92 @@
-// Branch-free float log and exp over lanes of 4 (GCC/Clang vector
-// extensions; compilers will not vectorise libm calls), for the fast
-// filter's tap loop. Relative error below 3e-7 over the ranges used there,
-// and the same bits on every machine: no reassociation, no FMA contraction
-// choices left to the compiler beyond what scalar code has.
+// Branch-free float log and exp over lanes (GCC/Clang vector extensions;
+// compilers will not vectorise libm calls), for the fast filter's tap loop.
+// F is a float vector type such as `float __attribute__((vector_size(16)))`.
+// Relative error below 2e-7 over the ranges used there. Everything is
+// always_inline so a caller compiled for a wider instruction set (see
+// filter_fast.cpp) gets these compiled for it too.
 #pragma once
 
 #include <cstdint>
 
+#define GLINT_INLINE inline __attribute__((always_inline))
+
 namespace glint::bake::simd {
 
-typedef float f8 __attribute__((vector_size(16)));
-typedef int32_t i8 __attribute__((vector_size(16)));
+template <int L>
+struct Lanes {
+  typedef float F __attribute__((vector_size(4 * L)));
+};
 
-inline f8 splat(float v) { return f8{} + v; }
-inline f8 select(i8 mask, f8 a, f8 b) { return (f8)((mask & (i8)a) | (~mask & (i8)b)); }
-inline f8 max(f8 a, f8 b) { return select(a > b, a, b); }
+template <class F>
+using IntOf = decltype(F{} < F{});  // the comparison result: int32 lanes, -1 where true
+
+template <class F>
+GLINT_INLINE F splat(float v) {
+  return F{} + v;
+}
+template <class F>
+GLINT_INLINE F select(IntOf<F> mask, F a, F b) {
+  using I = IntOf<F>;
+  return (F)((mask & (I)a) | (~mask & (I)b));
+}
+template <class F>
+GLINT_INLINE F max(F a, F b) {
+  return select<F>(a > b, a, b);
+}
+
+// Splits x > 0 into m in [√½, √2) and e with x = m·2^e.
+template <class F>
+GLINT_INLINE void frexp_sqrt2(F x, F& m, IntOf<F>& e) {
+  using I = IntOf<F>;
+  const I bits = (I)x;
+  e = ((bits >> 23) & 0xff) - 127;
+  m = (F)((bits & 0x7fffff) | 0x3f800000);  // [1, 2)
+  const I high = m > splat<F>(1.41421356f);
+  m = select<F>(high, m * 0.5f, m);
+  e -= high;  // high is -1 where true
+}
+
+// 2·atanh(t) = log((1 + t)/(1 − t)) for |t| ≤ 0.1716.
+template <class F>
+GLINT_INLINE F atanh2(F t) {
+  const F t2 = t * t;
+  return 2.0f * t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
+}
 
 // log(x) for finite x > 0.
-inline f8 log(f8 x) {
-  const i8 bits = (i8)x;
-  i8 e = ((bits >> 23) & 0xff) - 127;
-  f8 m = (f8)((bits & 0x7fffff) | 0x3f800000);  // [1, 2)
-  const i8 high = m > splat(1.41421356f);       // fold to [√½, √2): |t| ≤ 0.1716
-  m = select(high, m * 0.5f, m);
-  e -= high;  // high is -1 where true
-  const f8 t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-  // log m = 2 atanh t
-  const f8 p = 1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9))));
-  return __builtin_convertvector(e, f8) * 0.693147181f + 2.0f * t * p;
+template <class F>
+GLINT_INLINE F log(F x) {
+  F m;
+  IntOf<F> e;
+  frexp_sqrt2(x, m, e);
+  return __builtin_convertvector(e, F) * 0.693147181f + atanh2((m - 1.0f) / (m + 1.0f));
+}
+
+// log(x) and log(y) with one division between them.
+template <class F>
+GLINT_INLINE void log2x(F x, F y, F& lx, F& ly) {
+  F mx, my;
+  IntOf<F> ex, ey;
+  frexp_sqrt2(x, mx, ex);
+  frexp_sqrt2(y, my, ey);
+  const F inv = 1.0f / ((mx + 1.0f) * (my + 1.0f));
+  lx = __builtin_convertvector(ex, F) * 0.693147181f + atanh2((mx - 1.0f) * (my + 1.0f) * inv);
+  ly = __builtin_convertvector(ey, F) * 0.693147181f + atanh2((my - 1.0f) * (mx + 1.0f) * inv);
 }
 
 // exp(y) for y ≤ 0; results below e^-87 flush to 0.
-inline f8 exp(f8 y) {
-  const i8 live = y >= splat(-87.0f);
-  const f8 z = max(y, splat(-87.0f)) * 1.44269504f;  // log2(e)·y
-  i8 i = __builtin_convertvector(z, i8);             // truncates towards 0
-  i += (__builtin_convertvector(i, f8) > z);         // floor (true is -1)
-  const f8 x = (z - __builtin_convertvector(i, f8) - 0.5f) * 0.693147181f;  // |x| ≤ ln2/2
-  const f8 p =
+template <class F>
+GLINT_INLINE F exp(F y) {
+  using I = IntOf<F>;
+  const I live = y >= splat<F>(-87.0f);
+  const F z = max(y, splat<F>(-87.0f)) * 1.44269504f;  // log2(e)·y
+  I i = __builtin_convertvector(z, I);                 // truncates towards 0
+  i += (__builtin_convertvector(i, F) > z);            // floor (true is -1)
+  const F x = (z - __builtin_convertvector(i, F) - 0.5f) * 0.693147181f;  // |x| ≤ ln2/2
+  const F p =
       1.0f + x * (1.0f + x * (0.5f + x * (1.0f / 6 + x * (1.0f / 24 + x * (1.0f / 120 + x * (1.0f / 720))))));
-  const f8 scale = (f8)((i + 127) << 23);
-  return select(live, scale * p * 1.41421356f, splat(0.0f));  // 2^i · 2^(f−½) · √2
+  const F scale = (F)((i + 127) << 23);
+  return select<F>(live, scale * p * 1.41421356f, splat<F>(0.0f));  // 2^i · 2^(f−½) · √2
 }
 
 }  // namespace glint::bake::simd

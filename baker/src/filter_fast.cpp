@@ -31,7 +31,7 @@ namespace {
 
 // One pyramid level as structure-of-arrays, index (f·n + j)·n + i, padded
 // by kLanes so the tap loop may read whole lane groups past a row's end.
-constexpr size_t kLanes = 4;
+constexpr size_t kLanes = 8;  // the widest lane group cap_taps uses
 struct CentroidLevel {
   int n = 0;
   std::vector<float> er, eg, eb;  // energy Σ ω·L over the covered level-0 texels
@@ -121,45 +121,75 @@ struct TapSums {
 // phong g = log c, κ = 1, and blinn g = log((1 + c)/2), κ = 2 (n/2, n = 4/var).
 // Rows run in lanes of kLanes independent accumulators (vector extensions),
 // summed in a fixed order: results do not depend on the machine or threads.
-template <bool kPhong>
-TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
-  using simd::f8;
-  const f8 kappa = simd::splat(kPhong ? 1.0f : 2.0f), c0 = simd::splat(float(c0d));
-  const f8 lane = {0, 1, 2, 3};
-  auto load = [](const std::vector<float>& v, size_t k) {
-    f8 x;
+template <bool kPhong, int kWidth>
+GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
+  using F = typename simd::Lanes<kWidth>::F;
+  const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(c0d));
+  F lane;
+  for (int l = 0; l < kWidth; ++l) lane[l] = float(l);
+  auto load = [](const std::vector<float>& v, size_t k) __attribute__((always_inline)) {
+    F x;
     std::memcpy(&x, v.data() + k, sizeof x);
     return x;
   };
-  auto weight = [&](f8 c, f8 spread, f8 live) {
-    const f8 e = kappa / (base_var + spread);
-    const f8 g = kPhong ? c : 0.5f * (1.0f + c);
-    const f8 w = e * simd::exp(e * simd::log(simd::max(g, simd::splat(1e-30f))));
-    return simd::select(c >= c0, w * live, simd::splat(0.0f));
-  };
-  TapSums out;
+  // Lane accumulators run over the whole cap and are summed once, in lane
+  // order, at the end.
+  F ar{}, ag{}, ab{}, aw{};
   const int m = src.n;
-  for_each_cap_row(m, glm::dvec3(r), c0d, [&](int face, int row, int i0, int i1) {
-    f8 ar{}, ag{}, ab{}, aw{};
+  for_each_cap_row(m, glm::dvec3(r), c0d, [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
     const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
-    for (size_t k = first; k <= last; k += kLanes) {
-      const f8 live = simd::select(lane <= simd::splat(float(last - k)), simd::splat(1.0f), simd::splat(0.0f));
-      const f8 ce = r.x * load(src.cx, k) + r.y * load(src.cy, k) + r.z * load(src.cz, k);
-      const f8 cg = r.x * load(src.gx, k) + r.y * load(src.gy, k) + r.z * load(src.gz, k);
-      const f8 we = weight(ce, load(src.spread, k), live), wg = weight(cg, load(src.centre_spread, k), live);
+    for (size_t k = first; k <= last; k += kWidth) {
+      const F live = simd::select<F>(lane <= simd::splat<F>(float(last - k)), simd::splat<F>(1.0f), F{});
+      const F ce = r.x * load(src.cx, k) + r.y * load(src.cy, k) + r.z * load(src.cz, k);
+      const F cg = r.x * load(src.gx, k) + r.y * load(src.gy, k) + r.z * load(src.gz, k);
+      // Both weights of a tap (at the centroid for the energy, at the centre
+      // for the normaliser), one division for both exponents and one for
+      // both logarithms.
+      const F ve = base_var + load(src.spread, k), vg = base_var + load(src.centre_spread, k);
+      const F inv = kappa / (ve * vg);
+      const F ee = vg * inv, eg = ve * inv;  // κ/ve, κ/vg
+      const F tiny = simd::splat<F>(1e-30f);
+      F le, lg;
+      simd::log2x(simd::max(kPhong ? ce : 0.5f * (1.0f + ce), tiny), simd::max(kPhong ? cg : 0.5f * (1.0f + cg), tiny),
+                  le, lg);
+      const F we = simd::select<F>(ce >= c0, ee * simd::exp(ee * le) * live, F{});
+      const F wg = simd::select<F>(cg >= c0, eg * simd::exp(eg * lg) * live, F{});
       ar += we * load(src.er, k);
       ag += we * load(src.eg, k);
       ab += we * load(src.eb, k);
       aw += wg * load(src.omega, k);
     }
-    for (size_t l = 0; l < kLanes; ++l) {
-      out.energy += glm::dvec3(ar[l], ag[l], ab[l]);
-      out.weight += aw[l];
-    }
   });
+  TapSums out;
+  for (int l = 0; l < kWidth; ++l) {
+    out.energy += glm::dvec3(ar[l], ag[l], ab[l]);
+    out.weight += aw[l];
+  }
   return out;
 }
+
+// The tap loop is compiled twice on x86-64: 8 lanes for AVX2 machines,
+// chosen at run time, and 4 (SSE2) otherwise. Lane groups fix the order of
+// the sums, so a chain depends on the machine's lane width (never on the
+// thread count).
+TapSums cap_taps_4(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+  return phong ? cap_taps<true, 4>(src, r, c0, base_var) : cap_taps<false, 4>(src, r, c0, base_var);
+}
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target("avx2"))) TapSums cap_taps_8(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0,
+                                                   float base_var) {
+  return phong ? cap_taps<true, 8>(src, r, c0, base_var) : cap_taps<false, 8>(src, r, c0, base_var);
+}
+TapSums cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2 ? cap_taps_8(phong, src, r, c0, base_var) : cap_taps_4(phong, src, r, c0, base_var);
+}
+#else
+TapSums cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+  return cap_taps_4(phong, src, r, c0, base_var);
+}
+#endif
 
 // The coarsest pyramid level (face max(1, n0 >> p)) whose centre texels,
 // 2/size radians wide, are at most `sigma / quality`.
@@ -171,7 +201,7 @@ int pyramid_level_for(int n0, double sigma, double quality) {
 
 // The cut-off: bright lights are thousands of times the mean in real maps, so
 // the tails matter well below cone's default 1e-4.
-constexpr double kFastCutoff = 1e-6;
+constexpr double kFastCutoff = 1e-5;
 
 // How finely one level samples: its pyramid texels are at most σ/pyramid
 // wide, and its footprint sub-directions at most σ/footprint apart.
@@ -265,7 +295,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
         // Angular sub-spacing here: 2/(n·ks) on the plane, times |d|^-3/2.
         const double d = 2.0 / (n * ks) * std::sqrt(std::sqrt(w));
         const float base_var = float(var + d * d / 12.0);
-        const TapSums sums = phong ? cap_taps<true>(src, r, c0, base_var) : cap_taps<false>(src, r, c0, base_var);
+        const TapSums sums = cap_taps_any(phong, src, r, c0, base_var);
         const glm::dvec3 sum = sums.energy;
         const double wsum = sums.weight;
         if (wsum > 0.0) {
