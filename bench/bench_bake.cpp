@@ -7,6 +7,7 @@
 //   build/bench/bench_bake [--size 256] [--subset 48] [--quality Q] [map.exr ...]
 #include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -148,6 +149,21 @@ int main(int argc, char** argv) {
       }
       fmt::print("  {:<10} q={:<4} threads={} {:8.3f} s  worst level rel RMSE {:6.3f} %  per level %:{}\n", method_name(m),
                  q > 0 ? q : default_quality(m), threads, t, 100 * worst, per);
+      if (std::getenv("GLINT_BENCH_WORST")) {
+        std::vector<std::pair<double, size_t>> errs;
+        for (size_t k = 0; k < ref.texels.size(); ++k) {
+          const TexelRef& t = ref.texels[k];
+          if (t.level != std::atoi(std::getenv("GLINT_BENCH_WORST"))) continue;
+          const glm::dvec3 g(c.levels[size_t(t.level)].at(t.face, t.i, t.j));
+          errs.push_back({glm::length(g - ref.values[k]), k});
+        }
+        std::sort(errs.rbegin(), errs.rend());
+        for (size_t e = 0; e < std::min<size_t>(6, errs.size()); ++e) {
+          const TexelRef& t = ref.texels[errs[e].second];
+          fmt::print("    face {} ({}, {}): |err| {:.4g}, |ref| {:.4g}\n", t.face, t.i, t.j, errs[e].first,
+                     glm::length(ref.values[errs[e].second]));
+        }
+      }
       if (keep) *keep = std::move(c);
       return t;
     };

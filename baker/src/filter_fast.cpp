@@ -41,27 +41,62 @@ struct CentroidLevel {
   std::vector<float> spread;         // luminance-weighted mean angle² about the centroid
   std::vector<float> centre_spread;  // solid-angle-weighted mean angle² about the centre
   glm::dvec3 energy(size_t k) const { return {er[k], eg[k], eb[k]}; }
+  // Texels with strong contrast inside (a light's edge, a small light) keep
+  // their numerator as their four half-size sub-texels instead: energy,
+  // centroid and spread each. Their er/eg/eb are 0 so the vector loop adds
+  // only their normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
+  // row_begin[row + 1]) lists their columns; sub-texels of the d-th one are
+  // at 4d .. 4d+3.
+  std::vector<uint32_t> row_begin, detail_cols;
+  std::vector<float> sub_er, sub_eg, sub_eb, sub_cx, sub_cy, sub_cz, sub_spread;  // 4 per split texel
+  glm::dvec3 total_energy(size_t k) const;  // er/eg/eb or the sub-texels' sum
+  std::vector<uint32_t> detail_index;        // per texel: d + 1, or 0
 };
+
+glm::dvec3 CentroidLevel::total_energy(size_t k) const {
+  if (detail_index.empty() || detail_index[k] == 0) return energy(k);
+  glm::dvec3 e(0.0);
+  for (size_t c = 4 * (detail_index[k] - 1); c < 4 * detail_index[k]; ++c) e += glm::dvec3(sub_er[c], sub_eg[c], sub_eb[c]);
+  return e;
+}
+
+// A coarse texel is split when one of its sub-texels is at least this much
+// brighter (luminance per solid angle) than another, and it holds at least
+// the level's mean texel energy: smooth content never is, so a constant
+// environment still stays exactly constant.
+constexpr double kDetailContrast = 1.25;
 
 // Builds the pyramid levels flagged in `wanted` in one pass over level 0.
 // Every coarse texel is a sum over the level-0 texels it covers, so the
 // spreads come from the sums too: the weighted mean of 2(1 − d·ȳ) about the
 // normalised mean ȳ = Y/|Y| is 2(1 − |Y|/Σw).
 std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::vector<bool>& wanted, int threads) {
+  // (Texels may also be split for detail; see kDetailContrast.)
   const int n0 = level0.size;
   struct Sums {
     std::vector<glm::dvec3> e, y, g;
     std::vector<double> om, lum;
   };
   std::vector<CentroidLevel> out(wanted.size());
-  std::vector<Sums> sums(wanted.size());
+  // Sums on each wanted level's grid (n) and on its half-size sub-grid (2n,
+  // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋).
+  std::vector<int> grids;
   for (size_t p = 0; p < wanted.size(); ++p) {
     if (!wanted[p]) continue;
     const int n = cube::level_size(n0, int(p));
-    const size_t count = size_t(6) * size_t(n) * size_t(n);
-    sums[p] = {std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count),
+    for (int g : {n, 2 * n})
+      if (g <= n0 && std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
+  }
+  std::vector<Sums> sums(grids.size());
+  for (size_t q = 0; q < grids.size(); ++q) {
+    const size_t count = size_t(6) * size_t(grids[q]) * size_t(grids[q]);
+    sums[q] = {std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count),
                std::vector<double>(count), std::vector<double>(count)};
   }
+  auto grid_sums = [&](int g) -> const Sums* {
+    const auto it = std::find(grids.begin(), grids.end(), g);
+    return it == grids.end() ? nullptr : &sums[size_t(it - grids.begin())];
+  };
   // Faces map onto the same face at every level: one worker per face.
   parallel_for(6, threads, [&](size_t face) {
     const int f = int(face);
@@ -71,11 +106,10 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
         const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
-        for (size_t p = 0; p < wanted.size(); ++p) {
-          if (!wanted[p]) continue;
-          const int n = cube::level_size(n0, int(p));
+        for (size_t q = 0; q < grids.size(); ++q) {
+          const int n = grids[q];
           const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
-          Sums& s = sums[p];
+          Sums& s = sums[q];
           s.e[k] += w * v;
           s.om[k] += w;
           s.y[k] += w * lum * d;
@@ -84,11 +118,18 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         }
       }
   });
+  auto centroid_of = [](const Sums& s, size_t k, double& spread) {
+    const double gl = glm::length(s.g[k]), yl = glm::length(s.y[k]);
+    const bool lit = yl > 0.0 && s.lum[k] > 0.0;
+    spread = lit ? std::max(0.0, 2.0 * (1.0 - yl / s.lum[k])) : std::max(0.0, 2.0 * (1.0 - gl / s.om[k]));
+    return lit ? s.y[k] / yl : s.g[k] / gl;
+  };
   for (size_t p = 0; p < wanted.size(); ++p) {
     if (!wanted[p]) continue;
-    const Sums& s = sums[p];
+    const int n = cube::level_size(n0, int(p));
+    const Sums& s = *grid_sums(n);
     CentroidLevel& lv = out[p];
-    lv.n = cube::level_size(n0, int(p));
+    lv.n = n;
     const size_t count = s.om.size();
     for (auto* v : {&lv.er, &lv.eg, &lv.eb, &lv.omega, &lv.cx, &lv.cy, &lv.cz, &lv.gx, &lv.gy, &lv.gz, &lv.spread,
                     &lv.centre_spread})
@@ -106,6 +147,42 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
       lv.centre_spread[k] = float(std::max(0.0, 2.0 * (1.0 - gl / s.om[k])));
       lv.spread[k] = lit ? float(std::max(0.0, 2.0 * (1.0 - yl / s.lum[k]))) : lv.centre_spread[k];
     }
+    const Sums* fine = grid_sums(2 * n);
+    if (!fine) continue;  // level-0 texels are points already
+    double mean_lum = 0.0;
+    for (size_t k = 0; k < count; ++k) mean_lum += s.lum[k];
+    mean_lum /= double(count);
+    lv.detail_index.assign(count, 0);
+    lv.row_begin.assign(size_t(6 * n) + 1, 0);
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < n; ++j) {
+        lv.row_begin[size_t(f * n + j)] = uint32_t(lv.detail_cols.size());
+        for (int i = 0; i < n; ++i) {
+          const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
+          if (s.lum[k] < mean_lum || s.lum[k] <= 0.0) continue;
+          size_t sub[4];
+          double lo = INFINITY, hi = 0.0;
+          for (int c = 0; c < 4; ++c) {
+            sub[c] = (size_t(f) * size_t(2 * n) + size_t(2 * j + c / 2)) * size_t(2 * n) + size_t(2 * i + c % 2);
+            const double density = fine->lum[sub[c]] / fine->om[sub[c]];
+            lo = std::min(lo, density), hi = std::max(hi, density);
+          }
+          if (!(hi > kDetailContrast * lo)) continue;
+          lv.detail_cols.push_back(uint32_t(i));
+          lv.detail_index[k] = uint32_t(lv.detail_cols.size());
+          for (size_t c : sub) {
+            double spread;
+            const glm::dvec3 centroid = centroid_of(*fine, c, spread);
+            lv.sub_cx.push_back(float(centroid.x)), lv.sub_cy.push_back(float(centroid.y));
+            lv.sub_cz.push_back(float(centroid.z));
+            lv.sub_er.push_back(float(fine->e[c].x)), lv.sub_eg.push_back(float(fine->e[c].y));
+            lv.sub_eb.push_back(float(fine->e[c].z));
+            lv.sub_spread.push_back(float(spread));
+          }
+          lv.er[k] = lv.eg[k] = lv.eb[k] = 0.0f;
+        }
+      }
+    lv.row_begin[size_t(6 * n)] = uint32_t(lv.detail_cols.size());
   }
   return out;
 }
@@ -135,6 +212,7 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
   // Lane accumulators run over the whole cap and are summed once, in lane
   // order, at the end.
   F ar{}, ag{}, ab{}, aw{};
+  glm::dvec3 detail(0.0);
   const int m = src.n;
   for_each_cap_row(m, glm::dvec3(r), c0d, [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
@@ -160,8 +238,31 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
       ab += we * load(src.eb, k);
       aw += wg * load(src.omega, k);
     }
+    if (src.row_begin.empty()) return;
+    // Split texels in the span: their sub-texels' numerators, in column order.
+    const uint32_t* cols = src.detail_cols.data();
+    const size_t row_index = size_t(face) * size_t(m) + size_t(row);
+    const uint32_t* end = cols + src.row_begin[row_index + 1];
+    for (const uint32_t* c = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
+         c != end && *c <= uint32_t(i1); ++c) {
+      // The four sub-texels as one 4-lane group.
+      using F4 = typename simd::Lanes<4>::F;
+      const size_t d = 4 * (src.detail_index[row_base + *c] - 1);
+      auto load4 = [&](const std::vector<float>& v) __attribute__((always_inline)) {
+        F4 x;
+        std::memcpy(&x, v.data() + d, sizeof x);
+        return x;
+      };
+      const F4 cs = r.x * load4(src.sub_cx) + r.y * load4(src.sub_cy) + r.z * load4(src.sub_cz);
+      const F4 e = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
+      const F4 g = simd::max(kPhong ? cs : 0.5f * (1.0f + cs), simd::splat<F4>(1e-30f));
+      const F4 w = simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), e * simd::exp(e * simd::log(g)), F4{});
+      const F4 dr = w * load4(src.sub_er), dg = w * load4(src.sub_eg), db = w * load4(src.sub_eb);
+      for (int l = 0; l < 4; ++l) detail += glm::dvec3(dr[l], dg[l], db[l]);
+    }
   });
   TapSums out;
+  out.energy = detail;
   for (int l = 0; l < kWidth; ++l) {
     out.energy += glm::dvec3(ar[l], ag[l], ab[l]);
     out.weight += aw[l];
@@ -223,14 +324,14 @@ double level_cost(int n0, int n, const Lobe& lobe, const LevelPlan& plan) {
 // Per-level plans: `quality` sets the base (pyramid σ/quality, footprint
 // σ/(2·quality)). Levels with few texels are then refined, greedily by the
 // cheaper of a finer pyramid or a denser footprint (each up to 4×), while
-// each costs at most half of level 1: coarse levels have wide texels
+// each costs at most as much as level 1: coarse levels have wide texels
 // next to sharp lobes, and there accuracy is cheap. The plan depends only on
 // sizes and exponents, never on threads.
 std::vector<LevelPlan> level_plans(int n0, int levels, const FilterOptions& o, double quality) {
   const LevelPlan base{quality, 2.0 * quality};
   std::vector<LevelPlan> plans(size_t(levels), base);
   if (levels < 2) return plans;
-  const double budget = level_cost(n0, cube::level_size(n0, 1), level_lobe(1, levels, o), base) / 2.0;
+  const double budget = level_cost(n0, cube::level_size(n0, 1), level_lobe(1, levels, o), base);
   for (int l = 2; l < levels; ++l) {
     const Lobe lobe = level_lobe(l, levels, o);
     if (lobe.is_mirror()) continue;
@@ -272,7 +373,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
       // The footprint average of level 0: exactly the pyramid texel below.
       const CentroidLevel& lv = level(cube::max_levels(n0) - cube::max_levels(n));
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
-      return lv.energy(k) / double(lv.omega[k]);
+      return lv.total_energy(k) / double(lv.omega[k]);
     }
     const LevelPlan& plan = plans[size_t(cube::max_levels(n0) - cube::max_levels(n))];
     const double var = 1.0 / lobe.phong_equivalent();
@@ -304,7 +405,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
           const cube::FaceCoord c = cube::face_coord(raw);
           const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
                            size_t(std::min(m - 1, int(c.s * m)));
-          texel += w * src.energy(k) / double(src.omega[k]);
+          texel += w * src.total_energy(k) / double(src.omega[k]);
         }
         texel_w += w;
       }
