@@ -37,7 +37,8 @@ struct FilterOptions {
   double gloss_bias = 1.0;
   // cone: the lobe is cut where its weight falls below 10^-quality.
   // fast: pyramid texels are at most 1/quality of the lobe's width
-  // (1/sqrt(phong_equivalent)); its cut-off is cone's default.
+  // (1/sqrt(phong_equivalent)) on level 1, finer where that is cheap; its
+  // lobes are cut at 1e-5.
   // 0 picks the method's default (see default_quality).
   double quality = 0.0;
   int samples = 0;   // importance / vulkan: lobe samples per texel (0: default)
