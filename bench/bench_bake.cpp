@@ -4,7 +4,9 @@
 // threads against 1, and the peak heap of a whole bake (load → convert →
 // filter → encode) against the output chain plus the decoded source.
 //
-//   build/bench/bench_bake [--size 256] [--subset 48] [--quality Q] [map.exr ...]
+//   build/bench/bench_bake [--size 256] [--subset 48] [--quality Q] [--method M --samples N --no-cone]
+//                          [map.exr ...]
+// GLINT_BENCH_WORST=L also lists the worst texels of level L.
 #include <malloc.h>
 
 #include <algorithm>
@@ -152,15 +154,15 @@ int main(int argc, char** argv) {
       if (std::getenv("GLINT_BENCH_WORST")) {
         std::vector<std::pair<double, size_t>> errs;
         for (size_t k = 0; k < ref.texels.size(); ++k) {
-          const TexelRef& t = ref.texels[k];
-          if (t.level != std::atoi(std::getenv("GLINT_BENCH_WORST"))) continue;
-          const glm::dvec3 g(c.levels[size_t(t.level)].at(t.face, t.i, t.j));
+          const TexelRef& at = ref.texels[k];
+          if (at.level != std::atoi(std::getenv("GLINT_BENCH_WORST"))) continue;
+          const glm::dvec3 g(c.levels[size_t(at.level)].at(at.face, at.i, at.j));
           errs.push_back({glm::length(g - ref.values[k]), k});
         }
         std::sort(errs.rbegin(), errs.rend());
         for (size_t e = 0; e < std::min<size_t>(6, errs.size()); ++e) {
-          const TexelRef& t = ref.texels[errs[e].second];
-          fmt::print("    face {} ({}, {}): |err| {:.4g}, |ref| {:.4g}\n", t.face, t.i, t.j, errs[e].first,
+          const TexelRef& at = ref.texels[errs[e].second];
+          fmt::print("    face {} ({}, {}): |err| {:.4g}, |ref| {:.4g}\n", at.face, at.i, at.j, errs[e].first,
                      glm::length(ref.values[errs[e].second]));
         }
       }
