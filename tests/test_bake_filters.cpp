@@ -16,23 +16,9 @@
 
 using namespace glint;
 using namespace glint::bake;
+using cube::constant_level;
 
 namespace {
-
-cube::Level constant_level(int n, glm::vec3 c) {
-  cube::Level lv;
-  lv.size = n;
-  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
-  return lv;
-}
-
-double energy(const cube::Level& lv, int ch) {
-  double e = 0;
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < lv.size; ++j)
-      for (int i = 0; i < lv.size; ++i) e += double(lv.at(f, i, j)[ch]) * cube::texel_solid_angle(lv.size, i, j);
-  return e;
-}
 
 // A sharp environment: the test pattern plus a small light 200× brighter
 // straddling the +X/+Z edge, where seams would show.
@@ -129,10 +115,10 @@ TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {
 TEST(Filters, FastHotTexelConservesEnergy) {
   cube::Level lv = constant_level(16, glm::vec3(0.0f));
   lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
-  const double e0 = energy(lv, 0);
+  const double e0 = cube::level_energy(lv, 0);
   cube::Chain c = filter_chain(lv, 5, with(Method::fast)).chain;
   for (int l = 1; l < 5; ++l) {
-    const double e = energy(c.levels[size_t(l)], 0);
+    const double e = cube::level_energy(c.levels[size_t(l)], 0);
     fmt::print("fast level {}: energy ratio {:.4f}\n", l, e / e0);
     EXPECT_NEAR(e / e0, 1.0, 0.02) << "level " << l;
   }

@@ -20,15 +20,9 @@
 
 using namespace glint;
 using namespace glint::bake;
+using cube::constant_level;
 
 namespace {
-
-cube::Level constant_level(int n, glm::vec3 c) {
-  cube::Level lv;
-  lv.size = n;
-  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
-  return lv;
-}
 
 // Low-order and positive: every lobe of the chain resolves it.
 cube::Level smooth_level(int n) {
@@ -56,14 +50,6 @@ cube::Level sunny_level(int n) {
     for (int i = n / 4; i <= std::min(n - 1, n / 4 + 1); ++i)
       lv.at(cube::pos_y, i, j) = glm::vec4(50.0f, 45.0f, 40.0f, 1.0f);
   return lv;
-}
-
-double energy(const cube::Level& lv, int ch) {
-  double e = 0;
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < lv.size; ++j)
-      for (int i = 0; i < lv.size; ++i) e += double(lv.at(f, i, j)[ch]) * cube::texel_solid_angle(lv.size, i, j);
-  return e;
 }
 
 // sqrt(Σ|got − ref|²) / sqrt(Σ|ref|²) over the texels of one level, RGB.
@@ -183,11 +169,11 @@ TEST(Importance, BlinnWhiteFurnaceStaysConstant) {
 TEST(Importance, HotTexelConservesEnergy) {
   cube::Level lv = constant_level(kSize, glm::vec3(0.0f));
   lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
-  const double e0 = energy(lv, 0);
+  const double e0 = cube::level_energy(lv, 0);
   const cube::Chain c = filter_importance(lv, kLevels, importance(256));
   double worst_fine = 0, worst_coarse = 0;
   for (int l = 1; l < kLevels; ++l) {
-    const double err = std::abs(energy(c.levels[size_t(l)], 0) / e0 - 1.0);
+    const double err = std::abs(cube::level_energy(c.levels[size_t(l)], 0) / e0 - 1.0);
     const bool coarse = c.levels[size_t(l)].size <= 2;
     fmt::print("level {} ({}²): energy error {:.4f}\n", l, c.levels[size_t(l)].size, err);
     (coarse ? worst_coarse : worst_fine) = std::max(coarse ? worst_coarse : worst_fine, err);
@@ -256,7 +242,7 @@ TEST(Importance, GlossZeroAndTheMirrorAreFinite) {
   EXPECT_TRUE(all_finite_positive(m));
   // A mirror texel box-filters level 0 over its footprint: the sun keeps its
   // energy at a mirror level, to within the bilinear taps' spill.
-  const double ratio = energy(m.levels[1], 0) / energy(lv, 0);
+  const double ratio = cube::level_energy(m.levels[1], 0) / cube::level_energy(lv, 0);
   fmt::print("mirror level 1: energy ratio {:.4f}\n", ratio);
   EXPECT_NEAR(ratio, 1.0, 0.05);
 }

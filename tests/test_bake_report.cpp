@@ -17,15 +17,9 @@
 
 using namespace glint;
 using namespace glint::bake;
+using cube::constant_level;
 
 namespace {
-
-cube::Level constant_level(int n, glm::vec3 c) {
-  cube::Level lv;
-  lv.size = n;
-  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
-  return lv;
-}
 
 size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;

@@ -14,22 +14,7 @@
 
 using namespace glint;
 using namespace glint::bake;
-
-namespace {
-cube::Level constant_level(int n, glm::vec3 c) {
-  cube::Level lv;
-  lv.size = n;
-  for (auto& f : lv.faces) f.assign(size_t(n) * size_t(n), glm::vec4(c, 1.0f));
-  return lv;
-}
-double energy(const cube::Level& lv, int ch) {
-  double e = 0;
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < lv.size; ++j)
-      for (int i = 0; i < lv.size; ++i) e += double(lv.at(f, i, j)[ch]) * cube::texel_solid_angle(lv.size, i, j);
-  return e;
-}
-}  // namespace
+using cube::constant_level;
 
 TEST(Baker, WhiteFurnaceStaysConstantAtEveryLevel) {
   cube::Chain c = filter_exact(constant_level(8, glm::vec3(0.7f, 2.0f, 1e4f)), 4, {});
@@ -44,10 +29,10 @@ TEST(Baker, WhiteFurnaceStaysConstantAtEveryLevel) {
 TEST(Baker, HotTexelConservesEnergy) {
   cube::Level lv = constant_level(8, glm::vec3(0.0f));
   lv.at(cube::pos_z, 3, 4) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
-  const double e0 = energy(lv, 0);
+  const double e0 = cube::level_energy(lv, 0);
   cube::Chain c = filter_exact(lv, 4, {});
   for (int l = 1; l < 4; ++l) {
-    const double e = energy(c.levels[size_t(l)], 0);
+    const double e = cube::level_energy(c.levels[size_t(l)], 0);
     EXPECT_NEAR(e / e0, 1.0, 0.03) << "level " << l;
     fmt::print("level {}: energy ratio {:.4f}\n", l, e / e0);
   }

@@ -151,4 +151,20 @@ Chain make_test_pattern(int size, int levels) {
   return c;
 }
 
+Level constant_level(int size, const glm::vec3& rgb) {
+  Level lv;
+  lv.size = size;
+  for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(rgb, 1.0f));
+  return lv;
+}
+
+double level_energy(const Level& level, int channel) {
+  double e = 0.0;
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < level.size; ++j)
+      for (int i = 0; i < level.size; ++i)
+        e += double(level.at(f, i, j)[channel]) * texel_solid_angle(level.size, i, j);
+  return e;
+}
+
 }  // namespace glint::cube

@@ -66,6 +66,13 @@ struct Chain {
 
 Chain make_chain(int size, int levels);
 
+// A level whose every texel is (rgb, 1) (white furnaces, clears).
+Level constant_level(int size, const glm::vec3& rgb);
+
+// ∫ L dω of one channel over the sphere: Σ texel · solid angle. Filtering
+// with a normalised lobe keeps it.
+double level_energy(const Level& level, int channel);
+
 // Seamless bilinear lookup in one level: texels beyond a face edge are taken
 // from the neighbouring face, found by re-selecting the face of the extended
 // plane's direction (at a corner this picks one of the two neighbours).

@@ -65,4 +65,10 @@ class Context {
 // Throws std::runtime_error naming the call when a Vulkan call fails.
 void check(VkResult r, const char* what);
 
+// Records a layout transition of the colour mips 0..levels-1 and layers
+// 0..layers-1 of `image`.
+void image_barrier(VkCommandBuffer cb, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
+                   VkAccessFlags dst_access, VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage,
+                   uint32_t levels, uint32_t layers);
+
 }  // namespace glint::vk
