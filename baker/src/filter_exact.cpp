@@ -56,7 +56,7 @@ glm::dvec3 lobe_mean(const SourceTexels& src, const Lobe& lobe, const glm::dvec3
 }
 
 glm::dvec3 exact_value(const SourceTexels& src, const Lobe& lobe, int n, int f, int i, int j) {
-  const int k = footprint_subdivisions(lobe, n, 8.0);
+  const int k = footprint_subdivisions(lobe, n, 16.0);
   glm::dvec3 texel(0.0);
   double texel_w = 0.0;
   for (int sj = 0; sj < k; ++sj)

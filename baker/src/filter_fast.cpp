@@ -42,13 +42,14 @@ struct CentroidLevel {
   std::vector<float> centre_spread;  // solid-angle-weighted mean angle² about the centre
   glm::dvec3 energy(size_t k) const { return {er[k], eg[k], eb[k]}; }
   // Texels with strong contrast inside (a light's edge, a small light) keep
-  // their numerator as their four half-size sub-texels instead: energy,
-  // centroid and spread each. Their er/eg/eb are 0 so the vector loop adds
-  // only their normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
-  // row_begin[row + 1]) lists their columns; sub-texels of the d-th one are
-  // at 4d .. 4d+3.
+  // their numerator as their four half-size sub-texels instead (energy,
+  // centroid and spread each), or, for the brightest, as their level-0
+  // texels. Their er/eg/eb are 0 so the vector loop adds only their
+  // normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
+  // row_begin[row + 1]) lists their columns.
   std::vector<uint32_t> row_begin, detail_cols;
-  std::vector<float> sub_er, sub_eg, sub_eb, sub_cx, sub_cy, sub_cz, sub_spread;  // 4 per split texel
+  std::vector<float> sub_er, sub_eg, sub_eb, sub_cx, sub_cy, sub_cz, sub_spread;
+  std::vector<uint32_t> sub_begin;  // per split texel d: its entries are [sub_begin[d], sub_begin[d + 1])
   glm::dvec3 total_energy(size_t k) const;  // er/eg/eb or the sub-texels' sum
   std::vector<uint32_t> detail_index;        // per texel: d + 1, or 0
 };
@@ -56,7 +57,8 @@ struct CentroidLevel {
 glm::dvec3 CentroidLevel::total_energy(size_t k) const {
   if (detail_index.empty() || detail_index[k] == 0) return energy(k);
   glm::dvec3 e(0.0);
-  for (size_t c = 4 * (detail_index[k] - 1); c < 4 * detail_index[k]; ++c) e += glm::dvec3(sub_er[c], sub_eg[c], sub_eb[c]);
+  const size_t d = detail_index[k] - 1;
+  for (size_t c = sub_begin[d]; c < sub_begin[d + 1]; ++c) e += glm::dvec3(sub_er[c], sub_eg[c], sub_eb[c]);
   return e;
 }
 
@@ -65,6 +67,9 @@ glm::dvec3 CentroidLevel::total_energy(size_t k) const {
 // the level's mean texel energy: smooth content never is, so a constant
 // environment still stays exactly constant.
 constexpr double kDetailContrast = 1.25;
+// A split texel holding this many times the mean (a light) keeps its
+// level-0 texels themselves, as points, when they are at most 64.
+constexpr double kPointSplit = 8.0;
 
 // Builds the pyramid levels flagged in `wanted` in one pass over level 0.
 // Every coarse texel is a sum over the level-0 texels it covers, so the
@@ -170,15 +175,30 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           if (!(hi > kDetailContrast * lo)) continue;
           lv.detail_cols.push_back(uint32_t(i));
           lv.detail_index[k] = uint32_t(lv.detail_cols.size());
-          for (size_t c : sub) {
-            double spread;
-            const glm::dvec3 centroid = centroid_of(*fine, c, spread);
+          if (lv.sub_begin.empty()) lv.sub_begin.push_back(0);
+          auto push = [&](const glm::dvec3& centroid, const glm::dvec3& e, double spread) {
             lv.sub_cx.push_back(float(centroid.x)), lv.sub_cy.push_back(float(centroid.y));
             lv.sub_cz.push_back(float(centroid.z));
-            lv.sub_er.push_back(float(fine->e[c].x)), lv.sub_eg.push_back(float(fine->e[c].y));
-            lv.sub_eb.push_back(float(fine->e[c].z));
+            lv.sub_er.push_back(float(e.x)), lv.sub_eg.push_back(float(e.y)), lv.sub_eb.push_back(float(e.z));
             lv.sub_spread.push_back(float(spread));
+          };
+          // The level-0 texels a with ⌊a·n/n0⌋ = i, per axis.
+          const int a0 = (i * n0 + n - 1) / n, a1 = ((i + 1) * n0 + n - 1) / n;
+          const int b0 = (j * n0 + n - 1) / n, b1 = ((j + 1) * n0 + n - 1) / n;
+          if (s.lum[k] >= kPointSplit * mean_lum && (a1 - a0) * (b1 - b0) <= 64) {
+            for (int b = b0; b < b1; ++b)
+              for (int a = a0; a < a1; ++a)
+                push(glm::normalize(cube::texel_direction(f, n0, a, b)),
+                     cube::texel_solid_angle(n0, a, b) * glm::dvec3(level0.at(f, a, b)), 0.0);
+            while (lv.sub_er.size() % 4) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);  // whole lane groups
+          } else {
+            for (size_t c : sub) {
+              double spread;
+              const glm::dvec3 centroid = centroid_of(*fine, c, spread);
+              push(centroid, fine->e[c], spread);
+            }
           }
+          lv.sub_begin.push_back(uint32_t(lv.sub_er.size()));
           lv.er[k] = lv.eg[k] = lv.eb[k] = 0.0f;
         }
       }
@@ -245,20 +265,22 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
     const uint32_t* end = cols + src.row_begin[row_index + 1];
     for (const uint32_t* c = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
          c != end && *c <= uint32_t(i1); ++c) {
-      // The four sub-texels as one 4-lane group.
+      // Its entries in 4-lane groups.
       using F4 = typename simd::Lanes<4>::F;
-      const size_t d = 4 * (src.detail_index[row_base + *c] - 1);
-      auto load4 = [&](const std::vector<float>& v) __attribute__((always_inline)) {
-        F4 x;
-        std::memcpy(&x, v.data() + d, sizeof x);
-        return x;
-      };
-      const F4 cs = r.x * load4(src.sub_cx) + r.y * load4(src.sub_cy) + r.z * load4(src.sub_cz);
-      const F4 e = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
-      const F4 g = simd::max(kPhong ? cs : 0.5f * (1.0f + cs), simd::splat<F4>(1e-30f));
-      const F4 w = simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), e * simd::exp(e * simd::log(g)), F4{});
-      const F4 dr = w * load4(src.sub_er), dg = w * load4(src.sub_eg), db = w * load4(src.sub_eb);
-      for (int l = 0; l < 4; ++l) detail += glm::dvec3(dr[l], dg[l], db[l]);
+      const size_t d = src.detail_index[row_base + *c] - 1;
+      for (size_t q = src.sub_begin[d]; q < src.sub_begin[d + 1]; q += 4) {
+        auto load4 = [&](const std::vector<float>& v) __attribute__((always_inline)) {
+          F4 x;
+          std::memcpy(&x, v.data() + q, sizeof x);
+          return x;
+        };
+        const F4 cs = r.x * load4(src.sub_cx) + r.y * load4(src.sub_cy) + r.z * load4(src.sub_cz);
+        const F4 e = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
+        const F4 g = simd::max(kPhong ? cs : 0.5f * (1.0f + cs), simd::splat<F4>(1e-30f));
+        const F4 w = simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), e * simd::exp(e * simd::log(g)), F4{});
+        const F4 dr = w * load4(src.sub_er), dg = w * load4(src.sub_eg), db = w * load4(src.sub_eb);
+        for (int l = 0; l < 4; ++l) detail += glm::dvec3(dr[l], dg[l], db[l]);
+      }
     }
   });
   TapSums out;

@@ -12,6 +12,7 @@
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker/report.hpp"
 #include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/thread_pool.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
 namespace fs = std::filesystem;
@@ -54,7 +55,7 @@ int run_report(const BakeArgs& a) {
   so.small_size = a.report_small;
   so.size = a.size;
   so.subset_per_level = a.report_subset;
-  so.threads = a.threads;
+  so.threads = a.threads > 0 ? a.threads : default_thread_count();  // the report states it
   Progress progress("report", a.quiet);
   so.progress = [&](const std::string& what, size_t done, size_t total) { progress.update(done, total, what); };
   std::vector<bake::ReportRun> runs;
