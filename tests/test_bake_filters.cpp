@@ -209,3 +209,31 @@ TEST(Filters, BitIdenticalForOneAndTwoThreads) {
         EXPECT_EQ(a.levels[size_t(l)].faces[size_t(f)], b.levels[size_t(l)].faces[size_t(f)]) << method_name(m);
   }
 }
+
+TEST(Filters, NoSeamsAtAnyLevel) {
+  // A smooth environment, f(d) = 4 + d·(1, 2, 3): across the +Z/+X edge
+  // (+Z's last column meets +X's first) neighbours differ no more than
+  // neighbours inside a face do.
+  const int n0 = 32;
+  cube::Level lv = constant_level(n0, glm::vec3(0.0f));
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < n0; ++j)
+      for (int i = 0; i < n0; ++i) {
+        const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
+        lv.at(f, i, j) = glm::vec4(float(4.0 + d.x + 2.0 * d.y + 3.0 * d.z), 1.0f, 1.0f, 1.0f);
+      }
+  for (Method m : {Method::cone, Method::fast}) {
+    const cube::Chain c = filter_chain(lv, cube::max_levels(n0), with(m)).chain;
+    for (int l = 0; l + 1 < c.level_count(); ++l) {  // faces of 2² and up
+      const cube::Level& v = c.levels[size_t(l)];
+      const int n = v.size;
+      double across = 0, inside = 0;
+      for (int j = 0; j < n; ++j) {
+        across = std::max(across, double(std::abs(v.at(cube::pos_z, n - 1, j).x - v.at(cube::pos_x, 0, j).x)));
+        inside = std::max(inside, double(std::abs(v.at(cube::pos_x, 0, j).x - v.at(cube::pos_x, 1, j).x)));
+        inside = std::max(inside, double(std::abs(v.at(cube::pos_z, n - 1, j).x - v.at(cube::pos_z, n - 2, j).x)));
+      }
+      EXPECT_LE(across, 1.5 * inside + 1e-6) << method_name(m) << " level " << l;
+    }
+  }
+}

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <OpenImageIO/imageio.h>
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
@@ -186,6 +188,33 @@ TEST(BakeCli, TheIssueInvocationBakesA256ChainWithProgress) {
   ASSERT_TRUE(cube::read_ktx2(small, chain, kv, error)) << error;
   EXPECT_EQ(chain.level_count(), 3);
   EXPECT_EQ(kv["glint.method"], "cone");
+}
+
+TEST(BakeCli, RadianceHdrInput) {
+  using namespace glint::test;
+  TempDir dir;
+  // A 64x32 Radiance .hdr lat-long map, brighter towards +Y.
+  const auto hdr = dir.path() / "sky.hdr";
+  {
+    std::vector<float> px(64 * 32 * 3);
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 64; ++x)
+        for (int c = 0; c < 3; ++c) px[size_t((y * 64 + x) * 3 + c)] = 1.0f + float(32 - y) * 0.25f;
+    auto out = OIIO::ImageOutput::create(hdr.string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(hdr.string(), OIIO::ImageSpec(64, 32, 3, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+    out->close();
+  }
+  const auto ktx = dir.path() / "sky.ktx2";
+  auto r = run(fmt::format("{} bake {} -o {} --size 8 -q", shell_quote(glint_exe()), shell_quote(hdr.string()),
+                           shell_quote(ktx.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  cube::Chain chain;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::read_ktx2(ktx, chain, kv, error)) << error;
+  EXPECT_GT(chain.levels[0].at(cube::pos_y, 4, 4).x, chain.levels[0].at(cube::neg_y, 4, 4).x) << "+Y is the top row";
 }
 
 TEST(BakeCli, ExactIsRefusedAboveItsSizeAndUnknownMethodsNamed) {
