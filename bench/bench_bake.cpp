@@ -24,6 +24,7 @@
 
 #include "glint/baker/baker.hpp"
 #include "glint/baker/metrics.hpp"
+#include "glint/baker/report.hpp"
 #include "glint/compiler/thread_pool.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
@@ -149,8 +150,8 @@ int main(int argc, char** argv) {
         worst = std::max(worst, e);
         per += fmt::format(" {:.2f}", 100 * e);
       }
-      fmt::print("  {:<10} q={:<4} threads={} {:8.3f} s  worst level rel RMSE {:6.3f} %  per level %:{}\n", method_name(m),
-                 q > 0 ? q : default_quality(m), threads, t, 100 * worst, per);
+      fmt::print("  {:<10} {:<6} threads={} {:8.3f} s  worst level rel RMSE {:6.3f} %  per level %:{}\n", method_name(m),
+                 quality_label(m, q, samples), threads, t, 100 * worst, per);
       if (std::getenv("GLINT_BENCH_WORST")) {
         std::vector<std::pair<double, size_t>> errs;
         for (size_t k = 0; k < ref.texels.size(); ++k) {

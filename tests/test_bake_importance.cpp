@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -371,25 +370,5 @@ TEST(Vulkan, AnUnknownDeviceIsAnErrorNotAThrow) {
   EXPECT_NO_THROW(r = filter_vulkan(sharp_level(4), 3, o));
   EXPECT_NE(r.error.find("no such device"), std::string::npos) << r.error;
   EXPECT_TRUE(r.chain.levels.empty());
-}
-
-// Run with --gtest_also_run_disabled_tests: the 64², 7-level timing.
-TEST(Importance, DISABLED_Timing) {
-  const cube::Level lv = sunny_level(64);
-  const auto time = [](auto&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  const double cpu = time([&] { filter_importance(lv, 7, importance(256)); });
-  fmt::print("CPU importance 64², 7 levels, N=256: {:.3f} s\n", cpu);
-  std::string error;
-  const auto ctx = vk::Context::create({}, error);
-  if (!ctx) return;
-  for (int run = 0; run < 2; ++run) {  // the first run also compiles the shader
-    FilterResult r;
-    const double gpu = time([&] { r = filter_vulkan(lv, 7, importance(256)); });
-    fmt::print("vulkan importance on {}: {:.3f} s{}\n", ctx->device_name(), gpu, r.error.empty() ? "" : ", " + r.error);
-  }
 }
 

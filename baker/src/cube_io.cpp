@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include "glint/runtime/image_io.hpp"
@@ -100,27 +99,39 @@ cube::Level level_from_cross(const glint::vk::ImageRGBA& image, CrossLayout layo
   return level;
 }
 
-bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Level& out, size_t& negatives,
-                std::string& error) {
-  RgbImage rgb;
-  if (!read_rgb_image(path, rule, rgb, error)) return false;
-  // 64-bit products: a 2^31-pixel strip would overflow int.
-  const int64_t w = rgb.width, h = rgb.height;
-  CrossLayout layout;
-  if (w * 3 == h * 4)
-    layout = CrossLayout::horizontal;
-  else if (w * 4 == h * 3)
-    layout = CrossLayout::vertical;
-  else
+std::optional<CrossLayout> cross_layout_of(int64_t w, int64_t h) {
+  // 64-bit products: a 2^31-pixel strip would overflow int. w·3 = h·4 makes
+  // w a multiple of 4 and h of 3, so the cells are whole squares.
+  if (w * 3 == h * 4) return CrossLayout::horizontal;
+  if (w * 4 == h * 3) return CrossLayout::vertical;
+  return std::nullopt;
+}
+
+namespace {
+
+// A cross already read; false (error set) when its aspect is not a cross's.
+bool level_from_rgb_cross(const RgbImage& rgb, const std::filesystem::path& path, cube::Level& out,
+                          std::string& error) {
+  const std::optional<CrossLayout> layout = cross_layout_of(rgb.width, rgb.height);
+  if (!layout)
     return error = fmt::format(
                "{}: {}x{} is not a cube cross: expected 4:3 (horizontal cross) or 3:4 (vertical "
                "cross) of square faces",
-               path.string(), w, h),
+               path.string(), rgb.width, rgb.height),
            false;
   glint::vk::ImageRGBA img{rgb.width, rgb.height, {}};
   img.pixels.reserve(rgb.pixels.size());
   for (const glm::vec3& p : rgb.pixels) img.pixels.emplace_back(p, 1.0f);
-  out = level_from_cross(img, layout);
+  out = level_from_cross(img, *layout);
+  return true;
+}
+
+}  // namespace
+
+bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Level& out, size_t& negatives,
+                std::string& error) {
+  RgbImage rgb;
+  if (!read_rgb_image(path, rule, rgb, error) || !level_from_rgb_cross(rgb, path, out, error)) return false;
   negatives = rgb.negatives_clamped;
   return true;
 }
@@ -232,20 +243,16 @@ bool load_environment(const std::string& input, NegativeRule rule, int size, cub
   if (is_face_pattern(input)) {
     if (!load_faces(input, rule, native, negatives, error)) return false;
   } else {
-    auto in = OIIO::ImageInput::open(input);
-    if (!in) return error = fmt::format("{}: cannot read image: {}", input, OIIO::geterror()), false;
-    const int w = in->spec().width, h = in->spec().height;
-    in.reset();
-    const bool cross = (w * 3 == h * 4 && w % 4 == 0) || (w * 4 == h * 3 && w % 3 == 0);
-    if (cross) {
-      if (!load_cross(input, rule, native, negatives, error)) return false;
-    } else {
-      LatLong src;
-      if (!load_latlong(input, rule, src, error)) return false;
-      negatives = src.negatives_clamped;
-      level0 = latlong_to_cube(src, size);
+    // One read; the image's aspect tells a cross from a lat-long map.
+    RgbImage image;
+    if (!read_rgb_image(input, rule, image, error)) return false;
+    negatives = image.negatives_clamped;
+    if (!cross_layout_of(image.width, image.height)) {
+      if (!check_latlong(image, input, error)) return false;
+      level0 = latlong_to_cube(image, size);
       return true;
     }
+    if (!level_from_rgb_cross(image, input, native, error)) return false;
   }
   level0 = resample_cube(native, size);
   return true;

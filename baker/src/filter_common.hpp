@@ -23,8 +23,8 @@ inline int footprint_subdivisions(const Lobe& lobe, int n, double per_width) {
   return std::clamp(int(std::ceil(per_width * std::sqrt(lobe.phong_equivalent()) / n)), 1, 24);
 }
 
-// Runs value(lobe, n, f, i, j) for every texel of levels 1..levels-1 on
-// o.threads workers. Each texel is computed independently, so the chain is
+// Runs value(lobe, level, n, f, i, j) for every texel (f, i, j) of the n²
+// faces of levels 1..levels-1 on o.threads workers. Each texel is computed independently, so the chain is
 // bit-identical for any thread count.
 template <class Value>
 cube::Chain filter_per_texel(const cube::Level& level0, int levels, const FilterOptions& o, const Value& value) {
@@ -41,7 +41,7 @@ cube::Chain filter_per_texel(const cube::Level& level0, int levels, const Filter
     const Lobe lobe = level_lobe(l, levels, o);
     parallel_for(size_t(6) * size_t(n) * size_t(n), o.threads, [&](size_t k) {
       const int f = int(k / (size_t(n) * size_t(n))), j = int(k / size_t(n) % size_t(n)), i = int(k % size_t(n));
-      out.at(f, i, j) = glm::vec4(glm::vec3(value(lobe, n, f, i, j)), 1.0f);
+      out.at(f, i, j) = glm::vec4(glm::vec3(value(lobe, l, n, f, i, j)), 1.0f);
       if (o.progress) {
         const size_t d = ++done;
         if (d % 256 == 0 || d == total) {

@@ -15,7 +15,7 @@ cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptio
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::cone);
   const double eps = std::pow(10.0, -quality);
   const int n0 = level0.size;
-  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int n, int f, int i, int j) {
+  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int, int n, int f, int i, int j) {
     const glm::dvec3 r = glm::normalize(cube::texel_direction(f, n, i, j));
     const cube::FaceCoord nearest = cube::face_coord(r);
     auto nearest_texel = [&] {

@@ -73,7 +73,7 @@ glm::dvec3 exact_value(const SourceTexels& src, const Lobe& lobe, int n, int f, 
 
 cube::Chain filter_exact(const cube::Level& level0, int levels, const FilterOptions& o) {
   const SourceTexels src(level0);
-  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int n, int f, int i, int j) {
+  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int, int n, int f, int i, int j) {
     return exact_value(src, lobe, n, f, i, j);
   });
 }

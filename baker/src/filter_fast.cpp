@@ -380,27 +380,26 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::fast);
   const std::vector<LevelPlan> plans = level_plans(level0.size, levels, o, quality);
   const int n0 = level0.size;
-  // The pyramid levels the plans read, built once up front.
+  // The pyramid level each output level reads (the mirror: its own, whose
+  // texels are the footprint averages of level 0), built once up front.
+  std::vector<int> source(size_t(levels), 0);
   std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
   for (int l = 1; l < levels; ++l) {
     const Lobe lobe = level_lobe(l, levels, o);
-    wanted[size_t(lobe.is_mirror() ? l
-                                   : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
-                                                       plans[size_t(l)].pyramid))] = true;
+    source[size_t(l)] = lobe.is_mirror() ? l
+                                         : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
+                                                             plans[size_t(l)].pyramid);
+    wanted[size_t(source[size_t(l)])] = true;
   }
   const std::vector<CentroidLevel> pyramid = build_pyramid(level0, wanted, o.threads);
-  auto level = [&](int p) -> const CentroidLevel& { return pyramid[size_t(p)]; };
-  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int n, int f, int i, int j) -> glm::dvec3 {
+  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int l, int n, int f, int i, int j) -> glm::dvec3 {
+    const CentroidLevel& src = pyramid[size_t(source[size_t(l)])];
     if (lobe.is_mirror()) {
-      // The footprint average of level 0: exactly the pyramid texel below.
-      const CentroidLevel& lv = level(cube::max_levels(n0) - cube::max_levels(n));
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
-      return lv.total_energy(k) / double(lv.omega[k]);
+      return src.total_energy(k) / double(src.omega[k]);
     }
-    const LevelPlan& plan = plans[size_t(cube::max_levels(n0) - cube::max_levels(n))];
+    const LevelPlan& plan = plans[size_t(l)];
     const double var = 1.0 / lobe.phong_equivalent();
-    const double sigma = std::sqrt(var);
-    const CentroidLevel& src = level(pyramid_level_for(n0, sigma, plan.pyramid));
     const int m = src.n;
     // Sub-directions a fraction of the lobe's width apart integrate the output
     // texel's footprint (only wide texels of small levels need them).

@@ -83,7 +83,7 @@ cube::Chain filter_importance(const cube::Level& level0, int levels, const Filte
   const double s0 = double(level0.size);
   const double log2_omega_p = std::log2(4.0 * std::numbers::pi / (6.0 * s0 * s0));
   const double log2_n = std::log2(double(samples));
-  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int n, int f, int i, int j) {
+  return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int, int n, int f, int i, int j) {
     const bool mirror = lobe.is_mirror();
     const double log_pdf1 = mirror ? 0.0 : std::log(lobe.pdf(1.0));  // the normaliser: weight(1) = 1
     glm::dvec3 sum(0.0);

@@ -45,12 +45,13 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
   return true;
 }
 
-bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error) {
-  RgbImage img;
-  if (!read_rgb_image(path, rule, img, error, size_t(65536) * 32768)) return false;
-  if (img.width < 2) return error = fmt::format("{}: a lat-long map needs at least 2 columns", path.string()), false;
-  out = LatLong{img.width, img.height, std::move(img.pixels), img.negatives_clamped, img.negative_values};
+bool check_latlong(const RgbImage& image, const std::filesystem::path& path, std::string& error) {
+  if (image.width < 2) return error = fmt::format("{}: a lat-long map needs at least 2 columns", path.string()), false;
   return true;
+}
+
+bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error) {
+  return read_rgb_image(path, rule, out, error) && check_latlong(out, path, error);
 }
 
 namespace {

@@ -17,7 +17,9 @@
 // Unused cells are black with alpha 0.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "glint/baker/source.hpp"
@@ -31,6 +33,10 @@ enum class CrossLayout { horizontal, vertical };
 // The level laid out as a cross of (4S × 3S) or (3S × 4S) pixels; texels
 // are copied bit for bit, alpha included.
 glint::vk::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout);
+
+// The cross layout of a w × h image of square cells: 4:3 horizontal, 3:4
+// vertical; nothing for any other aspect.
+std::optional<CrossLayout> cross_layout_of(int64_t width, int64_t height);
 
 // The inverse of cross_image. The image must be exactly 4S × 3S
 // (horizontal) or 3S × 4S (vertical) with S ≥ 1; otherwise the result is an

@@ -17,20 +17,17 @@ namespace glint::bake {
 
 enum class NegativeRule { clamp, error };
 
-struct LatLong {
-  int width = 0, height = 0;
-  std::vector<glm::vec3> pixels;  // row 0 = top (+Y)
-  size_t negatives_clamped = 0;   // texels with a negative channel, set to 0
-  size_t negative_values = 0;     // channel values below 0 among them
-};
 
 // An RGB float image as read from disk, already checked by the texel rule.
 struct RgbImage {
   int width = 0, height = 0;
-  std::vector<glm::vec3> pixels;  // row 0 first
-  size_t negatives_clamped = 0;   // texels with a negative channel
-  size_t negative_values = 0;     // channel values below 0
+  std::vector<glm::vec3> pixels;  // row 0 first (for a lat-long map: +Y)
+  size_t negatives_clamped = 0;   // texels with a negative channel, set to 0
+  size_t negative_values = 0;     // channel values below 0 among them
 };
+
+// A lat-long (equirectangular) map is such an image, at least 2 wide.
+using LatLong = RgbImage;
 
 // Reads any OpenImageIO format with at least three channels (extra channels
 // are dropped), refusing images larger than `max_pixels`.
@@ -39,6 +36,8 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
 
 // Reads an EXR/HDR lat-long map (any width:height; 2:1 is usual).
 bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error);
+// The same check for an image already read (`path` names it in the error).
+bool check_latlong(const RgbImage& image, const std::filesystem::path& path, std::string& error);
 
 // Level 0 of a cube with `size`² faces: each texel averages samples² bilinear
 // lat-long lookups spread over its footprint, weighted by solid angle.
