@@ -21,7 +21,14 @@ const char* term_name(Term t) {
 }
 const char* specular_model_name(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
 const char* correction_name(CorrectionKind c) {
-  return c == CorrectionKind::none ? "none" : c == CorrectionKind::sphere ? "sphere" : "box";
+  switch (c) {
+    case CorrectionKind::none: return "none";
+    case CorrectionKind::offset: return "offset";
+    case CorrectionKind::sphere: return "sphere";
+    case CorrectionKind::box: return "box";
+    case CorrectionKind::depth: return "depth";
+  }
+  return "none";
 }
 
 const Param* Material::find_param(std::string_view n) const {

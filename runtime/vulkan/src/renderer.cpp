@@ -28,6 +28,7 @@ FrameValues frame_values(const Draw& d, const glm::mat4& view_proj) {
   f.eye = d.eye();
   f.lights = d.lights;
   f.environment_levels = d.environment ? d.environment->level_count() : 1;
+  f.probe = d.probe;
   return f;
 }
 
@@ -528,9 +529,10 @@ Frame render(const Context& ctx, const Draw& d) {
   static const char* kTerms[] = {"ambient", "diffuse", "specular", "emissive"};
   for (const auto& smp : d.reflection["samplers"]) {
     const std::string name = smp["name"];
-    if (name == "environment") {
-      if (!d.environment) throw std::runtime_error("the variant samples an environment but none was given");
-      const cube::Chain& env = *d.environment;
+    if (name == "environment" || name == "probe_distance") {
+      const cube::Chain* chain = name == "environment" ? d.environment : d.probe.inverse_distance;
+      if (!chain) throw std::runtime_error(fmt::format("the variant samples {} but none was given", name));
+      const cube::Chain& env = *chain;
       std::vector<std::vector<glm::vec4>> slices;
       for (const auto& lv : env.levels)
         for (const auto& face : lv.faces) slices.push_back(face);

@@ -84,6 +84,14 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
       else if (n == "box_min") w.vec3(off, m.box_min);
       else if (n == "box_max") w.vec3(off, m.box_max);
       else error = fmt::format("unknown Material member '{}'", n);
+    } else if (name == "Probe") {
+      const reference::ProbeValues& p = frame.probe;
+      if (n == "center") w.vec3(off, p.center);
+      else if (n == "box_min") w.vec3(off, p.box_min);
+      else if (n == "box_max") w.vec3(off, p.box_max);
+      else if (n == "radius") w.scalar(off, p.radius);
+      else if (n == "offset_distance") w.scalar(off, p.offset_distance);
+      else error = fmt::format("unknown Probe member '{}'", n);
     } else {
       error = fmt::format("unknown uniform block '{}'", name);
     }

@@ -20,7 +20,7 @@ const char* term_name(Term t);
 enum class SpecularModel { phong, blinn };
 const char* specular_model_name(SpecularModel m);
 
-enum class CorrectionKind { none, sphere, box };
+enum class CorrectionKind { none, offset, sphere, box, depth };
 const char* correction_name(CorrectionKind c);
 
 enum class ParamType { scalar, color };

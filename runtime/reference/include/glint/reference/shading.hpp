@@ -38,10 +38,23 @@ struct MaterialValues {
   glm::dvec3 box_min{-1.0}, box_max{1.0};
 };
 
+// A reflection probe as a draw sees it (scene data, not material data): the
+// capture point C, the proxy the corrections intersect, offset(d)'s distance,
+// and for `depth` the captured inverse distance 1/|X - C| per direction (0
+// where nothing was hit: the sky through a window).
+struct ProbeValues {
+  glm::dvec3 center{0.0};                      // C
+  glm::dvec3 box_min{-1.0}, box_max{1.0};      // box and depth proxies
+  double radius = 1.0;                         // sphere proxy
+  double offset_distance = 1.0;                // d of offset(d)
+  const cube::Chain* inverse_distance = nullptr;  // depth; level 0 is read, channel r
+};
+
 struct Scene {
   glm::dvec3 eye{0.0, 0.0, 5.0};
   std::vector<PointLight> lights;
   const cube::Chain* environment = nullptr;  // needed when reflection is on
+  ProbeValues probe;                         // needed by corrected variants
 };
 
 struct PixelInputs {

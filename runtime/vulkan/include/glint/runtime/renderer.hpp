@@ -15,6 +15,7 @@
 
 #include "glint/compiler/shader_tools.hpp"
 #include "glint/cubemap/cube.hpp"
+#include "glint/cubemap/image.hpp"
 #include "glint/reference/shading.hpp"
 #include "glint/runtime/context.hpp"
 #include "glint/runtime/mesh.hpp"
@@ -22,12 +23,7 @@
 
 namespace glint::vk {
 
-struct ImageRGBA {
-  int width = 0, height = 0;
-  std::vector<glm::vec4> pixels;  // row 0 first
-  glm::vec4& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
-  const glm::vec4& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
-};
+using glint::ImageRGBA;
 
 struct Camera {
   glm::dvec3 eye{0.0, 0.0, 3.0};
@@ -52,6 +48,9 @@ struct Draw {
   SpirvWords vertex, fragment;
   nlohmann::json reflection;
   reference::MaterialValues material;
+  // The probe the draw's corrected reflection uses: C, the proxy, and the
+  // inverse-distance cube for `depth` (bound as `probe_distance`).
+  reference::ProbeValues probe;
   std::array<const ImageRGBA*, 4> textures{};  // per Term, for textured inputs
   const cube::Chain* environment = nullptr;
   bool aovs = true;  // also draw the AOV pass (verification and --aov need it)

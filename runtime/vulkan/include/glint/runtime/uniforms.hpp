@@ -19,6 +19,7 @@ struct FrameValues {
   glm::dvec3 eye{0.0};
   std::vector<reference::PointLight> lights;
   int environment_levels = 1;
+  reference::ProbeValues probe;  // the Probe block (docs/binding-model.md)
 };
 
 // Bytes of one uniform block (`block` is an entry of "uniform_blocks").
