@@ -36,3 +36,17 @@ glint_target_defaults(glint_gl)
 target_compile_options(glint_gl PRIVATE -Wno-missing-field-initializers)
 target_include_directories(glint_gl PUBLIC gl/include)
 target_link_libraries(glint_gl PUBLIC glint_runtime PRIVATE PkgConfig::EGL)
+
+# glint_probes: a scene made drawable, the capture pass of its probes, the
+# ray-traced truth and the probes report (glint capture, glint probes).
+add_library(glint_probes STATIC
+  probes/src/scene_setup.cpp
+  probes/src/variants.cpp
+  probes/src/frame.cpp
+  probes/src/capture.cpp
+  probes/src/truth.cpp
+  probes/src/report_run.cpp
+  probes/src/report.cpp)
+glint_target_defaults(glint_probes)
+target_include_directories(glint_probes PUBLIC probes/include)
+target_link_libraries(glint_probes PUBLIC glint_scene glint_truth glint_runtime glint_baker glint_compiler)

@@ -58,3 +58,7 @@ add_executable(test_golden test_golden.cpp)
 glint_target_defaults(test_golden)
 target_link_libraries(test_golden PRIVATE glint_test_support)
 add_test(NAME test_golden COMMAND test_golden)
+
+# The capture pass and the probes report (glint capture, glint probes).
+glint_test(test_probes test_probes.cpp)
+target_link_libraries(test_probes PRIVATE glint_probes)

@@ -492,6 +492,11 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const std::strin
 }
 
 bool update_marked_section(const std::filesystem::path& doc, const std::string& section, std::string& error) {
+  return update_marked_section(doc, section, report_begin_marker, report_end_marker, error);
+}
+
+bool update_marked_section(const std::filesystem::path& doc, const std::string& section, const std::string& begin,
+                           const std::string& end, std::string& error) {
   std::ifstream in(doc, std::ios::binary);
   if (!in) {
     error = doc.string() + ": cannot read";
@@ -500,14 +505,13 @@ bool update_marked_section(const std::filesystem::path& doc, const std::string& 
   std::ostringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
-  const std::string begin = report_begin_marker, end = report_end_marker;
   const size_t b = text.find(begin), e = text.find(end);
   if (b == std::string::npos || e == std::string::npos) {
     error = doc.string() + ": missing the marker " + (b == std::string::npos ? begin : end);
     return false;
   }
   if (text.find(begin, b + 1) != std::string::npos || text.find(end, e + 1) != std::string::npos) {
-    error = doc.string() + ": the bake-report markers appear more than once";
+    error = doc.string() + ": the markers " + begin + " / " + end + " appear more than once";
     return false;
   }
   if (e < b) {

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   glint::cli::Runner render = glint::cli::add_render_command(app);
   glint::cli::Runner verify = glint::cli::add_verify_command(app);
   glint::cli::Runner bake = glint::cli::add_bake_command(app);
+  glint::cli::Runner capture = glint::cli::add_capture_command(app);
+  glint::cli::Runner probes = glint::cli::add_probes_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("verify")) return verify();
     if (app.got_subcommand("bake")) return bake();
+    if (app.got_subcommand("capture")) return capture();
+    if (app.got_subcommand("probes")) return probes();
   } catch (const std::exception& e) {
     fmt::print(stderr, "glint: internal error: {}\n", e.what());
     return glint::cli::kExitInternal;

@@ -71,6 +71,9 @@ inline constexpr const char* report_end_marker = "<!-- bake-report:end -->";
 // with write_file_atomic. False with `error` set when the file cannot be
 // read or written, or the markers are missing, repeated or out of order.
 bool update_marked_section(const std::filesystem::path& doc, const std::string& section, std::string& error);
+// The same between any pair of markers (other reports keep their own).
+bool update_marked_section(const std::filesystem::path& doc, const std::string& section, const std::string& begin,
+                           const std::string& end, std::string& error);
 
 // Writes dir/bake-report.csv, dir/bake-report.svg and dir/bake-report.md
 // (the markdown links the SVG beside it), each atomically, creating `dir`.

@@ -1,0 +1,132 @@
+#include "glint/probes/capture.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "glint/runtime/scene_renderer.hpp"
+
+namespace glint::probes {
+namespace {
+
+// Near and far planes of the capture: the near plane is small against any
+// room; the far plane only has to hold the scene.
+constexpr double kCaptureNear = 1e-3;
+constexpr double kCaptureFar = 1e4;
+
+std::string vec_text(const glm::dvec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
+
+bool has_local_terms(const Features& f) { return f.has(Term::ambient) || f.lit() || f.has(Term::emissive); }
+
+}  // namespace
+
+std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces) {
+  std::vector<Features> out;
+  for (const auto& d : rs.draws) {
+    if (d.is_view_object) continue;
+    const Features local = capture_features(d);
+    if (d.reflective() && bounces > 0) out.push_back(d.features);
+    if (has_local_terms(local)) out.push_back(local);
+  }
+  return out;
+}
+
+Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const VariantSet& variants,
+                      const scene::Probe& probe, const CaptureOptions& o) {
+  const int size = o.face_size > 0 ? o.face_size : probe.face_size;
+  const int levels = o.levels > 0 ? o.levels : cube::max_levels(size);
+  if (levels > cube::max_levels(size))
+    throw std::runtime_error(fmt::format("{} levels exceed the {} a {}² chain has", levels, cube::max_levels(size), size));
+  const reference::ProbeValues probe_v = probe_values(probe);
+  Capture cap;
+  cap.inverse_distance = cube::make_chain(size, 1);
+  cube::Chain previous;  // the last bounce's chain, seen by reflective draws
+  const int passes = 1 + std::max(0, o.bounces);
+  for (int pass = 0; pass < passes; ++pass) {
+    std::vector<DrawItem> items;
+    for (const auto& d : rs.draws) {
+      if (d.is_view_object) continue;
+      DrawItem it;
+      it.draw = &d;
+      if (d.reflective() && pass > 0) {
+        it.variant = &variants.at(d.features);
+        it.environment = &previous;
+        it.probe = d.probe ? probe_values(*d.probe) : probe_v;
+        it.probe.inverse_distance = &cap.inverse_distance;
+      } else {
+        const Features local = capture_features(d);
+        // A surface with no local term at all (a folded mirror has none
+        // left) shows black in the capture: it is not drawn.
+        if (!has_local_terms(local)) continue;
+        it.variant = &variants.at(local);
+      }
+      items.push_back(it);
+    }
+    cube::Level level0;
+    level0.size = size;
+    for (int face = 0; face < 6; ++face) {
+      FrameView view;
+      view.view_proj = vk::cube_face_view_proj(face, probe.center, kCaptureNear, kCaptureFar);
+      view.eye = probe.center;
+      view.width = view.height = size;
+      view.aovs = pass == 0;  // distances are the same every bounce
+      SceneFrame f = renderer.render(items, view);
+      cap.capture_seconds += f.seconds;
+      auto& texels = level0.faces[size_t(face)];
+      texels.resize(size_t(size) * size_t(size));
+      for (size_t i = 0; i < texels.size(); ++i) {
+        const glm::vec4 c = f.color.pixels[i];
+        texels[i] = glm::vec4(glm::vec3(c), 1.0f);  // nothing drawn: black, as a sky of 0
+        if (pass == 0) {
+          const glm::vec4 p = f.position.pixels[i];
+          float w = 0.0f;
+          if (p.w == 1.0f) {
+            const double dist = glm::length(glm::dvec3(p) - probe.center);
+            w = dist > 0.0 ? float(1.0 / dist) : 0.0f;
+          }
+          cap.inverse_distance.levels[0].faces[size_t(face)][i] = glm::vec4(w, w, w, 1.0f);
+        }
+      }
+      if (o.progress) o.progress("capture", size_t(pass * 6 + face + 1), size_t(passes * 6));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    bake::FilterOptions fo = o.filter;
+    if (o.progress) fo.progress = [&](size_t done, size_t total) { o.progress("bake", done, total); };
+    bake::FilterResult r = bake::filter_chain(level0, levels, fo);
+    if (!r.error.empty()) throw std::runtime_error(r.error);
+    cap.bake_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    renderer.forget(&previous);
+    previous = std::move(r.chain);
+  }
+  cap.environment = std::move(previous);
+  return cap;
+}
+
+std::map<std::string, std::string> capture_key_values(const scene::Probe& probe, const CaptureOptions& o,
+                                                      bool inverse_distance) {
+  const reference::ProbeValues v = probe_values(probe);
+  std::map<std::string, std::string> kv = {
+      {"KTXwriter", "glint"},
+      {"glint.probe", probe.name},
+      {"glint.probe.center", vec_text(probe.center)},
+      {"glint.probe.box_min", vec_text(v.box_min)},
+      {"glint.probe.box_max", vec_text(v.box_max)},
+      {"glint.probe.radius", fmt::format("{}", v.radius)},
+      {"glint.probe.offset_distance", fmt::format("{}", v.offset_distance)},
+      {"glint.capture.bounces", fmt::format("{}", o.bounces)},
+  };
+  if (inverse_distance) {
+    kv["glint.content"] = "inverse distance 1/|X - C| in every channel; 0 = nothing hit";
+  } else {
+    kv["glint.content"] = "radiance";
+    kv["glint.gloss_scale"] = fmt::format("{}", o.filter.gloss_scale);
+    kv["glint.gloss_bias"] = fmt::format("{}", o.filter.gloss_bias);
+    kv["glint.lobe"] = o.filter.lobe == bake::LobeKind::blinn ? "blinn" : "phong";
+    kv["glint.method"] = bake::method_name(o.filter.method);
+  }
+  return kv;
+}
+
+}  // namespace glint::probes

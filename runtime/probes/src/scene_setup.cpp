@@ -1,0 +1,190 @@
+#include "glint/probes/scene_setup.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "glint/compiler/loader.hpp"
+#include "glint/compiler/planner.hpp"
+#include "glint/runtime/verify.hpp"
+
+namespace glint::probes {
+namespace {
+
+namespace fs = std::filesystem;
+
+glm::dvec3 world_centre(const scene::Instance& in) {
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (const auto& p : in.mesh.positions) {
+    const glm::dvec3 w = glm::dvec3(in.world * glm::dvec4(glm::dvec3(p), 1.0));
+    lo = glm::min(lo, w);
+    hi = glm::max(hi, w);
+  }
+  return in.mesh.positions.empty() ? glm::dvec3(in.world[3]) : 0.5 * (lo + hi);
+}
+
+// The texture names a material's textured inputs read, per Term.
+std::array<std::optional<std::string>, 4> texture_names(const Material& m) {
+  return {m.ambient.color.texture, m.diffuse.color.texture, m.specular.color.texture, m.emissive.texture};
+}
+
+struct Resolver {
+  const scene::Scene& scene;
+  const Library& library;
+  std::vector<std::string>& errors;
+  const std::string file = scene.file.string();
+
+  void error(const std::string& field, const std::string& message) {
+    errors.push_back(fmt::format("{}: {}: {}", file, field, message));
+  }
+
+  std::optional<SceneDraw> resolve(const scene::Instance& in, const std::string& field, bool view_object) {
+    SceneDraw d;
+    d.instance = &in;
+    d.is_view_object = view_object;
+    d.material = library.find(in.material.name);
+    if (!d.material) {
+      error(field, fmt::format("material '{}' is not defined in {}", in.material.name, in.material.file.string()));
+      return std::nullopt;
+    }
+    std::error_code ec;
+    if (!fs::equivalent(d.material->file, in.material.file, ec)) {
+      error(field, fmt::format("material '{}' is defined in {}, not in {}", in.material.name, d.material->file,
+                               in.material.file.string()));
+      return std::nullopt;
+    }
+    if (d.material->is_abstract) {
+      error(field, fmt::format("material '{}' is abstract; bind a concrete material", in.material.name));
+      return std::nullopt;
+    }
+    d.values = vk::material_values(*d.material);
+    const auto names = texture_names(*d.material);
+    d.features = fold_material(*d.material);
+    for (size_t t = 0; t < 4; ++t) {
+      if (!names[t]) continue;
+      auto it = scene.textures.find(*names[t]);
+      if (it == scene.textures.end()) {
+        error(field, fmt::format("material '{}' reads texture(\"{}\"), which the scene does not provide",
+                                 in.material.name, *names[t]));
+        return std::nullopt;
+      }
+      d.textures[t] = &it->second.image;
+    }
+    // The nearest lights reach the draw (the policy caps how many).
+    std::vector<const scene::Light*> lights;
+    for (const auto& l : scene.lights) lights.push_back(&l);
+    const glm::dvec3 c = world_centre(in);
+    std::stable_sort(lights.begin(), lights.end(), [&](auto* a, auto* b) {
+      return glm::dot(a->position - c, a->position - c) < glm::dot(b->position - c, b->position - c);
+    });
+    if (int(lights.size()) > scene.policy.max_lights) lights.resize(size_t(scene.policy.max_lights));
+    for (const auto* l : lights) d.lights.push_back({l->position, l->diffuse, l->specular});
+    if (d.features.lit()) {
+      if (d.lights.empty()) {
+        error(field, fmt::format("material '{}' is lit but the scene has no lights", in.material.name));
+        return std::nullopt;
+      }
+      d.features.lights = int(d.lights.size());
+    }
+    d.features.precision = scene.policy.precision == "relaxed" ? Precision::relaxed : Precision::full;
+    if (d.reflective()) {
+      const std::string& probe = d.material->reflection.probe;
+      d.probe = scene.find_probe(probe);
+      if (!d.probe && scene.probes.size() == 1 && probe == "environment") d.probe = &scene.probes[0];
+      if (!d.probe) {
+        error(field, fmt::format("material '{}' reflects probe '{}', which the scene does not define",
+                                 in.material.name, probe));
+        return std::nullopt;
+      }
+    }
+    return d;
+  }
+};
+
+}  // namespace
+
+std::optional<ResolvedScene> resolve_scene(scene::Scene sc, std::vector<std::string>& errors) {
+  ResolvedScene rs;
+  rs.scene = std::move(sc);
+  std::set<std::string> files;
+  for (const auto& in : rs.scene.instances) files.insert(in.material.file.string());
+  for (const auto& v : rs.scene.views)
+    for (const auto& in : v.objects) files.insert(in.material.file.string());
+  DiagnosticSink sink;
+  SourceSet set = load_sources({files.begin(), files.end()}, LoadOptions{}, sink);
+  rs.library = analyze(set, sink);
+  for (const auto& d : sink.all())
+    if (d.severity == Severity::error) errors.push_back(format_diagnostic(d, &set.texts));
+  if (sink.has_errors()) return std::nullopt;
+  Resolver r{rs.scene, rs.library, errors};
+  for (size_t i = 0; i < rs.scene.instances.size(); ++i)
+    if (auto d = r.resolve(rs.scene.instances[i], fmt::format("instance '{}'", rs.scene.instances[i].name), false))
+      rs.draws.push_back(*d);
+  for (size_t v = 0; v < rs.scene.views.size(); ++v)
+    for (size_t i = 0; i < rs.scene.views[v].objects.size(); ++i)
+      r.resolve(rs.scene.views[v].objects[i], fmt::format("views[{}].objects[{}]", v, i), true);
+  if (!errors.empty()) return std::nullopt;
+  return rs;
+}
+
+std::vector<SceneDraw> view_draws(const ResolvedScene& rs, const scene::View& view) {
+  std::vector<SceneDraw> out = rs.draws;
+  std::vector<std::string> errors;
+  Resolver r{rs.scene, rs.library, errors};
+  for (const auto& in : view.objects)
+    if (auto d = r.resolve(in, view.name, true)) out.push_back(*d);
+  return out;
+}
+
+Features capture_features(const SceneDraw& d) {
+  Material local = *d.material;
+  local.reflection.present = false;
+  Features f = fold_material(local);
+  f.lights = f.lit() ? int(d.lights.size()) : 0;
+  f.precision = d.features.precision;
+  return f;
+}
+
+glm::dvec3 local_color(const SceneDraw& d, const glm::dvec3& eye, const reference::PixelInputs& px) {
+  const Features f = capture_features(d);
+  reference::Scene s;
+  s.eye = eye;
+  s.lights = d.lights;
+  const reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {
+    const ImageRGBA* img = d.textures[size_t(t)];
+    return img ? vk::sample_texture(*img, uv) : glm::dvec3(1.0);
+  };
+  return reference::shade(f, d.values, s, px, lookup);
+}
+
+Features with_correction(Features f, CorrectionKind kind, int depth_steps, bool distance_blur) {
+  if (f.reflection == ReflectionMode::off) return f;
+  f.correction = kind;
+  f.depth_steps = kind == CorrectionKind::depth ? depth_steps : 0;
+  const bool has_hit = kind == CorrectionKind::sphere || kind == CorrectionKind::box || kind == CorrectionKind::depth;
+  f.distance_blur = distance_blur && has_hit && f.reflection == ReflectionMode::blurred;
+  return f;
+}
+
+reference::ProbeValues probe_values(const scene::Probe& p) {
+  reference::ProbeValues v;
+  v.center = p.center;
+  if (p.shape == scene::ProxyShape::box) {
+    v.box_min = p.box_min;
+    v.box_max = p.box_max;
+  } else {
+    v.box_min = p.center - glm::dvec3(p.radius);
+    v.box_max = p.center + glm::dvec3(p.radius);
+  }
+  // A box room's sphere proxy (for comparing `sphere` there): the sphere of
+  // the box's mean half-extent around C.
+  const glm::dvec3 half = 0.5 * (v.box_max - v.box_min);
+  const double mean_half = (half.x + half.y + half.z) / 3.0;
+  v.radius = p.radius > 0.0 ? p.radius : mean_half;
+  v.offset_distance = p.offset_distance > 0.0 ? p.offset_distance : v.radius;
+  return v;
+}
+
+}  // namespace glint::probes

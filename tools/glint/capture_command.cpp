@@ -1,0 +1,114 @@
+// `glint capture`: one probe of a scene rendered into a cube on Vulkan from
+// its centre, its gloss chain baked, written as KTX2 (and the captured
+// inverse distance for depth corrections).
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "console.hpp"
+#include "glint/baker/cube_io.hpp"
+#include "glint/compiler/cache.hpp"
+#include "glint/cubemap/ktx2.hpp"
+#include "glint/probes/capture.hpp"
+#include "scene_common.hpp"
+
+namespace fs = std::filesystem;
+
+namespace glint::cli {
+namespace {
+
+struct CaptureArgs {
+  std::string scene, probe, output, distance, preview;
+  int size = 0, levels = 0, bounces = 0, threads = 0;
+  std::string format = "rgba16f";
+  std::string method = "fast";
+  std::string device;
+  bool quiet = false;
+};
+
+int fail(const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; }
+
+int run_capture(const CaptureArgs& a) {
+  if (fs::path(a.output).extension() != ".ktx2") return fail(fmt::format("-o {}: expected a .ktx2 file", a.output));
+  if (!a.distance.empty() && fs::path(a.distance).extension() != ".ktx2")
+    return fail(fmt::format("--distance {}: expected a .ktx2 file", a.distance));
+  if (a.size < 0 || a.size > 4096 || (a.size & (a.size - 1)))
+    return fail(fmt::format("--size {}: expected a power of two up to 4096", a.size));
+  if (a.bounces < 0 || a.bounces > 8) return fail(fmt::format("--bounces {} is outside 0..8", a.bounces));
+  auto rs = load_resolved_scene(a.scene);
+  if (!rs) return kExitUserError;
+  const scene::Probe* probe = rs->scene.find_probe(a.probe);
+  if (!probe) {
+    std::string names;
+    for (const auto& p : rs->scene.probes) names += (names.empty() ? "" : ", ") + p.name;
+    return fail(fmt::format("{}: no probe named '{}' (the scene has: {})", a.scene, a.probe,
+                            names.empty() ? "none" : names));
+  }
+  probes::CaptureOptions o;
+  o.face_size = a.size;
+  o.levels = a.levels;
+  o.bounces = a.bounces;
+  o.filter.method = *bake::parse_method(a.method);
+  o.filter.threads = a.threads;
+  const int size = a.size ? a.size : probe->face_size;
+  if (o.levels < 0 || o.levels > cube::max_levels(size))
+    return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", o.levels, cube::max_levels(size), size));
+  Progress progress("capture", a.quiet);
+  o.progress = [&](const std::string& stage, size_t done, size_t total) { progress.update(done, total, stage); };
+
+  probes::VariantSet variants;
+  std::string error;
+  if (!variants.build(probes::capture_variants(*rs, a.bounces), Cache::default_dir(), a.threads, error))
+    return fmt::print(stderr, "glint: internal error: {}\n", error), kExitInternal;
+  auto ctx = open_vulkan(a.device, false);
+  if (!ctx) return kExitUserError;
+  probes::FrameRenderer renderer(*ctx);
+  probes::Capture cap = probes::capture_probe(renderer, *rs, variants, *probe, o);
+  progress.finish();
+
+  cube::Ktx2Options k;
+  k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
+  k.key_values = probes::capture_key_values(*probe, o, false);
+  if (!cube::write_ktx2(a.output, cap.environment, k, error)) return fail(error);
+  if (!a.distance.empty()) {
+    cube::Ktx2Options kd;
+    kd.format = cube::Ktx2Format::rgba32f;  // inverse distances need fp32's precision
+    kd.key_values = probes::capture_key_values(*probe, o, true);
+    if (!cube::write_ktx2(a.distance, cap.inverse_distance, kd, error)) return fail(error);
+  }
+  if (!a.preview.empty() && !bake::write_previews(a.preview, cap.environment, 0.0, error)) return fail(error);
+  if (!a.quiet)
+    fmt::print("glint: probe '{}' at ({}, {}, {}) -> {} ({}², {} levels; capture {:.2f} s, bake {:.2f} s){}\n",
+               probe->name, probe->center.x, probe->center.y, probe->center.z, a.output, cap.environment.size(),
+               cap.environment.level_count(), cap.capture_seconds, cap.bake_seconds,
+               a.distance.empty() ? "" : ", distance -> " + a.distance);
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_capture_command(CLI::App& app) {
+  auto a = std::make_shared<CaptureArgs>();
+  CLI::App* c = app.add_subcommand("capture", "Capture a scene's reflection probe into a gloss-blurred KTX2 cube chain");
+  c->add_option("scene", a->scene, "Scene file (.scene.json, docs/scene.md)")->required();
+  c->add_option("--probe", a->probe, "Probe name")->required();
+  c->add_option("-o,--output", a->output, "Output .ktx2")->required();
+  c->add_option("--distance", a->distance, "Also write the inverse distance 1/|X - C| per texel (.ktx2, RGBA32F)");
+  c->add_option("--size", a->size, "Face size of level 0 (default: the probe's)");
+  c->add_option("--levels", a->levels, "Mip levels (default: the full chain)");
+  c->add_option("--bounces", a->bounces,
+                "0 (default): reflective surfaces show their local colour; N: they show the previous bounce's capture");
+  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
+      ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
+  c->add_option("--format", a->format, "rgba16f (default) or rgba32f")->check(CLI::IsMember({"rgba16f", "rgba32f"}));
+  c->add_option("--preview", a->preview, "Also write sRGB PNG previews of every level to DIR");
+  c->add_option("--threads", a->threads, "Worker threads (0: core count)");
+  c->add_option("--device", a->device, "Vulkan device: index or name substring");
+  c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
+  return [a] { return run_capture(*a); };
+}
+
+}  // namespace glint::cli
