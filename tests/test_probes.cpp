@@ -150,3 +150,43 @@ TEST(ProbesReport, ErrorStatsOverTheMask) {
   a.pixels[1] = glm::vec4(NAN);
   EXPECT_EQ(probes::error_stats(a, b, {1, 1, 0, 0}).non_finite, 1u);
 }
+
+// The bathroom scene end to end at a reduced size: capture, truth, every
+// kind. The full-size figures are docs/probes.md's; here the orderings the
+// method promises must already hold.
+TEST(ProbesReport, BathroomCorrectionsAgainstTruth) {
+  auto ctx = vulkan();
+  ASSERT_TRUE(ctx);
+  std::vector<std::string> errors;
+  auto scene = scene::load_scene(fs::path(GLINT_SOURCE_DIR) / "scenes/bathroom.scene.json", errors);
+  ASSERT_TRUE(scene) << (errors.empty() ? "" : errors.front());
+  auto rs = probes::resolve_scene(std::move(*scene), errors);
+  ASSERT_TRUE(rs) << (errors.empty() ? "" : errors.front());
+  probes::ReportOptions o;
+  o.views = {"wall_mirror", "tap"};
+  o.view_scale = 0.5;
+  o.truth.samples = 16;
+  o.timing_repeats = 1;
+  o.capture.face_size = 64;
+  o.cache = glint::Cache::default_dir();
+  probes::ProbeReport r;
+  std::string error;
+  ASSERT_TRUE(probes::run_probe_report(*ctx, *rs, o, r, error)) << error;
+  ASSERT_EQ(r.views.size(), 2u);
+  for (const auto& v : r.views) {
+    for (const auto& k : v.kinds) {
+      std::printf("%-12s %-10s RMSE %.4g p99 %.4g (vs exact lookup %.4g, texel bound %.4g)\n", v.view.c_str(),
+                  k.spec.label.c_str(), k.error.rmse, k.error.p99, k.against_floor.rmse, v.texel_bound);
+      EXPECT_EQ(k.error.non_finite, 0u) << v.view << " " << k.spec.label;
+      EXPECT_GT(k.error.pixels, 50u) << v.view << " " << k.spec.label;
+    }
+    const auto* none = v.find("none");
+    const auto* box = v.find("box");
+    const auto* depth = v.find("depth");
+    ASSERT_TRUE(none && box && depth);
+    EXPECT_LE(depth->error.rmse, box->error.rmse * 1.001) << v.view;
+    if (v.view == "wall_mirror") EXPECT_LT(box->error.rmse, 0.5 * none->error.rmse);
+    if (v.view == "tap") EXPECT_LT(depth->error.rmse, box->error.rmse) << v.view;
+  }
+  EXPECT_TRUE(ctx->validation_messages().empty()) << ctx->validation_messages().front();
+}
