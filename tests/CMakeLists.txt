@@ -58,3 +58,7 @@ add_executable(test_golden test_golden.cpp)
 glint_target_defaults(test_golden)
 target_link_libraries(test_golden PRIVATE glint_test_support)
 add_test(NAME test_golden COMMAND test_golden)
+
+# Ray-traced truth (runtime/truth): Embree tracer and lobe integrals.
+glint_test(test_truth test_truth.cpp)
+target_link_libraries(test_truth PRIVATE glint_truth)
