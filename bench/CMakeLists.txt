@@ -14,3 +14,8 @@ add_executable(bench_bake bench_bake.cpp)
 glint_target_defaults(bench_bake)
 target_link_libraries(bench_bake PRIVATE glint_baker glint_compiler fmt::fmt)
 target_compile_definitions(bench_bake PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Ray-traced truth: rays/s of the Embree tracer against a brute-force loop.
+add_executable(bench_truth bench_truth.cpp)
+glint_target_defaults(bench_truth)
+target_link_libraries(bench_truth PRIVATE glint_truth benchmark::benchmark fmt::fmt)
