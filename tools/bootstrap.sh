@@ -25,6 +25,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libdraco-dev libxxhash-dev
   libgtest-dev libbenchmark-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  libembree-dev
 )
 missing=()
 for p in "${packages[@]}"; do
