@@ -50,3 +50,6 @@ add_library(glint_probes STATIC
 glint_target_defaults(glint_probes)
 target_include_directories(glint_probes PUBLIC probes/include)
 target_link_libraries(glint_probes PUBLIC glint_scene glint_truth glint_runtime glint_baker glint_compiler)
+
+# glint_truth: ray-traced ground truth (runtime/truth/CMakeLists.txt).
+add_subdirectory(truth)

@@ -62,3 +62,7 @@ add_test(NAME test_golden COMMAND test_golden)
 # The capture pass and the probes report (glint capture, glint probes).
 glint_test(test_probes test_probes.cpp)
 target_link_libraries(test_probes PRIVATE glint_probes)
+
+# Ray-traced truth (runtime/truth): Embree tracer and lobe integrals.
+glint_test(test_truth test_truth.cpp)
+target_link_libraries(test_truth PRIVATE glint_truth)
