@@ -36,3 +36,6 @@ glint_target_defaults(glint_gl)
 target_compile_options(glint_gl PRIVATE -Wno-missing-field-initializers)
 target_include_directories(glint_gl PUBLIC gl/include)
 target_link_libraries(glint_gl PUBLIC glint_runtime PRIVATE PkgConfig::EGL)
+
+# glint_scene: scene files (runtime/scene, docs/scene.md).
+add_subdirectory(scene)

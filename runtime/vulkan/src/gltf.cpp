@@ -5,6 +5,7 @@
 #include <tiny_gltf.h>
 
 #include "glint/compiler/loader.hpp"
+#include "glint/runtime/gltf.hpp"
 #include "glint/runtime/image_io.hpp"
 
 namespace glint::vk {
@@ -69,10 +70,9 @@ bool read_indices(const tinygltf::Model& m, int index, std::vector<uint32_t>& ou
   return true;
 }
 
-// glTF binary whose primitives carry KHR_draco_mesh_compression: decode each
-// primitive's Draco buffer (node transforms are not applied).
-bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes, const nlohmann::json& j,
-                    uint32_t json_len, Mesh& out, std::string& error) {
+// The binary chunk of a .glb: where it starts and how long it is.
+bool bin_chunk(const std::filesystem::path& path, const std::string& bytes, uint32_t json_len, size_t& start,
+               size_t& length, std::string& error) {
   const size_t bin_header = 20 + size_t(json_len);
   if (bytes.size() < bin_header + 8) {
     error = fmt::format("{}: no binary chunk", path.string());
@@ -80,78 +80,241 @@ bool load_draco_glb(const std::filesystem::path& path, const std::string& bytes,
   }
   uint32_t bin_len = 0;
   std::memcpy(&bin_len, bytes.data() + bin_header, 4);
-  const size_t bin_start = bin_header + 8;
-  if (bin_start + bin_len > bytes.size()) {
+  start = bin_header + 8;
+  length = bin_len;
+  if (start + length > bytes.size()) {
     error = fmt::format("{}: truncated binary chunk", path.string());
     return false;
   }
+  return true;
+}
+
+// One KHR_draco_mesh_compression primitive, decoded by libdraco.
+bool decode_draco_primitive(const std::filesystem::path& path, const std::string& bytes, size_t bin_start,
+                            size_t bin_len, const nlohmann::json& j, const nlohmann::json& ext, Mesh& out,
+                            std::string& error) {
+  const auto& view = j.at("bufferViews").at(ext.at("bufferView").get<size_t>());
+  const size_t off = view.value("byteOffset", size_t(0)), len = view.at("byteLength").get<size_t>();
+  if (off > bin_len || len > bin_len - off) {
+    error = fmt::format("{}: Draco buffer view out of range", path.string());
+    return false;
+  }
+  draco::DecoderBuffer buffer;
+  buffer.Init(bytes.data() + bin_start + off, len);
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok()) {
+    error = fmt::format("{}: Draco decoding failed: {}", path.string(), decoded.status().error_msg_string());
+    return false;
+  }
+  const std::unique_ptr<draco::Mesh> dm = std::move(decoded).value();
+  const auto& attrs = ext.at("attributes");
+  auto attribute = [&](const char* name) -> const draco::PointAttribute* {
+    return attrs.contains(name) ? dm->GetAttributeByUniqueId(attrs[name].get<uint32_t>()) : nullptr;
+  };
+  const draco::PointAttribute* pos = attribute("POSITION");
+  const draco::PointAttribute* nrm = attribute("NORMAL");
+  const draco::PointAttribute* uv = attribute("TEXCOORD_0");
+  if (!pos) {
+    error = fmt::format("{}: Draco primitive without POSITION", path.string());
+    return false;
+  }
   out = Mesh{};
+  for (uint32_t i = 0; i < dm->num_points(); ++i) {
+    const draco::PointIndex pi(i);
+    float p[3] = {0, 0, 0}, n[3] = {0, 0, 0}, t[2] = {0, 0};
+    pos->ConvertValue<float, 3>(pos->mapped_index(pi), p);
+    if (nrm) nrm->ConvertValue<float, 3>(nrm->mapped_index(pi), n);
+    if (uv) uv->ConvertValue<float, 2>(uv->mapped_index(pi), t);
+    out.positions.push_back({p[0], p[1], p[2]});
+    out.normals.push_back({n[0], n[1], n[2]});
+    out.uvs.push_back({t[0], t[1]});
+  }
+  for (draco::FaceIndex f(0); f < dm->num_faces(); ++f) {
+    const auto& face = dm->face(f);
+    for (int k = 0; k < 3; ++k) out.indices.push_back(face[k].value());
+  }
+  if (!nrm) accumulate_face_normals(out, 0);
+  return true;
+}
+
+std::vector<double> json_numbers(const nlohmann::json& node, const char* key) {
+  std::vector<double> v;
+  if (node.contains(key))
+    for (const auto& x : node.at(key)) v.push_back(x.get<double>());
+  return v;
+}
+
+// glTF binary whose primitives carry KHR_draco_mesh_compression: tinygltf
+// rejects their data-less accessors, so the JSON is read here and each
+// primitive's Draco buffer is decoded.
+bool read_draco_glb(const std::filesystem::path& path, const std::string& bytes, const nlohmann::json& j,
+                    uint32_t json_len, GlbModel& out, std::string& error) {
+  size_t bin_start = 0, bin_len = 0;
+  if (!bin_chunk(path, bytes, json_len, bin_start, bin_len, error)) return false;
+  out = GlbModel{};
   try {
-    for (const auto& mesh : j.at("meshes"))
-      for (const auto& prim : mesh.at("primitives")) {
-        if (!prim.contains("extensions") || !prim["extensions"].contains("KHR_draco_mesh_compression")) continue;
-        const auto& ext = prim["extensions"]["KHR_draco_mesh_compression"];
-        const auto& view = j.at("bufferViews").at(ext.at("bufferView").get<size_t>());
-        const size_t off = view.value("byteOffset", size_t(0)), len = view.at("byteLength").get<size_t>();
-        if (off + len > bin_len) {
-          error = fmt::format("{}: Draco buffer view out of range", path.string());
-          return false;
+    if (j.contains("meshes"))
+      for (const auto& mesh : j.at("meshes")) {
+        auto& prims = out.meshes.emplace_back();
+        auto& index = out.primitive_index.emplace_back();
+        int k = 0;
+        for (const auto& prim : mesh.at("primitives")) {
+          const int this_k = k++;
+          if (!prim.contains("extensions") || !prim["extensions"].contains("KHR_draco_mesh_compression")) continue;
+          if (prim.value("mode", 4) != 4) continue;
+          GlbPrimitive p;
+          if (!decode_draco_primitive(path, bytes, bin_start, bin_len, j, prim["extensions"]["KHR_draco_mesh_compression"],
+                                      p.mesh, error))
+            return false;
+          p.material = prim.value("material", -1);
+          prims.push_back(std::move(p));
+          index.push_back(this_k);
         }
-        draco::DecoderBuffer buffer;
-        buffer.Init(bytes.data() + bin_start + off, len);
-        draco::Decoder decoder;
-        auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-        if (!decoded.ok()) {
-          error = fmt::format("{}: Draco decoding failed: {}", path.string(), decoded.status().error_msg_string());
-          return false;
+      }
+    if (j.contains("materials"))
+      for (const auto& m : j.at("materials")) out.materials.push_back(m.value("name", std::string()));
+    if (j.contains("nodes"))
+      for (const auto& n : j.at("nodes")) {
+        GlbNode node;
+        node.name = n.value("name", std::string());
+        node.mesh = n.value("mesh", -1);
+        if (n.contains("children"))
+          for (const auto& c : n.at("children")) node.children.push_back(c.get<int>());
+        node.matrix = json_numbers(n, "matrix");
+        node.translation = json_numbers(n, "translation");
+        node.rotation = json_numbers(n, "rotation");
+        node.scale = json_numbers(n, "scale");
+        if (n.contains("extensions") && n["extensions"].contains("KHR_lights_punctual"))
+          node.light = n["extensions"]["KHR_lights_punctual"].value("light", -1);
+        out.nodes.push_back(std::move(node));
+      }
+    if (j.contains("scenes") && !j.at("scenes").empty()) {
+      const size_t s = j.value("scene", 0);
+      for (const auto& r : j.at("scenes").at(s).value("nodes", nlohmann::json::array())) out.roots.push_back(r.get<int>());
+    }
+    if (j.contains("extensions") && j["extensions"].contains("KHR_lights_punctual"))
+      for (const auto& l : j["extensions"]["KHR_lights_punctual"].value("lights", nlohmann::json::array())) {
+        GlbLight light;
+        light.name = l.value("name", std::string());
+        light.type = l.value("type", std::string());
+        if (l.contains("color")) {
+          const auto c = json_numbers(l, "color");
+          if (c.size() == 3) light.color = {c[0], c[1], c[2]};
         }
-        const std::unique_ptr<draco::Mesh> dm = std::move(decoded).value();
-        const auto& attrs = ext.at("attributes");
-        auto attribute = [&](const char* name) -> const draco::PointAttribute* {
-          return attrs.contains(name) ? dm->GetAttributeByUniqueId(attrs[name].get<uint32_t>()) : nullptr;
-        };
-        const draco::PointAttribute* pos = attribute("POSITION");
-        const draco::PointAttribute* nrm = attribute("NORMAL");
-        const draco::PointAttribute* uv = attribute("TEXCOORD_0");
-        if (!pos) {
-          error = fmt::format("{}: Draco primitive without POSITION", path.string());
-          return false;
-        }
-        const uint32_t base = uint32_t(out.positions.size());
-        const size_t first_index = out.indices.size();
-        for (uint32_t i = 0; i < dm->num_points(); ++i) {
-          const draco::PointIndex pi(i);
-          float p[3] = {0, 0, 0}, n[3] = {0, 0, 0}, t[2] = {0, 0};
-          pos->ConvertValue<float, 3>(pos->mapped_index(pi), p);
-          if (nrm) nrm->ConvertValue<float, 3>(nrm->mapped_index(pi), n);
-          if (uv) uv->ConvertValue<float, 2>(uv->mapped_index(pi), t);
-          out.positions.push_back({p[0], p[1], p[2]});
-          out.normals.push_back({n[0], n[1], n[2]});
-          out.uvs.push_back({t[0], t[1]});
-        }
-        for (draco::FaceIndex f(0); f < dm->num_faces(); ++f) {
-          const auto& face = dm->face(f);
-          for (int k = 0; k < 3; ++k) out.indices.push_back(base + face[k].value());
-        }
-        if (!nrm) accumulate_face_normals(out, first_index);
+        light.intensity = l.value("intensity", 1.0);
+        light.range = l.value("range", 0.0);
+        out.lights.push_back(std::move(light));
       }
   } catch (const nlohmann::json::exception& e) {
     error = fmt::format("{}: malformed glTF JSON: {}", path.string(), e.what());
     return false;
   }
-  if (out.indices.empty()) {
-    error = fmt::format("{}: no triangle mesh found", path.string());
+  return true;
+}
+
+enum class PrimitiveRead { ok, skipped, failed };
+
+// One triangle primitive through tinygltf's accessors: the per-primitive
+// reading shared by `load_glb` and the scene loader.
+PrimitiveRead read_primitive(const std::filesystem::path& path, const tinygltf::Model& model,
+                             const tinygltf::Primitive& prim, Mesh& out, std::string& error) {
+  if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) return PrimitiveRead::skipped;
+  auto pos = prim.attributes.find("POSITION");
+  if (pos == prim.attributes.end()) return PrimitiveRead::skipped;
+  std::vector<float> p, n, uv;
+  if (!read_floats(model, pos->second, 3, p)) {
+    error = fmt::format("{}: malformed POSITION accessor", path.string());
+    return PrimitiveRead::failed;
+  }
+  const size_t count = p.size() / 3;
+  auto nit = prim.attributes.find("NORMAL");
+  if (nit != prim.attributes.end() && !read_floats(model, nit->second, 3, n)) n.clear();
+  auto uit = prim.attributes.find("TEXCOORD_0");
+  if (uit != prim.attributes.end() && !read_floats(model, uit->second, 2, uv)) uv.clear();
+  std::vector<uint32_t> idx;
+  if (prim.indices >= 0) {
+    if (!read_indices(model, prim.indices, idx)) {
+      error = fmt::format("{}: malformed index accessor", path.string());
+      return PrimitiveRead::failed;
+    }
+  } else {
+    for (uint32_t i = 0; i < count; ++i) idx.push_back(i);
+  }
+  out = Mesh{};
+  for (size_t i = 0; i < count; ++i) {
+    out.positions.push_back({p[i * 3], p[i * 3 + 1], p[i * 3 + 2]});
+    out.normals.push_back(n.size() == count * 3 ? glm::vec3(n[i * 3], n[i * 3 + 1], n[i * 3 + 2]) : glm::vec3(0.0f));
+    out.uvs.push_back(uv.size() == count * 2 ? glm::vec2(uv[i * 2], uv[i * 2 + 1]) : glm::vec2(0.0f));
+  }
+  for (uint32_t i : idx) {
+    if (i >= count) {
+      error = fmt::format("{}: index {} out of range", path.string(), i);
+      return PrimitiveRead::failed;
+    }
+    out.indices.push_back(i);
+  }
+  if (n.size() != count * 3) accumulate_face_normals(out, 0);
+  return PrimitiveRead::ok;
+}
+
+bool read_tinygltf_glb(const std::filesystem::path& path, GlbModel& out, std::string& error) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string warn;
+  if (!loader.LoadBinaryFromFile(&model, &error, &warn, path.string())) {
+    error = fmt::format("{}: not a readable glTF binary: {}", path.string(), error);
     return false;
+  }
+  out = GlbModel{};
+  for (const auto& mesh : model.meshes) {
+    auto& prims = out.meshes.emplace_back();
+    auto& index = out.primitive_index.emplace_back();
+    for (size_t k = 0; k < mesh.primitives.size(); ++k) {
+      GlbPrimitive p;
+      const PrimitiveRead r = read_primitive(path, model, mesh.primitives[k], p.mesh, error);
+      if (r == PrimitiveRead::failed) return false;
+      if (r == PrimitiveRead::skipped) continue;
+      p.material = mesh.primitives[k].material;
+      prims.push_back(std::move(p));
+      index.push_back(int(k));
+    }
+  }
+  for (const auto& m : model.materials) out.materials.push_back(m.name);
+  for (const auto& n : model.nodes) {
+    GlbNode node;
+    node.name = n.name;
+    node.mesh = n.mesh;
+    node.children = n.children;
+    node.matrix = n.matrix;
+    node.translation = n.translation;
+    node.rotation = n.rotation;
+    node.scale = n.scale;
+    // tinygltf 2.7 keeps the node's light reference as a raw extension value.
+    if (auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.IsObject() &&
+                                                             it->second.Has("light") && it->second.Get("light").IsInt())
+      node.light = it->second.Get("light").GetNumberAsInt();
+    out.nodes.push_back(std::move(node));
+  }
+  if (!model.scenes.empty()) {
+    const size_t s = model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size() ? size_t(model.defaultScene) : 0;
+    out.roots = model.scenes[s].nodes;
+  }
+  for (const auto& l : model.lights) {
+    GlbLight light;
+    light.name = l.name;
+    light.type = l.type;
+    if (l.color.size() == 3) light.color = {l.color[0], l.color[1], l.color[2]};
+    light.intensity = l.intensity;
+    light.range = l.range;
+    out.lights.push_back(std::move(light));
   }
   return true;
 }
 
 }  // namespace
 
-bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string warn;
+bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error) {
   // Draco-compressed files (every @pmndrs/assets model) go through libdraco;
   // tinygltf cannot read their accessors.
   if (auto bytes = read_file_bytes(path); bytes && bytes->size() >= 20 && bytes->compare(0, 4, "glTF") == 0) {
@@ -169,53 +332,23 @@ bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) 
           return false;
         }
       }
-      if (draco) return load_draco_glb(path, *bytes, j, json_len, out, error);
+      if (draco) return read_draco_glb(path, *bytes, j, json_len, out, error);
     }
   }
-  if (!loader.LoadBinaryFromFile(&model, &error, &warn, path.string())) {
-    error = fmt::format("{}: not a readable glTF binary: {}", path.string(), error);
-    return false;
-  }
+  return read_tinygltf_glb(path, out, error);
+}
+
+bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) {
+  GlbModel model;
+  if (!read_glb(path, model, error)) return false;
   out = Mesh{};
   for (const auto& mesh : model.meshes)
-    for (const auto& prim : mesh.primitives) {
-      if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
-      auto pos = prim.attributes.find("POSITION");
-      if (pos == prim.attributes.end()) continue;
-      std::vector<float> p, n, uv;
-      if (!read_floats(model, pos->second, 3, p)) {
-        error = fmt::format("{}: malformed POSITION accessor", path.string());
-        return false;
-      }
-      const size_t count = p.size() / 3;
-      auto nit = prim.attributes.find("NORMAL");
-      if (nit != prim.attributes.end() && !read_floats(model, nit->second, 3, n)) n.clear();
-      auto uit = prim.attributes.find("TEXCOORD_0");
-      if (uit != prim.attributes.end() && !read_floats(model, uit->second, 2, uv)) uv.clear();
-      std::vector<uint32_t> idx;
-      if (prim.indices >= 0) {
-        if (!read_indices(model, prim.indices, idx)) {
-          error = fmt::format("{}: malformed index accessor", path.string());
-          return false;
-        }
-      } else {
-        for (uint32_t i = 0; i < count; ++i) idx.push_back(i);
-      }
+    for (const auto& prim : mesh) {
       const uint32_t base = uint32_t(out.positions.size());
-      const size_t first_index = out.indices.size();
-      for (size_t i = 0; i < count; ++i) {
-        out.positions.push_back({p[i * 3], p[i * 3 + 1], p[i * 3 + 2]});
-        out.normals.push_back(n.size() == count * 3 ? glm::vec3(n[i * 3], n[i * 3 + 1], n[i * 3 + 2]) : glm::vec3(0.0f));
-        out.uvs.push_back(uv.size() == count * 2 ? glm::vec2(uv[i * 2], uv[i * 2 + 1]) : glm::vec2(0.0f));
-      }
-      for (uint32_t i : idx) {
-        if (i >= count) {
-          error = fmt::format("{}: index {} out of range", path.string(), i);
-          return false;
-        }
-        out.indices.push_back(base + i);
-      }
-      if (n.size() != count * 3) accumulate_face_normals(out, first_index);
+      out.positions.insert(out.positions.end(), prim.mesh.positions.begin(), prim.mesh.positions.end());
+      out.normals.insert(out.normals.end(), prim.mesh.normals.begin(), prim.mesh.normals.end());
+      out.uvs.insert(out.uvs.end(), prim.mesh.uvs.begin(), prim.mesh.uvs.end());
+      for (uint32_t i : prim.mesh.indices) out.indices.push_back(base + i);
     }
   if (out.indices.empty()) {
     error = fmt::format("{}: no triangle mesh found", path.string());

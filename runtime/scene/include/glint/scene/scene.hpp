@@ -94,6 +94,10 @@ struct Scene {
   const View* find_view(const std::string& name) const;
 };
 
+// sRGB transfer function decoded (IEC 61966-2-1): how textures whose
+// "color_space" is "srgb" become linear.
+double srgb_to_linear(double v);
+
 // Loads and validates a scene file. On failure returns nothing and fills
 // `errors` with every problem found ("FILE: FIELD: message").
 std::optional<Scene> load_scene(const std::filesystem::path& file, std::vector<std::string>& errors);

@@ -1,0 +1,63 @@
+// Scene textures through OpenImageIO, decoded to linear RGBA.
+#include <cmath>
+
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "glint/scene/scene.hpp"
+#include "parts.hpp"
+
+namespace glint::scene {
+
+double srgb_to_linear(double v) {
+  // IEC 61966-2-1, the inverse of vk::linear_to_srgb.
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+namespace detail {
+
+bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) {
+    problem = fmt::format("cannot read image {}: {}", file.string(), OIIO::geterror());
+    return false;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  constexpr long long kMaxPixels = 64ll << 20;
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 ||
+      (long long)spec.width * (long long)spec.height > kMaxPixels) {
+    problem = fmt::format("{}: {}x{} with {} channels is not a usable image", file.string(), spec.width, spec.height,
+                          spec.nchannels);
+    return false;
+  }
+  const int channels = std::min(spec.nchannels, 4);
+  const size_t pixels = size_t(spec.width) * size_t(spec.height);
+  std::vector<float> data(pixels * size_t(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
+    problem = fmt::format("{}: {}", file.string(), in->geterror());
+    return false;
+  }
+  out = ImageRGBA{spec.width, spec.height, {}};
+  out.pixels.resize(pixels);
+  for (size_t i = 0; i < pixels; ++i) {
+    const float* p = &data[i * size_t(channels)];
+    // 1 channel: grey; 2: grey + alpha; 3: RGB; 4: RGBA.
+    glm::vec4 v = channels == 1   ? glm::vec4(p[0], p[0], p[0], 1.0f)
+                  : channels == 2 ? glm::vec4(p[0], p[0], p[0], p[1])
+                  : channels == 3 ? glm::vec4(p[0], p[1], p[2], 1.0f)
+                                  : glm::vec4(p[0], p[1], p[2], p[3]);
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(v[c])) {
+        problem = fmt::format("{}: non-finite texel at pixel ({}, {})", file.string(), i % size_t(spec.width),
+                              i / size_t(spec.width));
+        return false;
+      }
+    if (srgb)  // alpha is linear coverage in every format
+      for (int c = 0; c < 3; ++c) v[c] = float(srgb_to_linear(double(v[c])));
+    out.pixels[i] = v;
+  }
+  return true;
+}
+
+}  // namespace detail
+}  // namespace glint::scene
