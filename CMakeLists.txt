@@ -19,6 +19,7 @@ add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(baker)
 add_subdirectory(tools/glint)
+add_subdirectory(tools/scenegen)
 
 if(GLINT_BUILD_TESTS)
   enable_testing()
