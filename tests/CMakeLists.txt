@@ -58,3 +58,12 @@ add_executable(test_golden test_golden.cpp)
 glint_target_defaults(test_golden)
 target_link_libraries(test_golden PRIVATE glint_test_support)
 add_test(NAME test_golden COMMAND test_golden)
+
+# Scene files (runtime/scene) and the bathroom generator (tools/scenegen).
+add_executable(test_scene test_scene.cpp)
+glint_target_defaults(test_scene)
+target_link_libraries(test_scene PRIVATE glint_scene glint_test_support GTest::gtest_main TinyGLTF::TinyGLTF
+                      PkgConfig::OIIO)
+target_compile_definitions(test_scene PRIVATE GLINT_SCENEGEN_EXE="$<TARGET_FILE:glint-scenegen>")
+add_dependencies(test_scene glint-scenegen)
+add_test(NAME test_scene COMMAND test_scene)

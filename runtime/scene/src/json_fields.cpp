@@ -101,15 +101,26 @@ std::optional<json> parse_json(const std::string& text, const std::string& file,
     }
     return true;
   };
+  // Where the parser stopped: the path of the value it was reading.
+  auto here = [&]() {
+    std::string p;
+    for (const auto& level : stack) p = level.object ? key_path(p, level.key) : index_path(p, level.index);
+    return p;
+  };
   try {
     json j = json::parse(text, callback, true, false);
     if (duplicates) return std::nullopt;
     return j;
+  } catch (const json::out_of_range&) {
+    // JSON has no NaN or Inf; a literal beyond the double range such as
+    // 1e999 is how one arrives, and nlohmann refuses it.
+    errors.add(file, here(), "not a finite number (it overflows a double)");
+    return std::nullopt;
   } catch (const json::exception& e) {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    errors.add(file, "", "not valid JSON: " + what);
+    errors.add(file, "", "not valid JSON: " + what + (stack.empty() ? "" : " (in " + (here().empty() ? std::string("the top level") : here()) + ")"));
     return std::nullopt;
   }
 }
