@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include "glint/runtime/gltf.hpp"
+#include "glint/runtime/image_io.hpp"
 #include "glint/scene/scene.hpp"
 #include "support/test_support.hpp"
 
@@ -266,6 +268,31 @@ TEST(Scene, GeneratorReproducesTheCommittedFiles) {
   }
 }
 
+// load_glb (glint render --mesh FILE.glb) and the scene share read_glb: the
+// merged mesh holds every primitive, untransformed.
+TEST(Scene, LoadGlbMergesWhatTheSceneReads) {
+  Loaded l = load(scenes_dir() / "bathroom.scene.json");
+  ASSERT_TRUE(l.scene) << l.all();
+  glint::vk::Mesh merged;
+  std::string error;
+  ASSERT_TRUE(glint::vk::load_glb(scenes_dir() / "bathroom.glb", merged, error)) << error;
+  size_t indices = 0, vertices = 0;
+  for (const auto& i : l.scene->instances) indices += i.mesh.indices.size(), vertices += i.mesh.positions.size();
+  EXPECT_EQ(merged.indices.size(), indices);
+  EXPECT_EQ(merged.positions.size(), vertices);
+  // Draco-compressed files (tools/bootstrap.sh fetches them) go through the same reader.
+  const fs::path draco = glint::test::source_dir() / ".cache" / "assets" / "decoded" / "suzi.glb";
+  if (!fs::exists(draco)) GTEST_SKIP() << "no " << draco.string() << " (tools/bootstrap.sh fetches it)";
+  glint::vk::GlbModel model;
+  ASSERT_TRUE(glint::vk::read_glb(draco, model, error)) << error;
+  ASSERT_FALSE(model.meshes.empty());
+  ASSERT_FALSE(model.meshes[0].empty());
+  EXPECT_GT(model.meshes[0][0].mesh.indices.size(), 300u);
+  EXPECT_FALSE(model.nodes.empty());
+  ASSERT_TRUE(glint::vk::load_glb(draco, merged, error)) << error;
+  EXPECT_EQ(merged.indices.size(), model.meshes[0][0].mesh.indices.size());
+}
+
 // --- Transforms and lights -------------------------------------------------
 
 TEST(Scene, NodeTransformsComposeThroughTheHierarchy) {
@@ -417,6 +444,7 @@ TEST(Scene, BadScenesAreRefusedWithFileAndField) {
       {"vector of 2", [](json& j) { j["lights"][0]["position"] = {1, 2}; }, "lights[0].position", "3 numbers"},
       {"negative colour", [](json& j) { j["lights"][0]["diffuse"] = {1, -1, 1}; }, "lights[0].diffuse", "non-negative"},
       {"missing name", [](json& j) { j["probes"][0].erase("name"); }, "probes[0].name", "missing (required)"},
+      {"missing name of a light", [](json& j) { j["lights"][1].erase("name"); }, "lights[1].name", "missing (required)"},
       {"fov", [](json& j) { j["views"][0]["fov"] = 180; }, "views[0].fov", "(0, 180)"},
       {"size", [](json& j) { j["views"][0]["size"] = {0, 120}; }, "views[0].size", "[1, 8192]"},
       {"eye at target", [](json& j) { j["views"][0]["target"] = j["views"][0]["eye"]; }, "views[0].target", "equals"},
@@ -445,6 +473,21 @@ TEST(Scene, BadScenesAreRefusedWithFileAndField) {
                                               << "\", got:\n"
                                               << l.all();
   }
+}
+
+TEST(Scene, ReportsEveryProblemAtOnce) {
+  TempDir dir;
+  json j = bathroom_json();
+  j["probes"][0]["center"] = {5, 1, 0};
+  j["views"][2]["fov"] = -1;
+  j["lights"][0]["colour"] = {1, 1, 1};
+  Loaded l = load_json(dir, j);
+  const std::string file = (dir.path() / "s.scene.json").string();
+  EXPECT_FALSE(l.scene);
+  EXPECT_EQ(l.errors.size(), 3u) << l.all();
+  EXPECT_TRUE(l.has(file, "probes[0].center", "outside"));
+  EXPECT_TRUE(l.has(file, "views[2].fov", "(0, 180)"));
+  EXPECT_TRUE(l.has(file, "lights[0].colour", "unknown key"));
 }
 
 TEST(Scene, MalformedFilesNeverCrash) {
@@ -495,7 +538,7 @@ TEST(Scene, BadGeometryIsRefusedWithGltfField) {
     Loaded l = try_glb(bytes);
     EXPECT_FALSE(l.scene);
     // nlohmann reads 1e999 as infinity; tinygltf may instead refuse the number.
-    EXPECT_TRUE(l.has(label, "nodes[0].translation", "not finite") || l.has(label, "(file)", "")) << l.all();
+    EXPECT_TRUE(l.has(label, "nodes[0].translation", "not finite") || l.has(label, "(file)", "1e999")) << l.all();
   }
   {  // a zero quaternion
     Loaded l = try_glb(small_glb({{"n", 0, {}, {}, {0, 0, 0, 0}, {}, {}}}));

@@ -120,7 +120,7 @@ std::optional<json> parse_json(const std::string& text, const std::string& file,
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    errors.add(file, "", "not valid JSON: " + what + (stack.empty() ? "" : " (in " + (here().empty() ? std::string("the top level") : here()) + ")"));
+    errors.add(file, "", "not valid JSON: " + what + (stack.empty() ? "" : " (near " + (here().empty() ? std::string("the top level") : here()) + ")"));
     return std::nullopt;
   }
 }

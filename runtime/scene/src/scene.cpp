@@ -92,7 +92,7 @@ struct Loader {
     }
     scene.geometry = fs::absolute(glb, ec).lexically_normal();
     std::vector<Light> lights;
-    load_geometry(glb, path_label(geometry), errors, scene.instances, lights, gltf_materials);
+    geometry_ok = load_geometry(glb, path_label(geometry), errors, scene.instances, lights, gltf_materials);
     scene.lights.insert(scene.lights.end(), lights.begin(), lights.end());
   }
 
@@ -179,6 +179,12 @@ struct Loader {
   }
 
   void read_probes(Object& root) {
+    const size_t before = errors.count();
+    read_probe_list(root);
+    probes_ok = errors.count() == before;
+  }
+
+  void read_probe_list(Object& root) {
     const json* a = array(root, "probes");
     if (!a) return;
     for (size_t i = 0; i < a->size(); ++i) {
@@ -359,7 +365,8 @@ struct Loader {
                                  n));
       }
       for (size_t k = 0; k < v.subjects.size(); ++k)
-        if (!instance_names.count(v.subjects[k]) && !objects.count(v.subjects[k]))
+        // Without geometry, every instance name would look unknown.
+        if (geometry_ok && !instance_names.count(v.subjects[k]) && !objects.count(v.subjects[k]))
           errors.add(label, index_path(key_path(field, "subjects"), k),
                      fmt::format("no instance or object is named \"{}\"", v.subjects[k]));
     }
@@ -369,7 +376,7 @@ struct Loader {
                    fmt::format("material \"{}\" samples texture(\"{}\"), which the scene's \"textures\" does not provide",
                                need.material, need.what));
     for (const auto& need : probe_needs)
-      if (!scene.find_probe(need.what))
+      if (probes_ok && !scene.find_probe(need.what))  // a broken probe is reported already
         errors.add(label, need.field,
                    fmt::format("material \"{}\" reflects probe \"{}\", which the scene's \"probes\" does not define",
                                need.material, need.what));
@@ -379,6 +386,7 @@ struct Loader {
   bool missing_texture_reported(const std::string& name) const { return listed_textures.count(name) > 0; }
 
   size_t count_listed_lights = 0;
+  bool geometry_ok = false, probes_ok = true;
   std::set<std::string> listed_textures;
 };
 
