@@ -53,3 +53,6 @@ target_link_libraries(glint_probes PUBLIC glint_scene glint_truth glint_runtime 
 
 # glint_truth: ray-traced ground truth (runtime/truth/CMakeLists.txt).
 add_subdirectory(truth)
+
+# glint_scene: scene files (runtime/scene, docs/scene.md).
+add_subdirectory(scene)
