@@ -66,8 +66,6 @@ void render_frame(benchmark::State& state, const Features& f, OptLevel opt, int 
   reference::MaterialValues m;
   m.reflectance = 0.4;
   m.gloss = 0.6;
-  m.box_min = {-1.5, 0.0, -2.0};
-  m.box_max = {1.5, 2.6, 2.0};
   Draw d = scene.draw(bytes_to_words(a.blobs.at("spv.vert")), bytes_to_words(a.blobs.at("spv.frag")),
                       nlohmann::json::parse(a.blobs.at("reflection.json")), m);
   for (auto _ : state) {

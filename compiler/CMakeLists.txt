@@ -29,6 +29,7 @@ add_library(glint_compiler STATIC
   src/sema.cpp
   src/features.cpp
   src/planner.cpp
+  src/block_members.cpp
   src/emit_glsl.cpp
   src/shader_tools.cpp
   src/cross_compile.cpp

@@ -2,8 +2,11 @@
 // through reflection, over a structured sweep of the feature space.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <fmt/format.h>
 
+#include "glint/compiler/block_members.hpp"
 #include "glint/compiler/emit_glsl.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/shader_tools.hpp"
@@ -77,9 +80,31 @@ TEST(Emit, ReflectionShowsOnlyLiveFeatures) {
     bool refl = f.reflection != ReflectionMode::off;
     EXPECT_EQ(has_sampler(r, "environment", binding::kEnvironmentBinding), refl) << "sampler only with reflection";
     EXPECT_EQ(has_member(mat, "gloss"), f.reflection == ReflectionMode::blurred);
-    EXPECT_EQ(has_member(mat, "sphere_radius"), f.correction == CorrectionKind::sphere);
-    EXPECT_EQ(has_member(mat, "box_min"), f.correction == CorrectionKind::box);
-    EXPECT_EQ(has_member(mat, "probe_center"), f.correction != CorrectionKind::none);
+    // Material and Probe hold exactly the table's live members, in order.
+    for (Block b : {Block::material, Block::probe}) {
+      const json* blk = block(r, block_name(b));
+      std::vector<std::string> want, got;
+      for (const BlockMember* m : live_members(b, f)) want.push_back(m->name);
+      if (blk)
+        for (const auto& m : (*blk)["members"]) got.push_back(m["name"]);
+      EXPECT_EQ(got, want) << block_name(b);
+      if (blk) {
+        EXPECT_EQ((*blk)["instance"], block_instance(b));
+        EXPECT_EQ((*blk)["set"], b == Block::material ? binding::kMaterialSet : binding::kFrameSet);
+        EXPECT_EQ((*blk)["binding"], b == Block::material ? binding::kMaterialBinding : binding::kProbeBinding);
+      }
+    }
+    const json* probe = block(r, "Probe");
+    EXPECT_EQ(probe != nullptr, f.correction != CorrectionKind::none) << "a Probe block exactly for corrected variants";
+    EXPECT_EQ(has_member(probe, "radius"), f.correction == CorrectionKind::sphere);
+    EXPECT_EQ(has_member(probe, "box_min"), f.correction == CorrectionKind::box || f.correction == CorrectionKind::depth);
+    EXPECT_EQ(has_member(probe, "offset_distance"), f.correction == CorrectionKind::offset);
+    EXPECT_EQ(has_sampler(r, "probe_distance", binding::kProbeDistanceBinding), f.correction == CorrectionKind::depth);
+    for (const auto& s : r["samplers"])
+      if (s["name"] == "probe_distance") {
+        EXPECT_EQ(s["set"], binding::kMaterialSet);
+        EXPECT_EQ(s["dim"], "cube");
+      }
     const json* lighting = block(r, "Lighting");
     EXPECT_EQ(lighting != nullptr, f.lit() || f.needs_eye());
     EXPECT_EQ(has_member(lighting, "lights"), f.lit());
@@ -99,6 +124,35 @@ TEST(Emit, ReflectionShowsOnlyLiveFeatures) {
         EXPECT_EQ(m.contains("relaxed_precision"), f.precision == Precision::relaxed) << m.dump();
       }
     }
+  }
+}
+
+// The table itself: names unique per block, every id has its row, and a
+// variant's Material block is never empty.
+TEST(BlockMembers, TableIsConsistent) {
+  std::set<std::pair<int, std::string>> names;
+  for (const BlockMember& m : block_members()) {
+    EXPECT_TRUE(names.insert({int(m.block), m.name}).second) << m.name;
+    EXPECT_EQ(&member(m.id), &m);
+    EXPECT_EQ(find_member(m.block, m.name), &m);
+    const std::string type = m.glsl_type;
+    EXPECT_TRUE(type == "float" || type == "vec3" || type == "vec4") << m.name;
+  }
+  EXPECT_EQ(find_member(Block::material, "center"), nullptr) << "the probe's members are not the material's";
+  EXPECT_EQ(find_member(Block::probe, "box_min")->id, MemberId::probe_box_min);
+  for_each_feature_point(2, [&](const Features& f) {
+    if (f.consistent(2)) EXPECT_FALSE(live_members(Block::material, f).empty()) << f.name();
+  });
+}
+
+// The N.L gate of method.md §1: a light behind the surface gives no highlight.
+TEST(Emit, SpecularIsGatedByNDotL) {
+  for (auto model : {SpecularModel::phong, SpecularModel::blinn}) {
+    Features f;
+    f.term[size_t(Term::specular)] = true;
+    f.model = model;
+    f.lights = 1;
+    EXPECT_NE(emit_glsl(f).fragment.find("float lobe = dot(N, L) > 0.0 ?"), std::string::npos);
   }
 }
 

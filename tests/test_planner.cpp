@@ -18,9 +18,10 @@ struct Fixture {
   Features fold(const std::string& name) const { return fold_material(*lib.find(name)); }
 };
 constexpr uint64_t kAxisProduct(int max_lights) {
-  // 4 terms on/off, 4 texture flags, 2 models, 3 reflection modes, 3 corrections,
+  // 4 terms on/off, 4 texture flags, 2 models, 3 reflection modes,
+  // 21 corrections (none, offset, sphere, box, depth(0..16)), 2 blur modes,
   // 0..max lights, 2 precisions.
-  return 16ull * 16 * 2 * 3 * 3 * uint64_t(max_lights + 1) * 2;
+  return 16ull * 16 * 2 * 3 * 21 * 2 * uint64_t(max_lights + 1) * 2;
 }
 }  // namespace
 
@@ -55,7 +56,7 @@ TEST(Fold, ParameterKeepsFeatureLive) {
 }
 
 TEST(Fold, ReflectanceZeroRemovesReflection) {
-  Fixture f("material m { diffuse {} reflect { reflectance: 0; correction: sphere(1); } }");
+  Fixture f("material m { diffuse {} reflect { reflectance: 0; correction: sphere; } }");
   Features x = f.fold("m");
   EXPECT_EQ(x.reflection, ReflectionMode::off);
   EXPECT_EQ(x.correction, CorrectionKind::none);
@@ -81,11 +82,54 @@ TEST(Fold, GlossSelectsMirrorOrBlurred) {
 }
 
 TEST(Fold, TextureAndModelAxes) {
-  Fixture f("material m { specular { color: texture(\"s\"); model: blinn; } reflect { reflectance: 0.5; correction: box(vec3(0,0,0), vec3(1,1,1)); } }");
+  Fixture f("material m { specular { color: texture(\"s\"); model: blinn; } reflect { reflectance: 0.5; correction: box; } }");
   Features x = f.fold("m");
   EXPECT_TRUE(x.is_textured(Term::specular));
   EXPECT_EQ(x.model, SpecularModel::blinn);
   EXPECT_EQ(x.correction, CorrectionKind::box);
+  EXPECT_EQ(x.depth_steps, 0);
+}
+
+TEST(Fold, DepthStepsAndDistanceBlur) {
+  Fixture f(R"(material d { reflect { gloss: 0.5; correction: depth; blur: distance; } }
+    material d9 { reflect { correction: depth(9); } }
+    material mirror_blur { reflect { gloss: 1; correction: box; blur: distance; } })");
+  Features d = f.fold("d");
+  EXPECT_EQ(d.correction, CorrectionKind::depth);
+  EXPECT_EQ(d.depth_steps, 4) << "depth means depth(4)";
+  EXPECT_TRUE(d.distance_blur);
+  EXPECT_EQ(f.fold("d9").depth_steps, 9);
+  EXPECT_FALSE(f.fold("d9").distance_blur);
+  EXPECT_FALSE(f.fold("mirror_blur").distance_blur) << "a mirror has no blur to correct";
+  Plan p = plan_variants({f.lib.find("d")}, {});
+  EXPECT_EQ(p.materials[0].valid, 2u) << "unlit: two precisions, one depth and blur point";
+  for (const auto& v : p.variants) {
+    EXPECT_EQ(v.features.depth_steps, 4);
+    EXPECT_TRUE(v.features.distance_blur);
+  }
+}
+
+// Existing features keep their canonical strings (and so their keys); the
+// new axes show only when not at their default.
+TEST(Features, CanonicalStringsOfOldFeaturesAreUnchanged) {
+  Features x;
+  x.term = {true, true, true, false};
+  x.textured = {false, true, false, false};
+  x.reflection = ReflectionMode::blurred;
+  x.correction = CorrectionKind::box;
+  x.lights = 2;
+  EXPECT_EQ(x.canonical(), "a1d1s1e0|t0100|m=phong|r=blurred|c=box|l=2|p=full");
+  x.distance_blur = true;
+  EXPECT_EQ(x.canonical(), "a1d1s1e0|t0100|m=phong|r=blurred|c=box|l=2|p=full|b=distance");
+  EXPECT_EQ(x.name(), "amb.dif-tex.spec-phong.refl-blur-box-dist.l2.fp32");
+  x.distance_blur = false;
+  x.correction = CorrectionKind::depth;
+  x.depth_steps = 4;
+  EXPECT_EQ(x.canonical(), "a1d1s1e0|t0100|m=phong|r=blurred|c=depth4|l=2|p=full");
+  EXPECT_EQ(x.name(), "amb.dif-tex.spec-phong.refl-blur-depth4.l2.fp32");
+  x.correction = CorrectionKind::offset;
+  x.depth_steps = 0;
+  EXPECT_EQ(x.canonical(), "a1d1s1e0|t0100|m=phong|r=blurred|c=offset|l=2|p=full");
 }
 
 TEST(Plan, FunnelCountsForLitMaterial) {
@@ -195,6 +239,32 @@ TEST(Features, InconsistentPointsAreRejected) {
   Features correction_without_reflection = x;
   correction_without_reflection.correction = CorrectionKind::box;
   EXPECT_FALSE(correction_without_reflection.consistent(4));
+  Features blurred = x;
+  blurred.reflection = ReflectionMode::blurred;
+  blurred.correction = CorrectionKind::box;
+  EXPECT_TRUE(blurred.consistent(4));
+  Features steps_without_depth = blurred;
+  steps_without_depth.depth_steps = 3;
+  EXPECT_FALSE(steps_without_depth.consistent(4)) << "steps belong to depth";
+  Features too_many_steps = blurred;
+  too_many_steps.correction = CorrectionKind::depth;
+  too_many_steps.depth_steps = 17;
+  EXPECT_FALSE(too_many_steps.consistent(4));
+  for (auto kind : {CorrectionKind::none, CorrectionKind::offset}) {
+    Features blur_without_hit = blurred;
+    blur_without_hit.correction = kind;
+    blur_without_hit.distance_blur = true;
+    EXPECT_FALSE(blur_without_hit.consistent(4)) << correction_name(kind) << " has no hit point";
+  }
+  Features mirror_blur = blurred;
+  mirror_blur.reflection = ReflectionMode::mirror;
+  mirror_blur.distance_blur = true;
+  EXPECT_FALSE(mirror_blur.consistent(4)) << "a mirror has no blur";
+  Features depth_blur = blurred;
+  depth_blur.correction = CorrectionKind::depth;
+  depth_blur.depth_steps = 0;
+  depth_blur.distance_blur = true;
+  EXPECT_TRUE(depth_blur.consistent(4));
   Features nothing;
   EXPECT_FALSE(nothing.consistent(4)) << "a variant that draws nothing";
 }

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include <fmt/format.h>
+
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/sema.hpp"
 #include "support/test_support.hpp"
@@ -27,7 +29,7 @@ TEST(Sema, ResolvesValuesAndDefaults) {
   DiagnosticSink sink;
   auto lib = analyze_text(R"(material m {
   specular { color: #ff0000; }
-  reflect { gloss: 0.25; correction: sphere(3); }
+  reflect { gloss: 0.25; correction: sphere; }
 })", sink);
   ASSERT_FALSE(sink.has_errors()) << dump(sink);
   const Material* m = lib.find("m");
@@ -41,7 +43,8 @@ TEST(Sema, ResolvesValuesAndDefaults) {
   EXPECT_EQ(m->reflection.reflectance.constant, 1.0);
   EXPECT_EQ(m->reflection.gloss.constant, 0.25);
   EXPECT_EQ(m->reflection.correction.kind, CorrectionKind::sphere);
-  EXPECT_EQ(m->reflection.correction.radius, 3.0);
+  EXPECT_EQ(m->reflection.correction.depth_steps, 0);
+  EXPECT_EQ(m->reflection.blur, BlurMode::gloss) << "gloss alone is the default blur";
   EXPECT_EQ(lib.build_names, std::vector<std::string>{"m"});
 }
 
@@ -174,22 +177,74 @@ TEST(Sema, ParameterDefaultOutsideItsRange) {
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "default 3 of parameter 'g' is outside its range [0, 1]", 2, 20)) << dump(sink);
 }
 
-TEST(Sema, BoxMinAboveMax) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { correction: box(vec3(0, 2, 0), vec3(1, 1, 1)); }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "box minimum 2 exceeds maximum 1 on axis y")) << dump(sink);
+TEST(Sema, CorrectionKinds) {
+  const std::pair<const char*, CorrectionKind> kinds[] = {{"none", CorrectionKind::none},
+                                                          {"offset", CorrectionKind::offset},
+                                                          {"sphere", CorrectionKind::sphere},
+                                                          {"box", CorrectionKind::box},
+                                                          {"depth", CorrectionKind::depth}};
+  for (const auto& [text, kind] : kinds) {
+    DiagnosticSink sink;
+    auto lib = analyze_text(fmt::format("material m {{ reflect {{ correction: {}; }} }}", text), sink);
+    ASSERT_FALSE(sink.has_errors()) << text << dump(sink);
+    EXPECT_EQ(lib.find("m")->reflection.correction.kind, kind) << text;
+    EXPECT_EQ(lib.find("m")->reflection.correction.depth_steps, kind == CorrectionKind::depth ? 4 : 0)
+        << "depth means depth(4)";
+  }
+  for (int steps : {0, 1, 16}) {
+    DiagnosticSink sink;
+    auto lib = analyze_text(fmt::format("material m {{ reflect {{ correction: depth({}); }} }}", steps), sink);
+    ASSERT_FALSE(sink.has_errors()) << dump(sink);
+    EXPECT_EQ(lib.find("m")->reflection.correction.depth_steps, steps);
+  }
 }
 
-TEST(Sema, ZeroThicknessBoxIsAllowed) {
+TEST(Sema, DepthStepsOutOfRange) {
+  for (const char* bad : {"17", "-1", "2.5"}) {
+    DiagnosticSink sink;
+    analyze_text(fmt::format("material m {{\n  reflect {{ correction: depth({}); }}\n}}", bad), sink);
+    EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "must be an integer in [0, 16]", 2, 31)) << bad << dump(sink);
+  }
   DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { correction: box(vec3(0, 1, 0), vec3(1, 1, 1)); }\n}", sink);
-  EXPECT_FALSE(sink.has_errors()) << dump(sink);
+  analyze_text("material m { reflect { correction: depth(1, 2); } }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "depth() takes one integer")) << dump(sink);
 }
 
-TEST(Sema, NonPositiveSphereRadius) {
+// The proxy moved to the scene's probe: the old argument forms are errors
+// that say where it went.
+TEST(Sema, OldProxyArgumentsAreE312) {
+  for (const char* old : {"sphere(2.5)", "box(vec3(-1, 0, -1), vec3(1, 2, 1))", "offset(2)"}) {
+    DiagnosticSink sink;
+    analyze_text(fmt::format("material m {{\n  reflect {{ correction: {}; }}\n}}", old), sink);
+    EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "now belongs to the scene's probe (docs/scene.md)", 2, 25))
+        << old << dump(sink);
+  }
   DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { correction: sphere(0); }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "sphere radius 0 must be greater than 0", 2, 32)) << dump(sink);
+  analyze_text("material m { reflect { correction: sphere(2.5); } }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "write 'correction: sphere;'")) << dump(sink);
+}
+
+TEST(Sema, UnknownCorrectionListsTheKinds) {
+  DiagnosticSink sink;
+  analyze_text("material m { reflect { correction: cube; } }", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "must be none, offset, sphere, box, depth or depth(steps)")) << dump(sink);
+}
+
+TEST(Sema, BlurModes) {
+  DiagnosticSink sink;
+  auto lib = analyze_text("material m { reflect { gloss: 0.5; correction: box; blur: distance; } }
+"
+                          "material n { reflect { gloss: 0.5; blur: gloss; } }", sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  EXPECT_EQ(lib.find("m")->reflection.blur, BlurMode::distance);
+  EXPECT_EQ(lib.find("n")->reflection.blur, BlurMode::gloss);
+  DiagnosticSink bad;
+  analyze_text("material m { reflect { blur: sharp; } }
+"
+               "material n { reflect { gloss: 0.5; correction: offset; blur: distance; } }", bad);
+  EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "'blur' must be gloss or distance, got 'sharp'")) << dump(bad);
+  EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "needs a hit point: use correction sphere, box or depth (got offset)"))
+      << dump(bad);
 }
 
 TEST(Sema, DuplicateMaterial) {
@@ -340,14 +395,6 @@ TEST(Sema, ComponentOutOfRangePointsAtTheComponent) {
   DiagnosticSink sink;
   analyze_text("material m {\n  diffuse { color: rgb(1, -0.5, 0); }\n}", sink);
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'color' component -0.5 is out of range", 2, 27)) << dump(sink);
-}
-
-TEST(Sema, ProxyGeometryMustFitFp32) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { correction: sphere(1e-300); }\n}\n"
-               "material n {\n  reflect { correction: box(vec3(-1e300, 0, 0), vec3(1, 1, 1)); }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "sphere radius 1e-300 is out of range", 2, 32)) << dump(sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "box coordinate -1e+300 is out of range", 5, 29)) << dump(sink);
 }
 
 TEST(Sema, SuggestionNeverNamesTheMaterialItself) {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "glint/compiler/block_members.hpp"
+
 namespace glint {
 namespace {
 
@@ -29,36 +31,120 @@ vec3 lookup_direction(vec3 v, vec3 fallback) {
 }
 )";
 
-constexpr const char* kSphereCorrection = R"(
-// method.md §3: R' = (P + tR) - C on a proxy sphere of radius r around C.
-// Solved in units of r so huge radii cannot overflow. P outside: R.
-vec3 correct_reflection(vec3 P, vec3 R) {
-    float r = material.sphere_radius;
-    vec3 D = (P - material.probe_center.xyz) / r;
-    float c = dot(D, D) - 1.0;
-    if (c > 0.0) return R;
-    float b = dot(D, R);
-    float t = -b + sqrt(max(b * b - c, 0.0));
-    return lookup_direction(D + t * R, R);
+// The corrections (method.md §3, docs/shading.md). Each returns the lookup
+// direction through lookup_direction, so huge proxies cannot overflow and a
+// zero vector falls back to R. With distance blur they also return
+// ratio = |X - P| / |X - C| of the hit X.
+std::string correction_functions(const Features& f) {
+  const bool blur = f.distance_blur;
+  const std::string sig = blur ? "vec3 correct_reflection(vec3 P, vec3 R, out float ratio) {\n"
+                               : "vec3 correct_reflection(vec3 P, vec3 R) {\n";
+  std::string out;
+  if (blur)
+    out += R"(
+// |X - P| / |X - C| for the distance-aware blur, from t = |X - P| and
+// XC = X - C; 1 where X is (nearly) C.
+float hit_ratio(float t, vec3 XC) {
+    float m = max(max(abs(XC.x), abs(XC.y)), abs(XC.z));
+    float len = m > 0.0 ? m * length(XC / m) : 0.0;
+    return len < 1e-6 ? 1.0 : t / len;
 }
 )";
-
-constexpr const char* kBoxCorrection = R"(
-// method.md §3: R' = (P + tR) - C with t from the slab test against the room
-// box. Zero ray components are skipped (no 0 * inf). P outside: R.
-vec3 correct_reflection(vec3 P, vec3 R) {
-    vec3 bmin = material.box_min.xyz;
-    vec3 bmax = material.box_max.xyz;
-    if (any(lessThan(P, bmin)) || any(greaterThan(P, bmax))) return R;
+  if (f.correction == CorrectionKind::box || f.correction == CorrectionKind::depth)
+    out += R"(
+// Exit distance from Pc (inside the box) along the unit R: the nearest slab
+// the ray leaves through. Zero components are skipped (no 0 * inf).
+float box_exit(vec3 Pc, vec3 R) {
+    vec3 bmin = probe.box_min.xyz;
+    vec3 bmax = probe.box_max.xyz;
     float t = 3.0e38;
     for (int i = 0; i < 3; ++i) {
-        if (R[i] > 0.0) t = min(t, (bmax[i] - P[i]) / R[i]);
-        else if (R[i] < 0.0) t = min(t, (bmin[i] - P[i]) / R[i]);
+        if (R[i] > 0.0) t = min(t, (bmax[i] - Pc[i]) / R[i]);
+        else if (R[i] < 0.0) t = min(t, (bmin[i] - Pc[i]) / R[i]);
     }
-    t = max(t, 0.0);
-    return lookup_direction(P + t * R - material.probe_center.xyz, R);
+    return max(t, 0.0);
 }
 )";
+  switch (f.correction) {
+    case CorrectionKind::none: break;
+    case CorrectionKind::offset:
+      out += "\n// The original's eq. 10 read literally: R' = (P - C) + d R.\n" + sig +
+             "    return lookup_direction((P - probe.center.xyz) + probe.offset_distance * R, R);\n}\n";
+      break;
+    case CorrectionKind::sphere:
+      out += "\n// R' = (P + tR) - C on the proxy sphere of radius r around C, solved in units\n"
+             "// of r. P is clamped into the ball first, so R' is continuous as P leaves it.\n" +
+             sig + R"(    float r = max(probe.radius, 1e-30);
+    vec3 D = (P - probe.center.xyz) / r;
+    float m = max(max(abs(D.x), abs(D.y)), abs(D.z));
+    if (m > 1.0) D /= m;                  // far points: no overflow in dot(D, D)
+    float d2 = dot(D, D);
+    if (d2 > 1.0) D *= inversesqrt(d2);   // nearest point on the sphere
+    float b = dot(D, R);
+    float t = -b + sqrt(max(b * b - (dot(D, D) - 1.0), 0.0));  // far root, |R| = 1
+    vec3 hit = D + t * R;                 // (X - C) / r
+)";
+      if (blur)
+        out += "    float len = length(hit);\n"
+               "    ratio = r * len < 1e-6 ? 1.0 : t / len;\n";
+      out += "    return lookup_direction(hit, R);\n}\n";
+      break;
+    case CorrectionKind::box:
+      out += "\n// R' = (P + tR) - C with t from the slab test against the probe's box. P is\n"
+             "// clamped into the box first: on a face and just outside behave alike.\n" +
+             sig + R"(    vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
+    float t = box_exit(Pc, R);
+    vec3 XC = Pc + t * R - probe.center.xyz;
+)";
+      if (blur) out += "    ratio = hit_ratio(t, XC);\n";
+      out += "    return lookup_direction(XC, R);\n}\n";
+      break;
+    case CorrectionKind::depth:
+      out += R"(
+// f(t) = |X - C| w(X - C) - 1 at X = Pc + tR: negative in front of the
+// captured surface, positive behind it; w = 1/|X - C| from the distance cube
+// (0: nothing hit, infinitely far).
+float depth_f(vec3 Pc, vec3 R, float t) {
+    vec3 XC = Pc + t * R - probe.center.xyz;
+    float m = max(max(abs(XC.x), abs(XC.y)), abs(XC.z));
+    float len = m > 0.0 ? m * length(XC / m) : 0.0;
+    float w = textureLod(probe_distance, lookup_direction(XC, R), 0.0).r;
+    return len * w - 1.0;
+}
+)";
+      out += fmt::format(
+          "\n// depth({0}): the box exit brackets the hit; {0} regula falsi steps on f refine\n"
+          "// it, and the hit is X(t1) (0 steps: exactly the box correction). Where the\n"
+          "// cube says nothing was hit (w = 0) the sky is at infinity: R.\n",
+          f.depth_steps);
+      out += sig + R"(    vec3 C = probe.center.xyz;
+    vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
+    float t0 = 0.0;
+    float t1 = box_exit(Pc, R);
+)";
+      if (f.depth_steps > 0)
+        out += fmt::format(R"(    float f0 = depth_f(Pc, R, t0);
+    float f1 = depth_f(Pc, R, t1);
+    for (int i = 0; i < {}; ++i) {{
+        if (abs(f1 - f0) < 1e-6) continue;
+        float t = clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+        float ft = depth_f(Pc, R, t);
+        if ((ft < 0.0) == (f0 < 0.0)) {{ t0 = t; f0 = ft; }} else {{ t1 = t; f1 = ft; }}
+    }}
+)",
+                           f.depth_steps);
+      out += R"(    vec3 XC = Pc + t1 * R - C;
+    vec3 dir = lookup_direction(XC, R);
+    if (textureLod(probe_distance, dir, 0.0).r <= 0.0) {
+)";
+      if (blur) out += "        ratio = 1.0;\n";
+      out += "        return R;\n    }\n";
+      if (blur) out += "    ratio = hit_ratio(t1, XC);\n";
+      out += "    return dir;\n}\n";
+      break;
+  }
+  return out;
+}
 
 struct Writer {
   std::string out;
@@ -110,9 +196,9 @@ std::string fragment_shader(const Features& f) {
   const std::string cp = relaxed ? "mediump " : "";
   const bool local = f.has(Term::ambient) || f.lit() || f.has(Term::emissive);
   const bool reflection = f.reflection != ReflectionMode::off;
-  // Reflection always reads k: without local terms the result is k * env
-  // (k = 1 for a folded mirror), with them mix(local, env, k).
-  const bool needs_reflectance = reflection;
+  // Reflection always reads k (the table's `reflectance` row): without local
+  // terms the result is k * env (k = 1 for a folded mirror), with them
+  // mix(local, env, k).
 
   Writer w;
   w.line("#version 450");
@@ -140,27 +226,23 @@ std::string fragment_shader(const Features& f) {
     w.line("");
   }
 
-  w.line("layout(set = {}, binding = {}, std140) uniform Material {{", binding::kMaterialSet,
-         binding::kMaterialBinding);
-  for (Term t : kAllTerms) {
-    if (!f.has(t)) continue;
-    const char* n = kTermNames[size_t(t)];
-    w.line("    {}vec3 {}_color;{}", cp, n, f.is_textured(t) ? "  // factor on the texture" : "");
-    if (t != Term::emissive) w.line("    {}float {}_intensity;", cp, n);
-    if (t == Term::specular) w.line("    float specular_power;");
+  // Members come from the one table (block_members.hpp); only live ones.
+  auto block = [&](Block b, int set, int binding_index) {
+    w.line("layout(set = {}, binding = {}, std140) uniform {} {{", set, binding_index, block_name(b));
+    for (const BlockMember* m : live_members(b, f)) {
+      std::string comment = m->comment;
+      if (m->term >= 0 && f.is_textured(Term(m->term)) && std::string_view(m->glsl_type) == "vec3")
+        comment = "factor on the texture";
+      w.line("    {}{} {};{}", m->colour_math ? cp : "", m->glsl_type, m->name,
+             comment.empty() ? "" : "  // " + comment);
+    }
+    w.line("}} {};", block_instance(b));
+  };
+  block(Block::material, binding::kMaterialSet, binding::kMaterialBinding);
+  if (!live_members(Block::probe, f).empty()) {
+    w.line("");
+    block(Block::probe, binding::kFrameSet, binding::kProbeBinding);
   }
-  if (needs_reflectance) w.line("    float reflectance;");
-  if (f.reflection == ReflectionMode::blurred) {
-    w.line("    float gloss;");
-    w.line("    float environment_levels;  // mip levels L of the environment");
-  }
-  if (f.correction != CorrectionKind::none) w.line("    vec4 probe_center;  // xyz: capture point C");
-  if (f.correction == CorrectionKind::sphere) w.line("    float sphere_radius;");
-  if (f.correction == CorrectionKind::box) {
-    w.line("    vec4 box_min;");
-    w.line("    vec4 box_max;");
-  }
-  w.line("}} material;");
   w.line("");
   for (Term t : kAllTerms)
     if (f.is_textured(t))
@@ -169,6 +251,9 @@ std::string fragment_shader(const Features& f) {
   if (reflection)
     w.line("layout(set = {}, binding = {}) uniform samplerCube environment;", binding::kMaterialSet,
            binding::kEnvironmentBinding);
+  if (f.correction == CorrectionKind::depth)
+    w.line("layout(set = {}, binding = {}) uniform samplerCube probe_distance;  // r: 1/|X - C|, 0 = nothing hit",
+           binding::kMaterialSet, binding::kProbeDistanceBinding);
   w.line("");
   w.out += kSafeMath;
   if (relaxed) {
@@ -176,8 +261,7 @@ std::string fragment_shader(const Features& f) {
     w.line("// Relaxed precision: keep every colour inside fp16's finite range.");
     w.line("mediump vec3 clamp_half(vec3 c) {{ return clamp(c, vec3(0.0), vec3(65504.0)); }}");
   }
-  if (f.correction == CorrectionKind::sphere) w.out += kSphereCorrection;
-  if (f.correction == CorrectionKind::box) w.out += kBoxCorrection;
+  w.out += correction_functions(f);
   w.line("");
   // term colour: texture(...) * factor, or the factor.
   auto color_of = [&](Term t) {
@@ -225,12 +309,12 @@ std::string fragment_shader(const Features& f) {
       if (f.has(Term::diffuse))
         accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)"));
       if (f.has(Term::specular)) {
-        // method.md §1 exactly: max(R.L, 0)^n, with no N.L gate.
+        // method.md §1: max(R.L, 0)^n, and 0 for a light behind the surface.
         if (f.model == SpecularModel::phong) {
-          w.line("        float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);");
+          w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(R_view, L), 0.0), material.specular_power) : 0.0;");
         } else {
           w.line("        vec3 H = safe_normalize(L + V, L);");
-          w.line("        float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);");
+          w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(N, H), 0.0), material.specular_power) : 0.0;");
         }
         accumulate("        ", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
       }
@@ -244,8 +328,19 @@ std::string fragment_shader(const Features& f) {
   if (reflection) {
     w.line("    vec3 I = -V;  // normalize(P - E)");
     w.line("    vec3 R = I - 2.0 * dot(N, I) * N;");
-    if (f.correction != CorrectionKind::none) w.line("    R = correct_reflection(P, R);");
-    if (f.reflection == ReflectionMode::blurred)
+    if (f.distance_blur) {
+      w.line("    float ratio;  // |X - P| / |X - C|");
+      w.line("    R = correct_reflection(P, R, ratio);");
+    } else if (f.correction != CorrectionKind::none) {
+      w.line("    R = correct_reflection(P, R);");
+    }
+    if (f.distance_blur) {
+      // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
+      // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
+      w.line("    float level_max = max(material.environment_levels - 1.0, 0.0);");
+      w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
+      w.line("    float level = clamp((1.0 - g) * level_max, 0.0, level_max);");
+    } else if (f.reflection == ReflectionMode::blurred)
       w.line("    float level = (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0);");
     else
       w.line("    float level = 0.0;  // mirror: gloss 1 samples level 0");

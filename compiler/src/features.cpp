@@ -15,17 +15,36 @@ bool Features::consistent(int max_lights) const {
     if (textured[i] && !term[i]) return false;
   if (!has(Term::specular) && model != SpecularModel::phong) return false;
   if (reflection == ReflectionMode::off && correction != CorrectionKind::none) return false;
+  if (correction != CorrectionKind::depth && depth_steps != 0) return false;
+  if (depth_steps < 0 || depth_steps > kMaxDepthSteps) return false;
+  // The distance-aware level needs a blur to correct and a hit point.
+  if (distance_blur && (reflection != ReflectionMode::blurred ||
+                        !(correction == CorrectionKind::sphere || correction == CorrectionKind::box ||
+                          correction == CorrectionKind::depth)))
+    return false;
   if (lit() ? (lights < 1 || lights > max_lights) : lights != 0) return false;
   // A variant that outputs nothing is not a shader anyone draws.
   if (!term[0] && !term[1] && !term[2] && !term[3] && reflection == ReflectionMode::off) return false;
   return true;
 }
 
+namespace {
+// "depth4" for depth; the plain kind name otherwise.
+std::string correction_spelling(const Features& f) {
+  std::string s = correction_name(f.correction);
+  if (f.correction == CorrectionKind::depth) s += std::to_string(f.depth_steps);
+  return s;
+}
+}  // namespace
+
 std::string Features::canonical() const {
-  return fmt::format("a{:d}d{:d}s{:d}e{:d}|t{:d}{:d}{:d}{:d}|m={}|r={}|c={}|l={}|p={}", term[0], term[1],
-                     term[2], term[3], textured[0], textured[1], textured[2], textured[3],
-                     specular_model_name(model), reflection_mode_name(reflection),
-                     correction_name(correction), lights, precision_name(precision));
+  std::string s = fmt::format("a{:d}d{:d}s{:d}e{:d}|t{:d}{:d}{:d}{:d}|m={}|r={}|c={}|l={}|p={}", term[0], term[1],
+                              term[2], term[3], textured[0], textured[1], textured[2], textured[3],
+                              specular_model_name(model), reflection_mode_name(reflection),
+                              correction_spelling(*this), lights, precision_name(precision));
+  // New axes append only when not at their default, so older keys stay.
+  if (distance_blur) s += "|b=distance";
+  return s;
 }
 
 uint64_t Features::key() const {
@@ -50,7 +69,8 @@ std::string Features::name() const {
   }
   if (reflection != ReflectionMode::off) {
     std::string part = reflection == ReflectionMode::mirror ? "refl-mirror" : "refl-blur";
-    if (correction != CorrectionKind::none) part += std::string("-") + correction_name(correction);
+    if (correction != CorrectionKind::none) part += "-" + correction_spelling(*this);
+    if (distance_blur) part += "-dist";
     add(part);
   }
   if (lights > 0) add(fmt::format("l{}", lights));
@@ -67,7 +87,10 @@ uint64_t for_each_feature_point(int max_lights, const std::function<void(const F
     for (unsigned tex = 0; tex < 16; ++tex)
       for (auto model : {SpecularModel::phong, SpecularModel::blinn})
         for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
-          for (auto corr : {CorrectionKind::none, CorrectionKind::sphere, CorrectionKind::box})
+          // Steps are enumerated for depth only: none, offset, sphere, box,
+          // depth(0..16) is one axis of 21 points.
+          for (int corr_point = 0; corr_point < 4 + kMaxDepthSteps + 1; ++corr_point)
+            for (bool dist : {false, true})
             for (int lights = 0; lights <= max_lights; ++lights)
               for (auto prec : {Precision::full, Precision::relaxed}) {
                 for (size_t i = 0; i < 4; ++i) {
@@ -76,7 +99,11 @@ uint64_t for_each_feature_point(int max_lights, const std::function<void(const F
                 }
                 f.model = model;
                 f.reflection = refl;
-                f.correction = corr;
+                static constexpr CorrectionKind kinds[] = {CorrectionKind::none, CorrectionKind::offset,
+                                                           CorrectionKind::sphere, CorrectionKind::box};
+                f.correction = corr_point < 4 ? kinds[corr_point] : CorrectionKind::depth;
+                f.depth_steps = corr_point < 4 ? 0 : corr_point - 4;
+                f.distance_blur = dist;
                 f.lights = lights;
                 f.precision = prec;
                 ++n;

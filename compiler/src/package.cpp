@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/block_members.hpp"
 #include "glint/compiler/hash.hpp"
 #include "glint_build_info.hpp"
 
@@ -51,6 +52,8 @@ json features_json(const Features& f) {
   j["specular_model"] = specular_model_name(f.model);
   j["reflection"] = reflection_mode_name(f.reflection);
   j["correction"] = correction_name(f.correction);
+  j["depth_steps"] = f.depth_steps;
+  j["distance_blur"] = f.distance_blur;
   j["lights"] = f.lights;
   j["precision"] = precision_name(f.precision);
   return j;
@@ -75,26 +78,37 @@ PropertyRange effective_range(const Material& m, const Param& p) {
 }  // namespace
 
 json material_uniforms(const Material& m) {
+  // Names from the block table; only Material members the material supplies.
   json u;
+  auto name = [](MemberId id) { return member(id).name; };
+  static constexpr MemberId kColor[] = {MemberId::ambient_color, MemberId::diffuse_color, MemberId::specular_color};
+  static constexpr MemberId kIntensity[] = {MemberId::ambient_intensity, MemberId::diffuse_intensity,
+                                            MemberId::specular_intensity};
   for (Term t : {Term::ambient, Term::diffuse, Term::specular}) {
     const LightTerm& lt = m.term(t);
     if (!lt.present) continue;
-    u[fmt::format("{}_color", term_name(t))] = color_json(lt.color, m);
-    u[fmt::format("{}_intensity", term_name(t))] = scalar_json(lt.intensity, m);
+    u[name(kColor[size_t(t)])] = color_json(lt.color, m);
+    u[name(kIntensity[size_t(t)])] = scalar_json(lt.intensity, m);
   }
-  if (m.specular.present) u["specular_power"] = scalar_json(m.power, m);
-  if (m.emissive_present) u["emissive_color"] = color_json(m.emissive, m);
+  if (m.specular.present) u[name(MemberId::specular_power)] = scalar_json(m.power, m);
+  if (m.emissive_present) u[name(MemberId::emissive_color)] = color_json(m.emissive, m);
   if (m.reflection.present) {
-    u["reflectance"] = scalar_json(m.reflection.reflectance, m);
-    u["gloss"] = scalar_json(m.reflection.gloss, m);
-    const Correction& c = m.reflection.correction;
-    if (c.kind == CorrectionKind::sphere) u["sphere_radius"] = json{{"value", c.radius}};
-    if (c.kind == CorrectionKind::box) {
-      u["box_min"] = json{{"value", vec_json(c.box_min)}};
-      u["box_max"] = json{{"value", vec_json(c.box_max)}};
-    }
+    u[name(MemberId::reflectance)] = scalar_json(m.reflection.reflectance, m);
+    u[name(MemberId::gloss)] = scalar_json(m.reflection.gloss, m);
   }
   return u;
+}
+
+static json material_reflection(const Material& m) {
+  // The probe (C and the proxy) is scene data: the manifest names the probe
+  // and says how the material uses it, never a proxy value.
+  const Reflection& r = m.reflection;
+  json j;
+  j["probe"] = r.probe;
+  j["correction"] = correction_name(r.correction.kind);
+  if (r.correction.kind == CorrectionKind::depth) j["depth_steps"] = r.correction.depth_steps;
+  j["blur"] = blur_mode_name(r.blur);
+  return j;
 }
 
 json build_manifest(const PackageInput& in) {
@@ -146,7 +160,10 @@ json build_manifest(const PackageInput& in) {
           textures[term_name(t)] = *c.texture;
       }
       j["textures"] = textures;
-      if (mat->reflection.present) j["probe"] = mat->reflection.probe;
+      if (mat->reflection.present) {
+        j["probe"] = mat->reflection.probe;
+        j["reflection"] = material_reflection(*mat);
+      }
     }
     j["funnel"] = json{{"space", mp.space}, {"valid", mp.valid}, {"selected", mp.variants.size()}};
     json keys = json::array();

@@ -46,6 +46,11 @@ Features fold_material(const Material& m) {
   if (reflect) {
     f.reflection = r.gloss.is_constant(1.0) ? ReflectionMode::mirror : ReflectionMode::blurred;
     f.correction = r.correction.kind;
+    f.depth_steps = f.correction == CorrectionKind::depth ? r.correction.depth_steps : 0;
+    // A mirror has no blur to correct: `blur: distance` folds away there.
+    f.distance_blur = r.blur == BlurMode::distance && f.reflection == ReflectionMode::blurred &&
+                      (f.correction == CorrectionKind::sphere || f.correction == CorrectionKind::box ||
+                       f.correction == CorrectionKind::depth);
   }
   return f;
 }
@@ -54,7 +59,8 @@ namespace {
 
 bool same_static_axes(const Features& a, const Features& b) {
   return a.term == b.term && a.textured == b.textured && a.model == b.model &&
-         a.reflection == b.reflection && a.correction == b.correction;
+         a.reflection == b.reflection && a.correction == b.correction && a.depth_steps == b.depth_steps &&
+         a.distance_blur == b.distance_blur;
 }
 
 }  // namespace

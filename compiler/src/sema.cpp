@@ -20,6 +20,7 @@ const char* term_name(Term t) {
   return "?";
 }
 const char* specular_model_name(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
+const char* blur_mode_name(BlurMode b) { return b == BlurMode::gloss ? "gloss" : "distance"; }
 const char* correction_name(CorrectionKind c) {
   switch (c) {
     case CorrectionKind::none: return "none";
@@ -73,7 +74,7 @@ std::vector<const Material*> Library::buildable() const {
 
 namespace {
 
-enum class PropKind { color, scalar, model, probe, correction };
+enum class PropKind { color, scalar, model, probe, correction, blur };
 
 struct PropSpec {
   const char* name;
@@ -100,7 +101,8 @@ const std::vector<BlockSpec>& block_specs() {
        {{"reflectance", PropKind::scalar, kUnitRange},
         {"gloss", PropKind::scalar, kUnitRange},
         {"probe", PropKind::probe, {}},
-        {"correction", PropKind::correction, {}}}},
+        {"correction", PropKind::correction, {}},
+        {"blur", PropKind::blur, {}}}},
   };
   return specs;
 }
@@ -352,6 +354,17 @@ class Analyzer {
           r.probe = p->value.text;
       }
       if (const ast::Property* p = get("reflect", "correction")) r.correction = correction_of(*p);
+      if (const ast::Property* p = get("reflect", "blur")) {
+        r.blur = blur_of(*p);
+        r.blur_loc = p->value.loc;
+        // The distance-aware level needs a hit point; none and offset have none.
+        const CorrectionKind k = r.correction.kind;
+        if (r.blur == BlurMode::distance && k != CorrectionKind::sphere && k != CorrectionKind::box &&
+            k != CorrectionKind::depth && sink_.error_count() == errors_before)
+          error(DiagCode::bad_enum, p->value.loc,
+                fmt::format("'blur: distance' needs a hit point: use correction sphere, box or depth (got {})",
+                            correction_name(k)));
+      }
     }
     current_ = nullptr;
     if (sink_.error_count() != errors_before) return std::nullopt;
@@ -582,57 +595,58 @@ class Analyzer {
     Correction c;
     c.loc = p.value.loc;
     const ast::Expr& e = p.value;
-    if (e.kind == ast::ExprKind::identifier && e.text == "none") return c;
-    if (e.kind == ast::ExprKind::call && e.text == "sphere") {
-      if (e.args.size() != 1) {
-        error(DiagCode::wrong_type, e.loc, "sphere() takes one number: the proxy sphere's radius");
-        return c;
-      }
-      if (auto r = number(e.args[0], "the sphere radius")) {
-        if (*r <= 0.0)
-          error(DiagCode::out_of_range, e.args[0].loc,
-                fmt::format("sphere radius {} must be greater than 0", fmt_num(*r)));
-        else if (*r < kProxyRange.min || *r > kProxyRange.max)
-          error(DiagCode::out_of_range, e.args[0].loc,
-                fmt::format("sphere radius {} is out of range [{}, {}] (it must survive fp32 uniforms)", fmt_num(*r),
-                            fmt_num(kProxyRange.min), fmt_num(kProxyRange.max)));
-        c.kind = CorrectionKind::sphere;
-        c.radius = *r;
-      }
-      return c;
-    }
-    if (e.kind == ast::ExprKind::call && e.text == "box") {
-      if (e.args.size() != 2) {
-        error(DiagCode::wrong_type, e.loc, "box() takes two vectors: box(vec3(min), vec3(max))");
-        return c;
-      }
-      auto lo = triple(e.args[0], "vec3", "the box minimum");
-      auto hi = triple(e.args[1], "vec3", "the box maximum");
-      if (!lo || !hi) return c;
-      for (const glm::dvec3* corner : {&*lo, &*hi})
-        for (int i = 0; i < 3; ++i)
-          if (std::abs((*corner)[i]) > kProxyRange.max) {
-            error(DiagCode::out_of_range, corner == &*lo ? e.args[0].loc : e.args[1].loc,
-                  fmt::format("box coordinate {} is out of range [-{}, {}] (it must survive fp32 uniforms)",
-                              fmt_num((*corner)[i]), fmt_num(kProxyRange.max), fmt_num(kProxyRange.max)));
-            return c;
-          }
-      for (int i = 0; i < 3; ++i)
-        if ((*lo)[i] > (*hi)[i]) {
-          error(DiagCode::out_of_range, e.args[0].loc,
-                fmt::format("box minimum {} exceeds maximum {} on axis {}", fmt_num((*lo)[i]),
-                            fmt_num((*hi)[i]), "xyz"[i]));
+    if (e.kind == ast::ExprKind::identifier) {
+      static const std::pair<const char*, CorrectionKind> kinds[] = {{"none", CorrectionKind::none},
+                                                                     {"offset", CorrectionKind::offset},
+                                                                     {"sphere", CorrectionKind::sphere},
+                                                                     {"box", CorrectionKind::box},
+                                                                     {"depth", CorrectionKind::depth}};
+      for (const auto& [name, kind] : kinds)
+        if (e.text == name) {
+          c.kind = kind;
+          if (kind == CorrectionKind::depth) c.depth_steps = kDefaultDepthSteps;
           return c;
         }
-      c.kind = CorrectionKind::box;
-      c.box_min = *lo;
-      c.box_max = *hi;
+    }
+    if (e.kind == ast::ExprKind::call && e.text == "depth") {
+      if (e.args.size() != 1) {
+        error(DiagCode::wrong_type, e.loc, "depth() takes one integer: the number of refinement steps");
+        return c;
+      }
+      auto n = number(e.args[0], "the number of depth steps");
+      if (!n) return c;
+      if (*n != std::floor(*n) || *n < 0 || *n > kMaxDepthSteps) {
+        error(DiagCode::out_of_range, e.args[0].loc,
+              fmt::format("depth steps {} must be an integer in [0, {}]", fmt_num(*n), kMaxDepthSteps));
+        return c;
+      }
+      c.kind = CorrectionKind::depth;
+      c.depth_steps = int(*n);
+      return c;
+    }
+    // The proxy used to be written here; it is scene data now.
+    if (e.kind == ast::ExprKind::call && (e.text == "sphere" || e.text == "box" || e.text == "offset")) {
+      error(DiagCode::bad_enum, e.loc,
+            fmt::format("'correction: {}(...)' no longer takes a proxy: the proxy (and the capture point) now "
+                        "belongs to the scene's probe (docs/scene.md); write 'correction: {};'",
+                        e.text, e.text));
       return c;
     }
     error(DiagCode::bad_enum, e.loc,
-          fmt::format("'correction' must be none, sphere(radius) or box(vec3(min), vec3(max)), got {}",
+          fmt::format("'correction' must be none, offset, sphere, box, depth or depth(steps), got {}",
                       e.kind == ast::ExprKind::identifier ? "'" + e.text + "'" : expr_kind_name(e)));
     return c;
+  }
+
+  BlurMode blur_of(const ast::Property& p) {
+    if (p.value.kind == ast::ExprKind::identifier) {
+      if (p.value.text == "gloss") return BlurMode::gloss;
+      if (p.value.text == "distance") return BlurMode::distance;
+    }
+    error(DiagCode::bad_enum, p.value.loc,
+          fmt::format("'blur' must be gloss or distance, got {}",
+                      p.value.kind == ast::ExprKind::identifier ? "'" + p.value.text + "'" : expr_kind_name(p.value)));
+    return BlurMode::gloss;
   }
 
   const SourceSet& src_;

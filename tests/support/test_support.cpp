@@ -5,6 +5,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include <sys/wait.h>
 
@@ -108,18 +109,25 @@ std::vector<Features> feature_sweep() {
   int n = 0;
   for (unsigned terms = 0; terms < 16; ++terms)
     for (bool textured : {false, true})
-      for (auto refl : {std::pair{ReflectionMode::off, CorrectionKind::none},
-                        std::pair{ReflectionMode::mirror, CorrectionKind::none},
-                        std::pair{ReflectionMode::blurred, CorrectionKind::box},
-                        std::pair{ReflectionMode::mirror, CorrectionKind::sphere}}) {
+      // (mode, correction, depth steps, distance blur)
+      for (auto refl : {std::tuple{ReflectionMode::off, CorrectionKind::none, 0, false},
+                        std::tuple{ReflectionMode::mirror, CorrectionKind::none, 0, false},
+                        std::tuple{ReflectionMode::blurred, CorrectionKind::box, 0, false},
+                        std::tuple{ReflectionMode::mirror, CorrectionKind::sphere, 0, false},
+                        std::tuple{ReflectionMode::blurred, CorrectionKind::offset, 0, false},
+                        std::tuple{ReflectionMode::mirror, CorrectionKind::depth, 0, false},
+                        std::tuple{ReflectionMode::blurred, CorrectionKind::depth, 3, true},
+                        std::tuple{ReflectionMode::blurred, CorrectionKind::sphere, 0, true}}) {
         Features f;
         for (size_t i = 0; i < 4; ++i) {
           f.term[i] = (terms >> i) & 1u;
           f.textured[i] = textured && f.term[i];
         }
         f.model = (n % 2 && f.has(Term::specular)) ? SpecularModel::blinn : SpecularModel::phong;
-        f.reflection = refl.first;
-        f.correction = refl.second;
+        f.reflection = std::get<0>(refl);
+        f.correction = std::get<1>(refl);
+        f.depth_steps = std::get<2>(refl);
+        f.distance_blur = std::get<3>(refl);
         f.lights = f.lit() ? 1 + n % 4 : 0;
         f.precision = n % 3 == 0 ? Precision::relaxed : Precision::full;
         ++n;

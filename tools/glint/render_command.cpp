@@ -157,7 +157,16 @@ int run_render(const RenderArgs& a) {
   d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
   d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
   d.material = vk::material_values(m);
-  d.material.probe_center = d.camera.target;
+  // The probe is scene data; without a scene, render uses the verification
+  // probe (the bathroom box) captured at the camera target, and for `depth`
+  // the inverse-distance cube of that box.
+  d.probe = vk::bathroom_probe();
+  d.probe.center = d.camera.target;
+  cube::Chain probe_distance;
+  if (f.correction == CorrectionKind::depth) {
+    probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
+    d.probe.inverse_distance = &probe_distance;
+  }
   d.environment = &env;
   d.aovs = !a.aov.empty();
   vk::VerificationScene textures;
@@ -218,10 +227,13 @@ int run_render(const RenderArgs& a) {
                        {"gloss", d.material.gloss},
                        {"levels", env.level_count()},
                        {"correction", correction_name(f.correction)},
-                       {"probe_center", vec(d.material.probe_center)},
-                       {"sphere_radius", d.material.sphere_radius},
-                       {"box_min", vec(d.material.box_min)},
-                       {"box_max", vec(d.material.box_max)},
+                       {"depth_steps", f.depth_steps},
+                       {"blur", f.distance_blur ? "distance" : "gloss"},
+                       {"probe_center", vec(d.probe.center)},
+                       {"sphere_radius", d.probe.radius},
+                       {"box_min", vec(d.probe.box_min)},
+                       {"box_max", vec(d.probe.box_max)},
+                       {"offset_distance", d.probe.offset_distance},
                        {"environment", env_source}};
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const auto& l : d.lights) lights.push_back({{"position", vec(l.position)}, {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});

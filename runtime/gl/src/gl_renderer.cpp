@@ -134,8 +134,12 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
     GLint loc = glGetUniformLocation(o.program, name.c_str());
     GLuint tex = o.texture();
     glActiveTexture(GLenum(GL_TEXTURE0 + unit));
-    if (name == "environment") {
-      const cube::Chain& env = *d.environment;
+    if (name == "environment" || name == "probe_distance") {
+      // The environment's gloss chain, or the probe's inverse-distance cube
+      // (depth variants), both seamless cubes bound by sampler name.
+      const cube::Chain* chain = name == "environment" ? d.environment : d.probe.inverse_distance;
+      if (!chain) throw std::runtime_error(fmt::format("the variant samples {} but none was given", name));
+      const cube::Chain& env = *chain;
       glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
       for (int l = 0; l < env.level_count(); ++l)
         for (int f = 0; f < 6; ++f)

@@ -24,33 +24,121 @@ double lobe_power(double x, double n) {
   return std::pow(std::min(x, 1.0), n);
 }
 
-glm::dvec3 correct_sphere(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double radius) {
-  // |P + tR - C| = r, far root. Work relative to the radius so huge proxies
-  // stay finite; outside the sphere the correction does not apply.
-  const glm::dvec3 D = (P - C) / radius;
-  const double c = glm::dot(D, D) - 1.0;
-  if (c > 0.0) return R;
-  const double b = glm::dot(D, R);
-  const double t = -b + std::sqrt(std::max(b * b - c, 0.0));
-  const glm::dvec3 hit = D + t * R;  // (P + tR - C) / r
-  return usable(hit) ? hit : R;
-}
+namespace {
 
-glm::dvec3 correct_box(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, const glm::dvec3& bmin,
-                       const glm::dvec3& bmax) {
-  for (int a = 0; a < 3; ++a)
-    if (P[a] < bmin[a] || P[a] > bmax[a]) return R;  // outside the room: no correction
-  // Exit distance: the nearest of the three slabs the ray leaves through.
-  // Axes the ray does not move along never bound it (no 0 * inf).
+// The cube lookup needs only a direction; a (near) zero vector has none.
+glm::dvec3 direction_or(const glm::dvec3& v, const glm::dvec3& fallback) { return usable(v) ? v : fallback; }
+
+// Distance from P' (inside the box) to where the unit ray leaves it. Axes the
+// ray does not move along (±0) never bound it, so no 0 * inf.
+double box_exit(const glm::dvec3& Pc, const glm::dvec3& R, const glm::dvec3& bmin, const glm::dvec3& bmax) {
   double t = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    if (R[a] > 0.0) t = std::min(t, (bmax[a] - P[a]) / R[a]);
-    if (R[a] < 0.0) t = std::min(t, (bmin[a] - P[a]) / R[a]);
+    if (R[a] > 0.0) t = std::min(t, (bmax[a] - Pc[a]) / R[a]);
+    if (R[a] < 0.0) t = std::min(t, (bmin[a] - Pc[a]) / R[a]);
   }
-  if (!std::isfinite(t)) return R;
-  t = std::max(t, 0.0);
-  const glm::dvec3 hit = P + t * R - C;
-  return usable(hit) ? hit : R;
+  return std::isfinite(t) ? std::max(t, 0.0) : 0.0;  // a unit R always has a bounding axis
+}
+
+}  // namespace
+
+Corrected correct_offset(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double d) {
+  Corrected c;
+  c.hit = P + d * R;
+  c.t = d;
+  c.direction = direction_or((P - C) + d * R, R);
+  return c;
+}
+
+Corrected correct_sphere(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double radius) {
+  // Work in units of the radius so huge proxies stay finite. A point outside
+  // the sphere starts from its nearest point on it, which keeps R'
+  // continuous as P leaves the sphere.
+  const double r = std::max(radius, 1e-30);
+  glm::dvec3 D = (P - C) / r;
+  const double len2 = glm::dot(D, D);
+  if (len2 > 1.0) D /= std::sqrt(len2);
+  const double b = glm::dot(D, R);
+  const double t = -b + std::sqrt(std::max(b * b - (glm::dot(D, D) - 1.0), 0.0));  // far root, |R| = 1
+  const glm::dvec3 h = D + t * R;  // (X - C) / r
+  Corrected c;
+  c.hit = C + r * h;
+  c.t = r * t;
+  c.direction = direction_or(h, R);
+  return c;
+}
+
+Corrected correct_box(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, const glm::dvec3& bmin,
+                      const glm::dvec3& bmax) {
+  // A point outside the room starts from its nearest point on the box, so a
+  // face, and just outside it, behave as the face does.
+  const glm::dvec3 Pc = glm::clamp(P, bmin, bmax);
+  Corrected c;
+  c.t = box_exit(Pc, R, bmin, bmax);
+  c.hit = Pc + c.t * R;
+  c.direction = direction_or(c.hit - C, R);
+  return c;
+}
+
+Corrected correct_depth(const glm::dvec3& P, const glm::dvec3& R, const ProbeValues& probe, int steps) {
+  const glm::dvec3 C = probe.center;
+  Corrected c = correct_box(P, R, C, probe.box_min, probe.box_max);
+  if (!probe.inverse_distance || probe.inverse_distance->levels.empty()) return c;
+  const cube::Level& cube = probe.inverse_distance->levels[0];
+  const glm::dvec3 Pc = glm::clamp(P, probe.box_min, probe.box_max);
+  auto w_at = [&](const glm::dvec3& XC) { return cube::sample_bilinear(cube, direction_or(XC, R)).r; };
+  // f < 0 in front of the captured surface (seen from C), > 0 behind it.
+  auto f = [&](double t) {
+    const glm::dvec3 XC = Pc + t * R - C;
+    return glm::length(XC) * w_at(XC) - 1.0;
+  };
+  double t0 = 0.0, t1 = c.t;
+  if (steps > 0) {
+    double f0 = f(t0), f1 = f(t1);
+    for (int i = 0; i < steps; ++i) {
+      if (std::abs(f1 - f0) < 1e-6) continue;
+      const double t = std::clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+      const double ft = f(t);
+      // Keep the sub-interval whose ends have opposite signs.
+      if ((ft < 0.0) == (f0 < 0.0)) t0 = t, f0 = ft;
+      else t1 = t, f1 = ft;
+    }
+  }
+  c.t = t1;
+  c.hit = Pc + t1 * R;
+  c.direction = direction_or(c.hit - C, R);
+  if (w_at(c.hit - C) <= 0.0) {  // nothing was hit there: the sky is at infinity
+    c.direction = R;
+    c.at_infinity = true;
+  }
+  return c;
+}
+
+Corrected correct(const Features& f, const glm::dvec3& P, const glm::dvec3& R, const ProbeValues& probe) {
+  switch (f.correction) {
+    case CorrectionKind::none: break;
+    case CorrectionKind::offset: return correct_offset(P, R, probe.center, probe.offset_distance);
+    case CorrectionKind::sphere: return correct_sphere(P, R, probe.center, probe.radius);
+    case CorrectionKind::box: return correct_box(P, R, probe.center, probe.box_min, probe.box_max);
+    case CorrectionKind::depth: return correct_depth(P, R, probe, f.depth_steps);
+  }
+  Corrected c;
+  c.direction = R;
+  c.at_infinity = true;
+  return c;
+}
+
+double hit_ratio(const Corrected& c, const glm::dvec3& C) {
+  const double len = glm::length(c.hit - C);
+  return c.at_infinity || len < 1e-6 ? 1.0 : c.t / len;
+}
+
+double distance_blur_level(double gloss, int levels, double ratio) {
+  // n = 2^(10 g + 1) and a lobe width ~ n^-1/2: a hit r times as far from P
+  // as from C needs g' = g - 0.2 log2(r) for the same footprint.
+  const double level_max = std::max(levels - 1, 0);
+  const double g = std::clamp(gloss, 0.0, 1.0) - 0.2 * std::log2(std::max(ratio, 1e-30));
+  return std::clamp((1.0 - g) * level_max, 0.0, level_max);
 }
 
 glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene, const PixelInputs& px,
@@ -84,9 +172,11 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
     const glm::dvec3 L = unit_or(light.position - P, N);
     if (f.has(Term::diffuse))  // §1: C_d I_d max(N.L, 0)
       sum = limit(sum + limit(c_diffuse * light.diffuse * std::max(glm::dot(N, L), 0.0)));
-    if (f.has(Term::specular)) {  // §1: C_s I_s max(R.L, 0)^n, no N.L gate
+    if (f.has(Term::specular)) {  // §1: C_s I_s max(R.L, 0)^n, and 0 when N.L <= 0
       double lobe;
-      if (f.model == SpecularModel::phong) {
+      if (glm::dot(N, L) <= 0.0) {
+        lobe = 0.0;  // a light behind the surface gives no highlight
+      } else if (f.model == SpecularModel::phong) {
         const glm::dvec3 R = -V + 2.0 * glm::dot(N, V) * N;  // reflect(-V, N)
         lobe = lobe_power(std::max(glm::dot(R, L), 0.0), m.power);
       } else {
@@ -104,13 +194,15 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   // §2: mirror direction of the incident ray, in world space.
   const glm::dvec3 I = -V;
   glm::dvec3 R = I - 2.0 * glm::dot(N, I) * N;
-  // §3: corrected lookup.
-  if (f.correction == CorrectionKind::sphere) R = correct_sphere(P, R, m.probe_center, m.sphere_radius);
-  if (f.correction == CorrectionKind::box) R = correct_box(P, R, m.probe_center, m.box_min, m.box_max);
-  // §4 / §7: gloss g samples level (1 - g)(L - 1), trilinear.
+  // §3: corrected lookup, from the draw's probe.
+  const Corrected corrected = correct(f, P, R, scene.probe);
+  if (f.correction != CorrectionKind::none) R = corrected.direction;
+  // §4 / §7: gloss g samples level (1 - g)(L - 1), trilinear; the distance
+  // blur corrects g by the hit's distances from P and from C.
   const int levels = scene.environment->level_count();
   const double gloss = std::clamp(m.gloss, 0.0, 1.0);
-  const double lod = f.reflection == ReflectionMode::blurred ? (1.0 - gloss) * std::max(levels - 1, 0) : 0.0;
+  double lod = f.reflection == ReflectionMode::blurred ? (1.0 - gloss) * std::max(levels - 1, 0) : 0.0;
+  if (f.distance_blur) lod = distance_blur_level(gloss, levels, hit_ratio(corrected, scene.probe.center));
   const glm::dvec3 env = limit(glm::dvec3(cube::sample_trilinear(*scene.environment, lod, R)));
   // §5: mix by reflectance; without local terms the local colour is 0.
   const double k = std::clamp(m.reflectance, 0.0, 1.0);

@@ -7,6 +7,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "glint/compiler/block_members.hpp"
+
 namespace glint::vk {
 namespace {
 
@@ -67,31 +69,32 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
       } else {
         error = fmt::format("unknown Lighting member '{}'", n);
       }
-    } else if (name == "Material") {
-      static const char* terms[] = {"ambient", "diffuse", "specular", "emissive"};
-      bool known = false;
-      for (int t = 0; t < 4; ++t) {
-        if (n == fmt::format("{}_color", terms[t])) { w.vec3(off, m.color[size_t(t)]); known = true; }
-        if (t < 3 && n == fmt::format("{}_intensity", terms[t])) { w.scalar(off, m.intensity[size_t(t)]); known = true; }
+    } else if (name == "Material" || name == "Probe") {
+      // One table names the members (glint/compiler/block_members.hpp).
+      const BlockMember* bm = find_member(name == "Material" ? Block::material : Block::probe, n);
+      if (!bm) {
+        error = fmt::format("unknown {} member '{}'", name, n);
+        continue;
       }
-      if (known) continue;
-      if (n == "specular_power") w.scalar(off, m.power);
-      else if (n == "reflectance") w.scalar(off, m.reflectance);
-      else if (n == "gloss") w.scalar(off, m.gloss);
-      else if (n == "environment_levels") w.scalar(off, frame.environment_levels);
-      else if (n == "probe_center") w.vec3(off, m.probe_center);
-      else if (n == "sphere_radius") w.scalar(off, m.sphere_radius);
-      else if (n == "box_min") w.vec3(off, m.box_min);
-      else if (n == "box_max") w.vec3(off, m.box_max);
-      else error = fmt::format("unknown Material member '{}'", n);
-    } else if (name == "Probe") {
       const reference::ProbeValues& p = frame.probe;
-      if (n == "center") w.vec3(off, p.center);
-      else if (n == "box_min") w.vec3(off, p.box_min);
-      else if (n == "box_max") w.vec3(off, p.box_max);
-      else if (n == "radius") w.scalar(off, p.radius);
-      else if (n == "offset_distance") w.scalar(off, p.offset_distance);
-      else error = fmt::format("unknown Probe member '{}'", n);
+      switch (bm->id) {
+        case MemberId::ambient_color: w.vec3(off, m.color[0]); break;
+        case MemberId::diffuse_color: w.vec3(off, m.color[1]); break;
+        case MemberId::specular_color: w.vec3(off, m.color[2]); break;
+        case MemberId::emissive_color: w.vec3(off, m.color[3]); break;
+        case MemberId::ambient_intensity: w.scalar(off, m.intensity[0]); break;
+        case MemberId::diffuse_intensity: w.scalar(off, m.intensity[1]); break;
+        case MemberId::specular_intensity: w.scalar(off, m.intensity[2]); break;
+        case MemberId::specular_power: w.scalar(off, m.power); break;
+        case MemberId::reflectance: w.scalar(off, m.reflectance); break;
+        case MemberId::gloss: w.scalar(off, m.gloss); break;
+        case MemberId::environment_levels: w.scalar(off, frame.environment_levels); break;
+        case MemberId::probe_center: w.vec3(off, p.center); break;
+        case MemberId::probe_offset_distance: w.scalar(off, p.offset_distance); break;
+        case MemberId::probe_radius: w.scalar(off, p.radius); break;
+        case MemberId::probe_box_min: w.vec3(off, p.box_min); break;
+        case MemberId::probe_box_max: w.vec3(off, p.box_max); break;
+      }
     } else {
       error = fmt::format("unknown uniform block '{}'", name);
     }

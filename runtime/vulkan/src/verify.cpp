@@ -44,16 +44,18 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
   scene.lights = draw.lights;
   for (auto& l : scene.lights) l = {f32(l.position), f32(l.diffuse), f32(l.specular)};
   scene.environment = draw.environment;
+  scene.probe = draw.probe;
+  scene.probe.center = f32(scene.probe.center);
+  scene.probe.box_min = f32(scene.probe.box_min);
+  scene.probe.box_max = f32(scene.probe.box_max);
+  scene.probe.radius = double(float(scene.probe.radius));
+  scene.probe.offset_distance = double(float(scene.probe.offset_distance));
   reference::MaterialValues material = draw.material;
   for (auto& color : material.color) color = f32(color);
   for (auto& i : material.intensity) i = double(float(i));
   material.power = double(float(material.power));
   material.reflectance = double(float(material.reflectance));
   material.gloss = double(float(material.gloss));
-  material.probe_center = f32(material.probe_center);
-  material.sphere_radius = double(float(material.sphere_radius));
-  material.box_min = f32(material.box_min);
-  material.box_max = f32(material.box_max);
   reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {
     const ImageRGBA* img = draw.textures[size_t(t)];
     return img ? sample_texture(*img, uv) : glm::dvec3(1.0);
@@ -110,9 +112,6 @@ reference::MaterialValues material_values(const Material& m) {
   v.power = m.value(m.power);
   v.reflectance = m.reflection.present ? m.value(m.reflection.reflectance) : 0.0;
   v.gloss = m.value(m.reflection.gloss);
-  v.sphere_radius = m.reflection.correction.radius;
-  v.box_min = m.reflection.correction.box_min;
-  v.box_max = m.reflection.correction.box_max;
   return v;
 }
 

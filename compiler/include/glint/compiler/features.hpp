@@ -25,6 +25,8 @@ struct Features {
   SpecularModel model = SpecularModel::phong;
   ReflectionMode reflection = ReflectionMode::off;
   CorrectionKind correction = CorrectionKind::none;
+  int depth_steps = 0;             // regula falsi steps of `depth`; 0 for every other kind
+  bool distance_blur = false;      // level corrected by the hit distance (blurred sphere/box/depth)
   int lights = 0;                  // point lights; 0 exactly when unlit
   Precision precision = Precision::full;
 
@@ -33,11 +35,14 @@ struct Features {
   bool lit() const { return has(Term::diffuse) || has(Term::specular); }
   bool any_texture() const { return textured[0] || textured[1] || textured[2] || textured[3]; }
   bool needs_eye() const { return has(Term::specular) || reflection != ReflectionMode::off; }
+  bool corrected() const { return correction != CorrectionKind::none; }
 
   // Internally consistent: no axis set that its feature does not use.
   bool consistent(int max_lights) const;
 
   // "a1d1s1e0|t0100|m=phong|r=blurred|c=box|l=2|p=full"; the key hashes this.
+  // `depth` spells its steps in the c field (`c=depth4`) and distance blur
+  // appends `|b=distance`, so the strings of older features never move.
   std::string canonical() const;
   uint64_t key() const;
   // Readable and file-system safe, e.g. "amb.dif-tex.spec-blinn.refl-blur-box.l2.fp32".

@@ -23,6 +23,12 @@ const char* specular_model_name(SpecularModel m);
 enum class CorrectionKind { none, offset, sphere, box, depth };
 const char* correction_name(CorrectionKind c);
 
+// How a blurred reflection picks its mip level: from gloss alone (right for a
+// surface at the capture point), or corrected by the hit distance
+// (contact hardening, docs/shading.md).
+enum class BlurMode { gloss, distance };
+const char* blur_mode_name(BlurMode b);
+
 enum class ParamType { scalar, color };
 
 // A run-time uniform the user can set, with its declared range.
@@ -59,11 +65,11 @@ struct LightTerm {  // ambient, diffuse and specular share this shape
   ScalarInput intensity;
 };
 
+// The material keeps only the kind of correction; C and the proxy belong to
+// the scene's probe and arrive at draw time (the Probe block).
 struct Correction {
   CorrectionKind kind = CorrectionKind::none;
-  double radius = 0.0;         // sphere
-  glm::dvec3 box_min{0.0};     // box
-  glm::dvec3 box_max{0.0};
+  int depth_steps = 0;         // depth: regula falsi steps, [0, kMaxDepthSteps]
   SourceLocation loc;
 };
 
@@ -73,6 +79,8 @@ struct Reflection {
   ScalarInput gloss;
   std::string probe = "environment";
   Correction correction;
+  BlurMode blur = BlurMode::gloss;
+  SourceLocation blur_loc;
 };
 
 struct Material {
@@ -110,8 +118,9 @@ inline constexpr PropertyRange kIntensityRange{0.0, 1e6};
 inline constexpr PropertyRange kPowerRange{0.0, 1e6};
 inline constexpr PropertyRange kUnitRange{0.0, 1.0};
 inline constexpr PropertyRange kColorRange{0.0, 1e6};
-// Proxy radius and box coordinates: finite and normal in fp32.
-inline constexpr PropertyRange kProxyRange{1e-6, 1e30};
+// `depth(S)`: S refinement steps; `depth` alone means kDefaultDepthSteps.
+inline constexpr int kMaxDepthSteps = 16;
+inline constexpr int kDefaultDepthSteps = 4;
 
 // Default specular exponent: the original's listings use 16.
 inline constexpr double kDefaultSpecularPower = 16.0;

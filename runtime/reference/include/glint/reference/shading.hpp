@@ -33,9 +33,6 @@ struct MaterialValues {
   double power = 16.0;
   double reflectance = 0.0;
   double gloss = 1.0;
-  glm::dvec3 probe_center{0.0};
-  double sphere_radius = 1.0;
-  glm::dvec3 box_min{-1.0}, box_max{1.0};
 };
 
 // A reflection probe as a draw sees it (scene data, not material data): the
@@ -69,11 +66,37 @@ using TextureLookup = std::function<glm::dvec3(Term, const glm::dvec2&)>;
 glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene, const PixelInputs& px,
                  const TextureLookup& texture = {});
 
-// §3 corrections, exposed for their own tests. R is the unit mirror
-// direction; the result is a lookup direction (any length > 0).
-glm::dvec3 correct_sphere(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double radius);
-glm::dvec3 correct_box(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, const glm::dvec3& bmin,
-                       const glm::dvec3& bmax);
+// §3 corrections, exposed for their own tests and for the distance blur.
+// R is the unit mirror direction. `direction` is the lookup direction (any
+// length > 0; R where the correction has no usable hit), `hit` the point X
+// the corrected ray hits (world space), `t` = |X - P'| along R from the
+// (clamped) start point P'. `at_infinity` is set where the lookup is R
+// because the hit is infinitely far (depth: w = 0).
+struct Corrected {
+  glm::dvec3 direction{0.0, 0.0, 1.0};
+  glm::dvec3 hit{0.0};
+  double t = 0.0;
+  bool at_infinity = false;
+};
+// offset(d): R' = (P - C) + d R (the original's eq. 10 read literally).
+Corrected correct_offset(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double d);
+// Far root of |P' + tR - C| = r, P' = P clamped into the ball.
+Corrected correct_sphere(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, double radius);
+// Slab exit from P' = P clamped into the box; ±0 components are skipped.
+Corrected correct_box(const glm::dvec3& P, const glm::dvec3& R, const glm::dvec3& C, const glm::dvec3& bmin,
+                      const glm::dvec3& bmax);
+// depth(steps): regula falsi on f(t) = |X - C| w(X - C) - 1 from the box
+// bracket, w read bilinearly (seamless) from level 0, channel r, of
+// probe.inverse_distance. Needs that cube.
+Corrected correct_depth(const glm::dvec3& P, const glm::dvec3& R, const ProbeValues& probe, int steps);
+// The correction a variant applies (R itself for `none`).
+Corrected correct(const Features& f, const glm::dvec3& P, const glm::dvec3& R, const ProbeValues& probe);
+
+// |X - P| / |X - C| of a hit (1 when |X - C| < 1e-6 or the hit is at
+// infinity), and the level the distance-aware blur picks for it:
+// g' = g - 0.2 log2(ratio), level = clamp((1 - g')(L - 1), 0, L - 1).
+double hit_ratio(const Corrected& c, const glm::dvec3& C);
+double distance_blur_level(double gloss, int levels, double ratio);
 
 // x^n with pow(0, 0) = 1 and n <= 0 giving 1 (docs/shading.md).
 double lobe_power(double x, double n);
