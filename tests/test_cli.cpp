@@ -145,5 +145,5 @@ TEST(Cli, ListPrintsTheFunnel) {
   EXPECT_NE(r.output.find("chrome "), std::string::npos);
   EXPECT_NE(r.output.find("unique variants"), std::string::npos);
   auto filtered = run_glint("compile " + files + "--list --lights 1 --precision full");
-  EXPECT_NE(filtered.output.find("chrome                      46080       8         1"), std::string::npos) << filtered.output;
+  EXPECT_NE(filtered.output.find("chrome                     645120       8         1"), std::string::npos) << filtered.output;
 }

@@ -141,7 +141,9 @@ TEST(BlockMembers, TableIsConsistent) {
   EXPECT_EQ(find_member(Block::material, "center"), nullptr) << "the probe's members are not the material's";
   EXPECT_EQ(find_member(Block::probe, "box_min")->id, MemberId::probe_box_min);
   for_each_feature_point(2, [&](const Features& f) {
-    if (f.consistent(2)) EXPECT_FALSE(live_members(Block::material, f).empty()) << f.name();
+    if (f.consistent(2)) {
+      EXPECT_FALSE(live_members(Block::material, f).empty()) << f.name();
+    }
   });
 }
 

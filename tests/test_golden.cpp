@@ -47,6 +47,18 @@ std::vector<Features> golden_variants() {
   mirror.reflection = ReflectionMode::mirror;
   mirror.correction = CorrectionKind::sphere;
   out.push_back(mirror);
+  Features tap;  // depth(4) with the distance blur: the Probe block and probe_distance
+  tap.term = {true, true, true, false};
+  tap.reflection = ReflectionMode::blurred;
+  tap.correction = CorrectionKind::depth;
+  tap.depth_steps = 4;
+  tap.distance_blur = true;
+  tap.lights = 1;
+  out.push_back(tap);
+  Features offset;  // the original's offset(d)
+  offset.reflection = ReflectionMode::mirror;
+  offset.correction = CorrectionKind::offset;
+  out.push_back(offset);
   return out;
 }
 

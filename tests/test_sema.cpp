@@ -232,15 +232,13 @@ TEST(Sema, UnknownCorrectionListsTheKinds) {
 
 TEST(Sema, BlurModes) {
   DiagnosticSink sink;
-  auto lib = analyze_text("material m { reflect { gloss: 0.5; correction: box; blur: distance; } }
-"
+  auto lib = analyze_text("material m { reflect { gloss: 0.5; correction: box; blur: distance; } }\n"
                           "material n { reflect { gloss: 0.5; blur: gloss; } }", sink);
   ASSERT_FALSE(sink.has_errors()) << dump(sink);
   EXPECT_EQ(lib.find("m")->reflection.blur, BlurMode::distance);
   EXPECT_EQ(lib.find("n")->reflection.blur, BlurMode::gloss);
   DiagnosticSink bad;
-  analyze_text("material m { reflect { blur: sharp; } }
-"
+  analyze_text("material m { reflect { blur: sharp; } }\n"
                "material n { reflect { gloss: 0.5; correction: offset; blur: distance; } }", bad);
   EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "'blur' must be gloss or distance, got 'sharp'")) << dump(bad);
   EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "needs a hit point: use correction sphere, box or depth (got offset)"))

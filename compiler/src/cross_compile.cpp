@@ -47,8 +47,9 @@ spv::ExecutionModel model_of(Stage s) {
   return s == Stage::vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment;
 }
 
-// HLSL registers: b0 Transform, b1 Lighting, b2 Material; texture and sampler
-// i for material binding i (1..5). All in space 0 for SM 5.0 and 6.0 alike.
+// HLSL registers: b0 Transform, b1 Lighting, b2 Material, b3 Probe; texture
+// and sampler i for material binding i (1..6: the term textures, environment,
+// probe_distance). All in space 0 for SM 5.0 and 6.0 alike.
 void apply_hlsl_bindings(spirv_cross::CompilerHLSL& c, Stage stage) {
   auto add = [&](uint32_t set, uint32_t binding, uint32_t reg) {
     spirv_cross::HLSLResourceBinding b;
@@ -63,13 +64,14 @@ void apply_hlsl_bindings(spirv_cross::CompilerHLSL& c, Stage stage) {
   add(binding::kFrameSet, binding::kTransformBinding, 0);
   add(binding::kFrameSet, binding::kLightingBinding, 1);
   add(binding::kMaterialSet, binding::kMaterialBinding, 2);
-  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kEnvironmentBinding); ++b)
+  add(binding::kFrameSet, binding::kProbeBinding, 3);
+  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kProbeDistanceBinding); ++b)
     add(binding::kMaterialSet, b, b);
 }
 
-// MSL: Transform, Lighting, Material at buffer(16), (17), (18), clear of the
-// low buffer indices that vertex fetch uses; texture(i)/sampler(i) for
-// material binding i.
+// MSL: Transform, Lighting, Material, Probe at buffer(16), (17), (18), (19),
+// clear of the low buffer indices that vertex fetch uses; texture(i)/
+// sampler(i) for material binding i (1..6).
 void apply_msl_bindings(spirv_cross::CompilerMSL& c, Stage stage) {
   auto add = [&](uint32_t set, uint32_t binding, uint32_t buffer, uint32_t tex) {
     spirv_cross::MSLResourceBinding b;
@@ -85,7 +87,8 @@ void apply_msl_bindings(spirv_cross::CompilerMSL& c, Stage stage) {
   add(binding::kFrameSet, binding::kTransformBinding, 16, 0);
   add(binding::kFrameSet, binding::kLightingBinding, 17, 0);
   add(binding::kMaterialSet, binding::kMaterialBinding, 18, 0);
-  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kEnvironmentBinding); ++b)
+  add(binding::kFrameSet, binding::kProbeBinding, 19, 0);
+  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kProbeDistanceBinding); ++b)
     add(binding::kMaterialSet, b, 0, b);
 }
 

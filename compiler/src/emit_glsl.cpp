@@ -81,7 +81,7 @@ float box_exit(vec3 Pc, vec3 R) {
     float d2 = dot(D, D);
     if (d2 > 1.0) D *= inversesqrt(d2);   // nearest point on the sphere
     float b = dot(D, R);
-    float t = -b + sqrt(max(b * b - (dot(D, D) - 1.0), 0.0));  // far root, |R| = 1
+    float t = max(-b + sqrt(max(b * b - (dot(D, D) - 1.0), 0.0)), 0.0);  // far root, |R| = 1
     vec3 hit = D + t * R;                 // (X - C) / r
 )";
       if (blur)
@@ -114,32 +114,36 @@ float depth_f(vec3 Pc, vec3 R, float t) {
 )";
       out += fmt::format(
           "\n// depth({0}): the box exit brackets the hit; {0} regula falsi steps on f refine\n"
-          "// it, and the hit is X(t1) (0 steps: exactly the box correction). Where the\n"
-          "// cube says nothing was hit (w = 0) the sky is at infinity: R.\n",
+          "// it, and the hit is the latest iterate (0 steps: exactly the box correction),\n"
+          "// which a sign decision at f ~ 0 cannot move. Where the cube says nothing was\n"
+          "// hit (w = 0) the sky is at infinity: R.\n",
           f.depth_steps);
       out += sig + R"(    vec3 C = probe.center.xyz;
     vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
     float t0 = 0.0;
     float t1 = box_exit(Pc, R);
+    float t = t1;  // the hit: the latest iterate (the box exit before any step)
 )";
       if (f.depth_steps > 0)
         out += fmt::format(R"(    float f0 = depth_f(Pc, R, t0);
     float f1 = depth_f(Pc, R, t1);
     for (int i = 0; i < {}; ++i) {{
-        if (abs(f1 - f0) < 1e-6) continue;
-        float t = clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+        // Refine only a bracketed root: with no sign change (the captured
+        // surface lies beyond the box, or P is hidden from C) keep the box hit.
+        if (abs(f1 - f0) < 1e-6 || (f0 < 0.0) == (f1 < 0.0)) continue;
+        t = clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
         float ft = depth_f(Pc, R, t);
         if ((ft < 0.0) == (f0 < 0.0)) {{ t0 = t; f0 = ft; }} else {{ t1 = t; f1 = ft; }}
     }}
 )",
                            f.depth_steps);
-      out += R"(    vec3 XC = Pc + t1 * R - C;
+      out += R"(    vec3 XC = Pc + t * R - C;
     vec3 dir = lookup_direction(XC, R);
     if (textureLod(probe_distance, dir, 0.0).r <= 0.0) {
 )";
       if (blur) out += "        ratio = 1.0;\n";
       out += "        return R;\n    }\n";
-      if (blur) out += "    ratio = hit_ratio(t1, XC);\n";
+      if (blur) out += "    ratio = hit_ratio(t, XC);\n";
       out += "    return dir;\n}\n";
       break;
   }

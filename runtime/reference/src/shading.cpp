@@ -59,7 +59,8 @@ Corrected correct_sphere(const glm::dvec3& P, const glm::dvec3& R, const glm::dv
   const double len2 = glm::dot(D, D);
   if (len2 > 1.0) D /= std::sqrt(len2);
   const double b = glm::dot(D, R);
-  const double t = -b + std::sqrt(std::max(b * b - (glm::dot(D, D) - 1.0), 0.0));  // far root, |R| = 1
+  // Far root, |R| = 1; >= 0 also where rounding put D a hair outside.
+  const double t = std::max(-b + std::sqrt(std::max(b * b - (glm::dot(D, D) - 1.0), 0.0)), 0.0);
   const glm::dvec3 h = D + t * R;  // (X - C) / r
   Corrected c;
   c.hit = C + r * h;
@@ -92,20 +93,25 @@ Corrected correct_depth(const glm::dvec3& P, const glm::dvec3& R, const ProbeVal
     const glm::dvec3 XC = Pc + t * R - C;
     return glm::length(XC) * w_at(XC) - 1.0;
   };
-  double t0 = 0.0, t1 = c.t;
+  // The hit is the latest iterate, not the bracket's far end t1: where f(t)
+  // is about 0 its sign may go either way (fp32 against double), and the
+  // iterate is the same on both sides of that decision.
+  double t0 = 0.0, t1 = c.t, t = c.t;
   if (steps > 0) {
     double f0 = f(t0), f1 = f(t1);
     for (int i = 0; i < steps; ++i) {
-      if (std::abs(f1 - f0) < 1e-6) continue;
-      const double t = std::clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+      // Refine only a bracketed root: with no sign change (the captured
+      // surface lies beyond the box, or P is hidden from C) keep the box hit.
+      if (std::abs(f1 - f0) < 1e-6 || (f0 < 0.0) == (f1 < 0.0)) continue;
+      t = std::clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
       const double ft = f(t);
       // Keep the sub-interval whose ends have opposite signs.
       if ((ft < 0.0) == (f0 < 0.0)) t0 = t, f0 = ft;
       else t1 = t, f1 = ft;
     }
   }
-  c.t = t1;
-  c.hit = Pc + t1 * R;
+  c.t = t;
+  c.hit = Pc + t * R;
   c.direction = direction_or(c.hit - C, R);
   if (w_at(c.hit - C) <= 0.0) {  // nothing was hit there: the sky is at infinity
     c.direction = R;

@@ -7,6 +7,19 @@ struct PointLight
     vec4 specular;
 };
 
+layout(std140) uniform Probe
+{
+    vec4 center;
+    vec4 box_min;
+    vec4 box_max;
+} probe;
+
+layout(std140) uniform Lighting
+{
+    vec4 eye;
+    PointLight lights[2];
+} lighting;
+
 layout(std140) uniform Material
 {
     vec3 ambient_color;
@@ -19,16 +32,7 @@ layout(std140) uniform Material
     float reflectance;
     float gloss;
     float environment_levels;
-    vec4 probe_center;
-    vec4 box_min;
-    vec4 box_max;
 } material;
-
-layout(std140) uniform Lighting
-{
-    vec4 eye;
-    PointLight lights[2];
-} lighting;
 
 uniform sampler2D diffuse_texture;
 uniform samplerCube environment;
@@ -40,151 +44,141 @@ layout(location = 0) out vec4 out_color;
 
 void main()
 {
-    vec3 _233 = lighting.eye.xyz - v_position;
-    float _239 = dot(v_normal, v_normal);
-    bool _240 = _239 > 1.0000000031710768509710513471353e-30;
-    vec3 _731;
-    if (_240)
-    {
-        _731 = normalize(v_normal);
-    }
-    else
-    {
-        _731 = vec3(0.0, 1.0, 0.0);
-    }
-    float _457 = dot(_233, _233);
-    vec3 _732;
-    if (_457 > 1.0000000031710768509710513471353e-30)
-    {
-        _732 = _233 * inversesqrt(_457);
-    }
-    else
-    {
-        _732 = _731;
-    }
-    vec3 _733;
-    if (_240)
-    {
-        _733 = v_normal * inversesqrt(_239);
-    }
-    else
-    {
-        _733 = _732;
-    }
-    vec4 _285 = texture(diffuse_texture, v_uv);
-    vec3 _503 = clamp((_285.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _509 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _735;
-    _735 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-    vec3 _593;
-    for (int _734 = 0; _734 < 2; _735 = _593, _734++)
-    {
-        vec3 _320 = lighting.lights[_734].position.xyz - v_position;
-        float _517 = dot(_320, _320);
-        vec3 _742;
-        if (_517 > 1.0000000031710768509710513471353e-30)
-        {
-            _742 = _320 * inversesqrt(_517);
-        }
-        else
-        {
-            _742 = _733;
-        }
-        vec3 _345 = _742 + _732;
-        float _547 = dot(_345, _345);
-        vec3 _745;
-        if (_547 > 1.0000000031710768509710513471353e-30)
-        {
-            _745 = _345 * inversesqrt(_547);
-        }
-        else
-        {
-            _745 = _742;
-        }
-        float _354 = max(dot(_733, _745), 0.0);
-        float _747;
-        do
-        {
-            if (material.specular_power <= 0.0)
-            {
-                _747 = 1.0;
-                break;
-            }
-            float _746;
-            if (_354 > 0.0)
-            {
-                _746 = exp2(material.specular_power * log2(min(_354, 1.0)));
-            }
-            else
-            {
-                _746 = 0.0;
-            }
-            _747 = _746;
-            break;
-        } while(false);
-        _593 = clamp(clamp(_735 + clamp((_503 * lighting.lights[_734].diffuse.xyz) * max(dot(_733, _742), 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_509 * lighting.lights[_734].specular.xyz) * _747, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-    }
-    vec3 _381 = -_732;
-    vec3 _391 = _381 - (_733 * (2.0 * dot(_733, _381)));
-    vec3 param = v_position;
-    vec3 param_1 = _391;
+    vec3 _238 = lighting.eye.xyz - v_position;
+    float _244 = dot(v_normal, v_normal);
+    bool _245 = _244 > 1.0000000031710768509710513471353e-30;
     vec3 _741;
-    do
+    if (_245)
     {
-        vec3 _597 = material.box_min.xyz;
-        vec3 _598 = material.box_max.xyz;
-        bool _615 = any(lessThan(v_position, material.box_min.xyz));
-        bool _623;
-        if (!_615)
+        _741 = normalize(v_normal);
+    }
+    else
+    {
+        _741 = vec3(0.0, 1.0, 0.0);
+    }
+    float _468 = dot(_238, _238);
+    vec3 _742;
+    if (_468 > 1.0000000031710768509710513471353e-30)
+    {
+        _742 = _238 * inversesqrt(_468);
+    }
+    else
+    {
+        _742 = _741;
+    }
+    vec3 _743;
+    if (_245)
+    {
+        _743 = v_normal * inversesqrt(_244);
+    }
+    else
+    {
+        _743 = _742;
+    }
+    vec4 _293 = texture(diffuse_texture, v_uv);
+    vec3 _514 = clamp((_293.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _520 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _745;
+    _745 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+    vec3 _604;
+    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    {
+        vec3 _327 = lighting.lights[_744].position.xyz - v_position;
+        float _528 = dot(_327, _327);
+        vec3 _751;
+        if (_528 > 1.0000000031710768509710513471353e-30)
         {
-            _623 = any(greaterThan(v_position, material.box_max.xyz));
+            _751 = _327 * inversesqrt(_528);
         }
         else
         {
-            _623 = _615;
+            _751 = _743;
         }
-        if (_623)
+        float _341 = dot(_743, _751);
+        vec3 _352 = _751 + _742;
+        float _558 = dot(_352, _352);
+        vec3 _754;
+        if (_558 > 1.0000000031710768509710513471353e-30)
         {
-            _741 = _391;
-            break;
+            _754 = _352 * inversesqrt(_558);
         }
-        float _737;
-        _737 = 3.0000000054977557577780399428115e+38;
-        float _754;
-        for (int _736 = 0; _736 < 3; _737 = _754, _736++)
+        else
         {
-            if (param_1[_736] > 0.0)
+            _754 = _751;
+        }
+        float _757;
+        if (_341 > 0.0)
+        {
+            float _368 = max(dot(_743, _754), 0.0);
+            float _756;
+            do
             {
-                _754 = min(_737, (_598[_736] - param[_736]) / param_1[_736]);
-            }
-            else
-            {
-                float _755;
-                if (param_1[_736] < 0.0)
+                if (material.specular_power <= 0.0)
                 {
-                    _755 = min(_737, (_597[_736] - param[_736]) / param_1[_736]);
+                    _756 = 1.0;
+                    break;
+                }
+                float _755;
+                if (_368 > 0.0)
+                {
+                    _755 = exp2(material.specular_power * log2(min(_368, 1.0)));
                 }
                 else
                 {
-                    _755 = _737;
+                    _755 = 0.0;
                 }
-                _754 = _755;
-            }
-        }
-        vec3 _685 = (v_position + (_391 * max(_737, 0.0))) - material.probe_center.xyz;
-        float _704 = max(max(abs(_685.x), abs(_685.y)), abs(_685.z));
-        vec3 _738;
-        if (_704 > 1.0000000031710768509710513471353e-30)
-        {
-            _738 = _685 / vec3(_704);
+                _756 = _755;
+                break;
+            } while(false);
+            _757 = _756;
         }
         else
         {
-            _738 = _391;
+            _757 = 0.0;
         }
-        _741 = _738;
-        break;
-    } while(false);
-    out_color = vec4(clamp(mix(_735, clamp(textureLod(environment, _741, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
+        _604 = clamp(clamp(_745 + clamp((_514 * lighting.lights[_744].diffuse.xyz) * max(_341, 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_520 * lighting.lights[_744].specular.xyz) * _757, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+    }
+    vec3 _397 = -_742;
+    vec3 _407 = _397 - (_743 * (2.0 * dot(_743, _397)));
+    vec3 _622 = clamp(v_position, probe.box_min.xyz, probe.box_max.xyz);
+    vec3 _608 = _622;
+    vec3 _609 = _407;
+    vec3 _638 = probe.box_min.xyz;
+    vec3 _639 = probe.box_max.xyz;
+    float _747;
+    _747 = 3.0000000054977557577780399428115e+38;
+    float _766;
+    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    {
+        if (_609[_746] > 0.0)
+        {
+            _766 = min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+        }
+        else
+        {
+            float _767;
+            if (_609[_746] < 0.0)
+            {
+                _767 = min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+            }
+            else
+            {
+                _767 = _747;
+            }
+            _766 = _767;
+        }
+    }
+    vec3 _634 = (_622 + (_407 * max(_747, 0.0))) - probe.center.xyz;
+    float _714 = max(max(abs(_634.x), abs(_634.y)), abs(_634.z));
+    vec3 _748;
+    if (_714 > 1.0000000031710768509710513471353e-30)
+    {
+        _748 = _634 / vec3(_714);
+    }
+    else
+    {
+        _748 = _407;
+    }
+    out_color = vec4(clamp(mix(_745, clamp(textureLod(environment, _748, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
 }
 

@@ -1,16 +1,20 @@
 #version 330
 
-layout(std140) uniform Material
+layout(std140) uniform Probe
 {
-    float reflectance;
-    vec4 probe_center;
-    float sphere_radius;
-} material;
+    vec4 center;
+    float radius;
+} probe;
 
 layout(std140) uniform Lighting
 {
     vec4 eye;
 } lighting;
+
+layout(std140) uniform Material
+{
+    float reflectance;
+} material;
 
 uniform samplerCube environment;
 
@@ -20,64 +24,72 @@ layout(location = 0) out vec4 out_color;
 
 void main()
 {
-    vec3 _146 = lighting.eye.xyz - v_position;
-    float _152 = dot(v_normal, v_normal);
-    bool _153 = _152 > 1.0000000031710768509710513471353e-30;
-    vec3 _341;
-    if (_153)
+    vec3 _173 = lighting.eye.xyz - v_position;
+    float _179 = dot(v_normal, v_normal);
+    bool _180 = _179 > 1.0000000031710768509710513471353e-30;
+    vec3 _391;
+    if (_180)
     {
-        _341 = normalize(v_normal);
+        _391 = normalize(v_normal);
     }
     else
     {
-        _341 = vec3(0.0, 1.0, 0.0);
+        _391 = vec3(0.0, 1.0, 0.0);
     }
-    float _229 = dot(_146, _146);
-    vec3 _342;
-    if (_229 > 1.0000000031710768509710513471353e-30)
+    float _252 = dot(_173, _173);
+    vec3 _392;
+    if (_252 > 1.0000000031710768509710513471353e-30)
     {
-        _342 = _146 * inversesqrt(_229);
-    }
-    else
-    {
-        _342 = _341;
-    }
-    vec3 _343;
-    if (_153)
-    {
-        _343 = v_normal * inversesqrt(_152);
+        _392 = _173 * inversesqrt(_252);
     }
     else
     {
-        _343 = _342;
+        _392 = _391;
     }
-    vec3 _176 = -_342;
-    vec3 _186 = _176 - (_343 * (2.0 * dot(_343, _176)));
-    vec3 _345;
-    do
+    vec3 _393;
+    if (_180)
     {
-        vec3 _280 = (v_position - material.probe_center.xyz) / vec3(material.sphere_radius);
-        float _283 = dot(_280, _280);
-        if ((_283 - 1.0) > 0.0)
-        {
-            _345 = _186;
-            break;
-        }
-        float _292 = dot(_280, _186);
-        vec3 _307 = _280 + (_186 * ((-_292) + sqrt(max(_292 * _292 + (1.0 - _283), 0.0))));
-        float _326 = max(max(abs(_307.x), abs(_307.y)), abs(_307.z));
-        vec3 _344;
-        if (_326 > 1.0000000031710768509710513471353e-30)
-        {
-            _344 = _307 / vec3(_326);
-        }
-        else
-        {
-            _344 = _186;
-        }
-        _345 = _344;
-        break;
-    } while(false);
-    out_color = vec4(textureLod(environment, _345, 0.0).xyz * clamp(material.reflectance, 0.0, 1.0), 1.0);
+        _393 = v_normal * inversesqrt(_179);
+    }
+    else
+    {
+        _393 = _392;
+    }
+    vec3 _203 = -_392;
+    vec3 _213 = _203 - (_393 * (2.0 * dot(_393, _203)));
+    vec3 _303 = (v_position - probe.center.xyz) / vec3(max(probe.radius, 1.0000000031710768509710513471353e-30));
+    float _314 = max(max(abs(_303.x), abs(_303.y)), abs(_303.z));
+    vec3 _394;
+    if (_314 > 1.0)
+    {
+        _394 = _303 / vec3(_314);
+    }
+    else
+    {
+        _394 = _303;
+    }
+    float _325 = dot(_394, _394);
+    vec3 _395;
+    if (_325 > 1.0)
+    {
+        _395 = _394 * inversesqrt(_325);
+    }
+    else
+    {
+        _395 = _394;
+    }
+    float _336 = dot(_395, _213);
+    vec3 _355 = _395 + (_213 * max((-_336) + sqrt(max(_336 * _336 + (1.0 - dot(_395, _395)), 0.0)), 0.0));
+    float _373 = max(max(abs(_355.x), abs(_355.y)), abs(_355.z));
+    vec3 _396;
+    if (_373 > 1.0000000031710768509710513471353e-30)
+    {
+        _396 = _355 / vec3(_373);
+    }
+    else
+    {
+        _396 = _213;
+    }
+    out_color = vec4(textureLod(environment, _396, 0.0).xyz * clamp(material.reflectance, 0.0, 1.0), 1.0);
 }
 

@@ -28,10 +28,13 @@ layout(set = 1, binding = 0, std140) uniform Material {
     float reflectance;
     float gloss;
     float environment_levels;  // mip levels L of the environment
-    vec4 probe_center;  // xyz: capture point C
-    vec4 box_min;
-    vec4 box_max;
 } material;
+
+layout(set = 0, binding = 2, std140) uniform Probe {
+    vec4 center;  // xyz: capture point C
+    vec4 box_min;  // xyz: proxy box minimum
+    vec4 box_max;  // xyz: proxy box maximum
+} probe;
 
 layout(set = 1, binding = 2) uniform mediump sampler2D diffuse_texture;
 layout(set = 1, binding = 5) uniform samplerCube environment;
@@ -60,19 +63,26 @@ vec3 lookup_direction(vec3 v, vec3 fallback) {
 // Relaxed precision: keep every colour inside fp16's finite range.
 mediump vec3 clamp_half(vec3 c) { return clamp(c, vec3(0.0), vec3(65504.0)); }
 
-// method.md §3: R' = (P + tR) - C with t from the slab test against the room
-// box. Zero ray components are skipped (no 0 * inf). P outside: R.
-vec3 correct_reflection(vec3 P, vec3 R) {
-    vec3 bmin = material.box_min.xyz;
-    vec3 bmax = material.box_max.xyz;
-    if (any(lessThan(P, bmin)) || any(greaterThan(P, bmax))) return R;
+// Exit distance from Pc (inside the box) along the unit R: the nearest slab
+// the ray leaves through. Zero components are skipped (no 0 * inf).
+float box_exit(vec3 Pc, vec3 R) {
+    vec3 bmin = probe.box_min.xyz;
+    vec3 bmax = probe.box_max.xyz;
     float t = 3.0e38;
     for (int i = 0; i < 3; ++i) {
-        if (R[i] > 0.0) t = min(t, (bmax[i] - P[i]) / R[i]);
-        else if (R[i] < 0.0) t = min(t, (bmin[i] - P[i]) / R[i]);
+        if (R[i] > 0.0) t = min(t, (bmax[i] - Pc[i]) / R[i]);
+        else if (R[i] < 0.0) t = min(t, (bmin[i] - Pc[i]) / R[i]);
     }
-    t = max(t, 0.0);
-    return lookup_direction(P + t * R - material.probe_center.xyz, R);
+    return max(t, 0.0);
+}
+
+// R' = (P + tR) - C with t from the slab test against the probe's box. P is
+// clamped into the box first: on a face and just outside behave alike.
+vec3 correct_reflection(vec3 P, vec3 R) {
+    vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
+    float t = box_exit(Pc, R);
+    vec3 XC = Pc + t * R - probe.center.xyz;
+    return lookup_direction(XC, R);
 }
 
 void main() {
@@ -89,7 +99,7 @@ void main() {
         vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
         c_sum = clamp_half(c_sum + clamp_half(c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)));
         vec3 H = safe_normalize(L + V, L);
-        float lobe = safe_pow(max(dot(N, H), 0.0), material.specular_power);
+        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(N, H), 0.0), material.specular_power) : 0.0;
         c_sum = clamp_half(c_sum + clamp_half(c_specular * lighting.lights[i].specular.rgb * lobe));
     }
     mediump vec3 c_local = c_sum;

@@ -25,10 +25,13 @@ layout(set = 1, binding = 0, std140) uniform Material {
     float specular_intensity;
     float specular_power;
     float reflectance;
-    vec4 probe_center;  // xyz: capture point C
-    vec4 box_min;
-    vec4 box_max;
 } material;
+
+layout(set = 0, binding = 2, std140) uniform Probe {
+    vec4 center;  // xyz: capture point C
+    vec4 box_min;  // xyz: proxy box minimum
+    vec4 box_max;  // xyz: proxy box maximum
+} probe;
 
 layout(set = 1, binding = 5) uniform samplerCube environment;
 
@@ -53,19 +56,26 @@ vec3 lookup_direction(vec3 v, vec3 fallback) {
     return m > 1e-30 ? v / m : fallback;
 }
 
-// method.md §3: R' = (P + tR) - C with t from the slab test against the room
-// box. Zero ray components are skipped (no 0 * inf). P outside: R.
-vec3 correct_reflection(vec3 P, vec3 R) {
-    vec3 bmin = material.box_min.xyz;
-    vec3 bmax = material.box_max.xyz;
-    if (any(lessThan(P, bmin)) || any(greaterThan(P, bmax))) return R;
+// Exit distance from Pc (inside the box) along the unit R: the nearest slab
+// the ray leaves through. Zero components are skipped (no 0 * inf).
+float box_exit(vec3 Pc, vec3 R) {
+    vec3 bmin = probe.box_min.xyz;
+    vec3 bmax = probe.box_max.xyz;
     float t = 3.0e38;
     for (int i = 0; i < 3; ++i) {
-        if (R[i] > 0.0) t = min(t, (bmax[i] - P[i]) / R[i]);
-        else if (R[i] < 0.0) t = min(t, (bmin[i] - P[i]) / R[i]);
+        if (R[i] > 0.0) t = min(t, (bmax[i] - Pc[i]) / R[i]);
+        else if (R[i] < 0.0) t = min(t, (bmin[i] - Pc[i]) / R[i]);
     }
-    t = max(t, 0.0);
-    return lookup_direction(P + t * R - material.probe_center.xyz, R);
+    return max(t, 0.0);
+}
+
+// R' = (P + tR) - C with t from the slab test against the probe's box. P is
+// clamped into the box first: on a face and just outside behave alike.
+vec3 correct_reflection(vec3 P, vec3 R) {
+    vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
+    float t = box_exit(Pc, R);
+    vec3 XC = Pc + t * R - probe.center.xyz;
+    return lookup_direction(XC, R);
 }
 
 void main() {
@@ -82,7 +92,7 @@ void main() {
     for (int i = 0; i < 1; ++i) {
         vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);
         c_sum += c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0);
-        float lobe = safe_pow(max(dot(R_view, L), 0.0), material.specular_power);
+        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(R_view, L), 0.0), material.specular_power) : 0.0;
         c_sum += c_specular * lighting.lights[i].specular.rgb * lobe;
     }
     vec3 c_local = c_sum;

@@ -11,9 +11,12 @@ layout(set = 0, binding = 1, std140) uniform Lighting {
 
 layout(set = 1, binding = 0, std140) uniform Material {
     float reflectance;
-    vec4 probe_center;  // xyz: capture point C
-    float sphere_radius;
 } material;
+
+layout(set = 0, binding = 2, std140) uniform Probe {
+    vec4 center;  // xyz: capture point C
+    float radius;  // proxy sphere around C
+} probe;
 
 layout(set = 1, binding = 5) uniform samplerCube environment;
 
@@ -38,16 +41,19 @@ vec3 lookup_direction(vec3 v, vec3 fallback) {
     return m > 1e-30 ? v / m : fallback;
 }
 
-// method.md §3: R' = (P + tR) - C on a proxy sphere of radius r around C.
-// Solved in units of r so huge radii cannot overflow. P outside: R.
+// R' = (P + tR) - C on the proxy sphere of radius r around C, solved in units
+// of r. P is clamped into the ball first, so R' is continuous as P leaves it.
 vec3 correct_reflection(vec3 P, vec3 R) {
-    float r = material.sphere_radius;
-    vec3 D = (P - material.probe_center.xyz) / r;
-    float c = dot(D, D) - 1.0;
-    if (c > 0.0) return R;
+    float r = max(probe.radius, 1e-30);
+    vec3 D = (P - probe.center.xyz) / r;
+    float m = max(max(abs(D.x), abs(D.y)), abs(D.z));
+    if (m > 1.0) D /= m;                  // far points: no overflow in dot(D, D)
+    float d2 = dot(D, D);
+    if (d2 > 1.0) D *= inversesqrt(d2);   // nearest point on the sphere
     float b = dot(D, R);
-    float t = -b + sqrt(max(b * b - c, 0.0));
-    return lookup_direction(D + t * R, R);
+    float t = max(-b + sqrt(max(b * b - (dot(D, D) - 1.0), 0.0)), 0.0);  // far root, |R| = 1
+    vec3 hit = D + t * R;                 // (X - C) / r
+    return lookup_direction(hit, R);
 }
 
 void main() {

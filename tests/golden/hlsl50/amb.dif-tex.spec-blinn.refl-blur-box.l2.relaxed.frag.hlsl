@@ -5,6 +5,19 @@ struct PointLight
     float4 specular;
 };
 
+cbuffer Probe : register(b3)
+{
+    float4 probe_center : packoffset(c0);
+    float4 probe_box_min : packoffset(c1);
+    float4 probe_box_max : packoffset(c2);
+};
+
+cbuffer Lighting : register(b1)
+{
+    float4 lighting_eye : packoffset(c0);
+    PointLight lighting_lights[2] : packoffset(c1);
+};
+
 cbuffer Material : register(b2)
 {
     float3 material_ambient_color : packoffset(c0);
@@ -17,15 +30,6 @@ cbuffer Material : register(b2)
     float material_reflectance : packoffset(c3.y);
     float material_gloss : packoffset(c3.z);
     float material_environment_levels : packoffset(c3.w);
-    float4 material_probe_center : packoffset(c4);
-    float4 material_box_min : packoffset(c5);
-    float4 material_box_max : packoffset(c6);
-};
-
-cbuffer Lighting : register(b1)
-{
-    float4 lighting_eye : packoffset(c0);
-    PointLight lighting_lights[2] : packoffset(c1);
 };
 
 Texture2D<float4> diffuse_texture : register(t2);
@@ -52,152 +56,142 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _233 = lighting_eye.xyz - v_position;
-    float _239 = dot(v_normal, v_normal);
-    bool _240 = _239 > 1.0000000031710768509710513471353e-30f;
-    float3 _731;
-    if (_240)
-    {
-        _731 = normalize(v_normal);
-    }
-    else
-    {
-        _731 = float3(0.0f, 1.0f, 0.0f);
-    }
-    float _457 = dot(_233, _233);
-    float3 _732;
-    if (_457 > 1.0000000031710768509710513471353e-30f)
-    {
-        _732 = _233 * rsqrt(_457);
-    }
-    else
-    {
-        _732 = _731;
-    }
-    float3 _733;
-    if (_240)
-    {
-        _733 = v_normal * rsqrt(_239);
-    }
-    else
-    {
-        _733 = _732;
-    }
-    float4 _285 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
-    float3 _503 = clamp((_285.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _509 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _735;
-    _735 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-    float3 _593;
-    for (int _734 = 0; _734 < 2; _735 = _593, _734++)
-    {
-        float3 _320 = lighting_lights[_734].position.xyz - v_position;
-        float _517 = dot(_320, _320);
-        float3 _742;
-        if (_517 > 1.0000000031710768509710513471353e-30f)
-        {
-            _742 = _320 * rsqrt(_517);
-        }
-        else
-        {
-            _742 = _733;
-        }
-        float3 _345 = _742 + _732;
-        float _547 = dot(_345, _345);
-        float3 _745;
-        if (_547 > 1.0000000031710768509710513471353e-30f)
-        {
-            _745 = _345 * rsqrt(_547);
-        }
-        else
-        {
-            _745 = _742;
-        }
-        float _354 = max(dot(_733, _745), 0.0f);
-        float _747;
-        do
-        {
-            if (material_specular_power <= 0.0f)
-            {
-                _747 = 1.0f;
-                break;
-            }
-            float _746;
-            if (_354 > 0.0f)
-            {
-                _746 = exp2(material_specular_power * log2(min(_354, 1.0f)));
-            }
-            else
-            {
-                _746 = 0.0f;
-            }
-            _747 = _746;
-            break;
-        } while(false);
-        _593 = clamp(clamp(_735 + clamp((_503 * lighting_lights[_734].diffuse.xyz) * max(dot(_733, _742), 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_509 * lighting_lights[_734].specular.xyz) * _747, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-    }
-    float3 _381 = -_732;
-    float3 _391 = _381 - (_733 * (2.0f * dot(_733, _381)));
-    float3 param = v_position;
-    float3 param_1 = _391;
+    float3 _238 = lighting_eye.xyz - v_position;
+    float _244 = dot(v_normal, v_normal);
+    bool _245 = _244 > 1.0000000031710768509710513471353e-30f;
     float3 _741;
-    do
+    if (_245)
     {
-        float3 _597 = material_box_min.xyz;
-        float3 _598 = material_box_max.xyz;
-        bool _615 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _623;
-        if (!_615)
+        _741 = normalize(v_normal);
+    }
+    else
+    {
+        _741 = float3(0.0f, 1.0f, 0.0f);
+    }
+    float _468 = dot(_238, _238);
+    float3 _742;
+    if (_468 > 1.0000000031710768509710513471353e-30f)
+    {
+        _742 = _238 * rsqrt(_468);
+    }
+    else
+    {
+        _742 = _741;
+    }
+    float3 _743;
+    if (_245)
+    {
+        _743 = v_normal * rsqrt(_244);
+    }
+    else
+    {
+        _743 = _742;
+    }
+    float4 _293 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
+    float3 _514 = clamp((_293.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _520 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _745;
+    _745 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+    float3 _604;
+    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    {
+        float3 _327 = lighting_lights[_744].position.xyz - v_position;
+        float _528 = dot(_327, _327);
+        float3 _751;
+        if (_528 > 1.0000000031710768509710513471353e-30f)
         {
-            _623 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
+            _751 = _327 * rsqrt(_528);
         }
         else
         {
-            _623 = _615;
+            _751 = _743;
         }
-        if (_623)
+        float _341 = dot(_743, _751);
+        float3 _352 = _751 + _742;
+        float _558 = dot(_352, _352);
+        float3 _754;
+        if (_558 > 1.0000000031710768509710513471353e-30f)
         {
-            _741 = _391;
-            break;
+            _754 = _352 * rsqrt(_558);
         }
-        float _737;
-        _737 = 3.0000000054977557577780399428115e+38f;
-        float _754;
-        for (int _736 = 0; _736 < 3; _737 = _754, _736++)
+        else
         {
-            if (param_1[_736] > 0.0f)
+            _754 = _751;
+        }
+        float _757;
+        if (_341 > 0.0f)
+        {
+            float _368 = max(dot(_743, _754), 0.0f);
+            float _756;
+            do
             {
-                _754 = min(_737, (_598[_736] - param[_736]) / param_1[_736]);
-            }
-            else
-            {
-                float _755;
-                if (param_1[_736] < 0.0f)
+                if (material_specular_power <= 0.0f)
                 {
-                    _755 = min(_737, (_597[_736] - param[_736]) / param_1[_736]);
+                    _756 = 1.0f;
+                    break;
+                }
+                float _755;
+                if (_368 > 0.0f)
+                {
+                    _755 = exp2(material_specular_power * log2(min(_368, 1.0f)));
                 }
                 else
                 {
-                    _755 = _737;
+                    _755 = 0.0f;
                 }
-                _754 = _755;
-            }
-        }
-        float3 _685 = (v_position + (_391 * max(_737, 0.0f))) - material_probe_center.xyz;
-        float _704 = max(max(abs(_685.x), abs(_685.y)), abs(_685.z));
-        float3 _738;
-        if (_704 > 1.0000000031710768509710513471353e-30f)
-        {
-            _738 = _685 / _704.xxx;
+                _756 = _755;
+                break;
+            } while(false);
+            _757 = _756;
         }
         else
         {
-            _738 = _391;
+            _757 = 0.0f;
         }
-        _741 = _738;
-        break;
-    } while(false);
-    out_color = float4(clamp(lerp(_735, clamp(environment.SampleLevel(_environment_sampler, _741, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
+        _604 = clamp(clamp(_745 + clamp((_514 * lighting_lights[_744].diffuse.xyz) * max(_341, 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_520 * lighting_lights[_744].specular.xyz) * _757, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+    }
+    float3 _397 = -_742;
+    float3 _407 = _397 - (_743 * (2.0f * dot(_743, _397)));
+    float3 _622 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
+    float3 _608 = _622;
+    float3 _609 = _407;
+    float3 _638 = probe_box_min.xyz;
+    float3 _639 = probe_box_max.xyz;
+    float _747;
+    _747 = 3.0000000054977557577780399428115e+38f;
+    float _766;
+    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    {
+        if (_609[_746] > 0.0f)
+        {
+            _766 = min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+        }
+        else
+        {
+            float _767;
+            if (_609[_746] < 0.0f)
+            {
+                _767 = min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+            }
+            else
+            {
+                _767 = _747;
+            }
+            _766 = _767;
+        }
+    }
+    float3 _634 = (_622 + (_407 * max(_747, 0.0f))) - probe_center.xyz;
+    float _714 = max(max(abs(_634.x), abs(_634.y)), abs(_634.z));
+    float3 _748;
+    if (_714 > 1.0000000031710768509710513471353e-30f)
+    {
+        _748 = _634 / _714.xxx;
+    }
+    else
+    {
+        _748 = _407;
+    }
+    out_color = float4(clamp(lerp(_745, clamp(environment.SampleLevel(_environment_sampler, _748, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

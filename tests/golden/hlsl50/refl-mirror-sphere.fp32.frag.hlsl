@@ -1,13 +1,17 @@
-cbuffer Material : register(b2)
+cbuffer Probe : register(b3)
 {
-    float material_reflectance : packoffset(c0);
-    float4 material_probe_center : packoffset(c1);
-    float material_sphere_radius : packoffset(c2);
+    float4 probe_center : packoffset(c0);
+    float probe_radius : packoffset(c1);
 };
 
 cbuffer Lighting : register(b1)
 {
     float4 lighting_eye : packoffset(c0);
+};
+
+cbuffer Material : register(b2)
+{
+    float material_reflectance : packoffset(c0);
 };
 
 TextureCube<float4> environment : register(t5);
@@ -30,65 +34,73 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _146 = lighting_eye.xyz - v_position;
-    float _152 = dot(v_normal, v_normal);
-    bool _153 = _152 > 1.0000000031710768509710513471353e-30f;
-    float3 _341;
-    if (_153)
+    float3 _173 = lighting_eye.xyz - v_position;
+    float _179 = dot(v_normal, v_normal);
+    bool _180 = _179 > 1.0000000031710768509710513471353e-30f;
+    float3 _391;
+    if (_180)
     {
-        _341 = normalize(v_normal);
+        _391 = normalize(v_normal);
     }
     else
     {
-        _341 = float3(0.0f, 1.0f, 0.0f);
+        _391 = float3(0.0f, 1.0f, 0.0f);
     }
-    float _229 = dot(_146, _146);
-    float3 _342;
-    if (_229 > 1.0000000031710768509710513471353e-30f)
+    float _252 = dot(_173, _173);
+    float3 _392;
+    if (_252 > 1.0000000031710768509710513471353e-30f)
     {
-        _342 = _146 * rsqrt(_229);
-    }
-    else
-    {
-        _342 = _341;
-    }
-    float3 _343;
-    if (_153)
-    {
-        _343 = v_normal * rsqrt(_152);
+        _392 = _173 * rsqrt(_252);
     }
     else
     {
-        _343 = _342;
+        _392 = _391;
     }
-    float3 _176 = -_342;
-    float3 _186 = _176 - (_343 * (2.0f * dot(_343, _176)));
-    float3 _345;
-    do
+    float3 _393;
+    if (_180)
     {
-        float3 _280 = (v_position - material_probe_center.xyz) / material_sphere_radius.xxx;
-        float _283 = dot(_280, _280);
-        if ((_283 - 1.0f) > 0.0f)
-        {
-            _345 = _186;
-            break;
-        }
-        float _292 = dot(_280, _186);
-        float3 _307 = _280 + (_186 * ((-_292) + sqrt(max(mad(_292, _292, 1.0f - _283), 0.0f))));
-        float _326 = max(max(abs(_307.x), abs(_307.y)), abs(_307.z));
-        float3 _344;
-        if (_326 > 1.0000000031710768509710513471353e-30f)
-        {
-            _344 = _307 / _326.xxx;
-        }
-        else
-        {
-            _344 = _186;
-        }
-        _345 = _344;
-        break;
-    } while(false);
-    out_color = float4(environment.SampleLevel(_environment_sampler, _345, 0.0f).xyz * clamp(material_reflectance, 0.0f, 1.0f), 1.0f);
+        _393 = v_normal * rsqrt(_179);
+    }
+    else
+    {
+        _393 = _392;
+    }
+    float3 _203 = -_392;
+    float3 _213 = _203 - (_393 * (2.0f * dot(_393, _203)));
+    float3 _303 = (v_position - probe_center.xyz) / max(probe_radius, 1.0000000031710768509710513471353e-30f).xxx;
+    float _314 = max(max(abs(_303.x), abs(_303.y)), abs(_303.z));
+    float3 _394;
+    if (_314 > 1.0f)
+    {
+        _394 = _303 / _314.xxx;
+    }
+    else
+    {
+        _394 = _303;
+    }
+    float _325 = dot(_394, _394);
+    float3 _395;
+    if (_325 > 1.0f)
+    {
+        _395 = _394 * rsqrt(_325);
+    }
+    else
+    {
+        _395 = _394;
+    }
+    float _336 = dot(_395, _213);
+    float3 _355 = _395 + (_213 * max((-_336) + sqrt(max(mad(_336, _336, 1.0f - dot(_395, _395)), 0.0f)), 0.0f));
+    float _373 = max(max(abs(_355.x), abs(_355.y)), abs(_355.z));
+    float3 _396;
+    if (_373 > 1.0000000031710768509710513471353e-30f)
+    {
+        _396 = _355 / _373.xxx;
+    }
+    else
+    {
+        _396 = _213;
+    }
+    out_color = float4(environment.SampleLevel(_environment_sampler, _396, 0.0f).xyz * clamp(material_reflectance, 0.0f, 1.0f), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -5,6 +5,19 @@ struct PointLight
     float4 specular;
 };
 
+cbuffer Probe : register(b3, space0)
+{
+    float4 probe_center : packoffset(c0);
+    float4 probe_box_min : packoffset(c1);
+    float4 probe_box_max : packoffset(c2);
+};
+
+cbuffer Lighting : register(b1, space0)
+{
+    float4 lighting_eye : packoffset(c0);
+    PointLight lighting_lights[1] : packoffset(c1);
+};
+
 cbuffer Material : register(b2, space0)
 {
     float3 material_ambient_color : packoffset(c0);
@@ -15,15 +28,6 @@ cbuffer Material : register(b2, space0)
     float material_specular_intensity : packoffset(c2.w);
     float material_specular_power : packoffset(c3);
     float material_reflectance : packoffset(c3.y);
-    float4 material_probe_center : packoffset(c4);
-    float4 material_box_min : packoffset(c5);
-    float4 material_box_max : packoffset(c6);
-};
-
-cbuffer Lighting : register(b1, space0)
-{
-    float4 lighting_eye : packoffset(c0);
-    PointLight lighting_lights[1] : packoffset(c1);
 };
 
 TextureCube<float4> environment : register(t5, space0);
@@ -46,141 +50,131 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _220 = lighting_eye.xyz - v_position;
-    float _226 = dot(v_normal, v_normal);
-    bool _227 = _226 > 1.0000000031710768509710513471353e-30f;
-    float3 _595;
-    if (_227)
-    {
-        _595 = normalize(v_normal);
-    }
-    else
-    {
-        _595 = float3(0.0f, 1.0f, 0.0f);
-    }
-    float _399 = dot(_220, _220);
-    float3 _596;
-    if (_399 > 1.0000000031710768509710513471353e-30f)
-    {
-        _596 = _220 * rsqrt(_399);
-    }
-    else
-    {
-        _596 = _595;
-    }
-    float3 _597;
-    if (_227)
-    {
-        _597 = v_normal * rsqrt(_226);
-    }
-    else
-    {
-        _597 = _596;
-    }
-    float3 _265 = material_diffuse_color * material_diffuse_intensity;
-    float3 _273 = material_specular_color * material_specular_intensity;
-    float3 _276 = -_596;
-    float3 _278 = reflect(_276, _597);
-    float3 _599;
-    _599 = material_ambient_color * material_ambient_intensity;
-    float3 _331;
-    for (int _598 = 0; _598 < 1; _599 = _331, _598++)
-    {
-        float3 _293 = lighting_lights[_598].position.xyz - v_position;
-        float _435 = dot(_293, _293);
-        float3 _606;
-        if (_435 > 1.0000000031710768509710513471353e-30f)
-        {
-            _606 = _293 * rsqrt(_435);
-        }
-        else
-        {
-            _606 = _597;
-        }
-        float _315 = max(dot(_278, _606), 0.0f);
-        float _610;
-        do
-        {
-            if (material_specular_power <= 0.0f)
-            {
-                _610 = 1.0f;
-                break;
-            }
-            float _609;
-            if (_315 > 0.0f)
-            {
-                _609 = exp2(material_specular_power * log2(min(_315, 1.0f)));
-            }
-            else
-            {
-                _609 = 0.0f;
-            }
-            _610 = _609;
-            break;
-        } while(false);
-        _331 = (_599 + ((_265 * lighting_lights[_598].diffuse.xyz) * max(dot(_597, _606), 0.0f))) + ((_273 * lighting_lights[_598].specular.xyz) * _610);
-    }
-    float3 _348 = _276 - (_597 * (2.0f * dot(_597, _276)));
-    float3 param = v_position;
-    float3 param_1 = _348;
+    float3 _225 = lighting_eye.xyz - v_position;
+    float _231 = dot(v_normal, v_normal);
+    bool _232 = _231 > 1.0000000031710768509710513471353e-30f;
     float3 _605;
-    do
+    if (_232)
     {
-        float3 _473 = material_box_min.xyz;
-        float3 _474 = material_box_max.xyz;
-        bool _491 = any(bool3(v_position.x < material_box_min.xyz.x, v_position.y < material_box_min.xyz.y, v_position.z < material_box_min.xyz.z));
-        bool _499;
-        if (!_491)
+        _605 = normalize(v_normal);
+    }
+    else
+    {
+        _605 = float3(0.0f, 1.0f, 0.0f);
+    }
+    float _410 = dot(_225, _225);
+    float3 _606;
+    if (_410 > 1.0000000031710768509710513471353e-30f)
+    {
+        _606 = _225 * rsqrt(_410);
+    }
+    else
+    {
+        _606 = _605;
+    }
+    float3 _607;
+    if (_232)
+    {
+        _607 = v_normal * rsqrt(_231);
+    }
+    else
+    {
+        _607 = _606;
+    }
+    float3 _272 = material_diffuse_color * material_diffuse_intensity;
+    float3 _280 = material_specular_color * material_specular_intensity;
+    float3 _283 = -_606;
+    float3 _285 = reflect(_283, _607);
+    float3 _609;
+    _609 = material_ambient_color * material_ambient_intensity;
+    float3 _347;
+    for (int _608 = 0; _608 < 1; _609 = _347, _608++)
+    {
+        float3 _300 = lighting_lights[_608].position.xyz - v_position;
+        float _446 = dot(_300, _300);
+        float3 _615;
+        if (_446 > 1.0000000031710768509710513471353e-30f)
         {
-            _499 = any(bool3(v_position.x > material_box_max.xyz.x, v_position.y > material_box_max.xyz.y, v_position.z > material_box_max.xyz.z));
+            _615 = _300 * rsqrt(_446);
         }
         else
         {
-            _499 = _491;
+            _615 = _607;
         }
-        if (_499)
+        float _313 = dot(_607, _615);
+        float _620;
+        if (_313 > 0.0f)
         {
-            _605 = _348;
-            break;
-        }
-        float _601;
-        _601 = 3.0000000054977557577780399428115e+38f;
-        float _615;
-        for (int _600 = 0; _600 < 3; _601 = _615, _600++)
-        {
-            if (param_1[_600] > 0.0f)
+            float _329 = max(dot(_285, _615), 0.0f);
+            float _619;
+            do
             {
-                _615 = min(_601, (_474[_600] - param[_600]) / param_1[_600]);
-            }
-            else
-            {
-                float _616;
-                if (param_1[_600] < 0.0f)
+                if (material_specular_power <= 0.0f)
                 {
-                    _616 = min(_601, (_473[_600] - param[_600]) / param_1[_600]);
+                    _619 = 1.0f;
+                    break;
+                }
+                float _618;
+                if (_329 > 0.0f)
+                {
+                    _618 = exp2(material_specular_power * log2(min(_329, 1.0f)));
                 }
                 else
                 {
-                    _616 = _601;
+                    _618 = 0.0f;
                 }
-                _615 = _616;
-            }
-        }
-        float3 _561 = (v_position + (_348 * max(_601, 0.0f))) - material_probe_center.xyz;
-        float _580 = max(max(abs(_561.x), abs(_561.y)), abs(_561.z));
-        float3 _602;
-        if (_580 > 1.0000000031710768509710513471353e-30f)
-        {
-            _602 = _561 / _580.xxx;
+                _619 = _618;
+                break;
+            } while(false);
+            _620 = _619;
         }
         else
         {
-            _602 = _348;
+            _620 = 0.0f;
         }
-        _605 = _602;
-        break;
-    } while(false);
-    out_color = float4(lerp(_599, environment.SampleLevel(_environment_sampler, _605, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
+        _347 = (_609 + ((_272 * lighting_lights[_608].diffuse.xyz) * max(_313, 0.0f))) + ((_280 * lighting_lights[_608].specular.xyz) * _620);
+    }
+    float3 _364 = _283 - (_607 * (2.0f * dot(_607, _283)));
+    float3 _498 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
+    float3 _484 = _498;
+    float3 _485 = _364;
+    float3 _514 = probe_box_min.xyz;
+    float3 _515 = probe_box_max.xyz;
+    float _611;
+    _611 = 3.0000000054977557577780399428115e+38f;
+    float _627;
+    for (int _610 = 0; _610 < 3; _611 = _627, _610++)
+    {
+        if (_485[_610] > 0.0f)
+        {
+            _627 = min(_611, (_515[_610] - _484[_610]) / _485[_610]);
+        }
+        else
+        {
+            float _628;
+            if (_485[_610] < 0.0f)
+            {
+                _628 = min(_611, (_514[_610] - _484[_610]) / _485[_610]);
+            }
+            else
+            {
+                _628 = _611;
+            }
+            _627 = _628;
+        }
+    }
+    float3 _510 = (_498 + (_364 * max(_611, 0.0f))) - probe_center.xyz;
+    float _590 = max(max(abs(_510.x), abs(_510.y)), abs(_510.z));
+    float3 _612;
+    if (_590 > 1.0000000031710768509710513471353e-30f)
+    {
+        _612 = _510 / _590.xxx;
+    }
+    else
+    {
+        _612 = _364;
+    }
+    out_color = float4(lerp(_609, environment.SampleLevel(_environment_sampler, _612, 0.0f).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -3,19 +3,9 @@
 
 using namespace metal;
 
-struct Material
+struct Probe
 {
-    packed_float3 ambient_color;
-    float ambient_intensity;
-    packed_float3 diffuse_color;
-    float diffuse_intensity;
-    packed_float3 specular_color;
-    float specular_intensity;
-    float specular_power;
-    float reflectance;
-    float gloss;
-    float environment_levels;
-    float4 probe_center;
+    float4 center;
     float4 box_min;
     float4 box_max;
 };
@@ -33,6 +23,20 @@ struct Lighting
     PointLight lights[2];
 };
 
+struct Material
+{
+    packed_float3 ambient_color;
+    float ambient_intensity;
+    packed_float3 diffuse_color;
+    float diffuse_intensity;
+    packed_float3 specular_color;
+    float specular_intensity;
+    float specular_power;
+    float reflectance;
+    float gloss;
+    float environment_levels;
+};
+
 struct main0_out
 {
     float4 out_color [[color(0)]];
@@ -45,155 +49,145 @@ struct main0_in
     float2 v_uv [[user(locn2)]];
 };
 
-fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], texture2d<float> diffuse_texture [[texture(2)]], texturecube<float> environment [[texture(5)]], sampler diffuse_textureSmplr [[sampler(2)]], sampler environmentSmplr [[sampler(5)]])
+fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], constant Probe& probe [[buffer(19)]], texture2d<float> diffuse_texture [[texture(2)]], texturecube<float> environment [[texture(5)]], sampler diffuse_textureSmplr [[sampler(2)]], sampler environmentSmplr [[sampler(5)]])
 {
     main0_out out = {};
-    float3 _233 = lighting.eye.xyz - in.v_position;
-    float _239 = dot(in.v_normal, in.v_normal);
-    bool _240 = _239 > 1.0000000031710768509710513471353e-30;
-    float3 _731;
-    if (_240)
-    {
-        _731 = fast::normalize(in.v_normal);
-    }
-    else
-    {
-        _731 = float3(0.0, 1.0, 0.0);
-    }
-    float _457 = dot(_233, _233);
-    float3 _732;
-    if (_457 > 1.0000000031710768509710513471353e-30)
-    {
-        _732 = _233 * rsqrt(_457);
-    }
-    else
-    {
-        _732 = _731;
-    }
-    float3 _733;
-    if (_240)
-    {
-        _733 = in.v_normal * rsqrt(_239);
-    }
-    else
-    {
-        _733 = _732;
-    }
-    float4 _285 = diffuse_texture.sample(diffuse_textureSmplr, in.v_uv);
-    float3 _503 = fast::clamp((_285.xyz * float3(material.diffuse_color)) * material.diffuse_intensity, float3(0.0), float3(65504.0));
-    float3 _509 = fast::clamp(float3(material.specular_color) * material.specular_intensity, float3(0.0), float3(65504.0));
-    float3 _735;
-    _735 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-    float3 _593;
-    for (int _734 = 0; _734 < 2; _735 = _593, _734++)
-    {
-        float3 _320 = lighting.lights[_734].position.xyz - in.v_position;
-        float _517 = dot(_320, _320);
-        float3 _742;
-        if (_517 > 1.0000000031710768509710513471353e-30)
-        {
-            _742 = _320 * rsqrt(_517);
-        }
-        else
-        {
-            _742 = _733;
-        }
-        float3 _345 = _742 + _732;
-        float _547 = dot(_345, _345);
-        float3 _745;
-        if (_547 > 1.0000000031710768509710513471353e-30)
-        {
-            _745 = _345 * rsqrt(_547);
-        }
-        else
-        {
-            _745 = _742;
-        }
-        float _354 = fast::max(dot(_733, _745), 0.0);
-        float _747;
-        do
-        {
-            if (material.specular_power <= 0.0)
-            {
-                _747 = 1.0;
-                break;
-            }
-            float _746;
-            if (_354 > 0.0)
-            {
-                _746 = exp2(material.specular_power * log2(fast::min(_354, 1.0)));
-            }
-            else
-            {
-                _746 = 0.0;
-            }
-            _747 = _746;
-            break;
-        } while(false);
-        _593 = fast::clamp(fast::clamp(_735 + fast::clamp((_503 * lighting.lights[_734].diffuse.xyz) * fast::max(dot(_733, _742), 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0)) + fast::clamp((_509 * lighting.lights[_734].specular.xyz) * _747, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-    }
-    float3 _381 = -_732;
-    float3 _391 = _381 - (_733 * (2.0 * dot(_733, _381)));
-    float3 param = in.v_position;
-    float3 param_1 = _391;
+    float3 _238 = lighting.eye.xyz - in.v_position;
+    float _244 = dot(in.v_normal, in.v_normal);
+    bool _245 = _244 > 1.0000000031710768509710513471353e-30;
     float3 _741;
-    do
+    if (_245)
     {
-        float3 _597 = material.box_min.xyz;
-        float3 _598 = material.box_max.xyz;
-        bool _615 = any(in.v_position < material.box_min.xyz);
-        bool _623;
-        if (!_615)
+        _741 = fast::normalize(in.v_normal);
+    }
+    else
+    {
+        _741 = float3(0.0, 1.0, 0.0);
+    }
+    float _468 = dot(_238, _238);
+    float3 _742;
+    if (_468 > 1.0000000031710768509710513471353e-30)
+    {
+        _742 = _238 * rsqrt(_468);
+    }
+    else
+    {
+        _742 = _741;
+    }
+    float3 _743;
+    if (_245)
+    {
+        _743 = in.v_normal * rsqrt(_244);
+    }
+    else
+    {
+        _743 = _742;
+    }
+    float4 _293 = diffuse_texture.sample(diffuse_textureSmplr, in.v_uv);
+    float3 _514 = fast::clamp((_293.xyz * float3(material.diffuse_color)) * material.diffuse_intensity, float3(0.0), float3(65504.0));
+    float3 _520 = fast::clamp(float3(material.specular_color) * material.specular_intensity, float3(0.0), float3(65504.0));
+    float3 _745;
+    _745 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
+    float3 _604;
+    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    {
+        float3 _327 = lighting.lights[_744].position.xyz - in.v_position;
+        float _528 = dot(_327, _327);
+        float3 _751;
+        if (_528 > 1.0000000031710768509710513471353e-30)
         {
-            _623 = any(in.v_position > material.box_max.xyz);
+            _751 = _327 * rsqrt(_528);
         }
         else
         {
-            _623 = _615;
+            _751 = _743;
         }
-        if (_623)
+        float _341 = dot(_743, _751);
+        float3 _352 = _751 + _742;
+        float _558 = dot(_352, _352);
+        float3 _754;
+        if (_558 > 1.0000000031710768509710513471353e-30)
         {
-            _741 = _391;
-            break;
+            _754 = _352 * rsqrt(_558);
         }
-        float _737;
-        _737 = 3.0000000054977557577780399428115e+38;
-        float _754;
-        for (int _736 = 0; _736 < 3; _737 = _754, _736++)
+        else
         {
-            if (param_1[_736] > 0.0)
+            _754 = _751;
+        }
+        float _757;
+        if (_341 > 0.0)
+        {
+            float _368 = fast::max(dot(_743, _754), 0.0);
+            float _756;
+            do
             {
-                _754 = fast::min(_737, (_598[_736] - param[_736]) / param_1[_736]);
-            }
-            else
-            {
-                float _755;
-                if (param_1[_736] < 0.0)
+                if (material.specular_power <= 0.0)
                 {
-                    _755 = fast::min(_737, (_597[_736] - param[_736]) / param_1[_736]);
+                    _756 = 1.0;
+                    break;
+                }
+                float _755;
+                if (_368 > 0.0)
+                {
+                    _755 = exp2(material.specular_power * log2(fast::min(_368, 1.0)));
                 }
                 else
                 {
-                    _755 = _737;
+                    _755 = 0.0;
                 }
-                _754 = _755;
-            }
-        }
-        float3 _685 = (in.v_position + (_391 * fast::max(_737, 0.0))) - material.probe_center.xyz;
-        float _704 = fast::max(fast::max(abs(_685.x), abs(_685.y)), abs(_685.z));
-        float3 _738;
-        if (_704 > 1.0000000031710768509710513471353e-30)
-        {
-            _738 = _685 / float3(_704);
+                _756 = _755;
+                break;
+            } while(false);
+            _757 = _756;
         }
         else
         {
-            _738 = _391;
+            _757 = 0.0;
         }
-        _741 = _738;
-        break;
-    } while(false);
-    out.out_color = float4(fast::clamp(mix(_735, fast::clamp(environment.sample(environmentSmplr, _741, level((1.0 - fast::clamp(material.gloss, 0.0, 1.0)) * fast::max(material.environment_levels - 1.0, 0.0))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
+        _604 = fast::clamp(fast::clamp(_745 + fast::clamp((_514 * lighting.lights[_744].diffuse.xyz) * fast::max(_341, 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0)) + fast::clamp((_520 * lighting.lights[_744].specular.xyz) * _757, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
+    }
+    float3 _397 = -_742;
+    float3 _407 = _397 - (_743 * (2.0 * dot(_743, _397)));
+    float3 _622 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
+    float3 _608 = _622;
+    float3 _609 = _407;
+    float3 _638 = probe.box_min.xyz;
+    float3 _639 = probe.box_max.xyz;
+    float _747;
+    _747 = 3.0000000054977557577780399428115e+38;
+    float _766;
+    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    {
+        if (_609[_746] > 0.0)
+        {
+            _766 = fast::min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+        }
+        else
+        {
+            float _767;
+            if (_609[_746] < 0.0)
+            {
+                _767 = fast::min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+            }
+            else
+            {
+                _767 = _747;
+            }
+            _766 = _767;
+        }
+    }
+    float3 _634 = (_622 + (_407 * fast::max(_747, 0.0))) - probe.center.xyz;
+    float _714 = fast::max(fast::max(abs(_634.x), abs(_634.y)), abs(_634.z));
+    float3 _748;
+    if (_714 > 1.0000000031710768509710513471353e-30)
+    {
+        _748 = _634 / float3(_714);
+    }
+    else
+    {
+        _748 = _407;
+    }
+    out.out_color = float4(fast::clamp(mix(_745, fast::clamp(environment.sample(environmentSmplr, _748, level((1.0 - fast::clamp(material.gloss, 0.0, 1.0)) * fast::max(material.environment_levels - 1.0, 0.0))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
     return out;
 }
 

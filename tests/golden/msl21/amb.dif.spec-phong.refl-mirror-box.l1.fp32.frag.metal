@@ -3,17 +3,9 @@
 
 using namespace metal;
 
-struct Material
+struct Probe
 {
-    packed_float3 ambient_color;
-    float ambient_intensity;
-    packed_float3 diffuse_color;
-    float diffuse_intensity;
-    packed_float3 specular_color;
-    float specular_intensity;
-    float specular_power;
-    float reflectance;
-    float4 probe_center;
+    float4 center;
     float4 box_min;
     float4 box_max;
 };
@@ -31,6 +23,18 @@ struct Lighting
     PointLight lights[1];
 };
 
+struct Material
+{
+    packed_float3 ambient_color;
+    float ambient_intensity;
+    packed_float3 diffuse_color;
+    float diffuse_intensity;
+    packed_float3 specular_color;
+    float specular_intensity;
+    float specular_power;
+    float reflectance;
+};
+
 struct main0_out
 {
     float4 out_color [[color(0)]];
@@ -42,144 +46,134 @@ struct main0_in
     float3 v_normal [[user(locn1)]];
 };
 
-fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], texturecube<float> environment [[texture(5)]], sampler environmentSmplr [[sampler(5)]])
+fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], constant Probe& probe [[buffer(19)]], texturecube<float> environment [[texture(5)]], sampler environmentSmplr [[sampler(5)]])
 {
     main0_out out = {};
-    float3 _220 = lighting.eye.xyz - in.v_position;
-    float _226 = dot(in.v_normal, in.v_normal);
-    bool _227 = _226 > 1.0000000031710768509710513471353e-30;
-    float3 _595;
-    if (_227)
-    {
-        _595 = fast::normalize(in.v_normal);
-    }
-    else
-    {
-        _595 = float3(0.0, 1.0, 0.0);
-    }
-    float _399 = dot(_220, _220);
-    float3 _596;
-    if (_399 > 1.0000000031710768509710513471353e-30)
-    {
-        _596 = _220 * rsqrt(_399);
-    }
-    else
-    {
-        _596 = _595;
-    }
-    float3 _597;
-    if (_227)
-    {
-        _597 = in.v_normal * rsqrt(_226);
-    }
-    else
-    {
-        _597 = _596;
-    }
-    float3 _265 = float3(material.diffuse_color) * material.diffuse_intensity;
-    float3 _273 = float3(material.specular_color) * material.specular_intensity;
-    float3 _276 = -_596;
-    float3 _278 = reflect(_276, _597);
-    float3 _599;
-    _599 = float3(material.ambient_color) * material.ambient_intensity;
-    float3 _331;
-    for (int _598 = 0; _598 < 1; _599 = _331, _598++)
-    {
-        float3 _293 = lighting.lights[_598].position.xyz - in.v_position;
-        float _435 = dot(_293, _293);
-        float3 _606;
-        if (_435 > 1.0000000031710768509710513471353e-30)
-        {
-            _606 = _293 * rsqrt(_435);
-        }
-        else
-        {
-            _606 = _597;
-        }
-        float _315 = fast::max(dot(_278, _606), 0.0);
-        float _610;
-        do
-        {
-            if (material.specular_power <= 0.0)
-            {
-                _610 = 1.0;
-                break;
-            }
-            float _609;
-            if (_315 > 0.0)
-            {
-                _609 = exp2(material.specular_power * log2(fast::min(_315, 1.0)));
-            }
-            else
-            {
-                _609 = 0.0;
-            }
-            _610 = _609;
-            break;
-        } while(false);
-        _331 = (_599 + ((_265 * lighting.lights[_598].diffuse.xyz) * fast::max(dot(_597, _606), 0.0))) + ((_273 * lighting.lights[_598].specular.xyz) * _610);
-    }
-    float3 _348 = _276 - (_597 * (2.0 * dot(_597, _276)));
-    float3 param = in.v_position;
-    float3 param_1 = _348;
+    float3 _225 = lighting.eye.xyz - in.v_position;
+    float _231 = dot(in.v_normal, in.v_normal);
+    bool _232 = _231 > 1.0000000031710768509710513471353e-30;
     float3 _605;
-    do
+    if (_232)
     {
-        float3 _473 = material.box_min.xyz;
-        float3 _474 = material.box_max.xyz;
-        bool _491 = any(in.v_position < material.box_min.xyz);
-        bool _499;
-        if (!_491)
+        _605 = fast::normalize(in.v_normal);
+    }
+    else
+    {
+        _605 = float3(0.0, 1.0, 0.0);
+    }
+    float _410 = dot(_225, _225);
+    float3 _606;
+    if (_410 > 1.0000000031710768509710513471353e-30)
+    {
+        _606 = _225 * rsqrt(_410);
+    }
+    else
+    {
+        _606 = _605;
+    }
+    float3 _607;
+    if (_232)
+    {
+        _607 = in.v_normal * rsqrt(_231);
+    }
+    else
+    {
+        _607 = _606;
+    }
+    float3 _272 = float3(material.diffuse_color) * material.diffuse_intensity;
+    float3 _280 = float3(material.specular_color) * material.specular_intensity;
+    float3 _283 = -_606;
+    float3 _285 = reflect(_283, _607);
+    float3 _609;
+    _609 = float3(material.ambient_color) * material.ambient_intensity;
+    float3 _347;
+    for (int _608 = 0; _608 < 1; _609 = _347, _608++)
+    {
+        float3 _300 = lighting.lights[_608].position.xyz - in.v_position;
+        float _446 = dot(_300, _300);
+        float3 _615;
+        if (_446 > 1.0000000031710768509710513471353e-30)
         {
-            _499 = any(in.v_position > material.box_max.xyz);
+            _615 = _300 * rsqrt(_446);
         }
         else
         {
-            _499 = _491;
+            _615 = _607;
         }
-        if (_499)
+        float _313 = dot(_607, _615);
+        float _620;
+        if (_313 > 0.0)
         {
-            _605 = _348;
-            break;
-        }
-        float _601;
-        _601 = 3.0000000054977557577780399428115e+38;
-        float _615;
-        for (int _600 = 0; _600 < 3; _601 = _615, _600++)
-        {
-            if (param_1[_600] > 0.0)
+            float _329 = fast::max(dot(_285, _615), 0.0);
+            float _619;
+            do
             {
-                _615 = fast::min(_601, (_474[_600] - param[_600]) / param_1[_600]);
-            }
-            else
-            {
-                float _616;
-                if (param_1[_600] < 0.0)
+                if (material.specular_power <= 0.0)
                 {
-                    _616 = fast::min(_601, (_473[_600] - param[_600]) / param_1[_600]);
+                    _619 = 1.0;
+                    break;
+                }
+                float _618;
+                if (_329 > 0.0)
+                {
+                    _618 = exp2(material.specular_power * log2(fast::min(_329, 1.0)));
                 }
                 else
                 {
-                    _616 = _601;
+                    _618 = 0.0;
                 }
-                _615 = _616;
-            }
-        }
-        float3 _561 = (in.v_position + (_348 * fast::max(_601, 0.0))) - material.probe_center.xyz;
-        float _580 = fast::max(fast::max(abs(_561.x), abs(_561.y)), abs(_561.z));
-        float3 _602;
-        if (_580 > 1.0000000031710768509710513471353e-30)
-        {
-            _602 = _561 / float3(_580);
+                _619 = _618;
+                break;
+            } while(false);
+            _620 = _619;
         }
         else
         {
-            _602 = _348;
+            _620 = 0.0;
         }
-        _605 = _602;
-        break;
-    } while(false);
-    out.out_color = float4(mix(_599, environment.sample(environmentSmplr, _605, level(0.0)).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
+        _347 = (_609 + ((_272 * lighting.lights[_608].diffuse.xyz) * fast::max(_313, 0.0))) + ((_280 * lighting.lights[_608].specular.xyz) * _620);
+    }
+    float3 _364 = _283 - (_607 * (2.0 * dot(_607, _283)));
+    float3 _498 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
+    float3 _484 = _498;
+    float3 _485 = _364;
+    float3 _514 = probe.box_min.xyz;
+    float3 _515 = probe.box_max.xyz;
+    float _611;
+    _611 = 3.0000000054977557577780399428115e+38;
+    float _627;
+    for (int _610 = 0; _610 < 3; _611 = _627, _610++)
+    {
+        if (_485[_610] > 0.0)
+        {
+            _627 = fast::min(_611, (_515[_610] - _484[_610]) / _485[_610]);
+        }
+        else
+        {
+            float _628;
+            if (_485[_610] < 0.0)
+            {
+                _628 = fast::min(_611, (_514[_610] - _484[_610]) / _485[_610]);
+            }
+            else
+            {
+                _628 = _611;
+            }
+            _627 = _628;
+        }
+    }
+    float3 _510 = (_498 + (_364 * fast::max(_611, 0.0))) - probe.center.xyz;
+    float _590 = fast::max(fast::max(abs(_510.x), abs(_510.y)), abs(_510.z));
+    float3 _612;
+    if (_590 > 1.0000000031710768509710513471353e-30)
+    {
+        _612 = _510 / float3(_590);
+    }
+    else
+    {
+        _612 = _364;
+    }
+    out.out_color = float4(mix(_609, environment.sample(environmentSmplr, _612, level(0.0)).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
     return out;
 }
 
