@@ -17,6 +17,8 @@ add_library(glint_runtime STATIC
   vulkan/src/mesh.cpp
   vulkan/src/uniforms.cpp
   vulkan/src/renderer.cpp
+  vulkan/src/scene_renderer.cpp
+  vulkan/src/vk_objects.cpp
   vulkan/src/verify.cpp
   vulkan/src/verify_scene.cpp
   vulkan/src/image_io.cpp

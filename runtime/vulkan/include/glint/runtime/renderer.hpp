@@ -56,18 +56,22 @@ struct Draw {
   bool aovs = true;  // also draw the AOV pass (verification and --aov need it)
 };
 
+// A rendered frame, row 0 first. The AOV images (empty without the AOV
+// pass) come from a second pass over the same draws with the same depth
+// test, so each covered pixel holds the nearest draw's values.
 struct Frame {
   ImageRGBA color;     // the variant's output; alpha 0 where nothing was drawn
   ImageRGBA position;  // xyz world position, w = coverage (1 or 0)
-  ImageRGBA normal;    // xyz interpolated (unnormalised) world normal
-  ImageRGBA uv;        // xy texture coordinates
+  ImageRGBA normal;    // xyz interpolated (unnormalised) world normal, w = coverage
+  ImageRGBA uv;        // xy texture coordinates; z = index of the draw + 1 in its frame (0 = background), w = coverage
 };
 
 // The per-draw uniform values of `d` with the given clip-space transform
 // (Vulkan's from Camera::view_proj, or another API's).
 FrameValues frame_values(const Draw& d, const glm::mat4& view_proj);
 
-// Renders one draw. Throws std::runtime_error on a Vulkan failure or when
+// Renders one draw: a one-draw frame of a Renderer (scene_renderer.hpp)
+// made for this call, so every object is built again. Throws std::runtime_error on a Vulkan failure or when
 // the reflection asks for something the renderer cannot provide.
 Frame render(const Context& ctx, const Draw& draw);
 
