@@ -58,3 +58,8 @@ add_executable(test_golden test_golden.cpp)
 glint_target_defaults(test_golden)
 target_link_libraries(test_golden PRIVATE glint_test_support)
 add_test(NAME test_golden COMMAND test_golden)
+
+# The persistent scene renderer (render slice): multi-draw frames, AOVs with
+# the draw index, pipeline reuse and the cube-face capture matrices.
+glint_test(test_scene_renderer test_scene_renderer.cpp)
+target_link_libraries(test_scene_renderer PRIVATE glint_runtime)
