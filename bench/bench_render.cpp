@@ -1,7 +1,9 @@
 // Runtime figures (docs/performance.md): a 512x512 render with read-back,
 // verified variants per second over the sample library, a pruned variant
-// against the full one, and -O0 against -O. Ratios are printed against a
-// baseline measured in the same run.
+// against the full one, -O0 against -O, and a 30-draw scene drawn by the
+// persistent Renderer against 30 separate vk::render calls (which rebuild
+// everything each call). Ratios are printed against a baseline measured in
+// the same run.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/sema.hpp"
 #include "glint/compiler/variant_compiler.hpp"
+#include "glint/runtime/scene_renderer.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
 
@@ -83,6 +86,87 @@ BENCHMARK(BM_Render512_Full)->Unit(benchmark::kMillisecond)->UseRealTime()->MinT
 BENCHMARK(BM_Render512_Pruned)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Render512_Full_O0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
+// A 30-draw scene at 256x256 with the AOV pass: spheres of the full and the
+// pruned variant alternating, each with its own model matrix and material.
+struct Scene30 {
+  static constexpr int kDraws = 30, kSize = 256;
+  VerificationScene scene;
+  VariantArtifacts variants[2] = {compile(full_variant(), OptLevel::performance),
+                                  compile(pruned_variant(), OptLevel::performance)};
+  std::vector<Draw> draws;
+  Scene30() {
+    scene.mesh = make_sphere(1.0f, 48, 24);
+    scene.size = kSize;
+    for (int i = 0; i < kDraws; ++i) {
+      const VariantArtifacts& a = variants[i % 2];
+      reference::MaterialValues m;
+      m.reflectance = 0.4;
+      m.gloss = 0.6;
+      m.box_min = {-1.5, 0.0, -2.0};
+      m.box_max = {1.5, 2.6, 2.0};
+      m.color[1] = glm::dvec3(0.3 + 0.02 * i, 0.5, 0.7);
+      Draw d = scene.draw(bytes_to_words(a.blobs.at("spv.vert")), bytes_to_words(a.blobs.at("spv.frag")),
+                          nlohmann::json::parse(a.blobs.at("reflection.json")), m);
+      d.probe.box_min = m.box_min;
+      d.probe.box_max = m.box_max;
+      d.probe.center = {0.1, 1.1, -0.2};
+      d.model = glm::mat4(0.12f);
+      d.model[3] = glm::vec4(-0.75f + 0.3f * float(i % 6), 0.75f + 0.25f * float(i / 6), -0.2f * float(i % 3), 1.0f);
+      draws.push_back(std::move(d));
+    }
+  }
+};
+
+// Persistent: uploads and programs once, then one frame per iteration of the
+// first range(0) draws, with the AOV pass when range(1) is 1 (30 draws with
+// AOVs is the case compared with the per-call path; the others show the
+// per-draw and AOV costs).
+void BM_Scene30_Persistent(benchmark::State& state) {
+  Scene30 s;
+  Renderer r(context());
+  const MeshHandle mesh = r.upload(s.scene.mesh);
+  const CubeHandle env = r.upload(s.scene.environment);
+  std::array<TextureHandle, 4> tex;
+  for (size_t t = 0; t < 4; ++t) tex[t] = r.upload(s.scene.textures[t]);
+  FrameDesc frame;
+  frame.width = frame.height = Scene30::kSize;
+  frame.view_proj = s.draws[0].camera.view_proj(frame.width, frame.height);
+  frame.eye = s.draws[0].eye();
+  const int n = state.range(0);
+  frame.aovs = state.range(1) != 0;
+  for (const Draw& d : s.draws) {
+    if (int(frame.draws.size()) == n) break;
+    FrameDraw fd;
+    fd.mesh = mesh;
+    fd.program = r.program(d.vertex, d.fragment, d.reflection);
+    fd.model = d.model;
+    fd.material = d.material;
+    fd.lights = d.lights;
+    fd.probe = d.probe;
+    fd.environment = env;
+    fd.textures = tex;
+    frame.draws.push_back(fd);
+  }
+  for (auto _ : state) {
+    Frame fr = r.render_frame(frame);
+    benchmark::DoNotOptimize(fr.color.pixels.data());
+  }
+  state.counters["pipelines"] = double(r.stats().pipelines_created);
+}
+BENCHMARK(BM_Scene30_Persistent)->Args({30, 1})->Args({1, 1})->Args({30, 0})->Args({1, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// The per-call path: 30 separate vk::render calls, each uploading the mesh,
+// textures and cube and building its pipelines, target and pools again.
+void BM_Scene30_PerCall(benchmark::State& state) {
+  Scene30 s;
+  for (auto _ : state)
+    for (const Draw& d : s.draws) {
+      Frame fr = render(context(), d);
+      benchmark::DoNotOptimize(fr.color.pixels.data());
+    }
+}
+BENCHMARK(BM_Scene30_PerCall)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 // The whole verification of the sample library: render + reference + compare.
 void BM_VerifySampleLibrary(benchmark::State& state) {
   std::vector<std::string> files;
@@ -118,10 +202,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs)
-      if (!r.error_occurred) ms_[r.run_name.function_name] = r.GetAdjustedRealTime();
+      if (!r.error_occurred)
+        ms_[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)] = r.GetAdjustedRealTime();
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
+    auto persistent = ms_.find("BM_Scene30_Persistent/30/1"), per_call = ms_.find("BM_Scene30_PerCall");
+    if (persistent != ms_.end() && per_call != ms_.end())
+      fmt::print("\n30-draw scene at 256x256 with AOVs: persistent Renderer {:.1f} ms, 30 vk::render calls {:.1f} ms: "
+                 "{:.1f}x faster\n", persistent->second, per_call->second, per_call->second / persistent->second);
     auto full = ms_.find("BM_Render512_Full");
     if (full == ms_.end()) return;
     fmt::print("\n512x512 render + read-back, relative to the full variant ({:.1f} ms):\n", full->second);
