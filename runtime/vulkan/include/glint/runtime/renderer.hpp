@@ -63,7 +63,9 @@ struct Frame {
   ImageRGBA color;     // the variant's output; alpha 0 where nothing was drawn
   ImageRGBA position;  // xyz world position, w = coverage (1 or 0)
   ImageRGBA normal;    // xyz interpolated (unnormalised) world normal, w = coverage
-  ImageRGBA uv;        // xy texture coordinates; z = index of the draw + 1 in its frame (0 = background), w = coverage
+  // xy texture coordinates; z = index of the draw in its frame + 1, exact as
+  // a float up to 2^24 draws (0 = background; 1 for vk::render); w = coverage.
+  ImageRGBA uv;
 };
 
 // The per-draw uniform values of `d` with the given clip-space transform
@@ -71,8 +73,9 @@ struct Frame {
 FrameValues frame_values(const Draw& d, const glm::mat4& view_proj);
 
 // Renders one draw: a one-draw frame of a Renderer (scene_renderer.hpp)
-// made for this call, so every object is built again. Throws std::runtime_error on a Vulkan failure or when
-// the reflection asks for something the renderer cannot provide.
+// made for this call, so every object is built again. Throws
+// std::runtime_error on a Vulkan failure or when the reflection asks for
+// something the renderer cannot provide.
 Frame render(const Context& ctx, const Draw& draw);
 
 }  // namespace glint::vk

@@ -5,6 +5,17 @@
 // face of a cube capture) into one RGBA32F colour target with depth testing,
 // plus an optional AOV pass (docs on Frame in renderer.hpp). `vk::render`
 // is a one-draw frame of a renderer made for the call.
+//
+// A cube capture from C is six frames of the same draws with
+// view_proj = cube_face_view_proj(face, C, near, far) and eye = C, at the
+// face size; the AOV position of each texel gives |X - C| for a distance
+// cube. Nothing is culled, so the faces whose matrix mirrors the winding
+// draw like the others.
+//
+// Frames are synchronous (render_frame returns after the read-back), so
+// objects can be released between frames. The Context must outlive the
+// Renderer; a Renderer is used from one thread at a time. Targets are kept
+// per size until the renderer goes.
 #pragma once
 
 #include <array>
