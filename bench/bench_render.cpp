@@ -153,7 +153,14 @@ void BM_Scene30_Persistent(benchmark::State& state) {
   }
   state.counters["pipelines"] = double(r.stats().pipelines_created);
 }
-BENCHMARK(BM_Scene30_Persistent)->Args({30, 1})->Args({1, 1})->Args({30, 0})->Args({1, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_Scene30_Persistent)
+    ->Args({30, 1})
+    ->Args({1, 1})
+    ->Args({30, 0})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // The per-call path: 30 separate vk::render calls, each uploading the mesh,
 // textures and cube and building its pipelines, target and pools again.
