@@ -132,7 +132,7 @@ void BM_Scene30_Persistent(benchmark::State& state) {
   frame.width = frame.height = Scene30::kSize;
   frame.view_proj = s.draws[0].camera.view_proj(frame.width, frame.height);
   frame.eye = s.draws[0].eye();
-  const int n = state.range(0);
+  const int n = int(state.range(0));
   frame.aovs = state.range(1) != 0;
   for (const Draw& d : s.draws) {
     if (int(frame.draws.size()) == n) break;
@@ -209,7 +209,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs)
-      if (!r.error_occurred)
+      // With --benchmark_repetitions the median stands for the name.
+      if (!r.error_occurred && (r.run_type != Run::RT_Aggregate || r.aggregate_name == "median"))
         ms_[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)] = r.GetAdjustedRealTime();
   }
   void Finalize() override {
