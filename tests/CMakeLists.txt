@@ -75,3 +75,8 @@ target_link_libraries(test_scene PRIVATE glint_scene glint_test_support GTest::g
 target_compile_definitions(test_scene PRIVATE GLINT_SCENEGEN_EXE="$<TARGET_FILE:glint-scenegen>")
 add_dependencies(test_scene glint-scenegen)
 add_test(NAME test_scene COMMAND test_scene)
+
+# The persistent scene renderer (render slice): multi-draw frames, AOVs with
+# the draw index, pipeline reuse and the cube-face capture matrices.
+glint_test(test_scene_renderer test_scene_renderer.cpp)
+target_link_libraries(test_scene_renderer PRIVATE glint_runtime)
