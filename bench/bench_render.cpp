@@ -100,13 +100,11 @@ struct Scene30 {
       reference::MaterialValues m;
       m.reflectance = 0.4;
       m.gloss = 0.6;
-      m.box_min = {-1.5, 0.0, -2.0};
-      m.box_max = {1.5, 2.6, 2.0};
       m.color[1] = glm::dvec3(0.3 + 0.02 * i, 0.5, 0.7);
       Draw d = scene.draw(bytes_to_words(a.blobs.at("spv.vert")), bytes_to_words(a.blobs.at("spv.frag")),
                           nlohmann::json::parse(a.blobs.at("reflection.json")), m);
-      d.probe.box_min = m.box_min;
-      d.probe.box_max = m.box_max;
+      d.probe.box_min = {-1.5, 0.0, -2.0};
+      d.probe.box_max = {1.5, 2.6, 2.0};
       d.probe.center = {0.1, 1.1, -0.2};
       d.model = glm::mat4(0.12f);
       d.model[3] = glm::vec4(-0.75f + 0.3f * float(i % 6), 0.75f + 0.25f * float(i / 6), -0.2f * float(i % 3), 1.0f);

@@ -11,7 +11,7 @@
 #include "glint/probes/capture.hpp"
 #include "glint/probes/report.hpp"
 #include "glint/scene/scene.hpp"
-#include "test_support.hpp"
+#include "support/test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace glint;
@@ -185,8 +185,12 @@ TEST(ProbesReport, BathroomCorrectionsAgainstTruth) {
     const auto* depth = v.find("depth");
     ASSERT_TRUE(none && box && depth);
     EXPECT_LE(depth->error.rmse, box->error.rmse * 1.001) << v.view;
-    if (v.view == "wall_mirror") EXPECT_LT(box->error.rmse, 0.5 * none->error.rmse);
-    if (v.view == "tap") EXPECT_LT(depth->error.rmse, box->error.rmse) << v.view;
+    if (v.view == "wall_mirror") {
+      EXPECT_LT(box->error.rmse, 0.5 * none->error.rmse);
+    }
+    if (v.view == "tap") {
+      EXPECT_LT(depth->error.rmse, box->error.rmse) << v.view;
+    }
   }
   EXPECT_TRUE(ctx->validation_messages().empty()) << ctx->validation_messages().front();
 }

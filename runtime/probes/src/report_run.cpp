@@ -18,6 +18,32 @@ std::vector<uint8_t> subject_mask(const SceneFrame& f, const std::vector<bool>& 
   return m;
 }
 
+// A traced hit lies on the proxy when it is within a millimetre of the
+// box's surface (the probe of the pixel's draw).
+bool on_box_surface(const glm::dvec3& x, const reference::ProbeValues& p) {
+  constexpr double kEps = 1e-3;
+  bool inside = true, on_face = false;
+  for (int a = 0; a < 3; ++a) {
+    inside = inside && x[a] >= p.box_min[a] - kEps && x[a] <= p.box_max[a] + kEps;
+    on_face = on_face || std::abs(x[a] - p.box_min[a]) <= kEps || std::abs(x[a] - p.box_max[a]) <= kEps;
+  }
+  return inside && on_face;
+}
+
+// Splits a mask by whether the pixel's mirror ray lands on its proxy.
+std::pair<std::vector<uint8_t>, std::vector<uint8_t>> split_by_proxy(const std::vector<uint8_t>& mask,
+                                                                     const std::vector<DrawItem>& items,
+                                                                     const SceneFrame& f, const TruthImage& truth) {
+  std::vector<uint8_t> on(mask.size(), 0), off(mask.size(), 0);
+  for (size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    const glm::vec4 h = truth.hit.pixels[i];
+    const bool on_proxy = h.w != 1.0f || on_box_surface(glm::dvec3(h), items[size_t(f.draw[i])].probe);
+    (on_proxy ? on : off)[i] = 1;
+  }
+  return {on, off};
+}
+
 // RMS over the masked pixels of the largest change one texel's step makes
 // in the captured level-0 radiance at the exact hit direction, weighted by
 // the pixel's reflectance: a correction whose direction is within a texel
@@ -232,7 +258,11 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
     }
     vr.floor_image = render_floor(own, aovs, truth, fv);
     vr.floor = error_stats(vr.floor_image, vr.truth, mask);
-    vr.texel_bound = texel_variation(own, aovs, truth, mask);
+    const auto [on_mask, off_mask] = split_by_proxy(mask, own, aovs, truth);
+    vr.on_proxy_pixels = size_t(std::count(on_mask.begin(), on_mask.end(), uint8_t(1)));
+    vr.off_proxy_pixels = size_t(std::count(off_mask.begin(), off_mask.end(), uint8_t(1)));
+    vr.floor_off_proxy = error_stats(vr.floor_image, vr.truth, off_mask);
+    vr.texel_bound = texel_variation(own, aovs, truth, on_mask);
     for (const KindSpec& k : report_kinds(p.blurred, o.depth_steps)) {
       const std::vector<DrawItem> items = items_for(k);
       KindResult kr;
@@ -247,6 +277,9 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
       kr.frame_ms = 1e3 * times[times.size() / 2];
       kr.error = error_stats(kr.image, vr.truth, mask);
       kr.against_floor = error_stats(kr.image, vr.floor_image, mask);
+      kr.on_proxy = error_stats(kr.image, vr.truth, on_mask);
+      kr.off_proxy = error_stats(kr.image, vr.truth, off_mask);
+      kr.floor_on_proxy = error_stats(kr.image, vr.floor_image, on_mask);
       kr.heat = heat_map(kr.image, vr.truth, mask);
       for (size_t i = 0; i < p.draws.size(); ++i)
         if (p.subject[i]) {

@@ -93,21 +93,38 @@ Corrected correct_depth(const glm::dvec3& P, const glm::dvec3& R, const ProbeVal
     const glm::dvec3 XC = Pc + t * R - C;
     return glm::length(XC) * w_at(XC) - 1.0;
   };
-  // The hit is the latest iterate, not the bracket's far end t1: where f(t)
-  // is about 0 its sign may go either way (fp32 against double), and the
-  // iterate is the same on both sides of that decision.
-  double t0 = 0.0, t1 = c.t, t = c.t;
+  // A linear search over `steps` evenly spaced points from P to the box exit
+  // finds the first point behind the captured surface; P itself counts as in
+  // front (the camera sees it, and f's sign there is a rounding decision).
+  // Regula falsi then refines that bracket, and the hit is the latest
+  // iterate, which a sign decision at f ~ 0 (fp32 against double) cannot
+  // move far. With no point behind, the box exit stands.
+  const double tb = c.t;
+  double t = tb;
   if (steps > 0) {
-    double f0 = f(t0), f1 = f(t1);
-    for (int i = 0; i < steps; ++i) {
-      // Refine only a bracketed root: with no sign change (the captured
-      // surface lies beyond the box, or P is hidden from C) keep the box hit.
-      if (std::abs(f1 - f0) < 1e-6 || (f0 < 0.0) == (f1 < 0.0)) continue;
-      t = std::clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
-      const double ft = f(t);
-      // Keep the sub-interval whose ends have opposite signs.
-      if ((ft < 0.0) == (f0 < 0.0)) t0 = t, f0 = ft;
-      else t1 = t, f1 = ft;
+    double t0 = 0.0, f0 = -1.0, t1 = tb, f1 = 0.0;
+    bool bracket = false;
+    for (int i = 1; i <= steps; ++i) {
+      const double ti = tb * double(i) / double(steps), fi = f(ti);
+      if (fi >= 0.0) {
+        t1 = ti, f1 = fi, bracket = true;
+        break;
+      }
+      t0 = ti, f0 = fi;
+    }
+    if (bracket) {
+      t = t1;
+      double ft = f1;
+      for (int i = 0; i < steps; ++i) {
+        if (std::abs(f1 - f0) < 1e-6) break;
+        t = std::clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+        ft = f(t);
+        if (ft < 0.0) t0 = t, f0 = ft;
+        else t1 = t, f1 = ft;
+      }
+      // Ends that do not meet mark an occlusion edge seen from C, where the
+      // captured distance jumps: not a surface, so the box hit stands.
+      if (std::abs(ft) > kDepthSurfaceTolerance) t = tb;
     }
   }
   c.t = t;

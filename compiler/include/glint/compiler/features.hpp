@@ -18,6 +18,10 @@ const char* reflection_mode_name(ReflectionMode m);
 const char* precision_name(Precision p);
 
 inline constexpr int kDefaultMaxLights = 4;
+// depth(S): a refined hit with |f| = | |X - C| / d(X - C) - 1 | above this is
+// an occlusion edge seen from C, not a surface, and falls back to the box
+// (docs/shading.md). Shared by the emitter and the CPU reference.
+inline constexpr double kDepthSurfaceTolerance = 0.05;
 
 struct Features {
   std::array<bool, 4> term{};      // indexed by Term

@@ -42,6 +42,11 @@ struct KindResult {
   KindSpec spec;
   ErrorStats error;           // against the truth
   ErrorStats against_floor;   // against the exact-direction lookup
+  // The same split by where the traced mirror ray lands: on the proxy's
+  // surface (the room's walls) or on an object inside it (where a proxy is
+  // wrong by construction).
+  ErrorStats on_proxy, off_proxy;      // against the truth
+  ErrorStats floor_on_proxy;           // against the exact-direction lookup
   double frame_ms = 0.0;      // median GPU frame time on this device
   size_t fragment_instructions = 0;
   ImageRGBA image, heat;
@@ -54,7 +59,9 @@ struct ViewResult {
   int samples = 0;             // Monte Carlo samples per blurred pixel (0: mirror truth)
   double truth_std_error = 0;  // RMS of the per-pixel standard errors
   ErrorStats floor;            // the exact-direction lookup against the truth
-  double texel_bound = 0.0;    // RMS radiance change of one texel at the exact directions
+  double texel_bound = 0.0;    // RMS radiance change of one texel at the exact directions, on-proxy pixels
+  size_t on_proxy_pixels = 0, off_proxy_pixels = 0;
+  ErrorStats floor_off_proxy;  // the exact-direction lookup against the truth where the proxy is wrong
   std::vector<KindResult> kinds;
   ImageRGBA truth, floor_image;
   const KindResult* find(const std::string& label) const;
