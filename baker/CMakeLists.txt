@@ -17,7 +17,7 @@ glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
 # The vulkan filter fills Vulkan structs as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`.
 set_source_files_properties(src/filter_vulkan.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
-target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime PkgConfig::OIIO fmt::fmt)
+target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime glint_image fmt::fmt)
 # 8-lane vectors pass between the AVX2 tap loop and its helpers; GCC warns
 # that such code would change the ABI without AVX, which cannot happen there.
 set_source_files_properties(src/filter_fast.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)

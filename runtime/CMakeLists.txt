@@ -10,6 +10,29 @@ glint_target_defaults(glint_reference)
 target_include_directories(glint_reference PUBLIC reference/include)
 target_link_libraries(glint_reference PUBLIC glint_cubemap glint_compiler)
 
+# glint_image: the one image-file interface. It links no image library: the
+# codecs are in the glint_oiio module, dlopen'ed on first use, so a process
+# that reads or writes no image never loads OpenImageIO (~260 libraries,
+# ~0.9 s of dynamic loading; docs/architecture.md, "Image files").
+add_library(glint_image STATIC image/src/image_file.cpp)
+glint_target_defaults(glint_image)
+target_include_directories(glint_image PUBLIC image/include)
+target_link_libraries(glint_image PRIVATE glint_compiler fmt::fmt ${CMAKE_DL_LIBS})
+
+# libglint_oiio.so: the only target linked against OpenImageIO. It goes beside
+# the glint executable, where glint_image looks first; the build path is the
+# fallback for tests and benches in other build folders.
+add_library(glint_oiio MODULE image/src/oiio_module.cpp)
+glint_target_defaults(glint_oiio)
+set_target_properties(glint_oiio PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools/glint
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(glint_oiio PRIVATE PkgConfig::OIIO)
+target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>")
+# Whatever links glint_image gets a module to load.
+add_dependencies(glint_image glint_oiio)
+
 # glint_runtime: headless Vulkan context, meshes and the offscreen renderer.
 find_package(Vulkan REQUIRED)
 add_library(glint_runtime STATIC
@@ -27,7 +50,7 @@ target_include_directories(glint_runtime PUBLIC vulkan/include)
 # idiomatic zero-fill; -Wextra would flag every one of them.
 target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF draco::draco)
+                      PRIVATE glint_image TinyGLTF::TinyGLTF draco::draco)
 
 # glint_gl: the EGL/GL route that draws the GLSL 330 and ES 300 outputs.
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl glesv2)

@@ -3,27 +3,27 @@
 #include <algorithm>
 #include <cmath>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
+
+#include "glint/image/image_file.hpp"
 
 namespace glint::bake {
 
 bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbImage& out, std::string& error,
                     size_t max_pixels) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) return error = fmt::format("{}: cannot read image: {}", path.string(), OIIO::geterror()), false;
-  const OIIO::ImageSpec& spec = in->spec();
+  image::ImageReader in;
+  if (!in.open(path, error)) return false;
+  const image::ImageInfo& spec = in.info();
   const size_t pixels = size_t(std::max(spec.width, 0)) * size_t(std::max(spec.height, 0));
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 3 || pixels > max_pixels)
+  if (spec.width < 1 || spec.height < 1 || spec.channels < 3 || pixels > max_pixels)
     return error = fmt::format("{}: {}x{} with {} channels is not a usable RGB image (at least 3 channels, at most "
                                "{} pixels)",
-                               path.string(), spec.width, spec.height, spec.nchannels, max_pixels),
+                               path.string(), spec.width, spec.height, spec.channels, max_pixels),
            false;
-  // Only the first three channels, converted to float by OpenImageIO.
-  std::vector<float> data(pixels * 3);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, data.data()))
-    return error = fmt::format("{}: {}", path.string(), in->geterror()), false;
+  // Only the first three channels, converted to float by the image module.
+  std::vector<float> data;
+  if (!in.read(3, data, error)) return false;
   out = RgbImage{spec.width, spec.height, {}, 0, 0};
   out.pixels.resize(pixels);
   for (size_t i = 0; i < pixels; ++i) {

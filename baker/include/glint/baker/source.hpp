@@ -1,6 +1,6 @@
 // Environment sources for the baker: lat-long (equirectangular) HDR maps read
-// through OpenImageIO and their area-integrated conversion to cube level 0
-// (method.md §7). Every reader applies the same texel rule: NaN/Inf is
+// through glint's image interface (glint/image/image_file.hpp) and their
+// area-integrated conversion to cube level 0 (method.md §7). Every reader applies the same texel rule: NaN/Inf is
 // refused naming the first pixel; negative channels (DWAB ringing, common in
 // real maps) are clamped to 0 and counted, or refused with NegativeRule::error.
 #pragma once
@@ -29,7 +29,7 @@ struct RgbImage {
 // A lat-long (equirectangular) map is such an image, at least 2 wide.
 using LatLong = RgbImage;
 
-// Reads any OpenImageIO format with at least three channels (extra channels
+// Reads any format the image module reads (OpenImageIO's) with at least three channels (extra channels
 // are dropped), refusing images larger than `max_pixels`.
 bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbImage& out, std::string& error,
                     size_t max_pixels = size_t(1) << 31);

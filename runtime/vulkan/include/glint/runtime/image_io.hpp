@@ -1,6 +1,7 @@
-// Image files through OpenImageIO: EXR holds linear float RGBA; PNG is an
-// 8-bit sRGB-encoded preview. Writes go to a temporary and are renamed, so
-// no half-written image is ever left behind.
+// Rendered images as files, through glint's image interface
+// (glint/image/image_file.hpp): EXR holds linear float RGBA; PNG is an 8-bit
+// sRGB-encoded preview. Writes go to a temporary and are renamed, so no
+// half-written image is ever left behind.
 #pragma once
 
 #include <filesystem>

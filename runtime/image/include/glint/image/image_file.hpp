@@ -1,0 +1,89 @@
+// Image files for all of glint: the one interface through which anything
+// reads or writes an image (render and verify outputs, the baker's inputs,
+// previews and EXR views, any future texture loading).
+//
+// The codecs live in a separately loaded module, libglint_oiio.so, the only
+// code linked against OpenImageIO. It is dlopen'ed on the first call that
+// needs it, so a process that reads or writes no image never loads
+// OpenImageIO (docs/architecture.md, "Image files"). The module is looked for
+//   1. at $GLINT_IMAGE_MODULE, when set (the only place then);
+//   2. beside the running executable (/proc/self/exe's directory);
+//   3. where the build put it (a configure-time path).
+// When none loads, every call fails with
+//   "cannot load the image module <path>: <dlerror>".
+//
+// Writes encode in memory, then go through write_file_atomic: a temporary
+// beside the target, every write and the close checked, then a rename. A
+// failed write leaves the target as it was and no temporary behind.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace glint::image {
+
+// What a file's header says; no pixels read.
+struct ImageInfo {
+  int width = 0, height = 0, channels = 0;
+  std::string format;  // the reader's name: "openexr", "png", "hdr", ...
+};
+
+// Float pixels, `channels` interleaved values per pixel, row 0 first.
+struct FloatImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;
+};
+
+// Reads in two steps, so a caller can check the header (size, channel
+// count, format, budgets) before any pixel memory is allocated.
+class ImageReader {
+ public:
+  ImageReader() = default;
+  ~ImageReader();
+  ImageReader(const ImageReader&) = delete;
+  ImageReader& operator=(const ImageReader&) = delete;
+
+  // Opens `path` and reads its header. Error: "<path>: cannot read image: ...".
+  bool open(const std::filesystem::path& path, std::string& error);
+  const ImageInfo& info() const { return info_; }
+  // The first `channels` channels (1 ≤ channels ≤ info().channels) of every
+  // pixel, converted to float. Error: "<path>: <reader's message>".
+  bool read(int channels, std::vector<float>& pixels, std::string& error);
+
+ private:
+  void* reader_ = nullptr;  // glint_image_reader*
+  std::filesystem::path path_;
+  ImageInfo info_;
+};
+
+// Reads the first `channels` channels as float after checking that the image
+// has at least `channels` channels and at most `max_pixels` pixels.
+bool read_image(const std::filesystem::path& path, int channels, FloatImage& out, std::string& error,
+                size_t max_pixels = size_t(1) << 31);
+
+// A 32-bit float OpenEXR of `channels` (1..4) interleaved channels per pixel;
+// `pixels` holds width·height·channels values, written as they are.
+bool write_exr(const std::filesystem::path& path, int width, int height, int channels, std::span<const float> pixels,
+               std::string& error);
+
+// An 8-bit PNG preview of linear RGBA: colour channels sRGB-encoded
+// (linear_to_srgb), alpha kept linear, both clamped to [0, 1] with
+// non-finite values as 0, rounded to nearest.
+bool write_png_srgb(const std::filesystem::path& path, int width, int height, std::span<const float> rgba,
+                    std::string& error);
+
+// Linear → sRGB transfer function (IEC 61966-2-1); non-finite → 0, clamped.
+double linear_to_srgb(double v);
+
+// Loads the module now (it is loaded on first use anyway): false, with the
+// "cannot load the image module" error, when it cannot be. A command that
+// will write images after long work calls this first, to fail early.
+bool load_module(std::string& error);
+
+// The image library the module wraps ("OpenImageIO 2.4.7"); loads it.
+std::string library_version();
+
+}  // namespace glint::image

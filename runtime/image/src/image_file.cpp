@@ -1,0 +1,197 @@
+// The image interface's side that every glint executable links: finding and
+// dlopen'ing the image module, the module's C table (module_abi.h), sRGB
+// encoding, and the write discipline (write_file_atomic). No OpenImageIO
+// here; see oiio_module.cpp.
+#include "glint/image/image_file.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "glint/compiler/atomic_file.hpp"
+#include "module_abi.h"
+
+namespace glint::image {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kModuleName = "libglint_oiio.so";
+
+struct Module {
+  const glint_image_module* table = nullptr;
+  std::string error;  // set when table is null
+};
+
+// dlerror() names the file again; the message names it once.
+std::string dl_message(const std::string& path) {
+  const char* e = dlerror();
+  std::string m = e ? e : "unknown dlopen error";
+  if (m.rfind(path + ": ", 0) == 0) m.erase(0, path.size() + 2);
+  return m;
+}
+
+bool try_load(const std::string& path, Module& m) {
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) return m.error = fmt::format("cannot load the image module {}: {}", path, dl_message(path)), false;
+  auto entry = reinterpret_cast<glint_image_entry_fn>(dlsym(handle, GLINT_IMAGE_ENTRY_POINT));
+  const glint_image_module* t = entry ? entry() : nullptr;
+  if (!t || t->abi_version != GLINT_IMAGE_ABI_VERSION || t->struct_size < sizeof(glint_image_module)) {
+    m.error = !entry ? fmt::format("cannot load the image module {}: it has no {}", path, GLINT_IMAGE_ENTRY_POINT)
+                     : fmt::format("cannot load the image module {}: it has ABI version {}, this glint needs {}", path,
+                                   t ? t->abi_version : 0u, GLINT_IMAGE_ABI_VERSION);
+    dlclose(handle);
+    return false;
+  }
+  m.table = t;  // never dlclose'd: the table lives as long as the process
+  return true;
+}
+
+Module load() {
+  Module m;
+  if (const char* env = std::getenv("GLINT_IMAGE_MODULE"); env && *env) {
+    try_load(env, m);
+    return m;
+  }
+  std::vector<std::string> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) candidates.push_back((exe.parent_path() / kModuleName).string());
+#ifdef GLINT_IMAGE_MODULE_BUILD_PATH
+  candidates.push_back(GLINT_IMAGE_MODULE_BUILD_PATH);
+#endif
+  // The first candidate that exists decides; when none exists, the error
+  // names the first (the place an install puts it).
+  std::string first_error;
+  for (const std::string& c : candidates) {
+    if (!fs::exists(c, ec)) {
+      if (first_error.empty()) {
+        try_load(c, m);
+        first_error = m.error;
+      }
+      continue;
+    }
+    try_load(c, m);
+    return m;
+  }
+  m.error = first_error.empty() ? std::string("cannot load the image module: no place to look for ") + kModuleName
+                                : first_error;
+  return m;
+}
+
+const glint_image_module* module(std::string& error) {
+  static const Module m = load();
+  if (!m.table) error = m.error;
+  return m.table;
+}
+
+void append(void* context, const void* bytes, size_t size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(bytes), size);
+}
+
+bool encode_and_write(const fs::path& path, int32_t encoding, int width, int height, int channels,
+                      const void* pixels, std::string& error) {
+  const glint_image_module* m = module(error);
+  if (!m) return false;
+  std::string bytes;
+  char message[1024] = "";
+  if (!m->encode(encoding, width, height, channels, pixels, append, &bytes, message, sizeof message))
+    return error = fmt::format("cannot write {}: {}", path.string(), message), false;
+  return write_file_atomic(path, bytes, error);
+}
+
+bool check_size(const fs::path& path, int width, int height, int channels, size_t values, std::string& error) {
+  if (width < 1 || height < 1 || channels < 1 || channels > 4 ||
+      values != size_t(width) * size_t(height) * size_t(channels))
+    return error = fmt::format("cannot write {}: {}x{} with {} channels does not match {} values", path.string(),
+                               width, height, channels, values),
+           false;
+  return true;
+}
+
+}  // namespace
+
+ImageReader::~ImageReader() {
+  if (reader_) {
+    std::string ignore;
+    module(ignore)->close(static_cast<glint_image_reader*>(reader_));
+  }
+}
+
+bool ImageReader::open(const fs::path& path, std::string& error) {
+  const glint_image_module* m = module(error);
+  if (!m) return false;
+  if (reader_) m->close(static_cast<glint_image_reader*>(reader_)), reader_ = nullptr;
+  path_ = path;
+  glint_image_header h{};
+  char message[1024] = "";
+  reader_ = m->open(path.c_str(), &h, message, sizeof message);
+  if (!reader_) return error = fmt::format("{}: cannot read image: {}", path.string(), message), false;
+  info_ = ImageInfo{h.width, h.height, h.channels, std::string(h.format, strnlen(h.format, sizeof h.format))};
+  return true;
+}
+
+bool ImageReader::read(int channels, std::vector<float>& pixels, std::string& error) {
+  if (!reader_) return error = "image read before open", false;
+  if (channels < 1 || channels > info_.channels)
+    return error = fmt::format("{}: has {} channels, {} requested", path_.string(), info_.channels, channels), false;
+  pixels.resize(size_t(info_.width) * size_t(info_.height) * size_t(channels));
+  char message[1024] = "";
+  std::string ignore;
+  if (!module(ignore)->read(static_cast<glint_image_reader*>(reader_), channels, pixels.data(), message,
+                            sizeof message))
+    return error = fmt::format("{}: {}", path_.string(), message), false;
+  return true;
+}
+
+bool read_image(const fs::path& path, int channels, FloatImage& out, std::string& error, size_t max_pixels) {
+  ImageReader reader;
+  if (!reader.open(path, error)) return false;
+  const ImageInfo& i = reader.info();
+  const size_t pixels = size_t(std::max(i.width, 0)) * size_t(std::max(i.height, 0));
+  if (i.width < 1 || i.height < 1 || i.channels < channels || pixels > max_pixels)
+    return error = fmt::format("{}: {}x{} with {} channels is not usable (at least {} channels, at most {} pixels)",
+                               path.string(), i.width, i.height, i.channels, channels, max_pixels),
+           false;
+  out = FloatImage{i.width, i.height, channels, {}};
+  return reader.read(channels, out.pixels, error);
+}
+
+double linear_to_srgb(double v) {
+  v = std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0);
+  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+}
+
+bool write_exr(const fs::path& path, int width, int height, int channels, std::span<const float> pixels,
+               std::string& error) {
+  return check_size(path, width, height, channels, pixels.size(), error) &&
+         encode_and_write(path, GLINT_IMAGE_EXR_F32, width, height, channels, pixels.data(), error);
+}
+
+bool write_png_srgb(const fs::path& path, int width, int height, std::span<const float> rgba, std::string& error) {
+  if (!check_size(path, width, height, 4, rgba.size(), error)) return false;
+  std::vector<unsigned char> bytes(rgba.size());
+  for (size_t i = 0; i < rgba.size(); ++i) {
+    const double x = rgba[i];
+    const double v = i % 4 < 3 ? linear_to_srgb(x) : std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0);
+    bytes[i] = static_cast<unsigned char>(std::lround(v * 255.0));
+  }
+  return encode_and_write(path, GLINT_IMAGE_PNG_U8, width, height, 4, bytes.data(), error);
+}
+
+bool load_module(std::string& error) { return module(error) != nullptr; }
+
+std::string library_version() {
+  std::string error;
+  const glint_image_module* m = module(error);
+  return m ? std::string(m->library) : error;
+}
+
+}  // namespace glint::image
