@@ -52,6 +52,8 @@ glint_test(test_ktx2 test_ktx2.cpp)
 target_link_libraries(test_ktx2 PRIVATE glint_cubemap)
 glint_test(test_bake_report test_bake_report.cpp)
 target_link_libraries(test_bake_report PRIVATE glint_baker)
+glint_test(test_startup test_startup.cpp)
+target_link_libraries(test_startup PRIVATE glint_image)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

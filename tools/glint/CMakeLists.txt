@@ -2,4 +2,4 @@
 # work lives in the libraries.
 add_executable(glint main.cpp compile_command.cpp render_command.cpp verify_command.cpp bake_command.cpp cli_common.cpp console.cpp)
 glint_target_defaults(glint)
-target_link_libraries(glint PRIVATE glint_compiler glint_runtime glint_gl glint_baker CLI11::CLI11 fmt::fmt)
+target_link_libraries(glint PRIVATE glint_compiler glint_runtime glint_gl glint_baker glint_image CLI11::CLI11 fmt::fmt)

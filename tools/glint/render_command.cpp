@@ -17,6 +17,7 @@
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/cubemap/ktx2.hpp"
+#include "glint/image/image_file.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
@@ -106,6 +107,8 @@ int run_render(const RenderArgs& a) {
   }
   if (const auto ext = fs::path(a.output).extension(); ext != ".exr" && ext != ".png")
     return fail(fmt::format("{}: unsupported image type '{}': use .exr or .png", a.output, ext.string()));
+  // A render always writes an image: without the image module, say so before drawing.
+  if (std::string error; !image::load_module(error)) return fail(error);
   d.width = w;
   d.height = h;
   if (!parse_vec3(a.eye, d.camera.eye) || !parse_vec3(a.target, d.camera.target))
