@@ -14,3 +14,9 @@ add_executable(bench_bake bench_bake.cpp)
 glint_target_defaults(bench_bake)
 target_link_libraries(bench_bake PRIVATE glint_baker glint_compiler fmt::fmt)
 target_compile_definitions(bench_bake PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-process start-up: `build/bench/bench_startup NEW_GLINT BASELINE_GLINT`.
+add_executable(bench_startup bench_startup.cpp)
+glint_target_defaults(bench_startup)
+target_link_libraries(bench_startup PRIVATE fmt::fmt)
+target_compile_definitions(bench_startup PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
