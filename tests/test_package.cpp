@@ -2,7 +2,11 @@
 // thread counts, atomic replacement, and a cache shared by two processes.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <csignal>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -206,4 +210,55 @@ TEST(Package, TwoProcessesShareACache) {
   EXPECT_NE(warm.output.find(" 0 miss"), std::string::npos) << warm.output;
   EXPECT_EQ(warm.output.find("corrupt"), std::string::npos) << warm.output;
   EXPECT_EQ(tree(a), tree(dir.path() / "c"));
+}
+
+TEST(Package, AnUnchangedRebuildWritesNothing) {
+  // A no-op build touches nothing: the same directory (inode), the same
+  // manifest (mtime), so a build system sees no new output.
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  const std::string cache = fmt::format("--material lamp --cache {}", shell_quote((dir.path() / "cache").string()));
+  ASSERT_EQ(compile(out, cache).exit_code, 0);
+  const auto before = tree(out);
+  struct stat st0 {};
+  ASSERT_EQ(::stat(out.c_str(), &st0), 0);
+  const auto mtime = fs::last_write_time(out / "manifest.json");
+  ASSERT_EQ(compile(out, cache).exit_code, 0);
+  struct stat st1 {};
+  ASSERT_EQ(::stat(out.c_str(), &st1), 0);
+  EXPECT_EQ(st0.st_ino, st1.st_ino) << "the package directory was replaced";
+  EXPECT_EQ(fs::last_write_time(out / "manifest.json"), mtime);
+  EXPECT_EQ(tree(out), before);
+}
+
+TEST(Package, ADamagedPackageIsRewrittenWhole) {
+  // Anything that differs from the package a build would write (a changed
+  // byte, an extra file, a missing file, a symlink) makes it write again.
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  const std::string cache = fmt::format("--material lamp --cache {}", shell_quote((dir.path() / "cache").string()));
+  ASSERT_EQ(compile(out, cache).exit_code, 0);
+  const auto good = tree(out);
+  fs::path some_module;
+  for (const auto& e : fs::directory_iterator(out / "modules")) some_module = e.path();
+  ASSERT_FALSE(some_module.empty());
+  const std::vector<std::function<void()>> damage{
+      [&] { std::ofstream(some_module, std::ios::app) << " "; },
+      [&] { std::ofstream(out / "modules" / "extra.spv") << "x"; },
+      [&] { std::ofstream(out / "stray.txt") << "x"; },
+      [&] { fs::remove(some_module); },
+      [&] {
+        fs::copy_file(some_module, dir.path() / "copy");
+        fs::remove(some_module);
+        fs::create_symlink(dir.path() / "copy", some_module);
+      },
+  };
+  for (size_t i = 0; i < damage.size(); ++i) {
+    damage[i]();
+    ASSERT_NE(tree(out), good) << i;
+    ASSERT_EQ(compile(out, cache).exit_code, 0) << i;
+    EXPECT_EQ(tree(out), good) << "damage " << i << " was not repaired";
+    EXPECT_FALSE(fs::is_symlink(some_module)) << i;
+    fs::remove(dir.path() / "copy");
+  }
 }

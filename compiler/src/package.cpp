@@ -3,6 +3,9 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <csignal>
 #include <cstdlib>
@@ -212,6 +215,34 @@ bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& si
   return true;
 }
 
+// True when `dir` already holds exactly this package: a manifest.json with
+// these bytes, modules/ and reflection/ holding exactly these files (regular
+// files, byte for byte), and nothing else. Rewriting it would change nothing,
+// so a no-op rebuild writes nothing and leaves every mtime alone.
+bool package_matches(const fs::path& dir, const std::map<fs::path, std::string_view>& files,
+                     const std::string& manifest) {
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;
+  auto text = read_file_bytes(dir / "manifest.json");
+  if (!text || *text != manifest) return false;
+  size_t seen = 0;
+  for (const auto& top : fs::directory_iterator(dir, ec)) {
+    const fs::path name = top.path().filename();
+    if (name == "manifest.json" && top.is_regular_file(ec) && !top.is_symlink(ec)) continue;
+    if ((name != "modules" && name != "reflection") || top.is_symlink(ec) || !top.is_directory(ec)) return false;
+    for (const auto& e : fs::directory_iterator(top.path(), ec)) {
+      auto it = files.find(name / e.path().filename());
+      if (it == files.end() || e.is_symlink(ec) || !e.is_regular_file(ec) || e.file_size(ec) != it->second.size())
+        return false;
+      auto bytes = read_file_bytes(e.path());
+      if (!bytes || *bytes != it->second) return false;
+      ++seen;
+    }
+    if (ec) return false;
+  }
+  return !ec && seen == files.size();
+}
+
 }  // namespace
 
 static bool write_package_unchecked(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink);
@@ -239,16 +270,10 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   remove_stale_temporaries(target.parent_path(), target.filename().string());
-  fs::path staging = temporary_sibling(target);
-  auto fail = [&](const std::string& msg) {
-    if (!msg.empty()) sink.error(DiagCode::output, {out_dir.string(), 0, 0}, msg);
-    std::error_code ignore;
-    fs::remove_all(staging, ignore);
-    return false;
-  };
-  for (const char* sub : {"modules", "reflection"})
-    if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
-
+  // The package's files (content-addressed, so a name repeats only with the
+  // same bytes), in the order they are written.
+  std::vector<std::pair<fs::path, std::string_view>> order;
+  std::map<fs::path, std::string_view> files;
   for (size_t i = 0; i < in.plan->variants.size(); ++i) {
     for (const auto& [name, bytes] : (*in.artifacts)[i].blobs) {
       fs::path rel;
@@ -260,11 +285,25 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
         if (!parse_target(name.substr(0, dot), t)) continue;
         rel = fs::path("modules") / fmt::format("{}.{}.{}", content_hash(bytes), name.substr(dot + 1), target_extension(t));
       }
-      if (!write_blob(staging / rel, bytes, sink)) return fail("");
+      if (files.emplace(rel, bytes).second) order.emplace_back(rel, bytes);
     }
   }
+  const std::string manifest = build_manifest(in).dump(2) + "\n";
+  if (package_matches(target, files, manifest)) return true;
+
+  fs::path staging = temporary_sibling(target);
+  auto fail = [&](const std::string& msg) {
+    if (!msg.empty()) sink.error(DiagCode::output, {out_dir.string(), 0, 0}, msg);
+    std::error_code ignore;
+    fs::remove_all(staging, ignore);
+    return false;
+  };
+  for (const char* sub : {"modules", "reflection"})
+    if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
+  for (const auto& [rel, bytes] : order)
+    if (!write_blob(staging / rel, bytes, sink)) return fail("");
   std::string err;
-  if (!write_file_atomic(staging / "manifest.json", build_manifest(in).dump(2) + "\n", err)) return fail(err);
+  if (!write_file_atomic(staging / "manifest.json", manifest, err)) return fail(err);
 
   // Swap the finished package into place in one step.
   if (fs::exists(target, ec)) {
