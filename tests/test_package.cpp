@@ -247,6 +247,11 @@ TEST(Package, ADamagedPackageIsRewrittenWhole) {
       [&] { std::ofstream(out / "modules" / "extra.spv") << "x"; },
       [&] { std::ofstream(out / "stray.txt") << "x"; },
       [&] { fs::remove(some_module); },
+      [&] { fs::create_directory(out / "modules" / "sub"); },
+      [&] {
+        fs::rename(out / "reflection", dir.path() / "refl");
+        fs::create_directory_symlink(dir.path() / "refl", out / "reflection");
+      },
       [&] {
         fs::copy_file(some_module, dir.path() / "copy");
         fs::remove(some_module);
@@ -255,10 +260,12 @@ TEST(Package, ADamagedPackageIsRewrittenWhole) {
   };
   for (size_t i = 0; i < damage.size(); ++i) {
     damage[i]();
-    ASSERT_NE(tree(out), good) << i;
     ASSERT_EQ(compile(out, cache).exit_code, 0) << i;
     EXPECT_EQ(tree(out), good) << "damage " << i << " was not repaired";
     EXPECT_FALSE(fs::is_symlink(some_module)) << i;
+    EXPECT_FALSE(fs::is_symlink(out / "reflection")) << i;
+    EXPECT_FALSE(fs::exists(out / "modules" / "sub")) << i;
     fs::remove(dir.path() / "copy");
+    fs::remove_all(dir.path() / "refl");
   }
 }

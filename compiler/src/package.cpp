@@ -4,14 +4,17 @@
 #include <cstring>
 #include <map>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include <csignal>
 #include <cstdlib>
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -218,29 +221,83 @@ bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& si
 // True when `dir` already holds exactly this package: a manifest.json with
 // these bytes, modules/ and reflection/ holding exactly these files (regular
 // files, byte for byte), and nothing else. Rewriting it would change nothing,
-// so a no-op rebuild writes nothing and leaves every mtime alone.
-bool package_matches(const fs::path& dir, const std::map<fs::path, std::string_view>& files,
-                     const std::string& manifest) {
-  std::error_code ec;
-  if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;
-  auto text = read_file_bytes(dir / "manifest.json");
-  if (!text || *text != manifest) return false;
-  size_t seen = 0;
-  for (const auto& top : fs::directory_iterator(dir, ec)) {
-    const fs::path name = top.path().filename();
-    if (name == "manifest.json" && top.is_regular_file(ec) && !top.is_symlink(ec)) continue;
-    if ((name != "modules" && name != "reflection") || top.is_symlink(ec) || !top.is_directory(ec)) return false;
-    for (const auto& e : fs::directory_iterator(top.path(), ec)) {
-      auto it = files.find(name / e.path().filename());
-      if (it == files.end() || e.is_symlink(ec) || !e.is_regular_file(ec) || e.file_size(ec) != it->second.size())
-        return false;
-      auto bytes = read_file_bytes(e.path());
-      if (!bytes || *bytes != it->second) return false;
-      ++seen;
+// so a no-op rebuild writes nothing and leaves every mtime alone. POSIX calls
+// relative to directory descriptors and one reused buffer: this runs on every
+// warm build, over every file of the package.
+using PackageFiles = std::unordered_map<std::string, std::string_view>;  // "modules/<name>" → bytes
+
+// The regular file `name` in `dirfd` (not followed if a symlink) holds `bytes`.
+bool file_equals(int dirfd, const char* name, std::string_view bytes, std::string& buffer) {
+  const int fd = ::openat(dirfd, name, O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return false;
+  struct stat st {};
+  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && size_t(st.st_size) == bytes.size();
+  if (same) {
+    buffer.resize(bytes.size() + 1);  // + 1: a file that grew reads past the end
+    size_t done = 0;
+    for (ssize_t n; (n = ::read(fd, buffer.data() + done, buffer.size() - done)) != 0;) {
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 || (done += size_t(n)) > bytes.size()) break;
     }
-    if (ec) return false;
+    same = done == bytes.size() && std::memcmp(buffer.data(), bytes.data(), done) == 0;
   }
-  return !ec && seen == files.size();
+  ::close(fd);
+  return same;
+}
+
+// Every entry of the directory `sub` of `dirfd` is one of `files`, equal.
+bool directory_matches(int dirfd, const char* sub, const PackageFiles& files, std::string& buffer, size_t& seen) {
+  const int fd = ::openat(dirfd, sub, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  DIR* d = ::fdopendir(fd);
+  if (!d) return ::close(fd), false;
+  bool ok = true;
+  std::string key = std::string(sub) + "/";
+  const size_t prefix = key.size();
+  while (ok) {
+    errno = 0;
+    const dirent* e = ::readdir(d);
+    if (!e) {
+      ok = errno == 0;
+      break;
+    }
+    if (std::strcmp(e->d_name, ".") == 0 || std::strcmp(e->d_name, "..") == 0) continue;
+    key.resize(prefix);
+    key += e->d_name;
+    auto it = files.find(key);
+    ok = it != files.end() && file_equals(fd, e->d_name, it->second, buffer);
+    seen += ok;
+  }
+  ::closedir(d);
+  return ok;
+}
+
+bool package_matches(const fs::path& dir, const PackageFiles& files, const std::string& manifest) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  std::string buffer;
+  size_t seen = 0;
+  bool ok = file_equals(fd, "manifest.json", manifest, buffer);
+  if (ok) {
+    // Nothing but the three names at the top.
+    DIR* d = ::fdopendir(::dup(fd));
+    ok = d != nullptr;
+    while (ok) {
+      errno = 0;
+      const dirent* e = ::readdir(d);
+      if (!e) {
+        ok = errno == 0;
+        break;
+      }
+      const std::string_view n = e->d_name;
+      ok = n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection";
+    }
+    if (d) ::closedir(d);
+  }
+  ok = ok && directory_matches(fd, "modules", files, buffer, seen) &&
+       directory_matches(fd, "reflection", files, buffer, seen);
+  ::close(fd);
+  return ok && seen == files.size();
 }
 
 }  // namespace
@@ -259,37 +316,41 @@ bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSi
 }
 
 static bool write_package_unchecked(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
+  fs::path target = fs::absolute(out_dir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  // The package's files (content-addressed, so a name repeats only with the
+  // same bytes), in the order they are written.
+  std::vector<std::pair<std::string, std::string_view>> order;
+  PackageFiles files;
+  for (size_t i = 0; i < in.plan->variants.size(); ++i) {
+    for (const auto& [name, bytes] : (*in.artifacts)[i].blobs) {
+      std::string rel;
+      if (name == "reflection.json") {
+        rel = fmt::format("reflection/{}.json", content_hash(bytes));
+      } else {
+        auto dot = name.find('.');
+        Target t;
+        if (!parse_target(name.substr(0, dot), t)) continue;
+        rel = fmt::format("modules/{}.{}.{}", content_hash(bytes), name.substr(dot + 1), target_extension(t));
+      }
+      if (files.emplace(rel, bytes).second) order.emplace_back(rel, bytes);
+    }
+  }
+  const std::string manifest = build_manifest(in).dump(2) + "\n";
+  // Exactly this package is already there (so it is a glint package): done.
+  if (package_matches(target, files, manifest)) {
+    remove_stale_temporaries(target.parent_path(), target.filename().string());
+    return true;
+  }
   if (!looks_like_package_or_empty(out_dir)) {
     sink.error(DiagCode::output, {out_dir.string(), 0, 0},
                "refusing to overwrite: the output directory exists and is not a glint package "
                "(no glint manifest.json); choose another -o or empty it");
     return false;
   }
-  fs::path target = fs::absolute(out_dir).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
   remove_stale_temporaries(target.parent_path(), target.filename().string());
-  // The package's files (content-addressed, so a name repeats only with the
-  // same bytes), in the order they are written.
-  std::vector<std::pair<fs::path, std::string_view>> order;
-  std::map<fs::path, std::string_view> files;
-  for (size_t i = 0; i < in.plan->variants.size(); ++i) {
-    for (const auto& [name, bytes] : (*in.artifacts)[i].blobs) {
-      fs::path rel;
-      if (name == "reflection.json") {
-        rel = fs::path("reflection") / (content_hash(bytes) + ".json");
-      } else {
-        auto dot = name.find('.');
-        Target t;
-        if (!parse_target(name.substr(0, dot), t)) continue;
-        rel = fs::path("modules") / fmt::format("{}.{}.{}", content_hash(bytes), name.substr(dot + 1), target_extension(t));
-      }
-      if (files.emplace(rel, bytes).second) order.emplace_back(rel, bytes);
-    }
-  }
-  const std::string manifest = build_manifest(in).dump(2) + "\n";
-  if (package_matches(target, files, manifest)) return true;
 
   fs::path staging = temporary_sibling(target);
   auto fail = [&](const std::string& msg) {
