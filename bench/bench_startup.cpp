@@ -1,10 +1,13 @@
 // Whole-process start-up benchmark, hyperfine-style: each command is run as a
 // fresh process N times (posix_spawn + wait4), wall time and peak RSS per run,
-// and the new and the baseline binary alternate run by run so that machine
-// noise hits both alike. Prints median, quartiles and range per command and
+// and the new and the baseline binary alternate in short blocks so that
+// machine noise hits both alike. Prints median, quartiles and range per command and
 // binary, and the ratio of the baseline's median to the new one's.
 //
-//   bench_startup [--runs N] [--cold-runs N] NEW_GLINT BASELINE_GLINT
+//   bench_startup [--runs N] [--cold-runs N] [--block K] NEW_GLINT BASELINE_GLINT
+//
+// Runs go in blocks of K (default 10) per binary, the binaries alternating,
+// each block after one untimed run.
 //
 // Commands (from the source tree, on materials/*.glint):
 //   version      glint --version
@@ -92,16 +95,17 @@ std::string ms(double s) { return s < 0.1 ? fmt::format("{:.1f}", s * 1e3) : fmt
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 20, cold_runs = 5;
+  int runs = 20, cold_runs = 5, block = 10;
   std::vector<std::string> bins;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (a == "--cold-runs" && i + 1 < argc) cold_runs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--block" && i + 1 < argc) block = std::max(1, std::atoi(argv[++i]));
     else bins.push_back(fs::absolute(a).string());
   }
   if (bins.size() != 2) {
-    fmt::print(stderr, "usage: bench_startup [--runs N] [--cold-runs N] NEW_GLINT BASELINE_GLINT\n");
+    fmt::print(stderr, "usage: bench_startup [--runs N] [--cold-runs N] [--block K] NEW_GLINT BASELINE_GLINT\n");
     return 2;
   }
   std::vector<std::string> materials;
@@ -136,12 +140,19 @@ int main(int argc, char** argv) {
       else cmd[b] = compile(b, c.cold ? "cold" : "warm");
       if (!c.cold) run_once(cmd[b]), run_once(cmd[b]);  // warm-up; fills cache and package
     }
+    // Blocks of `block` runs per binary, alternating, so drift hits both
+    // alike; each block starts with an untimed run, as hyperfine's warm-up,
+    // because the run right after the other binary is disturbed by it (the
+    // baseline's 130 MB start-up evicts what the next process would find in
+    // the CPU caches).
     std::vector<Sample> samples[2];
-    for (int i = 0; i < c.runs; ++i)
-      for (size_t b = 0; b < 2; ++b) {
-        if (c.cold) fs::remove_all(work / fmt::format("cold-{}", b) / "cache");
-        samples[b].push_back(run_once(cmd[b]));
-      }
+    for (int i = 0; i < c.runs; i += block)
+      for (size_t b = 0; b < 2; ++b)
+        for (int k = i - 1; k < std::min(c.runs, i + block); ++k) {
+          if (c.cold) fs::remove_all(work / fmt::format("cold-{}", b) / "cache");
+          const Sample x = run_once(cmd[b]);
+          if (k >= i) samples[b].push_back(x);
+        }
     const Stats s[2] = {stats_of(samples[0]), stats_of(samples[1])};
     for (size_t b = 0; b < 2; ++b)
       fmt::print("| {} | {} | {} | {}–{} | {}–{} | {:.0f} | {} | {} |\n", c.name, b == 0 ? "new" : "baseline",
