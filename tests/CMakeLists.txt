@@ -54,6 +54,8 @@ glint_test(test_bake_report test_bake_report.cpp)
 target_link_libraries(test_bake_report PRIVATE glint_baker)
 glint_test(test_startup test_startup.cpp)
 target_link_libraries(test_startup PRIVATE glint_image)
+glint_test(test_image_file test_image_file.cpp)
+target_link_libraries(test_image_file PRIVATE glint_image)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

@@ -188,10 +188,4 @@ bool write_png_srgb(const fs::path& path, int width, int height, std::span<const
 
 bool load_module(std::string& error) { return module(error) != nullptr; }
 
-std::string library_version() {
-  std::string error;
-  const glint_image_module* m = module(error);
-  return m ? std::string(m->library) : error;
-}
-
 }  // namespace glint::image

@@ -83,7 +83,4 @@ double linear_to_srgb(double v);
 // will write images after long work calls this first, to fail early.
 bool load_module(std::string& error);
 
-// The image library the module wraps ("OpenImageIO 2.4.7"); loads it.
-std::string library_version();
-
 }  // namespace glint::image

@@ -1,0 +1,106 @@
+// glint's image interface (glint/image/image_file.hpp) on its own: round
+// trips through the dlopen'ed module, the header-before-pixels reader, the
+// sRGB preview encoding, and the write discipline on a full disk.
+#include <gtest/gtest.h>
+
+#include <sys/mount.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "glint/image/image_file.hpp"
+#include "support/test_support.hpp"
+
+using namespace glint::test;
+namespace fs = std::filesystem;
+namespace img = glint::image;
+
+TEST(ImageFile, ExrRoundTripIsExact) {
+  TempDir dir;
+  const std::vector<float> px{0.0f, 1.0f, -2.5f, 1e-7f, 3.25f, 65504.0f, 0.125f, 1.0f,
+                              7.0f, 8.0f, 9.0f,  10.0f, 11.0f, 12.0f,    13.0f,  14.0f,
+                              15.f, 16.f, 17.f,  18.f,  19.f,  20.f,     21.f,   22.f};
+  std::string error;
+  ASSERT_TRUE(img::write_exr(dir.path() / "a.exr", 3, 2, 4, px, error)) << error;
+  img::ImageReader r;
+  ASSERT_TRUE(r.open(dir.path() / "a.exr", error)) << error;
+  EXPECT_EQ(r.info().width, 3);
+  EXPECT_EQ(r.info().height, 2);
+  EXPECT_EQ(r.info().channels, 4);
+  EXPECT_EQ(r.info().format, "openexr");
+  std::vector<float> back;
+  ASSERT_TRUE(r.read(4, back, error)) << error;
+  EXPECT_EQ(back, px);
+  ASSERT_TRUE(r.read(3, back, error)) << error;  // the first channels only
+  ASSERT_EQ(back.size(), 18u);
+  EXPECT_EQ(back[3], px[4]);
+}
+
+TEST(ImageFile, PngIsAnSrgbPreview) {
+  // Colours on opaque pixels (the reader premultiplies by alpha), then an
+  // alpha on a black pixel.
+  TempDir dir;
+  const std::vector<float> px{0.0f, 0.5f, 1.0f, 1.0f, 2.0f, -1.0f, NAN, 1.0f, 0.0f, 0.0f, 0.0f, 0.25f};
+  std::string error;
+  ASSERT_TRUE(img::write_png_srgb(dir.path() / "p.png", 3, 1, px, error)) << error;
+  img::FloatImage back;
+  ASSERT_TRUE(img::read_image(dir.path() / "p.png", 4, back, error)) << error;
+  ASSERT_EQ(back.pixels.size(), 12u);
+  auto byte = [&](size_t i) { return int(std::lround(back.pixels[i] * 255.0f)); };
+  EXPECT_EQ(byte(0), 0);
+  EXPECT_EQ(byte(1), int(std::lround(img::linear_to_srgb(0.5) * 255))) << "sRGB-encoded";  // 188
+  EXPECT_EQ(byte(2), 255);
+  EXPECT_EQ(byte(4), 255) << "clamped";
+  EXPECT_EQ(byte(5), 0) << "clamped";
+  EXPECT_EQ(byte(6), 0) << "non-finite is 0";
+  EXPECT_EQ(byte(11), 64) << "alpha stays linear";
+}
+
+TEST(ImageFile, HeaderChecksComeBeforeThePixels) {
+  TempDir dir;
+  std::string error;
+  ASSERT_TRUE(img::write_exr(dir.path() / "b.exr", 4, 4, 4, std::vector<float>(64, 1.0f), error)) << error;
+  img::FloatImage out;
+  EXPECT_FALSE(img::read_image(dir.path() / "b.exr", 4, out, error, 15));
+  EXPECT_NE(error.find("4x4 with 4 channels is not usable"), std::string::npos) << error;
+  EXPECT_TRUE(out.pixels.empty());
+  img::ImageReader r;
+  ASSERT_TRUE(r.open(dir.path() / "b.exr", error)) << error;
+  std::vector<float> px;
+  EXPECT_FALSE(r.read(5, px, error));
+  EXPECT_NE(error.find("has 4 channels, 5 requested"), std::string::npos) << error;
+}
+
+TEST(ImageFile, MissingAndMisSizedAreErrors) {
+  TempDir dir;
+  std::string error;
+  img::ImageReader r;
+  EXPECT_FALSE(r.open(dir.path() / "none.exr", error));
+  EXPECT_EQ(error.rfind((dir.path() / "none.exr").string() + ": cannot read image: ", 0), 0u) << error;
+  EXPECT_FALSE(img::write_exr(dir.path() / "c.exr", 2, 2, 4, std::vector<float>(15), error));
+  EXPECT_FALSE(fs::exists(dir.path() / "c.exr"));
+}
+
+TEST(ImageFile, AFullDiskFailsAndLeavesNothing) {
+  // A 40 KiB tmpfs (root can mount one; elsewhere the test is skipped).
+  TempDir dir;
+  const fs::path m = dir.path() / "small";
+  fs::create_directory(m);
+  if (::mount("tmpfs", m.c_str(), "tmpfs", 0, "size=40k") != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<float> px(size_t(200) * 200 * 4);
+  for (float& v : px) v = u(rng);  // noise: does not compress below 40 KiB
+  std::string error;
+  const bool png = img::write_png_srgb(m / "x.png", 200, 200, px, error);
+  const std::string png_error = error;
+  const bool exr = img::write_exr(m / "x.exr", 200, 200, 4, px, error);
+  const bool empty = fs::is_empty(m);
+  ::umount(m.c_str());
+  EXPECT_FALSE(png);
+  EXPECT_NE(png_error.find("No space left on device"), std::string::npos) << png_error;
+  EXPECT_FALSE(exr);
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+  EXPECT_TRUE(empty) << "neither target nor temporary is left";
+}
