@@ -19,3 +19,9 @@ target_compile_definitions(bench_bake PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(bench_truth bench_truth.cpp)
 glint_target_defaults(bench_truth)
 target_link_libraries(bench_truth PRIVATE glint_truth benchmark::benchmark fmt::fmt)
+
+# Whole-process start-up: `build/bench/bench_startup NEW_GLINT BASELINE_GLINT`.
+add_executable(bench_startup bench_startup.cpp)
+glint_target_defaults(bench_startup)
+target_link_libraries(bench_startup PRIVATE fmt::fmt)
+target_compile_definitions(bench_startup PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

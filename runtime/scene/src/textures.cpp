@@ -1,8 +1,9 @@
-// Scene textures through OpenImageIO, decoded to linear RGBA.
+// Scene textures through glint's image interface, decoded to linear RGBA.
 #include <cmath>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+
+#include "glint/image/image_file.hpp"
 
 #include "glint/scene/scene.hpp"
 #include "parts.hpp"
@@ -17,26 +18,20 @@ double srgb_to_linear(double v) {
 namespace detail {
 
 bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    problem = fmt::format("cannot read image {}: {}", file.string(), OIIO::geterror());
-    return false;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
+  image::ImageReader in;
+  if (!in.open(file, problem)) return false;
+  const image::ImageInfo& spec = in.info();
   constexpr long long kMaxPixels = 64ll << 20;
-  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1 ||
+  if (spec.width < 1 || spec.height < 1 || spec.channels < 1 ||
       (long long)spec.width * (long long)spec.height > kMaxPixels) {
     problem = fmt::format("{}: {}x{} with {} channels is not a usable image", file.string(), spec.width, spec.height,
-                          spec.nchannels);
+                          spec.channels);
     return false;
   }
-  const int channels = std::min(spec.nchannels, 4);
+  const int channels = std::min(spec.channels, 4);
   const size_t pixels = size_t(spec.width) * size_t(spec.height);
-  std::vector<float> data(pixels * size_t(channels));
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
-    problem = fmt::format("{}: {}", file.string(), in->geterror());
-    return false;
-  }
+  std::vector<float> data;
+  if (!in.read(channels, data, problem)) return false;
   out = ImageRGBA{spec.width, spec.height, {}};
   out.pixels.resize(pixels);
   for (size_t i = 0; i < pixels; ++i) {
