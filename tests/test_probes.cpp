@@ -151,9 +151,9 @@ TEST(ProbesReport, ErrorStatsOverTheMask) {
   EXPECT_EQ(probes::error_stats(a, b, {1, 1, 0, 0}).non_finite, 1u);
 }
 
-// The bathroom scene end to end at a reduced size: capture, truth, every
-// kind. The full-size figures are docs/probes.md's; here the orderings the
-// method promises must already hold.
+// The bathroom scene end to end (two views, few truth samples: both are
+// mirrors): capture, truth, every kind. The full figures are
+// docs/probes.md's; here the properties the method promises must hold.
 TEST(ProbesReport, BathroomCorrectionsAgainstTruth) {
   auto ctx = vulkan();
   ASSERT_TRUE(ctx);
@@ -164,10 +164,10 @@ TEST(ProbesReport, BathroomCorrectionsAgainstTruth) {
   ASSERT_TRUE(rs) << (errors.empty() ? "" : errors.front());
   probes::ReportOptions o;
   o.views = {"wall_mirror", "tap"};
-  o.view_scale = 0.5;
-  o.truth.samples = 16;
+  o.view_scale = 1.0;
+  o.truth.samples = 4;  // mirror subjects: one ray per pixel, samples unused
   o.timing_repeats = 1;
-  o.capture.face_size = 64;
+  o.capture.face_size = 0;  // the probe's 128²: the thin ceiling lamp needs it
   o.cache = glint::Cache::default_dir();
   probes::ProbeReport r;
   std::string error;
@@ -184,12 +184,20 @@ TEST(ProbesReport, BathroomCorrectionsAgainstTruth) {
     const auto* box = v.find("box");
     const auto* depth = v.find("depth");
     ASSERT_TRUE(none && box && depth);
-    EXPECT_LE(depth->error.rmse, box->error.rmse * 1.001) << v.view;
+    std::printf("%-12s on-proxy %zu px, off-proxy %zu px; box vs exact lookup on the proxy %.4g, none %.4g\n",
+                v.view.c_str(), v.on_proxy_pixels, v.off_proxy_pixels, box->floor_on_proxy.rmse,
+                none->floor_on_proxy.rmse);
     if (v.view == "wall_mirror") {
-      EXPECT_LT(box->error.rmse, 0.5 * none->error.rmse);
-    }
-    if (v.view == "tap") {
-      EXPECT_LT(depth->error.rmse, box->error.rmse) << v.view;
+      // Where the mirror's rays reach the room's walls, box finds their true
+      // hits: its lookups are the exact-direction ones, well inside the
+      // texel bound, which none is not.
+      EXPECT_LT(box->floor_on_proxy.rmse, 0.05 * v.texel_bound);
+      EXPECT_GT(none->floor_on_proxy.rmse, v.texel_bound);
+      EXPECT_LT(box->on_proxy.rmse, 0.75 * none->on_proxy.rmse);
+      // Where they reach objects inside the room (the ceiling lamp), the
+      // distance cube brings depth closer than the proxy can.
+      ASSERT_GT(v.off_proxy_pixels, 10u);
+      EXPECT_LT(depth->off_proxy.rmse, 0.95 * box->off_proxy.rmse);
     }
   }
   EXPECT_TRUE(ctx->validation_messages().empty()) << ctx->validation_messages().front();

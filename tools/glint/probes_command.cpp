@@ -71,12 +71,13 @@ int run_probes(const ProbesArgs& a) {
       return fail(error);
   }
   if (!a.quiet) {
-    fmt::print("{:<14} {:<11} {:>10} {:>10} {:>10} {:>9} {:>6}\n", "view", "kind", "RMSE", "p99", "vs exact", "ms",
-               "instr");
+    fmt::print("{:<14} {:<11} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>6}\n", "view", "kind", "RMSE", "p99", "on proxy",
+               "off proxy", "vs exact", "ms", "instr");
     for (const auto& v : report.views)
       for (const auto& k : v.kinds)
-        fmt::print("{:<14} {:<11} {:>10.4g} {:>10.4g} {:>10.4g} {:>9.2f} {:>6}\n", v.view, k.spec.label, k.error.rmse,
-                   k.error.p99, k.against_floor.rmse, k.frame_ms, k.fragment_instructions);
+        fmt::print("{:<14} {:<11} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>9.4g} {:>8.2f} {:>6}\n", v.view, k.spec.label,
+                   k.error.rmse, k.error.p99, k.on_proxy.rmse, k.off_proxy.rmse, k.floor_on_proxy.rmse, k.frame_ms,
+                   k.fragment_instructions);
     for (const auto& t : probes::check_targets(report))
       fmt::print("{} {}: {}\n", t.passed ? "met    " : "NOT MET", t.name, t.detail);
     fmt::print("glint probes on {}: report in {}\n", report.device, a.report);

@@ -59,20 +59,26 @@ std::vector<TargetCheck> check_targets(const ProbeReport& r) {
     const KindResult* depth = v.find("depth");
     if (!none || !box || !depth) continue;
     if (v.view.find("mirror") != std::string::npos) {
-      out.push_back({fmt::format("{}: box within the texel bound of the exact-direction lookup", v.view),
-                     box->against_floor.rmse <= v.texel_bound,
-                     fmt::format("box vs exact lookup RMSE {:.4g}, texel bound {:.4g}", box->against_floor.rmse,
-                                 v.texel_bound)});
+      // Judged where the mirror's rays reach the proxy (the room's walls):
+      // elsewhere no proxy can be right, which the off-proxy columns show.
+      out.push_back({fmt::format("{}: box within the texel bound of the exact-direction lookup (rays reaching the walls)",
+                                 v.view),
+                     box->floor_on_proxy.rmse <= v.texel_bound,
+                     fmt::format("box vs exact lookup RMSE {:.3g}, texel bound {:.3g} over {} px",
+                                 box->floor_on_proxy.rmse, v.texel_bound, v.on_proxy_pixels)});
       out.push_back({fmt::format("{}: none is not within that bound", v.view),
-                     none->against_floor.rmse > v.texel_bound,
-                     fmt::format("none vs exact lookup RMSE {:.4g}, texel bound {:.4g}", none->against_floor.rmse,
+                     none->floor_on_proxy.rmse > v.texel_bound,
+                     fmt::format("none vs exact lookup RMSE {:.3g}, texel bound {:.3g}", none->floor_on_proxy.rmse,
                                  v.texel_bound)});
     }
     if (v.view.find("tap") != std::string::npos)
       out.push_back({fmt::format("{}: depth at least 3x lower RMSE than box", v.view),
                      depth->error.rmse * 3.0 <= box->error.rmse,
-                     fmt::format("depth {:.4g}, box {:.4g} ({:.2f}x)", depth->error.rmse, box->error.rmse,
-                                 box->error.rmse / std::max(depth->error.rmse, 1e-12))});
+                     fmt::format("depth {:.4g}, box {:.4g} ({:.2f}x); off the proxy depth {:.4g}, box {:.4g}, "
+                                 "exact lookup {:.4g}",
+                                 depth->error.rmse, box->error.rmse,
+                                 box->error.rmse / std::max(depth->error.rmse, 1e-12), depth->off_proxy.rmse,
+                                 box->off_proxy.rmse, v.floor_off_proxy.rmse)});
     out.push_back({fmt::format("{}: depth no worse than box", v.view), depth->error.rmse <= box->error.rmse * 1.001,
                    fmt::format("depth {:.4g}, box {:.4g}", depth->error.rmse, box->error.rmse)});
     if (v.blurred)
@@ -105,7 +111,9 @@ bool write_probe_report(const fs::path& dir, const ProbeReport& r, const std::st
   j["scene"] = r.scene;
   j["probe"] = {{"face_size", r.face_size}, {"levels", r.levels}, {"capture_seconds", r.capture_seconds},
                 {"bake_seconds", r.bake_seconds}};
-  std::string csv = "view,kind,pixels,rmse,p99,max_abs,rmse_vs_exact_lookup,frame_ms,fragment_instructions\n";
+  std::string csv =
+      "view,kind,pixels,rmse,p99,max_abs,rmse_on_proxy,rmse_off_proxy,rmse_vs_exact_lookup_on_proxy,frame_ms,"
+      "fragment_instructions\n";
   for (const auto& v : r.views) {
     json jv;
     jv["view"] = v.view;
@@ -114,15 +122,21 @@ bool write_probe_report(const fs::path& dir, const ProbeReport& r, const std::st
     jv["truth"] = {{"samples", v.samples}, {"rms_standard_error", v.truth_std_error}};
     jv["exact_lookup"] = stats_json(v.floor);
     jv["texel_bound"] = v.texel_bound;
+    jv["pixels_on_proxy"] = v.on_proxy_pixels;
+    jv["pixels_off_proxy"] = v.off_proxy_pixels;
+    jv["exact_lookup_off_proxy"] = stats_json(v.floor_off_proxy);
     for (const auto& k : v.kinds) {
       jv["kinds"].push_back({{"kind", k.spec.label},
                              {"error", stats_json(k.error)},
                              {"against_exact_lookup", stats_json(k.against_floor)},
+                             {"on_proxy", stats_json(k.on_proxy)},
+                             {"off_proxy", stats_json(k.off_proxy)},
+                             {"on_proxy_against_exact_lookup", stats_json(k.floor_on_proxy)},
                              {"frame_ms", k.frame_ms},
                              {"fragment_instructions", k.fragment_instructions}});
-      csv += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{}\n", v.view, k.spec.label, k.error.pixels,
-                         k.error.rmse, k.error.p99, k.error.max_abs, k.against_floor.rmse, k.frame_ms,
-                         k.fragment_instructions);
+      csv += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.4f},{}\n", v.view, k.spec.label,
+                         k.error.pixels, k.error.rmse, k.error.p99, k.error.max_abs, k.on_proxy.rmse,
+                         k.off_proxy.rmse, k.floor_on_proxy.rmse, k.frame_ms, k.fragment_instructions);
     }
     j["views"].push_back(jv);
     if (!vk::write_image(dir / (v.view + ".png"), side_by_side(v), error)) return false;
@@ -148,11 +162,14 @@ std::string probes_markdown(const ProbeReport& r, const std::string& image_dir, 
                                               v.truth_std_error)
                                 : std::string("one mirror ray per pixel"),
                       v.floor.rmse, v.floor.p99, v.texel_bound);
-    md += "| kind | RMSE | p99 | max | RMSE vs exact lookup | frame (ms) | fragment instructions |\n";
-    md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md += fmt::format("Rays reaching the proxy: {} px; reaching objects inside it: {} px (exact lookup there: RMSE {:.4g}).\n\n",
+                      v.on_proxy_pixels, v.off_proxy_pixels, v.floor_off_proxy.rmse);
+    md += "| kind | RMSE | p99 | RMSE on proxy | RMSE off proxy | vs exact lookup, on proxy | frame (ms) | fragment instructions |\n";
+    md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const auto& k : v.kinds)
-      md += fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.2f} | {} |\n", k.spec.label, k.error.rmse,
-                        k.error.p99, k.error.max_abs, k.against_floor.rmse, k.frame_ms, k.fragment_instructions);
+      md += fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.2f} | {} |\n", k.spec.label,
+                        k.error.rmse, k.error.p99, k.on_proxy.rmse, k.off_proxy.rmse, k.floor_on_proxy.rmse,
+                        k.frame_ms, k.fragment_instructions);
     md += "\n";
   }
   md += "### Targets\n\n| target | result | numbers |\n| --- | --- | --- |\n";

@@ -91,25 +91,42 @@ float depth_f(vec3 Pc, vec3 R, float t) {
     return len * w - 1.0;
 }
 
-// depth(4): the box exit brackets the hit; 4 regula falsi steps on f refine
-// it, and the hit is the latest iterate (0 steps: exactly the box correction),
-// which a sign decision at f ~ 0 cannot move. Where the cube says nothing was
-// hit (w = 0) the sky is at infinity: R.
+// depth(4): 4 evenly spaced points from P to the box exit find the first
+// one behind the captured surface (P itself counts as in front: the camera
+// sees it, and f's sign there is a rounding decision); up to 4 regula falsi
+// steps then refine that bracket, and the hit is the latest iterate. With no
+// point behind (the surface lies beyond the box) the box exit stands, so 0
+// steps is exactly the box correction. Where the cube says nothing was hit
+// (w = 0) the sky is at infinity: R.
 vec3 correct_reflection(vec3 P, vec3 R, out float ratio) {
     vec3 C = probe.center.xyz;
     vec3 Pc = clamp(P, probe.box_min.xyz, probe.box_max.xyz);
+    float tb = box_exit(Pc, R);
+    float t = tb;  // the hit: the box exit unless the search brackets a nearer one
     float t0 = 0.0;
-    float t1 = box_exit(Pc, R);
-    float t = t1;  // the hit: the latest iterate (the box exit before any step)
-    float f0 = depth_f(Pc, R, t0);
-    float f1 = depth_f(Pc, R, t1);
-    for (int i = 0; i < 4; ++i) {
-        // Refine only a bracketed root: with no sign change (the captured
-        // surface lies beyond the box, or P is hidden from C) keep the box hit.
-        if (abs(f1 - f0) < 1e-6 || (f0 < 0.0) == (f1 < 0.0)) continue;
-        t = clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
-        float ft = depth_f(Pc, R, t);
-        if ((ft < 0.0) == (f0 < 0.0)) { t0 = t; f0 = ft; } else { t1 = t; f1 = ft; }
+    float f0 = -1.0;
+    float t1 = tb;
+    float f1 = 0.0;
+    bool bracket = false;
+    for (int i = 1; i <= 4; ++i) {
+        float ti = tb * float(i) / 4.0;
+        float fi = depth_f(Pc, R, ti);
+        if (fi >= 0.0) { t1 = ti; f1 = fi; bracket = true; break; }
+        t0 = ti;
+        f0 = fi;
+    }
+    if (bracket) {
+        t = t1;
+        float ft = f1;
+        for (int i = 0; i < 4; ++i) {
+            if (abs(f1 - f0) < 1e-6) break;
+            t = clamp(t0 - f0 * (t1 - t0) / (f1 - f0), t0, t1);
+            ft = depth_f(Pc, R, t);
+            if (ft < 0.0) { t0 = t; f0 = ft; } else { t1 = t; f1 = ft; }
+        }
+        // A bracket whose ends do not meet is an occlusion edge seen from C
+        // (the captured distance jumps there), not a surface: keep the box.
+        if (abs(ft) > 0.05) t = tb;
     }
     vec3 XC = Pc + t * R - C;
     vec3 dir = lookup_direction(XC, R);

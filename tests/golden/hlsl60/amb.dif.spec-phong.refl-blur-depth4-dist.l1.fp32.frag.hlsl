@@ -54,270 +54,280 @@ struct SPIRV_Cross_Output
 
 void frag_main()
 {
-    float3 _433 = lighting_eye.xyz - v_position;
-    float _439 = dot(v_normal, v_normal);
-    bool _440 = _439 > 1.0000000031710768509710513471353e-30f;
-    float3 _1235;
-    if (_440)
+    float3 _460 = lighting_eye.xyz - v_position;
+    float _465 = dot(v_normal, v_normal);
+    bool _466 = _465 > 1.0000000031710768509710513471353e-30f;
+    float3 _1195;
+    if (_466)
     {
-        _1235 = normalize(v_normal);
+        _1195 = normalize(v_normal);
     }
     else
     {
-        _1235 = float3(0.0f, 1.0f, 0.0f);
+        _1195 = float3(0.0f, 1.0f, 0.0f);
     }
-    float _645 = dot(_433, _433);
-    float3 _1236;
-    if (_645 > 1.0000000031710768509710513471353e-30f)
+    float _669 = dot(_460, _460);
+    float3 _1196;
+    if (_669 > 1.0000000031710768509710513471353e-30f)
     {
-        _1236 = _433 * rsqrt(_645);
-    }
-    else
-    {
-        _1236 = _1235;
-    }
-    float3 _1237;
-    if (_440)
-    {
-        _1237 = v_normal * rsqrt(_439);
+        _1196 = _460 * rsqrt(_669);
     }
     else
     {
-        _1237 = _1236;
+        _1196 = _1195;
     }
-    float3 _480 = material_diffuse_color * material_diffuse_intensity;
-    float3 _487 = material_specular_color * material_specular_intensity;
-    float3 _490 = -_1236;
-    float3 _492 = reflect(_490, _1237);
-    float3 _1239;
-    _1239 = material_ambient_color * material_ambient_intensity;
-    float3 _554;
-    for (int _1238 = 0; _1238 < 1; _1239 = _554, _1238++)
+    float3 _1197;
+    if (_466)
     {
-        float3 _507 = lighting_lights[_1238].position.xyz - v_position;
-        float _681 = dot(_507, _507);
-        float3 _1290;
-        if (_681 > 1.0000000031710768509710513471353e-30f)
+        _1197 = v_normal * rsqrt(_465);
+    }
+    else
+    {
+        _1197 = _1196;
+    }
+    float3 _506 = material_diffuse_color * material_diffuse_intensity;
+    float3 _513 = material_specular_color * material_specular_intensity;
+    float3 _516 = -_1196;
+    float3 _518 = reflect(_516, _1197);
+    float3 _1199;
+    _1199 = material_ambient_color * material_ambient_intensity;
+    float3 _580;
+    for (int _1198 = 0; _1198 < 1; _1199 = _580, _1198++)
+    {
+        float3 _533 = lighting_lights[_1198].position.xyz - v_position;
+        float _705 = dot(_533, _533);
+        float3 _1259;
+        if (_705 > 1.0000000031710768509710513471353e-30f)
         {
-            _1290 = _507 * rsqrt(_681);
+            _1259 = _533 * rsqrt(_705);
         }
         else
         {
-            _1290 = _1237;
+            _1259 = _1197;
         }
-        float _520 = dot(_1237, _1290);
-        float _1295;
-        if (_520 > 0.0f)
+        float _546 = dot(_1197, _1259);
+        float _1264;
+        if (_546 > 0.0f)
         {
-            float _536 = max(dot(_492, _1290), 0.0f);
-            float _1294;
+            float _562 = max(dot(_518, _1259), 0.0f);
+            float _1263;
             do
             {
                 if (material_specular_power <= 0.0f)
                 {
-                    _1294 = 1.0f;
+                    _1263 = 1.0f;
                     break;
                 }
-                float _1293;
-                if (_536 > 0.0f)
+                float _1262;
+                if (_562 > 0.0f)
                 {
-                    _1293 = exp2(material_specular_power * log2(min(_536, 1.0f)));
+                    _1262 = exp2(material_specular_power * log2(min(_562, 1.0f)));
                 }
                 else
                 {
-                    _1293 = 0.0f;
+                    _1262 = 0.0f;
                 }
-                _1294 = _1293;
+                _1263 = _1262;
                 break;
             } while(false);
-            _1295 = _1294;
+            _1264 = _1263;
         }
         else
         {
-            _1295 = 0.0f;
+            _1264 = 0.0f;
         }
-        _554 = (_1239 + ((_480 * lighting_lights[_1238].diffuse.xyz) * max(_520, 0.0f))) + ((_487 * lighting_lights[_1238].specular.xyz) * _1295);
+        _580 = (_1199 + ((_506 * lighting_lights[_1198].diffuse.xyz) * max(_546, 0.0f))) + ((_513 * lighting_lights[_1198].specular.xyz) * _1264);
     }
-    float3 _571 = _490 - (_1237 * (2.0f * dot(_1237, _490)));
-    float3 _1259;
-    float _1260;
+    float3 _597 = _516 - (_1197 * (2.0f * dot(_1197, _516)));
+    float3 _1255;
+    float _1256;
     do
     {
-        float3 _758 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
-        float3 _723 = _758;
-        float3 _724 = _571;
-        float3 _850 = probe_box_min.xyz;
-        float3 _851 = probe_box_max.xyz;
-        float _1241;
-        _1241 = 3.0000000054977557577780399428115e+38f;
-        float _1302;
-        for (int _1240 = 0; _1240 < 3; _1241 = _1302, _1240++)
+        float3 _784 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
+        float3 _746 = _784;
+        float3 _747 = _597;
+        float3 _894 = probe_box_min.xyz;
+        float3 _895 = probe_box_max.xyz;
+        float _1201;
+        _1201 = 3.0000000054977557577780399428115e+38f;
+        float _1271;
+        for (int _1200 = 0; _1200 < 3; _1201 = _1271, _1200++)
         {
-            if (_724[_1240] > 0.0f)
+            if (_747[_1200] > 0.0f)
             {
-                _1302 = min(_1241, (_851[_1240] - _723[_1240]) / _724[_1240]);
+                _1271 = min(_1201, (_895[_1200] - _746[_1200]) / _747[_1200]);
             }
             else
             {
-                float _1303;
-                if (_724[_1240] < 0.0f)
+                float _1272;
+                if (_747[_1200] < 0.0f)
                 {
-                    _1303 = min(_1241, (_850[_1240] - _723[_1240]) / _724[_1240]);
+                    _1272 = min(_1201, (_894[_1200] - _746[_1200]) / _747[_1200]);
                 }
                 else
                 {
-                    _1303 = _1241;
+                    _1272 = _1201;
                 }
-                _1302 = _1303;
+                _1271 = _1272;
             }
         }
-        float _911 = max(_1241, 0.0f);
-        float3 _929 = _758 - probe_center.xyz;
-        float _940 = max(max(abs(_929.x), abs(_929.y)), abs(_929.z));
-        float _1243;
-        if (_940 > 0.0f)
+        float _955 = max(_1201, 0.0f);
+        float _1223;
+        float _1228;
+        _1228 = 0.0f;
+        _1223 = -1.0f;
+        float _799;
+        float _1007;
+        bool _1207;
+        float _1211;
+        float _1215;
+        int _1202 = 1;
+        for (;;)
         {
-            _1243 = _940 * length(_929 / _940.xxx);
-        }
-        else
-        {
-            _1243 = 0.0f;
-        }
-        float3 _1244;
-        if (_940 > 1.0000000031710768509710513471353e-30f)
-        {
-            _1244 = _929 / _940.xxx;
-        }
-        else
-        {
-            _1244 = _571;
-        }
-        float _963 = mad(_1243, probe_distance.SampleLevel(_probe_distance_sampler, _1244, 0.0f).x, -1.0f);
-        float3 _1007 = (_758 + (_571 * _911)) - probe_center.xyz;
-        float _1018 = max(max(abs(_1007.x), abs(_1007.y)), abs(_1007.z));
-        float _1247;
-        if (_1018 > 0.0f)
-        {
-            _1247 = _1018 * length(_1007 / _1018.xxx);
-        }
-        else
-        {
-            _1247 = 0.0f;
-        }
-        float3 _1248;
-        if (_1018 > 1.0000000031710768509710513471353e-30f)
-        {
-            _1248 = _1007 / _1018.xxx;
-        }
-        else
-        {
-            _1248 = _571;
-        }
-        float _1041 = mad(_1247, probe_distance.SampleLevel(_probe_distance_sampler, _1248, 0.0f).x, -1.0f);
-        float _1250;
-        _1250 = _911;
-        float _1306;
-        float _1309;
-        float _1313;
-        float _1315;
-        float _1319;
-        int _1249 = 0;
-        float _1261 = _1041;
-        float _1262 = _963;
-        float _1266 = 0.0f;
-        float _1273 = _911;
-        for (; _1249 < 4; _1273 = _1319, _1266 = _1315, _1262 = _1313, _1261 = _1309, _1250 = _1306, _1249++)
-        {
-            float _778 = _1261 - _1262;
-            bool _780 = abs(_778) < 9.9999999747524270787835121154785e-07f;
-            bool _789;
-            if (!_780)
+            if (_1202 <= 4)
             {
-                _789 = (_1262 < 0.0f) == (_1261 < 0.0f);
-            }
-            else
-            {
-                _789 = _780;
-            }
-            if (_789)
-            {
-                _1319 = _1273;
-                _1315 = _1266;
-                _1313 = _1262;
-                _1309 = _1261;
-                _1306 = _1250;
+                _799 = (_955 * float(_1202)) * 0.25f;
+                float3 _973 = (_784 + (_597 * _799)) - probe_center.xyz;
+                float _984 = max(max(abs(_973.x), abs(_973.y)), abs(_973.z));
+                float _1203;
+                if (_984 > 0.0f)
+                {
+                    _1203 = _984 * length(_973 / _984.xxx);
+                }
+                else
+                {
+                    _1203 = 0.0f;
+                }
+                float3 _1204;
+                if (_984 > 1.0000000031710768509710513471353e-30f)
+                {
+                    _1204 = _973 / _984.xxx;
+                }
+                else
+                {
+                    _1204 = _597;
+                }
+                _1007 = mad(_1203, probe_distance.SampleLevel(_probe_distance_sampler, _1204, 0.0f).x, -1.0f);
+                if (_1007 >= 0.0f)
+                {
+                    _1215 = _1007;
+                    _1211 = _799;
+                    _1207 = true;
+                    break;
+                }
+                _1202++;
+                _1228 = _799;
+                _1223 = _1007;
                 continue;
             }
-            float _805 = clamp(_1266 - ((_1262 * (_1273 - _1266)) / _778), _1266, _1273);
-            float3 _1085 = (_758 + (_571 * _805)) - probe_center.xyz;
-            float _1096 = max(max(abs(_1085.x), abs(_1085.y)), abs(_1085.z));
-            float _1277;
-            if (_1096 > 0.0f)
-            {
-                _1277 = _1096 * length(_1085 / _1096.xxx);
-            }
             else
             {
-                _1277 = 0.0f;
+                _1215 = 0.0f;
+                _1211 = _955;
+                _1207 = false;
+                break;
             }
-            float3 _1278;
-            if (_1096 > 1.0000000031710768509710513471353e-30f)
-            {
-                _1278 = _1085 / _1096.xxx;
-            }
-            else
-            {
-                _1278 = _571;
-            }
-            float _1119 = mad(_1277, probe_distance.SampleLevel(_probe_distance_sampler, _1278, 0.0f).x, -1.0f);
-            bool _814 = (_1119 < 0.0f) == (_1262 < 0.0f);
-            _1319 = _814 ? _1273 : _805;
-            _1315 = _814 ? _805 : _1266;
-            _1313 = _814 ? _1119 : _1262;
-            _1309 = _814 ? _1261 : _1119;
-            _1306 = _805;
         }
-        float3 _832 = (_758 + (_571 * _1250)) - probe_center.xyz;
-        float _1160 = max(max(abs(_832.x), abs(_832.y)), abs(_832.z));
-        float3 _1255;
-        if (_1160 > 1.0000000031710768509710513471353e-30f)
+        float _1242;
+        if (_1207)
         {
-            _1255 = _832 / _1160.xxx;
+            float _1240;
+            float _1249;
+            _1249 = _1211;
+            _1240 = _1215;
+            float _845;
+            float _1085;
+            float _1291;
+            float _1292;
+            float _1293;
+            float _1294;
+            int _1219 = 0;
+            float _1220 = _1215;
+            float _1221 = _1223;
+            float _1226 = _1228;
+            float _1231 = _1211;
+            for (; _1219 < 4; _1231 = _1291, _1226 = _1292, _1221 = _1293, _1220 = _1294, _1219++, _1249 = _845, _1240 = _1085)
+            {
+                float _827 = _1220 - _1221;
+                if (abs(_827) < 9.9999999747524270787835121154785e-07f)
+                {
+                    break;
+                }
+                _845 = clamp(_1226 - ((_1221 * (_1231 - _1226)) / _827), _1226, _1231);
+                float3 _1051 = (_784 + (_597 * _845)) - probe_center.xyz;
+                float _1062 = max(max(abs(_1051.x), abs(_1051.y)), abs(_1051.z));
+                float _1232;
+                if (_1062 > 0.0f)
+                {
+                    _1232 = _1062 * length(_1051 / _1062.xxx);
+                }
+                else
+                {
+                    _1232 = 0.0f;
+                }
+                float3 _1233;
+                if (_1062 > 1.0000000031710768509710513471353e-30f)
+                {
+                    _1233 = _1051 / _1062.xxx;
+                }
+                else
+                {
+                    _1233 = _597;
+                }
+                _1085 = mad(_1232, probe_distance.SampleLevel(_probe_distance_sampler, _1233, 0.0f).x, -1.0f);
+                bool _851 = _1085 < 0.0f;
+                _1291 = _851 ? _1231 : _845;
+                _1292 = _851 ? _845 : _1226;
+                _1293 = _851 ? _1085 : _1221;
+                _1294 = _851 ? _1220 : _1085;
+            }
+            _1242 = (abs(_1240) > 0.0500000007450580596923828125f) ? _955 : _1249;
         }
         else
         {
-            _1255 = _571;
+            _1242 = _955;
         }
-        if (probe_distance.SampleLevel(_probe_distance_sampler, _1255, 0.0f).x <= 0.0f)
+        float3 _876 = (_784 + (_597 * _1242)) - probe_center.xyz;
+        float _1126 = max(max(abs(_876.x), abs(_876.y)), abs(_876.z));
+        float3 _1251;
+        if (_1126 > 1.0000000031710768509710513471353e-30f)
         {
-            _1260 = 1.0f;
-            _1259 = _571;
+            _1251 = _876 / _1126.xxx;
+        }
+        else
+        {
+            _1251 = _597;
+        }
+        if (probe_distance.SampleLevel(_probe_distance_sampler, _1251, 0.0f).x <= 0.0f)
+        {
+            _1256 = 1.0f;
+            _1255 = _597;
             break;
         }
-        float _1257;
-        if (_1160 > 0.0f)
+        float _1253;
+        if (_1126 > 0.0f)
         {
-            _1257 = _1160 * length(_832 / _1160.xxx);
+            _1253 = _1126 * length(_876 / _1126.xxx);
         }
         else
         {
-            _1257 = 0.0f;
+            _1253 = 0.0f;
         }
-        float _1258;
-        if (_1257 < 9.9999999747524270787835121154785e-07f)
+        float _1254;
+        if (_1253 < 9.9999999747524270787835121154785e-07f)
         {
-            _1258 = 1.0f;
+            _1254 = 1.0f;
         }
         else
         {
-            _1258 = _1250 / _1257;
+            _1254 = _1242 / _1253;
         }
-        _1260 = _1258;
-        _1259 = _1255;
+        _1256 = _1254;
+        _1255 = _1251;
         break;
     } while(false);
-    float _585 = max(material_environment_levels - 1.0f, 0.0f);
-    out_color = float4(lerp(_1239, environment.SampleLevel(_environment_sampler, _1259, clamp((1.0f - mad(-0.20000000298023223876953125f, log2(max(_1260, 1.0000000031710768509710513471353e-30f)), clamp(material_gloss, 0.0f, 1.0f))) * _585, 0.0f, _585)).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
+    float _611 = max(material_environment_levels - 1.0f, 0.0f);
+    out_color = float4(lerp(_1199, environment.SampleLevel(_environment_sampler, _1255, clamp((1.0f - mad(-0.20000000298023223876953125f, log2(max(_1256, 1.0000000031710768509710513471353e-30f)), clamp(material_gloss, 0.0f, 1.0f))) * _611, 0.0f, _611)).xyz, clamp(material_reflectance, 0.0f, 1.0f).xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

@@ -51,270 +51,280 @@ struct main0_in
 fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [[buffer(17)]], constant Material& material [[buffer(18)]], constant Probe& probe [[buffer(19)]], texturecube<float> environment [[texture(5)]], texturecube<float> probe_distance [[texture(6)]], sampler environmentSmplr [[sampler(5)]], sampler probe_distanceSmplr [[sampler(6)]])
 {
     main0_out out = {};
-    float3 _433 = lighting.eye.xyz - in.v_position;
-    float _439 = dot(in.v_normal, in.v_normal);
-    bool _440 = _439 > 1.0000000031710768509710513471353e-30;
-    float3 _1235;
-    if (_440)
+    float3 _460 = lighting.eye.xyz - in.v_position;
+    float _465 = dot(in.v_normal, in.v_normal);
+    bool _466 = _465 > 1.0000000031710768509710513471353e-30;
+    float3 _1195;
+    if (_466)
     {
-        _1235 = fast::normalize(in.v_normal);
+        _1195 = fast::normalize(in.v_normal);
     }
     else
     {
-        _1235 = float3(0.0, 1.0, 0.0);
+        _1195 = float3(0.0, 1.0, 0.0);
     }
-    float _645 = dot(_433, _433);
-    float3 _1236;
-    if (_645 > 1.0000000031710768509710513471353e-30)
+    float _669 = dot(_460, _460);
+    float3 _1196;
+    if (_669 > 1.0000000031710768509710513471353e-30)
     {
-        _1236 = _433 * rsqrt(_645);
-    }
-    else
-    {
-        _1236 = _1235;
-    }
-    float3 _1237;
-    if (_440)
-    {
-        _1237 = in.v_normal * rsqrt(_439);
+        _1196 = _460 * rsqrt(_669);
     }
     else
     {
-        _1237 = _1236;
+        _1196 = _1195;
     }
-    float3 _480 = float3(material.diffuse_color) * material.diffuse_intensity;
-    float3 _487 = float3(material.specular_color) * material.specular_intensity;
-    float3 _490 = -_1236;
-    float3 _492 = reflect(_490, _1237);
-    float3 _1239;
-    _1239 = float3(material.ambient_color) * material.ambient_intensity;
-    float3 _554;
-    for (int _1238 = 0; _1238 < 1; _1239 = _554, _1238++)
+    float3 _1197;
+    if (_466)
     {
-        float3 _507 = lighting.lights[_1238].position.xyz - in.v_position;
-        float _681 = dot(_507, _507);
-        float3 _1290;
-        if (_681 > 1.0000000031710768509710513471353e-30)
+        _1197 = in.v_normal * rsqrt(_465);
+    }
+    else
+    {
+        _1197 = _1196;
+    }
+    float3 _506 = float3(material.diffuse_color) * material.diffuse_intensity;
+    float3 _513 = float3(material.specular_color) * material.specular_intensity;
+    float3 _516 = -_1196;
+    float3 _518 = reflect(_516, _1197);
+    float3 _1199;
+    _1199 = float3(material.ambient_color) * material.ambient_intensity;
+    float3 _580;
+    for (int _1198 = 0; _1198 < 1; _1199 = _580, _1198++)
+    {
+        float3 _533 = lighting.lights[_1198].position.xyz - in.v_position;
+        float _705 = dot(_533, _533);
+        float3 _1259;
+        if (_705 > 1.0000000031710768509710513471353e-30)
         {
-            _1290 = _507 * rsqrt(_681);
+            _1259 = _533 * rsqrt(_705);
         }
         else
         {
-            _1290 = _1237;
+            _1259 = _1197;
         }
-        float _520 = dot(_1237, _1290);
-        float _1295;
-        if (_520 > 0.0)
+        float _546 = dot(_1197, _1259);
+        float _1264;
+        if (_546 > 0.0)
         {
-            float _536 = fast::max(dot(_492, _1290), 0.0);
-            float _1294;
+            float _562 = fast::max(dot(_518, _1259), 0.0);
+            float _1263;
             do
             {
                 if (material.specular_power <= 0.0)
                 {
-                    _1294 = 1.0;
+                    _1263 = 1.0;
                     break;
                 }
-                float _1293;
-                if (_536 > 0.0)
+                float _1262;
+                if (_562 > 0.0)
                 {
-                    _1293 = exp2(material.specular_power * log2(fast::min(_536, 1.0)));
+                    _1262 = exp2(material.specular_power * log2(fast::min(_562, 1.0)));
                 }
                 else
                 {
-                    _1293 = 0.0;
+                    _1262 = 0.0;
                 }
-                _1294 = _1293;
+                _1263 = _1262;
                 break;
             } while(false);
-            _1295 = _1294;
+            _1264 = _1263;
         }
         else
         {
-            _1295 = 0.0;
+            _1264 = 0.0;
         }
-        _554 = (_1239 + ((_480 * lighting.lights[_1238].diffuse.xyz) * fast::max(_520, 0.0))) + ((_487 * lighting.lights[_1238].specular.xyz) * _1295);
+        _580 = (_1199 + ((_506 * lighting.lights[_1198].diffuse.xyz) * fast::max(_546, 0.0))) + ((_513 * lighting.lights[_1198].specular.xyz) * _1264);
     }
-    float3 _571 = _490 - (_1237 * (2.0 * dot(_1237, _490)));
-    float3 _1259;
-    float _1260;
+    float3 _597 = _516 - (_1197 * (2.0 * dot(_1197, _516)));
+    float3 _1255;
+    float _1256;
     do
     {
-        float3 _758 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
-        float3 _723 = _758;
-        float3 _724 = _571;
-        float3 _850 = probe.box_min.xyz;
-        float3 _851 = probe.box_max.xyz;
-        float _1241;
-        _1241 = 3.0000000054977557577780399428115e+38;
-        float _1302;
-        for (int _1240 = 0; _1240 < 3; _1241 = _1302, _1240++)
+        float3 _784 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
+        float3 _746 = _784;
+        float3 _747 = _597;
+        float3 _894 = probe.box_min.xyz;
+        float3 _895 = probe.box_max.xyz;
+        float _1201;
+        _1201 = 3.0000000054977557577780399428115e+38;
+        float _1271;
+        for (int _1200 = 0; _1200 < 3; _1201 = _1271, _1200++)
         {
-            if (_724[_1240] > 0.0)
+            if (_747[_1200] > 0.0)
             {
-                _1302 = fast::min(_1241, (_851[_1240] - _723[_1240]) / _724[_1240]);
+                _1271 = fast::min(_1201, (_895[_1200] - _746[_1200]) / _747[_1200]);
             }
             else
             {
-                float _1303;
-                if (_724[_1240] < 0.0)
+                float _1272;
+                if (_747[_1200] < 0.0)
                 {
-                    _1303 = fast::min(_1241, (_850[_1240] - _723[_1240]) / _724[_1240]);
+                    _1272 = fast::min(_1201, (_894[_1200] - _746[_1200]) / _747[_1200]);
                 }
                 else
                 {
-                    _1303 = _1241;
+                    _1272 = _1201;
                 }
-                _1302 = _1303;
+                _1271 = _1272;
             }
         }
-        float _911 = fast::max(_1241, 0.0);
-        float3 _929 = _758 - probe.center.xyz;
-        float _940 = fast::max(fast::max(abs(_929.x), abs(_929.y)), abs(_929.z));
-        float _1243;
-        if (_940 > 0.0)
+        float _955 = fast::max(_1201, 0.0);
+        float _1223;
+        float _1228;
+        _1228 = 0.0;
+        _1223 = -1.0;
+        float _799;
+        float _1007;
+        bool _1207;
+        float _1211;
+        float _1215;
+        int _1202 = 1;
+        for (;;)
         {
-            _1243 = _940 * length(_929 / float3(_940));
-        }
-        else
-        {
-            _1243 = 0.0;
-        }
-        float3 _1244;
-        if (_940 > 1.0000000031710768509710513471353e-30)
-        {
-            _1244 = _929 / float3(_940);
-        }
-        else
-        {
-            _1244 = _571;
-        }
-        float _963 = fma(_1243, probe_distance.sample(probe_distanceSmplr, _1244, level(0.0)).x, -1.0);
-        float3 _1007 = (_758 + (_571 * _911)) - probe.center.xyz;
-        float _1018 = fast::max(fast::max(abs(_1007.x), abs(_1007.y)), abs(_1007.z));
-        float _1247;
-        if (_1018 > 0.0)
-        {
-            _1247 = _1018 * length(_1007 / float3(_1018));
-        }
-        else
-        {
-            _1247 = 0.0;
-        }
-        float3 _1248;
-        if (_1018 > 1.0000000031710768509710513471353e-30)
-        {
-            _1248 = _1007 / float3(_1018);
-        }
-        else
-        {
-            _1248 = _571;
-        }
-        float _1041 = fma(_1247, probe_distance.sample(probe_distanceSmplr, _1248, level(0.0)).x, -1.0);
-        float _1250;
-        _1250 = _911;
-        float _1306;
-        float _1309;
-        float _1313;
-        float _1315;
-        float _1319;
-        int _1249 = 0;
-        float _1261 = _1041;
-        float _1262 = _963;
-        float _1266 = 0.0;
-        float _1273 = _911;
-        for (; _1249 < 4; _1273 = _1319, _1266 = _1315, _1262 = _1313, _1261 = _1309, _1250 = _1306, _1249++)
-        {
-            float _778 = _1261 - _1262;
-            bool _780 = abs(_778) < 9.9999999747524270787835121154785e-07;
-            bool _789;
-            if (!_780)
+            if (_1202 <= 4)
             {
-                _789 = (_1262 < 0.0) == (_1261 < 0.0);
-            }
-            else
-            {
-                _789 = _780;
-            }
-            if (_789)
-            {
-                _1319 = _1273;
-                _1315 = _1266;
-                _1313 = _1262;
-                _1309 = _1261;
-                _1306 = _1250;
+                _799 = (_955 * float(_1202)) * 0.25;
+                float3 _973 = (_784 + (_597 * _799)) - probe.center.xyz;
+                float _984 = fast::max(fast::max(abs(_973.x), abs(_973.y)), abs(_973.z));
+                float _1203;
+                if (_984 > 0.0)
+                {
+                    _1203 = _984 * length(_973 / float3(_984));
+                }
+                else
+                {
+                    _1203 = 0.0;
+                }
+                float3 _1204;
+                if (_984 > 1.0000000031710768509710513471353e-30)
+                {
+                    _1204 = _973 / float3(_984);
+                }
+                else
+                {
+                    _1204 = _597;
+                }
+                _1007 = fma(_1203, probe_distance.sample(probe_distanceSmplr, _1204, level(0.0)).x, -1.0);
+                if (_1007 >= 0.0)
+                {
+                    _1215 = _1007;
+                    _1211 = _799;
+                    _1207 = true;
+                    break;
+                }
+                _1202++;
+                _1228 = _799;
+                _1223 = _1007;
                 continue;
             }
-            float _805 = fast::clamp(_1266 - ((_1262 * (_1273 - _1266)) / _778), _1266, _1273);
-            float3 _1085 = (_758 + (_571 * _805)) - probe.center.xyz;
-            float _1096 = fast::max(fast::max(abs(_1085.x), abs(_1085.y)), abs(_1085.z));
-            float _1277;
-            if (_1096 > 0.0)
-            {
-                _1277 = _1096 * length(_1085 / float3(_1096));
-            }
             else
             {
-                _1277 = 0.0;
+                _1215 = 0.0;
+                _1211 = _955;
+                _1207 = false;
+                break;
             }
-            float3 _1278;
-            if (_1096 > 1.0000000031710768509710513471353e-30)
-            {
-                _1278 = _1085 / float3(_1096);
-            }
-            else
-            {
-                _1278 = _571;
-            }
-            float _1119 = fma(_1277, probe_distance.sample(probe_distanceSmplr, _1278, level(0.0)).x, -1.0);
-            bool _814 = (_1119 < 0.0) == (_1262 < 0.0);
-            _1319 = _814 ? _1273 : _805;
-            _1315 = _814 ? _805 : _1266;
-            _1313 = _814 ? _1119 : _1262;
-            _1309 = _814 ? _1261 : _1119;
-            _1306 = _805;
         }
-        float3 _832 = (_758 + (_571 * _1250)) - probe.center.xyz;
-        float _1160 = fast::max(fast::max(abs(_832.x), abs(_832.y)), abs(_832.z));
-        float3 _1255;
-        if (_1160 > 1.0000000031710768509710513471353e-30)
+        float _1242;
+        if (_1207)
         {
-            _1255 = _832 / float3(_1160);
+            float _1240;
+            float _1249;
+            _1249 = _1211;
+            _1240 = _1215;
+            float _845;
+            float _1085;
+            float _1291;
+            float _1292;
+            float _1293;
+            float _1294;
+            int _1219 = 0;
+            float _1220 = _1215;
+            float _1221 = _1223;
+            float _1226 = _1228;
+            float _1231 = _1211;
+            for (; _1219 < 4; _1231 = _1291, _1226 = _1292, _1221 = _1293, _1220 = _1294, _1219++, _1249 = _845, _1240 = _1085)
+            {
+                float _827 = _1220 - _1221;
+                if (abs(_827) < 9.9999999747524270787835121154785e-07)
+                {
+                    break;
+                }
+                _845 = fast::clamp(_1226 - ((_1221 * (_1231 - _1226)) / _827), _1226, _1231);
+                float3 _1051 = (_784 + (_597 * _845)) - probe.center.xyz;
+                float _1062 = fast::max(fast::max(abs(_1051.x), abs(_1051.y)), abs(_1051.z));
+                float _1232;
+                if (_1062 > 0.0)
+                {
+                    _1232 = _1062 * length(_1051 / float3(_1062));
+                }
+                else
+                {
+                    _1232 = 0.0;
+                }
+                float3 _1233;
+                if (_1062 > 1.0000000031710768509710513471353e-30)
+                {
+                    _1233 = _1051 / float3(_1062);
+                }
+                else
+                {
+                    _1233 = _597;
+                }
+                _1085 = fma(_1232, probe_distance.sample(probe_distanceSmplr, _1233, level(0.0)).x, -1.0);
+                bool _851 = _1085 < 0.0;
+                _1291 = _851 ? _1231 : _845;
+                _1292 = _851 ? _845 : _1226;
+                _1293 = _851 ? _1085 : _1221;
+                _1294 = _851 ? _1220 : _1085;
+            }
+            _1242 = (abs(_1240) > 0.0500000007450580596923828125) ? _955 : _1249;
         }
         else
         {
-            _1255 = _571;
+            _1242 = _955;
         }
-        if (probe_distance.sample(probe_distanceSmplr, _1255, level(0.0)).x <= 0.0)
+        float3 _876 = (_784 + (_597 * _1242)) - probe.center.xyz;
+        float _1126 = fast::max(fast::max(abs(_876.x), abs(_876.y)), abs(_876.z));
+        float3 _1251;
+        if (_1126 > 1.0000000031710768509710513471353e-30)
         {
-            _1260 = 1.0;
-            _1259 = _571;
+            _1251 = _876 / float3(_1126);
+        }
+        else
+        {
+            _1251 = _597;
+        }
+        if (probe_distance.sample(probe_distanceSmplr, _1251, level(0.0)).x <= 0.0)
+        {
+            _1256 = 1.0;
+            _1255 = _597;
             break;
         }
-        float _1257;
-        if (_1160 > 0.0)
+        float _1253;
+        if (_1126 > 0.0)
         {
-            _1257 = _1160 * length(_832 / float3(_1160));
+            _1253 = _1126 * length(_876 / float3(_1126));
         }
         else
         {
-            _1257 = 0.0;
+            _1253 = 0.0;
         }
-        float _1258;
-        if (_1257 < 9.9999999747524270787835121154785e-07)
+        float _1254;
+        if (_1253 < 9.9999999747524270787835121154785e-07)
         {
-            _1258 = 1.0;
+            _1254 = 1.0;
         }
         else
         {
-            _1258 = _1250 / _1257;
+            _1254 = _1242 / _1253;
         }
-        _1260 = _1258;
-        _1259 = _1255;
+        _1256 = _1254;
+        _1255 = _1251;
         break;
     } while(false);
-    float _585 = fast::max(material.environment_levels - 1.0, 0.0);
-    out.out_color = float4(mix(_1239, environment.sample(environmentSmplr, _1259, level(fast::clamp((1.0 - fma(-0.20000000298023223876953125, log2(fast::max(_1260, 1.0000000031710768509710513471353e-30)), fast::clamp(material.gloss, 0.0, 1.0))) * _585, 0.0, _585))).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
+    float _611 = fast::max(material.environment_levels - 1.0, 0.0);
+    out.out_color = float4(mix(_1199, environment.sample(environmentSmplr, _1255, level(fast::clamp((1.0 - fma(-0.20000000298023223876953125, log2(fast::max(_1256, 1.0000000031710768509710513471353e-30)), fast::clamp(material.gloss, 0.0, 1.0))) * _611, 0.0, _611))).xyz, float3(fast::clamp(material.reflectance, 0.0, 1.0))), 1.0);
     return out;
 }
 
