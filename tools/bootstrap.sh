@@ -88,10 +88,16 @@ cmake --build "$build" -j "$jobs" -- --no-print-directory >/dev/null 2>"$build/b
 
 case "$mode" in
   run)
-    # The main job: compile the whole sample library into a package, then
-    # render every variant on Vulkan and verify it against the CPU reference.
+    # The main job: compile the whole sample library into a package, render
+    # every variant on Vulkan and verify it against the CPU reference, and
+    # capture the bathroom scene's reflection probe.
     "$build/tools/glint/glint" compile "$root"/materials/*.glint -o "$build/package" --list
     "$build/tools/glint/glint" verify "$root"/materials/*.glint --heatmaps "$build/verify"
+    # The bathroom scene's probe, captured from its centre and baked.
+    mkdir -p "$build/probes"
+    "$build/tools/glint/glint" capture "$root/scenes/bathroom.scene.json" --probe bathroom \
+      -o "$build/probes/bathroom.ktx2" --distance "$build/probes/bathroom-distance.ktx2" \
+      --preview "$build/probes/bathroom-preview"
     ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
