@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "ratio_reporter.hpp"
+
 #include "glint/compiler/emit_glsl.hpp"
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/sema.hpp"
@@ -119,34 +121,10 @@ void BM_CliPipeline(benchmark::State& state) {
 }
 BENCHMARK(BM_CliPipeline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-// Prints per-variant times as ratios against the cold 1-thread baseline.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs) {
-      auto it = r.counters.find("variants_per_s");
-      if (it != r.counters.end() && !r.error_occurred) rate_[r.benchmark_name()] = it->second.value;
-    }
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    auto base = rate_.find("BM_ColdInProcess/1/min_time:2.000/real_time");
-    if (base == rate_.end()) return;
-    fmt::print("\nthroughput relative to cold in-process, 1 thread ({:.1f} variants/s):\n", base->second);
-    for (const auto& [name, rate] : rate_)
-      fmt::print("  {:<48} {:>9.1f} variants/s  {:>8.2f}x\n", name, rate, rate / base->second);
-  }
-
- private:
-  std::map<std::string, double> rate_;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
+  // Variants/s, relative to cold in-process with 1 thread.
+  return glint::bench::run_with_ratios(argc, argv, {"variants_per_s", "BM_ColdInProcess/1", "variants/s"});
 }

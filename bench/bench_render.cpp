@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "ratio_reporter.hpp"
+
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/sema.hpp"
 #include "glint/compiler/variant_compiler.hpp"
@@ -200,37 +202,18 @@ void BM_VerifySampleLibrary(benchmark::State& state) {
 }
 BENCHMARK(BM_VerifySampleLibrary)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs)
-      // With --benchmark_repetitions the median stands for the name.
-      if (!r.error_occurred && (r.run_type != Run::RT_Aggregate || r.aggregate_name == "median"))
-        ms_[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)] = r.GetAdjustedRealTime();
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    auto persistent = ms_.find("BM_Scene30_Persistent/30/1"), per_call = ms_.find("BM_Scene30_PerCall");
-    if (persistent != ms_.end() && per_call != ms_.end())
-      fmt::print("\n30-draw scene at 256x256 with AOVs: persistent Renderer {:.1f} ms, 30 vk::render calls {:.1f} ms: "
-                 "{:.1f}x faster\n", persistent->second, per_call->second, per_call->second / persistent->second);
-    auto full = ms_.find("BM_Render512_Full");
-    if (full == ms_.end()) return;
-    fmt::print("\n512x512 render + read-back, relative to the full variant ({:.1f} ms):\n", full->second);
-    for (const char* n : {"BM_Render512_Pruned", "BM_Render512_Full_O0"})
-      if (auto it = ms_.find(n); it != ms_.end()) fmt::print("  {:<24} {:>8.1f} ms  {:>6.2f}x\n", n, it->second, it->second / full->second);
-  }
-
- private:
-  std::map<std::string, double> ms_;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
+  // Render + read-back times relative to the full variant at 512²; the
+  // 30-draw scene's persistent frame against 30 vk::render calls.
+  return glint::bench::run_with_ratios(
+      argc, argv, {"", "BM_Render512_Full", "ms", [](const std::map<std::string, double>& ms) {
+                     auto persistent = ms.find("BM_Scene30_Persistent/30/1"), per_call = ms.find("BM_Scene30_PerCall");
+                     if (persistent != ms.end() && per_call != ms.end())
+                       fmt::print("\n30-draw scene at 256x256 with AOVs: persistent Renderer {:.1f} ms, 30 vk::render "
+                                  "calls {:.1f} ms: {:.1f}x faster\n",
+                                  persistent->second, per_call->second, per_call->second / persistent->second);
+                   }});
 }

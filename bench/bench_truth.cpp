@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "ratio_reporter.hpp"
 #include <glm/geometric.hpp>
 
 #include "glint/truth/brute_force.hpp"
@@ -199,34 +201,10 @@ BENCHMARK(BM_Embree_Large_2Threads)->Unit(benchmark::kMillisecond)->UseRealTime(
 BENCHMARK(BM_LobeTruth_Large_2Threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Build_Large)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& r : runs)
-      // With --benchmark_repetitions the median is reported (it comes last).
-      if (!r.error_occurred && (r.run_type == Run::RT_Iteration || r.aggregate_name == "median"))
-        if (auto it = r.counters.find("rays_per_s"); it != r.counters.end())
-          rate_[r.run_name.function_name] = it->second.value;
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    auto base = rate_.find("BM_BruteForce_Small");
-    if (base == rate_.end()) return;
-    fmt::print("\nrays/s, relative to brute force on the small scene ({:.0f} rays/s):\n", base->second);
-    for (const auto& [name, rate] : rate_)
-      fmt::print("  {:<28} {:>12.0f} rays/s  {:>8.2f}x\n", name, rate, rate / base->second);
-  }
-
- private:
-  std::map<std::string, double> rate_;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
+  // Rays/s, relative to brute force on the small scene.
+  return glint::bench::run_with_ratios(argc, argv, {"rays_per_s", "BM_BruteForce_Small", "rays/s"});
 }

@@ -262,29 +262,35 @@ bool file_equals(int dirfd, const char* name, std::string_view bytes, std::strin
   return same;
 }
 
+// True when `ok(name)` holds for every entry of `d` and reading it did not
+// fail; stops at the first entry that fails.
+template <class Pred>
+bool every_entry(DIR* d, Pred ok) {
+  for (;;) {
+    errno = 0;
+    const dirent* e = ::readdir(d);
+    if (!e) return errno == 0;
+    if (!ok(std::string_view(e->d_name))) return false;
+  }
+}
+
 // Every entry of the directory `sub` of `dirfd` is one of `files`, equal.
 bool directory_matches(int dirfd, const char* sub, const PackageFiles& files, std::string& buffer, size_t& seen) {
   const int fd = ::openat(dirfd, sub, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return false;
   DIR* d = ::fdopendir(fd);
   if (!d) return ::close(fd), false;
-  bool ok = true;
   std::string key = std::string(sub) + "/";
   const size_t prefix = key.size();
-  while (ok) {
-    errno = 0;
-    const dirent* e = ::readdir(d);
-    if (!e) {
-      ok = errno == 0;
-      break;
-    }
-    if (std::strcmp(e->d_name, ".") == 0 || std::strcmp(e->d_name, "..") == 0) continue;
+  const bool ok = every_entry(d, [&](std::string_view n) {
+    if (n == "." || n == "..") return true;
     key.resize(prefix);
-    key += e->d_name;
+    key += n;
     auto it = files.find(key);
-    ok = it != files.end() && file_equals(fd, e->d_name, it->second, buffer);
-    seen += ok;
-  }
+    const bool same = it != files.end() && file_equals(fd, key.c_str() + prefix, it->second, buffer);
+    seen += same;
+    return same;
+  });
   ::closedir(d);
   return ok;
 }
@@ -298,17 +304,9 @@ bool package_matches(const fs::path& dir, const PackageFiles& files, const std::
   if (ok) {
     // Nothing but the three names at the top.
     DIR* d = ::fdopendir(::dup(fd));
-    ok = d != nullptr;
-    while (ok) {
-      errno = 0;
-      const dirent* e = ::readdir(d);
-      if (!e) {
-        ok = errno == 0;
-        break;
-      }
-      const std::string_view n = e->d_name;
-      ok = n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection";
-    }
+    ok = d && every_entry(d, [](std::string_view n) {
+      return n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection";
+    });
     if (d) ::closedir(d);
   }
   ok = ok && directory_matches(fd, "modules", files, buffer, seen) &&

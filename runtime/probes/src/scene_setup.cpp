@@ -147,8 +147,7 @@ Features capture_features(const SceneDraw& d) {
   return f;
 }
 
-glm::dvec3 local_color(const SceneDraw& d, const glm::dvec3& eye, const reference::PixelInputs& px) {
-  const Features f = capture_features(d);
+glm::dvec3 shade_point(const SceneDraw& d, const Features& f, const glm::dvec3& eye, const reference::PixelInputs& px) {
   reference::Scene s;
   s.eye = eye;
   s.lights = d.lights;
@@ -157,6 +156,10 @@ glm::dvec3 local_color(const SceneDraw& d, const glm::dvec3& eye, const referenc
     return img ? vk::sample_texture(*img, uv) : glm::dvec3(1.0);
   };
   return reference::shade(f, d.values, s, px, lookup);
+}
+
+glm::dvec3 local_color(const SceneDraw& d, const glm::dvec3& eye, const reference::PixelInputs& px) {
+  return shade_point(d, capture_features(d), eye, px);
 }
 
 Features with_correction(Features f, CorrectionKind kind, int depth_steps, bool distance_blur) {

@@ -8,7 +8,6 @@
 #include <glm/matrix.hpp>
 
 #include "glint/compiler/thread_pool.hpp"
-#include "glint/runtime/verify.hpp"
 
 namespace glint::probes {
 namespace {
@@ -33,15 +32,7 @@ Features local_part(Features f) {
 }
 
 glm::dvec3 shade_local(const SceneDraw& d, const Features& f, const glm::dvec3& eye, const reference::PixelInputs& px) {
-  if (!has_local_terms(f)) return glm::dvec3(0.0);
-  reference::Scene s;
-  s.eye = eye;
-  s.lights = d.lights;
-  const reference::TextureLookup lookup = [&](Term t, const glm::dvec2& uv) {
-    const ImageRGBA* img = d.textures[size_t(t)];
-    return img ? vk::sample_texture(*img, uv) : glm::dvec3(1.0);
-  };
-  return reference::shade(f, d.values, s, px, lookup);
+  return has_local_terms(f) ? shade_point(d, f, eye, px) : glm::dvec3(0.0);
 }
 
 }  // namespace

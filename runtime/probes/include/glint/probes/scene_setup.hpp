@@ -47,6 +47,10 @@ std::vector<SceneDraw> view_draws(const ResolvedScene& rs, const scene::View& vi
 // is ignored there, so a mirror shows its local terms unfolded).
 Features capture_features(const SceneDraw& d);
 
+// The CPU reference shading of a draw's point with features `f` (the
+// draw's lights, values and textures; eye `eye`; no environment).
+glm::dvec3 shade_point(const SceneDraw& d, const Features& f, const glm::dvec3& eye, const reference::PixelInputs& px);
+
 // The local colour a capture shows at a surface point, with eye `eye`: the
 // reference shading of capture_features (used by the ray-traced truth).
 glm::dvec3 local_color(const SceneDraw& d, const glm::dvec3& eye, const reference::PixelInputs& px);
