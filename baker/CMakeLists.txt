@@ -1,4 +1,4 @@
-# glint_baker: environment maps → gloss-blurred cube mip chains (method.md §4).
+# glint_baker: environment maps → gloss-blurred cube mip chains (docs/method.md §4).
 add_library(glint_baker STATIC
   src/source.cpp
   src/cube_io.cpp

@@ -1,5 +1,5 @@
 # Every dependency comes from a Debian 12 package; the traps are listed in
-# shared/notes-tools.md and handled here once.
+# docs/architecture.md ("Build system notes") and handled here once.
 
 # glslang's CMake config names Threads::Threads without finding it.
 find_package(Threads REQUIRED)

@@ -1,4 +1,4 @@
-# glint_cubemap: cube-map conventions and sampling (method.md §4, §7).
+# glint_cubemap: cube-map conventions and sampling (docs/method.md §4, §7).
 add_library(glint_cubemap STATIC cubemap/src/cube.cpp cubemap/src/ktx2.cpp)
 glint_target_defaults(glint_cubemap)
 target_include_directories(glint_cubemap PUBLIC cubemap/include)

@@ -1,4 +1,4 @@
-// Cube-map conventions of method.md §7 and the sampling the CPU reference
+// Cube-map conventions of docs/method.md §7 and the sampling the CPU reference
 // relies on.
 #include <gtest/gtest.h>
 

@@ -147,7 +147,7 @@ TEST(BlockMembers, TableIsConsistent) {
   });
 }
 
-// The N.L gate of method.md §1: a light behind the surface gives no highlight.
+// The N.L gate of docs/method.md §1: a light behind the surface gives no highlight.
 TEST(Emit, SpecularIsGatedByNDotL) {
   for (auto model : {SpecularModel::phong, SpecularModel::blinn}) {
     Features f;

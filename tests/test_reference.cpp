@@ -1,4 +1,4 @@
-// The CPU reference against hand-derived values of method.md §1–§5, and the
+// The CPU reference against hand-derived values of docs/method.md §1–§5, and the
 // defined edge cases of docs/shading.md.
 #include <gtest/gtest.h>
 
@@ -432,7 +432,7 @@ TEST(Reference, CorrectedShadingStaysFinite) {
       }
 }
 
-// The box room gives exact ground truth (method.md §3): capture a textured
+// The box room gives exact ground truth (docs/method.md §3): capture a textured
 // room from C into a cube map, then, from P != C, the box-corrected lookup
 // sees the wall point the reflected ray really hits, and the plain one
 // does not.

@@ -40,7 +40,7 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# --- npm fixtures: real CC0 HDR maps and glTF models (method.md §6) ---------
+# --- npm fixtures: real CC0 HDR maps and glTF models (docs/method.md §6) ----
 assets_version=1.7.0
 assets_dir="$root/.cache/assets/pmndrs-assets-$assets_version"
 if [[ ! -f "$assets_dir/package.json" ]]; then

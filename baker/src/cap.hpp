@@ -3,7 +3,7 @@
 // rest of the sphere: the inner loop of the cone and fast filters.
 //
 // On face f a texel centre is the direction ma + sc·su + tc·tv (sc, tc in
-// [-1, 1], method.md §7). A point (sc, tc) lies in the cap {ω : r·ω ≥ c0}
+// [-1, 1], docs/method.md §7). A point (sc, tc) lies in the cap {ω : r·ω ≥ c0}
 // when a + b·sc ≥ c0·sqrt(q + sc²) with a = r·ma + tc·(r·tv), b = r·su and
 // q = 1 + tc². Solving that for sc gives each row's span; the same form, with
 // the row's best column substituted, gives the span of rows.

@@ -31,7 +31,7 @@ vec3 lookup_direction(vec3 v, vec3 fallback) {
 }
 )";
 
-// The corrections (method.md §3, docs/shading.md). Each returns the lookup
+// The corrections (docs/method.md §3, docs/shading.md). Each returns the lookup
 // direction through lookup_direction, so huge proxies cannot overflow and a
 // zero vector falls back to R. With distance blur they also return
 // ratio = |X - P| / |X - C| of the hit X.
@@ -330,7 +330,7 @@ std::string fragment_shader(const Features& f) {
       if (f.has(Term::diffuse))
         accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)"));
       if (f.has(Term::specular)) {
-        // method.md §1: max(R.L, 0)^n, and 0 for a light behind the surface.
+        // docs/method.md §1: max(R.L, 0)^n, and 0 for a light behind the surface.
         if (f.model == SpecularModel::phong) {
           w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(R_view, L), 0.0), material.specular_power) : 0.0;");
         } else {

@@ -1,4 +1,4 @@
-// Cube-map baker (shared/method.md §4, §7): environment sources → cube level
+// Cube-map baker (docs/method.md §4, §7): environment sources → cube level
 // 0 (area-integrated, never nearest) → gloss-blurred mip chain. See
 // source.hpp (inputs), lobe.hpp (the blur lobes), filter.hpp (the methods),
 // pyramid.hpp (downsampled sources) and docs/baking.md.

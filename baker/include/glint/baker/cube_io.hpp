@@ -5,7 +5,7 @@
 // go through glint::vk::write_image, so no half-written file is left behind.
 //
 // Cross layouts (cells of S×S, faces in Vulkan order and orientation,
-// method.md §7: each face is placed with s to the right and t down, which
+// docs/method.md §7: each face is placed with s to the right and t down, which
 // makes the unfolding continuous across every edge two cells share):
 //
 //   horizontal (4×3)        vertical (3×4)

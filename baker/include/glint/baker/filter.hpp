@@ -1,4 +1,4 @@
-// Mip-chain filters (method.md §4, §7): level ℓ ≥ 1 is level 0 convolved with
+// Mip-chain filters (docs/method.md §4, §7): level ℓ ≥ 1 is level 0 convolved with
 // the normalised, solid-angle-weighted lobe of level_exponent(ℓ). Each method
 // trades run time for error; `glint bake --report` measures both.
 //   exact       every output texel, integrated over its footprint, against

@@ -1,4 +1,4 @@
-// The blur lobes of the mip chain (method.md §4, §7). A lobe is a function
+// The blur lobes of the mip chain (docs/method.md §4, §7). A lobe is a function
 // of cos θ between the reflection vector R and a direction ω:
 //   phong: max(cos θ, 0)^n                      (the method's lobe)
 //   blinn: cos(θ/2)^n = ((1 + cos θ)/2)^(n/2)   (Blinn-Phong about R: the

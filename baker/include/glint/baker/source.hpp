@@ -1,6 +1,6 @@
 // Environment sources for the baker: lat-long (equirectangular) HDR maps read
 // through glint's image interface (glint/image/image_file.hpp) and their
-// area-integrated conversion to cube level 0 (method.md §7). Every reader applies the same texel rule: NaN/Inf is
+// area-integrated conversion to cube level 0 (docs/method.md §7). Every reader applies the same texel rule: NaN/Inf is
 // refused naming the first pixel; negative channels (DWAB ringing, common in
 // real maps) are clamped to 0 and counted, or refused with NegativeRule::error.
 #pragma once

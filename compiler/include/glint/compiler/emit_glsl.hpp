@@ -1,5 +1,5 @@
 // GLSL 450 emitter: one variant's vertex and fragment shaders, implementing
-// shared/method.md §1–§5 with the conventions of §7. A variant holds only the
+// docs/method.md §1–§5 with the conventions of §7. A variant holds only the
 // code, uniforms and bindings of its live features (docs/binding-model.md).
 #pragma once
 

@@ -1,5 +1,5 @@
 // Cube-map conventions shared by the CPU reference, the renderer and the
-// baker (shared/method.md §4 and §7): Vulkan face order and face-local
+// baker (docs/method.md §4 and §7): Vulkan face order and face-local
 // coordinates, texel centres and solid angles, the lat-long mapping, mip
 // sizes, and seamless bilinear/trilinear sampling of a float cube chain.
 #pragma once
@@ -34,11 +34,11 @@ glm::dvec3 direction(int face, double s, double t);
 // Centre of texel (i, j) of an S×S face: s = (i + 0.5)/S, t = (j + 0.5)/S.
 glm::dvec3 texel_direction(int face, int size, int i, int j);
 
-// Solid angle of texel (i, j) of an S×S face (method.md §4); the texels of
+// Solid angle of texel (i, j) of an S×S face (docs/method.md §4); the texels of
 // all six faces sum to 4π.
 double texel_solid_angle(int size, int i, int j);
 
-// Lat-long (equirectangular) mapping of method.md §7: u, v in [0, 1],
+// Lat-long (equirectangular) mapping of docs/method.md §7: u, v in [0, 1],
 // v = 0 is the top row (+Y), the centre looks at -Z, u = 0.75 at +X.
 glm::dvec3 latlong_direction(double u, double v);
 void latlong_uv(const glm::dvec3& dir, double& u, double& v);

@@ -1,7 +1,8 @@
-// The GL route for the GLSL 330 and GLSL ES 300 outputs (shared/notes-tools.md):
-// a headless OpenGL ES 3 or desktop 3.3 core context on Mesa through EGL's
-// surfaceless platform, drawing the cross-compiled shaders into a float
-// framebuffer so their pixels can be verified like the Vulkan ones.
+// The GL route for the GLSL 330 and GLSL ES 300 outputs (docs/verification.md,
+// "Facts the checks rely on"): a headless OpenGL ES 3 or desktop 3.3 core
+// context on Mesa through EGL's surfaceless platform, drawing the
+// cross-compiled shaders into a float framebuffer so their pixels can be
+// verified like the Vulkan ones.
 #pragma once
 
 #include <memory>

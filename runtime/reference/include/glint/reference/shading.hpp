@@ -1,4 +1,4 @@
-// Independent CPU reference of shared/method.md §1–§5 with the conventions of
+// Independent CPU reference of docs/method.md §1–§5 with the conventions of
 // §7, in double precision. It is written from the method and glint's
 // documented decisions (docs/shading.md), not from the generated shaders, and
 // it evaluates one pixel from the rasterised inputs of a draw (position,
