@@ -222,7 +222,7 @@ TEST(Scene, BathroomLoads) {
   EXPECT_EQ(p.center, glm::dvec3(0, 1.3, 0));
   EXPECT_EQ(p.box_min, glm::dvec3(-1.5, 0, -2));
   EXPECT_EQ(p.box_max, glm::dvec3(1.5, 2.6, 2));
-  EXPECT_EQ(p.face_size, 128);
+  EXPECT_EQ(p.face_size, 256);
   EXPECT_NEAR(p.offset_distance, (1.5 + 1.3 + 2.0) / 3.0, 1e-12);  // the default: mean half-extent
 
   // One KHR_lights_punctual light from the .glb, two from the scene file.
