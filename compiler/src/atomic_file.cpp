@@ -41,31 +41,78 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& name_prefi
   }
 }
 
-bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string& error) {
-  fs::path tmp = temporary_sibling(path);
+namespace {
+
+// Writes `bytes` to a fresh temporary beside `path`, checked through close.
+// On failure removes it and names `shown` in `error`.
+bool write_temporary(const fs::path& path, std::string_view bytes, const fs::path& shown, fs::path& tmp,
+                     std::string& error) {
+  tmp = temporary_sibling(path);
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) {
-    error = fmt::format("cannot create {}: {}", tmp.string(), std::strerror(errno));
+    const int e = errno;
+    // ENOENT on the temporary means the target's directory is missing.
+    error = e == ENOENT ? fmt::format("cannot write {}: the directory {} does not exist", shown.string(),
+                                      shown.parent_path().string())
+                        : fmt::format("cannot write {}: {}", shown.string(), std::strerror(e));
     return false;
   }
   size_t done = 0;
+  int e = 0;
   while (done < bytes.size()) {
     ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      error = fmt::format("cannot write {}: {}", tmp.string(), std::strerror(errno));
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return false;
+      e = errno;
+      break;
     }
     done += size_t(n);
   }
-  if (::close(fd) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = fmt::format("cannot write {}: {}", path.string(), std::strerror(errno));
+  // close reports deferred write errors (NFS, quotas): part of the check.
+  if (::close(fd) != 0 && e == 0) e = errno;
+  if (e != 0) {
+    error = fmt::format("cannot write {}: {}", shown.string(), std::strerror(e));
     ::unlink(tmp.c_str());
     return false;
   }
   return true;
+}
+
+void sweep_beside(const fs::path& path) {
+  remove_stale_temporaries(path.parent_path().empty() ? fs::path(".") : path.parent_path(),
+                           path.filename().string());
+}
+
+}  // namespace
+
+OutputSet::~OutputSet() {
+  for (const Pending& p : pending_) ::unlink(p.temporary.c_str());
+}
+
+bool OutputSet::add(const fs::path& path, std::string_view bytes, std::string& error, const WriteOptions& options) {
+  if (options.sweep) sweep_beside(path);
+  Pending p{path, {}, options.shown_as.empty() ? path : options.shown_as};
+  if (!write_temporary(path, bytes, p.shown, p.temporary, error)) return false;
+  pending_.push_back(std::move(p));
+  return true;
+}
+
+bool OutputSet::commit(std::string& error) {
+  std::vector<Pending> pending = std::move(pending_);
+  pending_.clear();
+  for (size_t i = 0; i < pending.size(); ++i) {
+    if (std::rename(pending[i].temporary.c_str(), pending[i].path.c_str()) != 0) {
+      error = fmt::format("cannot write {}: {}", pending[i].shown.string(), std::strerror(errno));
+      for (size_t j = i; j < pending.size(); ++j) ::unlink(pending[j].temporary.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+bool write_file_atomic(const fs::path& path, std::string_view bytes, std::string& error, const WriteOptions& options) {
+  OutputSet set;
+  return set.add(path, bytes, error, options) && set.commit(error);
 }
 
 }  // namespace glint
