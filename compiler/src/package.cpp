@@ -224,11 +224,13 @@ bool looks_like_package_or_empty(const fs::path& dir) {
   return fs::is_empty(dir, ec);
 }
 
-bool write_blob(const fs::path& path, std::string_view bytes, DiagnosticSink& sink) {
+// Into the fresh staging directory (no sweep), reported under `shown`, the
+// user's -o path.
+bool write_blob(const fs::path& path, std::string_view bytes, const fs::path& shown, DiagnosticSink& sink) {
   std::error_code ec;
   if (fs::exists(path, ec)) return true;  // content-addressed: already there
   std::string err;
-  if (!write_file_atomic(path, bytes, err)) {
+  if (!write_file_atomic(path, bytes, err, WriteOptions{shown, false})) {
     sink.error(DiagCode::output, {}, err);
     return false;
   }
@@ -333,6 +335,15 @@ bool write_package(const fs::path& out_dir, const PackageInput& in, DiagnosticSi
 static bool write_package_unchecked(const fs::path& out_dir, const PackageInput& in, DiagnosticSink& sink) {
   fs::path target = fs::absolute(out_dir).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
+  // -o a symlink (to a package): update the package it points to; renaming
+  // over the link would replace it by a directory and leave that one stale.
+  if (std::error_code ec; fs::is_symlink(target, ec)) {
+    target = fs::weakly_canonical(target, ec);
+    if (ec) {
+      sink.error(DiagCode::output, {out_dir.string(), 0, 0}, "cannot resolve the symlink: " + ec.message());
+      return false;
+    }
+  }
   // The package's files (content-addressed, so a name repeats only with the
   // same bytes), in the order they are written.
   std::vector<std::pair<std::string, std::string_view>> order;
@@ -377,9 +388,10 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
   for (const char* sub : {"modules", "reflection"})
     if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
   for (const auto& [rel, bytes] : order)
-    if (!write_blob(staging / rel, bytes, sink)) return fail("");
+    if (!write_blob(staging / rel, bytes, out_dir / rel, sink)) return fail("");
   std::string err;
-  if (!write_file_atomic(staging / "manifest.json", manifest, err)) return fail(err);
+  if (!write_file_atomic(staging / "manifest.json", manifest, err, WriteOptions{out_dir / "manifest.json", false}))
+    return fail(err);
 
   // Swap the finished package into place in one step.
   if (fs::exists(target, ec)) {
