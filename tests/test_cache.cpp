@@ -13,20 +13,20 @@ using glint::test::TempDir;
 
 TEST(Blobs, RoundTrip) {
   Blobs b{{"a", "hello"}, {"b", std::string("\0\1\2", 3)}, {"empty", ""}};
-  auto back = decode_blobs(encode_blobs(b));
+  auto back = decode_blobs(encode_blobs("k1", b), "k1");
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(*back, b);
 }
 
 TEST(Blobs, AnyFlippedByteIsDetected) {
-  std::string enc = encode_blobs({{"spv.frag", "some module bytes"}});
+  std::string enc = encode_blobs("k1", {{"spv.frag", "some module bytes"}});
   for (size_t i = 0; i < enc.size(); ++i) {
     std::string bad = enc;
     bad[i] = static_cast<char>(bad[i] ^ 0x20);
-    EXPECT_FALSE(decode_blobs(bad).has_value()) << "byte " << i;
+    EXPECT_FALSE(decode_blobs(bad, "k1").has_value()) << "byte " << i;
   }
-  EXPECT_FALSE(decode_blobs(enc.substr(0, enc.size() - 1)).has_value()) << "truncated";
-  EXPECT_FALSE(decode_blobs("").has_value());
+  EXPECT_FALSE(decode_blobs(enc.substr(0, enc.size() - 1), "k1").has_value()) << "truncated";
+  EXPECT_FALSE(decode_blobs("", "k1").has_value());
 }
 
 TEST(Cache, StoreLoadAndCorruption) {
@@ -40,6 +40,38 @@ TEST(Cache, StoreLoadAndCorruption) {
   EXPECT_EQ(cache.load("ffffffffffffffffffffffffffffffff", out), Cache::Lookup::miss);
   std::ofstream(cache.entry_path("0123456789abcdef0123456789abcdef"), std::ios::binary | std::ios::trunc) << "garbage";
   EXPECT_EQ(cache.load("0123456789abcdef0123456789abcdef", out), Cache::Lookup::corrupt);
+}
+
+// An entry records its own key: a file holding another key's entry (swapped,
+// or copied over by a sync tool) is corrupt, not a hit with the wrong shaders.
+TEST(Cache, EntryHoldingAnotherKeysContentIsCorrupt) {
+  TempDir dir;
+  Cache cache(dir.path());
+  const std::string a = "0123456789abcdef0123456789abcdef", b = "fedcba9876543210fedcba9876543210";
+  std::string err;
+  ASSERT_TRUE(cache.store(a, {{"spv.frag", "variant A"}}, err)) << err;
+  ASSERT_TRUE(cache.store(b, {{"spv.frag", "variant B"}}, err)) << err;
+  std::filesystem::copy_file(cache.entry_path(b), cache.entry_path(a), std::filesystem::copy_options::overwrite_existing);
+  Blobs out;
+  EXPECT_EQ(cache.load(a, out), Cache::Lookup::corrupt);
+  EXPECT_EQ(cache.load(b, out), Cache::Lookup::hit);
+  EXPECT_EQ(out.at("spv.frag"), "variant B");
+  EXPECT_FALSE(decode_blobs(encode_blobs(b, {{"x", "y"}}), a).has_value());
+}
+
+// Entries of the previous format (no key recorded) are misses: rebuilt and
+// rewritten, never trusted.
+TEST(Cache, PreviousFormatEntryIsAMiss) {
+  TempDir dir;
+  Cache cache(dir.path());
+  const std::string key = "0123456789abcdef0123456789abcdef";
+  std::string err;
+  ASSERT_TRUE(cache.store(key, {{"x", "y"}}, err)) << err;
+  std::string old = "GLINTC01";
+  for (int i = 0; i < 8; ++i) old.push_back(char(i == 0));  // one blob follows
+  std::ofstream(cache.entry_path(key), std::ios::binary | std::ios::trunc) << old << "whatever";
+  Blobs out;
+  EXPECT_EQ(cache.load(key, out), Cache::Lookup::miss);
 }
 
 namespace {

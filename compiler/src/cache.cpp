@@ -13,7 +13,12 @@ namespace fs = std::filesystem;
 namespace glint {
 namespace {
 
-constexpr std::string_view kMagic = "GLINTC01";
+// Entry format 02 records the entry's own key after the magic, so a file that
+// holds another key's entry (swapped, or copied by a sync tool) reads as
+// corrupt, not as a hit. Format 01 entries (no key) read as misses and are
+// rewritten.
+constexpr std::string_view kMagic = "GLINTC02";
+constexpr std::string_view kOldMagic = "GLINTC01";
 
 void put_u64(std::string& s, uint64_t v) {
   for (int i = 0; i < 8; ++i) s.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
@@ -35,8 +40,10 @@ bool get_bytes(std::string_view& s, std::string& out) {
 
 }  // namespace
 
-std::string encode_blobs(const Blobs& blobs) {
+std::string encode_blobs(const std::string& key, const Blobs& blobs) {
   std::string s(kMagic);
+  put_u64(s, key.size());
+  s += key;
   put_u64(s, blobs.size());
   for (const auto& [name, data] : blobs) {
     put_u64(s, name.size());
@@ -48,12 +55,14 @@ std::string encode_blobs(const Blobs& blobs) {
   return s;
 }
 
-std::optional<Blobs> decode_blobs(std::string_view bytes) {
+std::optional<Blobs> decode_blobs(std::string_view bytes, const std::string& key) {
   constexpr size_t kHashLen = 32;
   if (bytes.size() < kMagic.size() + 8 + kHashLen || bytes.substr(0, kMagic.size()) != kMagic) return std::nullopt;
   std::string_view body = bytes.substr(0, bytes.size() - kHashLen);
   if (content_hash(body) != bytes.substr(bytes.size() - kHashLen)) return std::nullopt;
   body.remove_prefix(kMagic.size());
+  std::string recorded;
+  if (!get_bytes(body, recorded) || recorded != key) return std::nullopt;
   uint64_t count;
   if (!get_u64(body, count)) return std::nullopt;
   Blobs out;
@@ -70,8 +79,8 @@ fs::path Cache::entry_path(const std::string& key) const { return dir_ / "v1" / 
 
 Cache::Lookup Cache::load(const std::string& key, Blobs& out) const {
   auto bytes = read_file_bytes(entry_path(key));
-  if (!bytes) return Lookup::miss;
-  auto blobs = decode_blobs(*bytes);
+  if (!bytes || std::string_view(*bytes).substr(0, kOldMagic.size()) == kOldMagic) return Lookup::miss;
+  auto blobs = decode_blobs(*bytes, key);
   if (!blobs) return Lookup::corrupt;
   out = std::move(*blobs);
   return Lookup::hit;
@@ -85,8 +94,8 @@ bool Cache::store(const std::string& key, const Blobs& blobs, std::string& error
     error = "cannot create cache directory " + p.parent_path().string() + ": " + ec.message();
     return false;
   }
-  remove_stale_temporaries(p.parent_path());
-  return write_file_atomic(p, encode_blobs(blobs), error);
+  remove_stale_temporaries(p.parent_path());  // every key's in this shard, not only this one's
+  return write_file_atomic(p, encode_blobs(key, blobs), error, WriteOptions{{}, false});
 }
 
 fs::path Cache::default_dir() {

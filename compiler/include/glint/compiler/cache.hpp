@@ -3,7 +3,8 @@
 // An entry is keyed by everything that affects the output: glint's version,
 // the exact tool libraries (a fingerprint taken at configure time), the
 // options and the generated sources. Each entry carries a checksum, so a
-// corrupted or truncated entry reads as a miss and is rebuilt. Entries are
+// corrupted or truncated entry, or one that records another key (a file
+// swapped or copied by a sync tool), reads as corrupt and is rebuilt. Entries are
 // written to a temporary and renamed, so processes that share a cache never
 // see a partial entry.
 #pragma once
@@ -34,8 +35,10 @@ class Cache {
   std::filesystem::path dir_;
 };
 
-// Serialisation of a blob map with a trailing checksum (exposed for tests).
-std::string encode_blobs(const Blobs& blobs);
-std::optional<Blobs> decode_blobs(std::string_view bytes);
+// Serialisation of one entry: the key it is stored under, the blob map, and a
+// trailing checksum (exposed for tests). Decoding fails on a damaged entry and
+// on one whose recorded key is not `key`.
+std::string encode_blobs(const std::string& key, const Blobs& blobs);
+std::optional<Blobs> decode_blobs(std::string_view bytes, const std::string& key);
 
 }  // namespace glint
