@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "glint/compiler/atomic_file.hpp"
 #include "glint/runtime/image_io.hpp"
 
 namespace glint::bake {
@@ -178,30 +179,39 @@ bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out,
   return true;
 }
 
-bool write_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, std::string& error) {
+namespace {
+bool add_image(OutputSet& out, const std::filesystem::path& path, const glint::vk::ImageRGBA& img, std::string& error) {
+  std::string bytes;
+  return glint::vk::encode_image(path, img, bytes, error) && out.add(path, bytes, error);
+}
+}  // namespace
+
+bool add_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, OutputSet& out,
+                   std::string& error) {
   if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
   for (int l = 0; l < chain.level_count(); ++l) {
     const cube::Level& level = chain.levels[size_t(l)];
     for (int f = 0; f < 6; ++f) {
       const glint::vk::ImageRGBA img{level.size, level.size, level.faces[size_t(f)]};
-      if (!glint::vk::write_image(dir / fmt::format("level{}_{}.exr", l, kFaceNames[size_t(f)]), img, error))
+      if (!add_image(out, dir / fmt::format("level{}_{}.exr", l, kFaceNames[size_t(f)]), img, error))
         return false;
     }
   }
   return true;
 }
 
-bool write_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
-                      std::string& error) {
+bool add_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
+                    OutputSet& out, std::string& error) {
   if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
   for (int l = 0; l < chain.level_count(); ++l)
-    if (!glint::vk::write_image(dir / fmt::format("level{}_cross.exr", l), cross_image(chain.levels[size_t(l)], layout),
+    if (!add_image(out, dir / fmt::format("level{}_cross.exr", l), cross_image(chain.levels[size_t(l)], layout),
                                 error))
       return false;
   return true;
 }
 
-bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error) {
+bool add_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure,
+                  OutputSet& out, std::string& error) {
   if (!check_chain(chain, error) || !ensure_dir(dir, error)) return false;
   const float scale = float(std::exp2(exposure));
   // chain.png: a grid of equal tiles, a transparent gap between them so
@@ -221,7 +231,7 @@ bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, 
     for (auto& face : level.faces)
       for (auto& t : face) t = glm::vec4(glm::vec3(t) * scale, 1.0f);
     const glint::vk::ImageRGBA cross = cross_image(level, CrossLayout::horizontal);
-    if (!glint::vk::write_image(dir / fmt::format("level{}.png", l), cross, error)) return false;
+    if (!add_image(out, dir / fmt::format("level{}.png", l), cross, error)) return false;
     // Nearest scaling: tile pixel (x, y) takes cross pixel (x, y)·s/tile_face.
     const int64_t s = level.size;
     const int ox = (l % cols) * (tile_w + gap), oy = (l / cols) * (tile_h + gap);
@@ -229,7 +239,23 @@ bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, 
       for (int x = 0; x < tile_w; ++x)
         grid.at(ox + x, oy + y) = cross.at(int(x * s / tile_face), int(y * s / tile_face));
   }
-  return glint::vk::write_image(dir / "chain.png", grid, error);
+  return add_image(out, dir / "chain.png", grid, error);
+}
+
+bool write_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, std::string& error) {
+  OutputSet files;
+  return add_face_exrs(dir, chain, files, error) && files.commit(error);
+}
+
+bool write_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
+                      std::string& error) {
+  OutputSet files;
+  return add_cross_exrs(dir, chain, layout, files, error) && files.commit(error);
+}
+
+bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error) {
+  OutputSet files;
+  return add_previews(dir, chain, exposure, files, error) && files.commit(error);
 }
 
 }  // namespace glint::bake

@@ -132,11 +132,15 @@ int run_bake(const BakeArgs& a) {
                   {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
                   {"glint.lobe", a.lobe},
                   {"glint.method", a.method}};
-  if (!cube::write_ktx2(a.output, chain, k, error)) return fail(error);
-  if (!a.exr_dir.empty() && !bake::write_face_exrs(a.exr_dir, chain, error)) return fail(error);
-  if (!a.cross_dir.empty() && !bake::write_cross_exrs(a.cross_dir, chain, bake::CrossLayout::horizontal, error))
+  // Every output as one set (OutputSet): a failure part-way (a full disk)
+  // leaves none of them.
+  OutputSet outputs;
+  if (!outputs.add(a.output, cube::encode_ktx2(chain, k), error)) return fail(error);
+  if (!a.exr_dir.empty() && !bake::add_face_exrs(a.exr_dir, chain, outputs, error)) return fail(error);
+  if (!a.cross_dir.empty() && !bake::add_cross_exrs(a.cross_dir, chain, bake::CrossLayout::horizontal, outputs, error))
     return fail(error);
-  if (!a.preview_dir.empty() && !bake::write_previews(a.preview_dir, chain, a.exposure, error)) return fail(error);
+  if (!a.preview_dir.empty() && !bake::add_previews(a.preview_dir, chain, a.exposure, outputs, error)) return fail(error);
+  if (!outputs.commit(error)) return fail(error);
   if (!a.quiet)
     fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method, a.format);
   return kExitOk;

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/baker/cube_io.hpp"
+#include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/cache.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/probes/capture.hpp"
@@ -72,14 +73,17 @@ int run_capture(const CaptureArgs& a) {
   cube::Ktx2Options k;
   k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
   k.key_values = probes::capture_key_values(*probe, o, false);
-  if (!cube::write_ktx2(a.output, cap.environment, k, error)) return fail(error);
+  // Every output as one set (OutputSet): all or none.
+  OutputSet outputs;
+  if (!outputs.add(a.output, cube::encode_ktx2(cap.environment, k), error)) return fail(error);
   if (!a.distance.empty()) {
     cube::Ktx2Options kd;
     kd.format = cube::Ktx2Format::rgba32f;  // inverse distances need fp32's precision
     kd.key_values = probes::capture_key_values(*probe, o, true);
-    if (!cube::write_ktx2(a.distance, cap.inverse_distance, kd, error)) return fail(error);
+    if (!outputs.add(a.distance, cube::encode_ktx2(cap.inverse_distance, kd), error)) return fail(error);
   }
-  if (!a.preview.empty() && !bake::write_previews(a.preview, cap.environment, 0.0, error)) return fail(error);
+  if (!a.preview.empty() && !bake::add_previews(a.preview, cap.environment, 0.0, outputs, error)) return fail(error);
+  if (!outputs.commit(error)) return fail(error);
   if (!a.quiet)
     fmt::print("glint: probe '{}' at ({}, {}, {}) -> {} ({}², {} levels; capture {:.2f} s, bake {:.2f} s){}\n",
                probe->name, probe->center.x, probe->center.y, probe->center.z, a.output, cap.environment.size(),

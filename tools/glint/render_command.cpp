@@ -188,16 +188,21 @@ int run_render(const RenderArgs& a) {
   for (const auto& p : frame.color.pixels)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       return fail("the render has non-finite pixels: an input exceeds fp32 range (intensities, light colours)");
-  // write
+  // write: every output as one set (OutputSet): a failure part-way (a full
+  // disk) leaves none of them.
   std::string error;
   if (std::error_code ec; fs::path(a.output).has_parent_path()) fs::create_directories(fs::path(a.output).parent_path(), ec);
-  if (!vk::write_image(a.output, frame.color, error)) return fail(error);
-  if (fs::path(a.output).extension() == ".exr") {
-    fs::path preview = fs::path(a.output).replace_extension(".png");
-    if (!vk::write_image(preview, frame.color, error)) return fail(error);
-  }
+  if (std::error_code ec; !a.aov.empty() && !fs::create_directories(a.aov, ec) && ec)
+    return fail(fmt::format("--aov {}: {}", a.aov, ec.message()));
+  OutputSet outputs;
+  auto add_image = [&](const fs::path& path, const vk::ImageRGBA& img) {
+    std::string bytes;
+    return vk::encode_image(path, img, bytes, error) && outputs.add(path, bytes, error);
+  };
+  if (!add_image(a.output, frame.color)) return fail(error);
+  if (fs::path(a.output).extension() == ".exr" && !add_image(fs::path(a.output).replace_extension(".png"), frame.color))
+    return fail(error);
   if (!a.aov.empty()) {
-    if (std::error_code ec; !fs::create_directories(a.aov, ec) && ec) return fail(fmt::format("--aov {}: {}", a.aov, ec.message()));
     vk::ImageRGBA normal = frame.normal, mask = frame.position;
     for (size_t i = 0; i < normal.pixels.size(); ++i) {
       glm::vec3 n(normal.pixels[i]);
@@ -208,7 +213,7 @@ int run_render(const RenderArgs& a) {
     }
     for (auto& [name, img] : {std::pair{"position.exr", &frame.position}, std::pair{"normal.exr", &normal},
                               std::pair{"mask.exr", &mask}, std::pair{"uv.exr", &frame.uv}})
-      if (!vk::write_image(fs::path(a.aov) / name, *img, error)) return fail(error);
+      if (!add_image(fs::path(a.aov) / name, *img)) return fail(error);
     nlohmann::ordered_json p;
     p["schema"] = "glint.params.v1";
     p["material"] = m.name;
@@ -244,8 +249,9 @@ int run_render(const RenderArgs& a) {
     p["eye"] = vec(d.camera.eye);
     p["precision"] = precision_name(f.precision);
     p["size"] = {w, h};
-    if (!write_file_atomic(fs::path(a.aov) / "params.json", p.dump(2) + "\n", error)) return fail(error);
+    if (!outputs.add(fs::path(a.aov) / "params.json", p.dump(2) + "\n", error)) return fail(error);
   }
+  if (!outputs.commit(error)) return fail(error);
   return kExitOk;
 }
 

@@ -96,15 +96,15 @@ void append(void* context, const void* bytes, size_t size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(bytes), size);
 }
 
-bool encode_and_write(const fs::path& path, int32_t encoding, int width, int height, int channels,
-                      const void* pixels, std::string& error) {
+bool encode(const fs::path& path, int32_t encoding, int width, int height, int channels, const void* pixels,
+            std::string& bytes, std::string& error) {
   const glint_image_module* m = module(error);
   if (!m) return false;
-  std::string bytes;
+  bytes.clear();
   char message[1024] = "";
   if (!m->encode(encoding, width, height, channels, pixels, append, &bytes, message, sizeof message))
     return error = fmt::format("cannot write {}: {}", path.string(), message), false;
-  return write_file_atomic(path, bytes, error);
+  return true;
 }
 
 bool check_size(const fs::path& path, int width, int height, int channels, size_t values, std::string& error) {
@@ -169,13 +169,14 @@ double linear_to_srgb(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
-bool write_exr(const fs::path& path, int width, int height, int channels, std::span<const float> pixels,
-               std::string& error) {
+bool encode_exr(const fs::path& path, int width, int height, int channels, std::span<const float> pixels,
+                std::string& out, std::string& error) {
   return check_size(path, width, height, channels, pixels.size(), error) &&
-         encode_and_write(path, GLINT_IMAGE_EXR_F32, width, height, channels, pixels.data(), error);
+         encode(path, GLINT_IMAGE_EXR_F32, width, height, channels, pixels.data(), out, error);
 }
 
-bool write_png_srgb(const fs::path& path, int width, int height, std::span<const float> rgba, std::string& error) {
+bool encode_png_srgb(const fs::path& path, int width, int height, std::span<const float> rgba, std::string& out,
+                     std::string& error) {
   if (!check_size(path, width, height, 4, rgba.size(), error)) return false;
   std::vector<unsigned char> bytes(rgba.size());
   for (size_t i = 0; i < rgba.size(); ++i) {
@@ -183,7 +184,18 @@ bool write_png_srgb(const fs::path& path, int width, int height, std::span<const
     const double v = i % 4 < 3 ? linear_to_srgb(x) : std::clamp(std::isfinite(x) ? x : 0.0, 0.0, 1.0);
     bytes[i] = static_cast<unsigned char>(std::lround(v * 255.0));
   }
-  return encode_and_write(path, GLINT_IMAGE_PNG_U8, width, height, 4, bytes.data(), error);
+  return encode(path, GLINT_IMAGE_PNG_U8, width, height, 4, bytes.data(), out, error);
+}
+
+bool write_exr(const fs::path& path, int width, int height, int channels, std::span<const float> pixels,
+               std::string& error) {
+  std::string bytes;
+  return encode_exr(path, width, height, channels, pixels, bytes, error) && write_file_atomic(path, bytes, error);
+}
+
+bool write_png_srgb(const fs::path& path, int width, int height, std::span<const float> rgba, std::string& error) {
+  std::string bytes;
+  return encode_png_srgb(path, width, height, rgba, bytes, error) && write_file_atomic(path, bytes, error);
 }
 
 bool load_module(std::string& error) { return module(error) != nullptr; }

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "glint/baker/source.hpp"
+#include "glint/compiler/atomic_file.hpp"
 #include "glint/cubemap/cube.hpp"
 #include "glint/runtime/renderer.hpp"
 
@@ -73,6 +74,16 @@ bool write_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain
 // kChainPreviewFace pixels, so a large chain keeps its preview small.
 inline constexpr int kChainPreviewFace = 256;
 bool write_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure, std::string& error);
+
+// The same files added to `out` (the directory is created; nothing is renamed
+// into place before out.commit()), for a command that writes all its outputs
+// as one set, all or none.
+bool add_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, OutputSet& out,
+                   std::string& error);
+bool add_cross_exrs(const std::filesystem::path& dir, const cube::Chain& chain, CrossLayout layout,
+                    OutputSet& out, std::string& error);
+bool add_previews(const std::filesystem::path& dir, const cube::Chain& chain, double exposure,
+                  OutputSet& out, std::string& error);
 
 }  // namespace glint::bake
 

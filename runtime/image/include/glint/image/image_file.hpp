@@ -75,6 +75,13 @@ bool write_exr(const std::filesystem::path& path, int width, int height, int cha
 bool write_png_srgb(const std::filesystem::path& path, int width, int height, std::span<const float> rgba,
                     std::string& error);
 
+// The same encodings into memory (`path` only names the file in messages),
+// for outputs written as a set (OutputSet, atomic_file.hpp: all or none).
+bool encode_exr(const std::filesystem::path& path, int width, int height, int channels, std::span<const float> pixels,
+                std::string& bytes, std::string& error);
+bool encode_png_srgb(const std::filesystem::path& path, int width, int height, std::span<const float> rgba,
+                     std::string& bytes, std::string& error);
+
 // Linear → sRGB transfer function (IEC 61966-2-1); non-finite → 0, clamped.
 double linear_to_srgb(double v);
 

@@ -13,6 +13,9 @@ namespace glint::vk {
 
 // Format by extension: .exr (linear, 32-bit float) or .png (sRGB preview).
 bool write_image(const std::filesystem::path& path, const ImageRGBA& image, std::string& error);
+// The same into memory, for a set of outputs written together
+// (OutputSet, atomic_file.hpp).
+bool encode_image(const std::filesystem::path& path, const ImageRGBA& image, std::string& bytes, std::string& error);
 
 // Linear → sRGB transfer function (IEC 61966-2-1), for previews.
 double linear_to_srgb(double v);
