@@ -55,6 +55,8 @@ target_link_libraries(test_bake_report PRIVATE glint_baker)
 glint_test(test_startup test_startup.cpp)
 target_link_libraries(test_startup PRIVATE glint_image)
 glint_test(test_image_file test_image_file.cpp)
+# Output files: the write discipline, full disks (a tmpfs), sweeps, AOV sets.
+glint_test(test_outputs test_outputs.cpp)
 target_link_libraries(test_image_file PRIVATE glint_image)
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.

@@ -98,6 +98,28 @@ TEST(Cli, OutputMustBeADirectory) {
   EXPECT_EQ(read_text(file), "x");
 }
 
+// -o a symlink to a package: the package it points to is updated, the link
+// stays a link (replacing it by a directory would leave that package stale).
+TEST(Cli, SymlinkedOutputUpdatesThePackageItPointsTo) {
+  TempDir dir;
+  const fs::path real = dir.path() / "real", link = dir.path() / "link";
+  auto first = run_glint(fmt::format("compile {} -o {} --no-cache",
+                                     shell_quote((source_dir() / "materials/lighting.glint").string()),
+                                     shell_quote(real.string())));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  fs::create_directory_symlink("real", link);
+  const std::string before = read_text(real / "manifest.json");
+  auto second = run_glint(fmt::format("compile {} -o {} --no-cache",
+                                      shell_quote((source_dir() / "materials/metals.glint").string()),
+                                      shell_quote(link.string())));
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link was replaced";
+  EXPECT_NE(read_text(real / "manifest.json"), before) << "the package the link points to is stale";
+  EXPECT_NE(read_text(real / "manifest.json").find("metals.glint"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find("glint-tmp"), std::string::npos) << e.path();
+}
+
 TEST(Cli, LightFilterOutsideTheAxisIsAUsageError) {
   auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
   EXPECT_EQ(run_glint("compile " + lamp + " --list --lights 9").exit_code, 2);

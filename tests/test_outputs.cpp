@@ -182,14 +182,25 @@ TEST(Outputs, TemporariesOfKilledRendersAndBakesAreSwept) {
 }
 
 // The write discipline itself: a set is written whole or not at all.
-TEST(Outputs, WriteFilesAtomicIsAllOrNone) {
+TEST(Outputs, OutputSetIsAllOrNone) {
   TempDir dir;
   std::string error;
-  ASSERT_TRUE(glint::write_files_atomic({{dir.path() / "a", "1"}, {dir.path() / "b", "2"}}, error)) << error;
+  {
+    glint::OutputSet set;
+    ASSERT_TRUE(set.add(dir.path() / "a", "1", error)) << error;
+    ASSERT_TRUE(set.add(dir.path() / "b", "2", error)) << error;
+    EXPECT_FALSE(fs::exists(dir.path() / "a")) << "nothing in place before commit";
+    ASSERT_TRUE(set.commit(error)) << error;
+  }
   EXPECT_EQ(read_text(dir.path() / "a"), "1");
-  EXPECT_FALSE(glint::write_files_atomic({{dir.path() / "a", "new"}, {dir.path() / "no/such/b", "2"}}, error));
+  {
+    glint::OutputSet set;
+    ASSERT_TRUE(set.add(dir.path() / "a", "new", error)) << error;
+    EXPECT_FALSE(set.add(dir.path() / "no/such/b", "2", error));
+    EXPECT_EQ(error, "cannot write " + (dir.path() / "no/such/b").string() + ": the directory " +
+                         (dir.path() / "no/such").string() + " does not exist");
+  }  // dropped without commit
   EXPECT_EQ(read_text(dir.path() / "a"), "1") << "the first file is not replaced when the second cannot be written";
-  EXPECT_NE(error.find("cannot write " + (dir.path() / "no/such/b").string()), std::string::npos) << error;
   for (const auto& e : fs::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().find("glint-tmp"), std::string::npos) << e.path();
 }

@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include <cstdlib>
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -67,7 +68,12 @@ CommandResult run(const std::string& command) {
   return r;
 }
 
-std::string glint_exe() { return GLINT_EXE; }
+// GLINT_TEST_EXE runs the CLI tests against another glint (an older build, to
+// see a test fail before its fix).
+std::string glint_exe() {
+  const char* e = std::getenv("GLINT_TEST_EXE");
+  return e && *e ? e : GLINT_EXE;
+}
 fs::path source_dir() { return GLINT_SOURCE_DIR; }
 
 std::vector<std::string> sample_files() {
