@@ -181,6 +181,16 @@ TEST(Outputs, TemporariesOfKilledRendersAndBakesAreSwept) {
   EXPECT_TRUE(fs::exists(live)) << "a live process's temporary stays";
 }
 
+TEST(Outputs, TemporariesOfKilledCapturesAreSwept) {
+  TempDir dir;
+  const fs::path ktx = dir.path() / "env.ktx2", stale = stale_temporary(ktx);
+  auto r = run_glint(fmt::format("capture {} --probe bathroom --size 16 -o {} -q",
+                                 q(source_dir() / "scenes/bathroom.scene.json"), q(ktx)));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(ktx));
+}
+
 // The write discipline itself: a set is written whole or not at all.
 TEST(Outputs, OutputSetIsAllOrNone) {
   TempDir dir;

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@
 #include <tiny_gltf.h>
 
 #include "builder.hpp"
+#include "glint/compiler/atomic_file.hpp"
 #include "png.hpp"
 
 namespace {
@@ -187,11 +187,6 @@ std::vector<uint8_t> steel_brush(int size) {
   return px;
 }
 
-bool write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(bytes.data(), std::streamsize(bytes.size()));
-  return bool(f);
-}
 
 }  // namespace
 
@@ -236,10 +231,18 @@ int main(int argc, char** argv) {
 
   const std::string glb = b.write_glb();
   const int tile_px = 32, brush_px = 64;
-  if (glb.empty() || !write_bytes(dir + "/bathroom.glb", glb) ||
-      !write_bytes(dir + "/tile_albedo.png", encode_png_rgb8(tile_px, tile_px, tile_albedo(tile_px))) ||
-      !write_bytes(dir + "/steel_brush.png", encode_png_rgb8(brush_px, brush_px, steel_brush(brush_px)))) {
-    std::fprintf(stderr, "glint-scenegen: cannot write into %s\n", dir.c_str());
+  if (glb.empty()) {
+    std::fprintf(stderr, "glint-scenegen: cannot encode bathroom.glb\n");
+    return 1;
+  }
+  // The scene and its textures as one set (glint's write discipline): all or none.
+  glint::OutputSet out;
+  std::string error;
+  if (!out.add(dir + "/bathroom.glb", glb, error) ||
+      !out.add(dir + "/tile_albedo.png", encode_png_rgb8(tile_px, tile_px, tile_albedo(tile_px)), error) ||
+      !out.add(dir + "/steel_brush.png", encode_png_rgb8(brush_px, brush_px, steel_brush(brush_px)), error) ||
+      !out.commit(error)) {
+    std::fprintf(stderr, "glint-scenegen: %s\n", error.c_str());
     return 1;
   }
   return 0;
