@@ -2,6 +2,8 @@
 // place; inheritance and imports resolve as documented.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <map>
 #include <random>
 
 #include <fmt/format.h>
@@ -400,4 +402,128 @@ TEST(Sema, SuggestionNeverNamesTheMaterialItself) {
   analyze_text("material m : o { }", sink);
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "unknown base material 'o'")) << dump(sink);
   EXPECT_FALSE(has_diagnostic(sink, DiagCode::unknown_material, "did you mean 'm'")) << dump(sink);
+}
+
+// Resource limits (docs/language.md, Limits): generated chains at and past
+// each limit, in memory, so every test here runs in milliseconds.
+namespace {
+struct MemoryTree {
+  std::map<std::string, std::string> files;  // "/mem/NAME" -> text
+  Library analyze(const std::string& input, DiagnosticSink& sink) const {
+    LoadOptions opts;
+    opts.root = "/mem";
+    opts.read_file = [this](const std::filesystem::path& p) -> std::optional<std::string> {
+      auto it = files.find(p.string());
+      if (it == files.end()) return std::nullopt;
+      return it->second;
+    };
+    SourceSet set = load_sources({"/mem/" + input}, opts, sink);
+    return glint::analyze(set, sink);
+  }
+};
+
+// f0 imports f1 imports ... f<levels>; the material in each extends the next.
+MemoryTree import_chain(size_t levels) {
+  MemoryTree t;
+  for (size_t i = 0; i <= levels; ++i) {
+    std::string text = i < levels ? fmt::format("import \"f{}.glint\";\n", i + 1) : "";
+    text += i < levels ? fmt::format("material m{} : m{} {{ }}\n", i, i + 1)
+                       : fmt::format("material m{} {{ diffuse {{ }} }}\n", i);
+    t.files[fmt::format("/mem/f{}.glint", i)] = text;
+  }
+  return t;
+}
+
+std::string inheritance_chain(size_t bases) {
+  std::string text = "material m0 { diffuse { color: #ff0000; } }\n";
+  for (size_t i = 1; i <= bases; ++i) text += fmt::format("material m{} : m{} {{ }}\n", i, i - 1);
+  return text;
+}
+}  // namespace
+
+TEST(Limits, ImportChainAtTheDepthLimitLoads) {
+  DiagnosticSink sink;
+  auto lib = import_chain(kMaxImportDepth).analyze("f0.glint", sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  ASSERT_NE(lib.find("m0"), nullptr);
+  EXPECT_TRUE(lib.find("m0")->diffuse.present);
+}
+
+TEST(Limits, ImportChainPastTheDepthLimitIsE405) {
+  DiagnosticSink sink;
+  import_chain(kMaxImportDepth + 1).analyze("f0.glint", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::import_too_deep,
+                             fmt::format("imports nested more than {} levels deep below '/mem/f0.glint'", kMaxImportDepth)))
+      << dump(sink);
+  size_t deep = 0;
+  for (const auto& d : sink.all()) deep += d.code == DiagCode::import_too_deep;
+  EXPECT_EQ(deep, 1u) << "reported once, at the import past the limit";
+}
+
+TEST(Limits, InheritanceAtTheDepthLimitResolves) {
+  DiagnosticSink sink;
+  auto lib = analyze_text(inheritance_chain(kMaxInheritanceDepth), sink);
+  ASSERT_FALSE(sink.has_errors()) << dump(sink);
+  const Material* leaf = lib.find(fmt::format("m{}", kMaxInheritanceDepth));
+  ASSERT_NE(leaf, nullptr);
+  EXPECT_EQ(leaf->diffuse.color.constant, glm::dvec3(1, 0, 0));
+}
+
+TEST(Limits, InheritancePastTheDepthLimitIsE315) {
+  DiagnosticSink sink;
+  analyze_text(inheritance_chain(10000), sink);  // the 10,000 levels: 70 s and 2.5 GB before
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::inheritance_too_deep,
+                             fmt::format("material 'm{}' has more than {} levels of base materials above it",
+                                         kMaxInheritanceDepth + 1, kMaxInheritanceDepth),
+                             uint32_t(kMaxInheritanceDepth + 2), 10))
+      << dump(sink);
+  EXPECT_EQ(sink.error_count(), 1u) << "the materials below the first one past the limit fail silently";
+}
+
+TEST(Limits, SourcePastTheSizeLimitIsE406) {
+  // On disk and sparse: the size is checked before the file is read.
+  TempDir dir;
+  auto a = dir.write("a.glint", "import \"b.glint\";\nmaterial a { diffuse { } }\n");
+  auto b = dir.write("b.glint", "material b { diffuse { } }\n");
+  std::filesystem::resize_file(b, kMaxSourceBytes);
+  DiagnosticSink sink;
+  analyze_files({a.string()}, sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::source_too_large, "b.glint' takes the loaded source past 64 MiB in total",
+                             1, 8))
+      << dump(sink);
+}
+
+TEST(Limits, WorkBelowTheLimitsIsLinear) {
+  // 64 levels of 16 files, each importing every file of the next level and
+  // extending a material there, plus a 16-deep inheritance chain per file:
+  // 1,024 files and 16,000 materials. The transitive closure per file (what
+  // visibility cost before) is half a million set entries and 8 million
+  // graph steps; walking every base chain from its root, 8 million merges
+  // (each chain through the levels is 1,024 materials deep).
+  constexpr size_t kLevels = kMaxImportDepth, kWidth = 16, kPerFile = 16;
+  MemoryTree t;
+  std::string top;
+  for (size_t w = 0; w < kWidth; ++w) top += fmt::format("import \"l0_{}.glint\";\n", w);
+  top += fmt::format("material top : l0_0_m{} {{ }}\n", kPerFile - 1);
+  t.files["/mem/top.glint"] = top;
+  for (size_t l = 0; l < kLevels; ++l)
+    for (size_t w = 0; w < kWidth; ++w) {
+      std::string text;
+      if (l + 1 < kLevels)
+        for (size_t v = 0; v < kWidth; ++v) text += fmt::format("import \"l{}_{}.glint\";\n", l + 1, v);
+      const std::string base = l + 1 < kLevels ? fmt::format("l{}_{}_m{}", l + 1, w, kPerFile - 1) : "";
+      text += base.empty() ? fmt::format("material l{}_{}_m0 {{ diffuse {{ }} }}\n", l, w)
+                           : fmt::format("material l{}_{}_m0 : {} {{ }}\n", l, w, base);
+      for (size_t i = 1; i < kPerFile; ++i) text += fmt::format("material l{0}_{1}_m{2} : l{0}_{1}_m{3} {{ }}\n", l, w, i, i - 1);
+      t.files[fmt::format("/mem/l{}_{}.glint", l, w)] = text;
+    }
+  // The chain through every level is 64 x 16 materials deep: past the
+  // inheritance limit, so this measures the work, and the limit reports it.
+  DiagnosticSink sink;
+  const auto start = std::chrono::steady_clock::now();
+  auto lib = t.analyze("top.glint", sink);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::inheritance_too_deep, "levels of base materials")) << dump(sink);
+  EXPECT_LT(seconds, 1.0) << "quadratic work below the limits";
+  RecordProperty("seconds", std::to_string(seconds));
 }

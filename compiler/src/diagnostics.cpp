@@ -23,18 +23,12 @@ void DiagnosticSink::warning(DiagCode code, SourceLocation loc, std::string mess
 }
 
 void SourceFiles::add(std::string name, std::string text) {
-  for (auto& [n, t] : files_)
-    if (n == name) {
-      t = std::make_shared<const std::string>(std::move(text));
-      return;
-    }
-  files_.emplace_back(std::move(name), std::make_shared<const std::string>(std::move(text)));
+  files_.insert_or_assign(std::move(name), std::make_shared<const std::string>(std::move(text)));
 }
 
 const std::string* SourceFiles::find(std::string_view name) const {
-  for (const auto& [n, t] : files_)
-    if (n == name) return t.get();
-  return nullptr;
+  auto it = files_.find(name);
+  return it == files_.end() ? nullptr : it->second.get();
 }
 
 static std::string_view line_of(const std::string& text, uint32_t line) {

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -91,7 +92,7 @@ class Loader {
   // Depth-first load. `from` is the import statement (empty for inputs).
   std::optional<size_t> load(const fs::path& path, const std::string& display,
                              const SourceLocation& from) {
-    if (auto it = index_.find(path); it != index_.end()) {
+    if (auto it = index_.find(path.native()); it != index_.end()) {
       if (on_stack_.count(it->second)) {
         std::string chain;
         bool in_cycle = false;
@@ -105,7 +106,23 @@ class Loader {
       }
       return it->second;
     }
+    const SourceLocation where = from.file.empty() ? SourceLocation{display, 0, 0} : from;
+    if (stack_.size() > kMaxImportDepth) {
+      // Reported once, at the import one level past the limit; the levels
+      // below it are never read.
+      sink_.error(DiagCode::import_too_deep, where,
+                  fmt::format("imports nested more than {} levels deep below '{}' (the import depth limit)",
+                              kMaxImportDepth, set_.files[stack_.front()].name));
+      return std::nullopt;
+    }
+    if (over_budget_) return std::nullopt;
+    // A file that would take the load past the source budget is not read.
+    std::error_code size_ec;
+    const auto on_disk = opts_.read_file ? 0 : fs::file_size(path, size_ec);
+    if (!size_ec && on_disk > kMaxSourceBytes - total_bytes_) return source_too_large(where, display);
     auto text = opts_.read_file ? opts_.read_file(path) : read_file_bytes(path);
+    if (text && text->size() > kMaxSourceBytes - total_bytes_) return source_too_large(where, display);
+    if (text) total_bytes_ += text->size();
     std::error_code exists_ec;
     if (!text && fs::exists(path, exists_ec)) {
       sink_.error(DiagCode::file_read, from.file.empty() ? SourceLocation{display, 0, 0} : from,
@@ -121,7 +138,7 @@ class Loader {
       return std::nullopt;
     }
     size_t idx = set_.files.size();
-    index_[path] = idx;
+    index_[path.native()] = idx;
     set_.texts.add(display, *text);
     set_.files.push_back(parse_file(display, *text, sink_));
     set_.paths.push_back(path);
@@ -147,11 +164,23 @@ class Loader {
     return idx;
   }
 
+  std::optional<size_t> source_too_large(const SourceLocation& where, const std::string& display) {
+    over_budget_ = true;
+    sink_.error(DiagCode::source_too_large, where,
+                fmt::format("'{}' takes the loaded source past {} MiB in total (the source size limit)", display,
+                            kMaxSourceBytes >> 20));
+    return std::nullopt;
+  }
+
   const LoadOptions& opts_;
   DiagnosticSink& sink_;
+  size_t total_bytes_ = 0;
+  bool over_budget_ = false;
   fs::path root_;
   SourceSet set_;
-  std::map<fs::path, size_t> index_;
+  // By the canonical path's text: hashing a string is far cheaper than
+  // fs::path's component-wise ordering, and it is looked up once per import.
+  std::unordered_map<std::string, size_t> index_;
   std::vector<size_t> stack_;
   std::set<size_t> on_stack_;
 };

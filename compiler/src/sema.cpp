@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 #include <fmt/format.h>
@@ -200,66 +201,121 @@ class Analyzer {
   }
 
   // A file sees its own materials and those of everything it imports,
-  // transitively.
-  void compute_visibility() {
-    visible_.resize(src_.files.size());
-    for (size_t f = 0; f < src_.files.size(); ++f) {
-      std::vector<size_t> todo{f};
+  // transitively. Asked per (file, base file): a base in the same file or a
+  // direct import answers at once, so a chain of N files that each extend
+  // the next costs O(N); a farther base walks the import graph once per
+  // asking file and keeps the answer as one bit per file (the transitive
+  // closure as std::set<size_t> per file cost 2.5 GB for 10,000 files).
+  void compute_visibility() { reach_.resize(src_.files.size()); }
+
+  bool sees(size_t from, size_t to) {
+    if (from == to) return true;
+    const auto& direct = src_.imports[from];
+    if (std::find(direct.begin(), direct.end(), to) != direct.end()) return true;
+    std::vector<bool>& r = reach_[from];
+    if (r.empty()) {
+      r.assign(src_.files.size(), false);
+      std::vector<size_t> todo{from};
       while (!todo.empty()) {
         size_t g = todo.back();
         todo.pop_back();
-        if (!visible_[f].insert(g).second) continue;
+        if (r[g]) continue;
+        r[g] = true;
         for (size_t h : src_.imports[g]) todo.push_back(h);
       }
     }
+    return r[to];
   }
 
-  // Chain root..leaf, or nullopt after reporting a cycle or unknown base.
-  std::optional<std::vector<Decl>> chain_of(const Decl& leaf) {
-    std::vector<Decl> chain{leaf};
-    std::set<std::string> seen{leaf.ast->name};
+  // The parameters and properties a material ends up with, merged along its
+  // base chain (the leaf wins). Kept per declaration, so each material merges
+  // its own declaration once onto its base's result: a chain of N materials
+  // costs O(N), not the O(N^2) of walking every chain from its root.
+  struct Merged {
+    std::map<std::string, const ast::Param*> params;
+    std::map<std::string, std::map<std::string, const ast::Property*>> blocks;
+    std::map<std::string, SourceLocation> block_locs;
+    size_t depth = 0;         // bases above this material
+    bool failed = false;      // the chain is broken (cycle, unknown base, too deep): nothing merged
+    bool bad = false;         // a merge error here or above: values checked, no material
+  };
+
+  // nullptr while the chain is being walked (a cycle when met again).
+  const Merged* merged_of(const Decl& leaf) {
+    std::vector<Decl> pending;
+    const Merged* base_state = nullptr;
     Decl cur = leaf;
-    while (cur.ast->base) {
+    for (;;) {
+      if (auto m = merged_.find(cur.ast); m != merged_.end()) {
+        if (m->second) { base_state = m->second.get(); break; }
+        // Met again while walking: the chain loops.
+        std::string path;
+        for (const auto& d : pending) path += d.ast->name + " : ";
+        path += cur.ast->name;
+        error(DiagCode::cyclic_inheritance, leaf.ast->loc, fmt::format("cyclic inheritance: {}", path));
+        return fail_all(pending);
+      }
+      merged_[cur.ast] = nullptr;
+      pending.push_back(cur);
+      if (!cur.ast->base) break;
       const std::string& base = *cur.ast->base;
       auto it = decls_.find(base);
-      if (it == decls_.end() || !visible_[cur.file].count(it->second.file)) {
+      if (it == decls_.end() || !sees(cur.file, it->second.file)) {
         std::vector<std::string> names;
         for (const auto& [n, d] : decls_)
-          if (visible_[cur.file].count(d.file) && n != cur.ast->name) names.push_back(n);
+          if (n != cur.ast->name && sees(cur.file, d.file)) names.push_back(n);
         std::string hint = suggestion(base, names);
         if (it != decls_.end())
           hint = fmt::format("; it is defined in {}, which this file does not import",
                              src_.files[it->second.file].name);
         error(DiagCode::unknown_material, cur.ast->base_loc,
               fmt::format("unknown base material '{}'{}", base, hint));
-        return std::nullopt;
+        return fail_all(pending);
       }
-      if (seen.count(base)) {
-        std::string path;
-        for (const auto& d : chain) path += d.ast->name + " : ";
-        path += base;
-        error(DiagCode::cyclic_inheritance, leaf.ast->loc,
-              fmt::format("cyclic inheritance: {}", path));
-        return std::nullopt;
-      }
-      seen.insert(base);
-      chain.push_back(it->second);
       cur = it->second;
     }
-    std::reverse(chain.begin(), chain.end());
-    return chain;
+    // Merge from the top of the walk down to the leaf.
+    for (size_t i = pending.size(); i-- > 0;) {
+      const Decl& d = pending[i];
+      auto m = std::make_unique<Merged>();
+      if (base_state) {
+        if (base_state->failed) m->failed = true;
+        else *m = *base_state;  // `bad` too: a base's merge error fails its descendants
+        m->depth = base_state->depth + 1;
+      }
+      if (!m->failed && m->depth > kMaxInheritanceDepth) {
+        error(DiagCode::inheritance_too_deep, d.ast->loc,
+              fmt::format("material '{}' has more than {} levels of base materials above it "
+                          "(the inheritance depth limit)",
+                          d.ast->name, kMaxInheritanceDepth));
+        m->failed = true;
+      }
+      if (!m->failed) merge_own(d, *m);
+      auto& slot = merged_[d.ast];
+      slot = std::move(m);
+      base_state = slot.get();
+    }
+    return base_state;
   }
 
-  std::optional<Material> resolve(const Decl& decl) {
-    auto chain = chain_of(decl);
-    if (!chain) return std::nullopt;
-    size_t errors_before = sink_.error_count();
+  const Merged* fail_all(const std::vector<Decl>& pending) {
+    const Merged* last = nullptr;
+    for (const auto& d : pending) {
+      auto m = std::make_unique<Merged>();
+      m->failed = true;
+      last = m.get();
+      merged_[d.ast] = std::move(m);
+    }
+    return last;
+  }
 
-    // Merge params and properties along the chain; the leaf wins.
-    std::map<std::string, const ast::Param*> params;
-    std::map<std::string, std::map<std::string, const ast::Property*>> blocks;
-    std::map<std::string, SourceLocation> block_locs;
-    for (const Decl& d : *chain) {
+  // One declaration's own params and blocks over what its bases gave.
+  void merge_own(const Decl& d, Merged& into) {
+    auto& params = into.params;
+    auto& blocks = into.blocks;
+    auto& block_locs = into.block_locs;
+    const size_t errors_before = sink_.error_count();
+    {
       std::set<std::string> own_params;
       for (const auto& p : d.ast->params) {
         if (!own_params.insert(p.name).second) {
@@ -306,6 +362,18 @@ class Analyzer {
         }
       }
     }
+    if (sink_.error_count() != errors_before) into.bad = true;
+  }
+
+  std::optional<Material> resolve(const Decl& decl) {
+    const Merged* merged = merged_of(decl);
+    if (!merged || merged->failed) return std::nullopt;
+    // A merge error (here or in a base) was reported already: check the
+    // values still, for their own messages, but build no material.
+    size_t errors_before = sink_.error_count();
+    const auto& params = merged->params;
+    const auto& blocks = merged->blocks;
+    auto block_locs = merged->block_locs;
 
     Material m;
     m.name = decl.ast->name;
@@ -360,14 +428,14 @@ class Analyzer {
         // The distance-aware level needs a hit point; none and offset have none.
         const CorrectionKind k = r.correction.kind;
         if (r.blur == BlurMode::distance && k != CorrectionKind::sphere && k != CorrectionKind::box &&
-            k != CorrectionKind::depth && sink_.error_count() == errors_before)
+            k != CorrectionKind::depth && !merged->bad && sink_.error_count() == errors_before)
           error(DiagCode::bad_enum, p->value.loc,
                 fmt::format("'blur: distance' needs a hit point: use correction sphere, box or depth (got {})",
                             correction_name(k)));
       }
     }
     current_ = nullptr;
-    if (sink_.error_count() != errors_before) return std::nullopt;
+    if (merged->bad || sink_.error_count() != errors_before) return std::nullopt;
     return m;
   }
 
@@ -652,7 +720,8 @@ class Analyzer {
   const SourceSet& src_;
   DiagnosticSink& sink_;
   std::map<std::string, Decl> decls_;
-  std::vector<std::set<size_t>> visible_;
+  std::vector<std::vector<bool>> reach_;  // per asking file, filled on first need
+  std::map<const ast::Material*, std::unique_ptr<Merged>> merged_;
   std::set<std::string> reported_;
   const Material* current_ = nullptr;
   std::array<SourceLocation, 3> last_triple_locs_;  // component positions of the last triple()

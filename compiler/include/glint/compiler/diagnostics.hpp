@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -46,11 +47,14 @@ enum class DiagCode : uint16_t {
   bad_enum = 312,
   bad_range = 313,
   draws_nothing = 314,  // warning: every term folds away
+  inheritance_too_deep = 315,
   // files
   file_not_found = 401,
   import_escapes_root = 402,
   file_read = 403,
   output = 404,
+  import_too_deep = 405,
+  source_too_large = 406,
   // generated code failed a tool: always a glint bug
   internal = 901,
 };
@@ -100,7 +104,8 @@ class SourceFiles {
   const std::string* find(std::string_view name) const;
 
  private:
-  std::vector<std::pair<std::string, std::shared_ptr<const std::string>>> files_;
+  // By name: a scan per add made loading N files O(N^2).
+  std::map<std::string, std::shared_ptr<const std::string>, std::less<>> files_;
 };
 
 // `file:line:col: error: message [E301]`, then the source line and a caret.

@@ -15,6 +15,12 @@
 
 namespace glint {
 
+// Resource limits on what one load may read (docs/language.md, Limits):
+// imports nested deeper than this below an input file are E405, and more
+// source than this in all loaded files together is E406.
+inline constexpr size_t kMaxImportDepth = 64;
+inline constexpr size_t kMaxSourceBytes = size_t(64) << 20;
+
 struct LoadOptions {
   // Directory tree that imports must stay inside. Empty: the deepest common
   // directory of the input files.

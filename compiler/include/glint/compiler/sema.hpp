@@ -10,6 +10,9 @@
 
 namespace glint {
 
+// Bases above one material at most (E315): docs/language.md, Limits.
+inline constexpr size_t kMaxInheritanceDepth = 64;
+
 struct Library {
   std::vector<Material> materials;  // every well-formed material, sorted by name
   // Materials to build: concrete (not abstract) ones defined in input files.
