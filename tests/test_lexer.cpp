@@ -73,6 +73,30 @@ TEST(Lexer, NonAsciiByteIsReportedAsByte) {
   EXPECT_EQ(sink.error_count(), 1u) << "a run of stray bytes is one error";
 }
 
+TEST(Lexer, ByteOrderMarkAtTheStartIsSkipped) {
+  auto toks = lex_ok("\xEF\xBB\xBFmaterial a { }");
+  ASSERT_GE(toks.size(), 2u);
+  EXPECT_EQ(toks[0].kind, TokenKind::identifier);
+  EXPECT_EQ(toks[0].text, "material");
+  EXPECT_EQ(toks[0].line, 1u);
+  EXPECT_EQ(toks[0].column, 1u) << "the mark takes no column";
+}
+
+TEST(Lexer, ByteOrderMarkElsewhereIsStray) {
+  DiagnosticSink sink;
+  lex("t.glint", "a \xEF\xBB\xBF b", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character, "stray character U+FEFF", 1, 3)) << glint::test::dump(sink);
+}
+
+TEST(Lexer, NonAsciiLetterIsNamedAsACharacter) {
+  DiagnosticSink sink;
+  lex("t.glint", "material \xE6\x9D\x90\xE6\x96\x99 { }", sink);  // 材料
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character,
+                             "stray character U+6750 '\xE6\x9D\x90' in material source; names are ASCII", 1, 10))
+      << glint::test::dump(sink);
+  EXPECT_EQ(sink.error_count(), 1u) << "one run, one error";
+}
+
 TEST(Lexer, InvalidUtf8InString) {
   DiagnosticSink sink;
   auto t = lex("t.glint", "texture(\"alb\xe9" "do\")", sink);

@@ -1,5 +1,8 @@
 #include "glint/compiler/lexer.hpp"
 
+#include <optional>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace glint {
@@ -51,6 +54,29 @@ bool valid_utf8(std::string_view s) {
   return true;
 }
 
+// The code point that starts `s` and its length in bytes, when `s` starts
+// with a well-formed multi-byte UTF-8 sequence (no overlongs, no surrogates).
+std::optional<std::pair<uint32_t, size_t>> decode_utf8(std::string_view s) {
+  if (s.empty()) return std::nullopt;
+  const unsigned char c = static_cast<unsigned char>(s[0]);
+  size_t extra;
+  uint32_t cp;
+  if (c >= 0xc2 && c < 0xe0) extra = 1, cp = c & 0x1f;
+  else if (c >= 0xe0 && c < 0xf0) extra = 2, cp = c & 0x0f;
+  else if (c >= 0xf0 && c < 0xf5) extra = 3, cp = c & 0x07;
+  else return std::nullopt;
+  if (s.size() <= extra) return std::nullopt;
+  for (size_t k = 1; k <= extra; ++k) {
+    const unsigned char d = static_cast<unsigned char>(s[k]);
+    if ((d & 0xc0) != 0x80) return std::nullopt;
+    cp = (cp << 6) | (d & 0x3f);
+  }
+  if ((extra == 2 && cp < 0x800) || (extra == 3 && (cp < 0x10000 || cp > 0x10ffff)) ||
+      (cp >= 0xd800 && cp < 0xe000))
+    return std::nullopt;
+  return std::pair{cp, extra + 1};
+}
+
 class Lexer {
  public:
   Lexer(std::string_view file, std::string_view src, DiagnosticSink& sink)
@@ -59,6 +85,9 @@ class Lexer {
   std::vector<Token> run() {
     std::vector<Token> out;
     size_t stray_run_errors = 0;
+    // Editors write a UTF-8 byte-order mark at the start of a file: skip it
+    // (columns unchanged). Anywhere else it is a stray character.
+    if (src_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
     while (true) {
       skip_space_and_comments();
       if (pos_ >= src_.size()) break;
@@ -103,8 +132,15 @@ class Lexer {
         unsigned char b = static_cast<unsigned char>(src_[start]);
         std::string shown = (b >= 0x21 && b < 0x7f) ? fmt::format("'{}'", static_cast<char>(b))
                                                      : fmt::format("byte 0x{:02x}", b);
+        // A well-formed non-ASCII character is named as one (U+6750 '材'),
+        // not by its first byte; names are ASCII.
+        std::string hint;
+        if (auto cp = decode_utf8(src_.substr(start))) {
+          shown = fmt::format("U+{:04X} '{}'", cp->first, src_.substr(start, cp->second));
+          hint = "; names are ASCII letters, digits and '_'";
+        }
         report(DiagCode::stray_character, {std::string(file_), line, col},
-                    fmt::format("stray character {} in material source", shown));
+                    fmt::format("stray character {} in material source{}", shown, hint));
       }
     }
     out.push_back({TokenKind::end_of_file, "", line_, col_});
