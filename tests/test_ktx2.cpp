@@ -75,8 +75,21 @@ TEST(Ktx2, MalformedFilesAreRejectedWithAMessage) {
   two_d[36] = 1;  // faceCount 1
   std::string levels = good;
   levels[40] = 9;  // more levels than log2(8)+1
+  std::string one_layer = good;
+  one_layer[32] = 1;  // layerCount 1: an array of one cube
+  std::string no_type_size = good;
+  no_type_size[16] = 0;  // typeSize 0
+  std::string no_levels = good;
+  no_levels[40] = 0;  // levelCount 0: generate mips
   const Case cases[] = {
       {"", "bad identifier"},
+      {good.substr(0, 12), "truncated header: 12 bytes"},
+      {good.substr(0, 40), "truncated header: 40 bytes"},
+      {good.substr(0, 79), "truncated header: 79 bytes"},
+      {"\xABKTX 2", "truncated header"},
+      {one_layer, "no array layers (layerCount 1, must be 0)"},
+      {no_type_size, "typeSize 0 does not match vkFormat 109 (expected 4)"},
+      {no_levels, "levelCount 0"},
       {"KTX 11 nope", "bad identifier"},
       {good.substr(0, good.size() - 7), "truncated or has the wrong size"},
       {two_d, "not a cube map"},
@@ -87,8 +100,8 @@ TEST(Ktx2, MalformedFilesAreRejectedWithAMessage) {
     Chain out;
     std::map<std::string, std::string> kv;
     std::string error;
-    EXPECT_FALSE(decode_ktx2(c.bytes, out, kv, error));
-    EXPECT_NE(error.find(c.message), std::string::npos) << error;
+    EXPECT_FALSE(decode_ktx2(c.bytes, out, kv, error)) << c.message;
+    EXPECT_NE(error.find(c.message), std::string::npos) << error << " (expected: " << c.message << ")";
   }
 }
 
