@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "support/test_support.hpp"
 
@@ -146,4 +147,73 @@ TEST(Cli, ListPrintsTheFunnel) {
   EXPECT_NE(r.output.find("unique variants"), std::string::npos);
   auto filtered = run_glint("compile " + files + "--list --lights 1 --precision full");
   EXPECT_NE(filtered.output.find("chrome                     645120       8         1"), std::string::npos) << filtered.output;
+}
+
+// Each bad value names the option and what is wrong with the value itself.
+TEST(Cli, JobsThatIsNotANumberSaysSo) {
+  auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
+  auto r = run_glint("compile " + lamp + " --list -j abc");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("'abc' is not a whole number of worker threads"), std::string::npos) << r.output;
+  r = run_glint("compile " + lamp + " --list -j 999");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("999 worker threads is outside 0..256"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EmptyOrNonNumericLightsSaySo) {
+  auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
+  for (const std::string v : {"''", "x", "1,,2", "1.5"}) {
+    auto r = run_glint("compile " + lamp + " --list --lights " + v);
+    EXPECT_EQ(r.exit_code, 2) << v;
+    EXPECT_NE(r.output.find("expected a light count, a whole number in 1..4"), std::string::npos) << v << ": " << r.output;
+    EXPECT_EQ(r.output.find("--lights 0 is outside"), std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, MissingRootIsNamed) {
+  auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
+  auto r = run_glint("compile " + lamp + " --list --root /nonexistent");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--root /nonexistent: no such directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("leaves the source tree"), std::string::npos) << r.output;
+  r = run_glint("compile " + lamp + " --list --root " + lamp);
+  EXPECT_NE(r.output.find("is not a directory"), std::string::npos) << r.output;
+}
+
+TEST(Cli, TargetNamedTwiceIsRecordedOnce) {
+  TempDir dir;
+  auto out = dir.path() / "pkg";
+  auto r = run_glint(fmt::format("compile {} -o {} -q --targets spv,glsl330,spv --no-cache",
+                                 shell_quote((source_dir() / "materials/lighting.glint").string()),
+                                 shell_quote(out.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
+  EXPECT_EQ(manifest["options"]["targets"], nlohmann::json::array({"spv", "glsl330"})) << manifest["options"].dump();
+}
+
+TEST(Cli, RenderVectorsAndParamsSayWhatIsWrong) {
+  TempDir dir;
+  const std::string mat = shell_quote((source_dir() / "materials/metals.glint").string() + ":chrome_dark");
+  const std::string out = shell_quote((dir.path() / "x.png").string());
+  auto r = run_glint("render --material " + mat + " -o " + out + " --eye 1e300,0,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--eye: '1e300' is out of the fp32 range"), std::string::npos) << r.output;
+  r = run_glint("render --material " + mat + " -o " + out + " --eye 1e300");
+  EXPECT_NE(r.output.find("--eye: '1e300' is out of the fp32 range"), std::string::npos) << r.output;
+  r = run_glint("render --material " + mat + " -o " + out + " --target 1,2");
+  EXPECT_NE(r.output.find("--target: expected x,y,z, got 2 values"), std::string::npos) << r.output;
+  r = run_glint("render --material " + mat + " -o " + out + " --param wear=nan");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--param wear: 'nan' is not a finite number"), std::string::npos) << r.output;
+  r = run_glint("render --material " + mat + " -o " + out + " --param wear=abc");
+  EXPECT_NE(r.output.find("--param wear: 'abc' is not a number"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "x.png"));
+}
+
+TEST(Cli, ByteOrderMarkIsAccepted) {
+  TempDir dir;
+  auto f = dir.write("bom.glint", "\xEF\xBB\xBFmaterial m { diffuse { } }\n");
+  auto r = run_glint(fmt::format("compile {} --list", shell_quote(f.string())));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("0xef"), std::string::npos) << r.output;
 }

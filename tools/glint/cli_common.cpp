@@ -1,8 +1,8 @@
 #include "cli_common.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -21,23 +21,40 @@ std::optional<Library> load_library(const std::vector<std::string>& files, Sourc
   return lib;
 }
 
-bool parse_numbers(const std::string& s, std::vector<double>& out) {
+bool parse_numbers(const std::string& s, std::vector<double>& out, std::string* why) {
   out.clear();
-  std::stringstream ss(s);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
+  auto bad = [&](std::string reason) {
+    if (why) *why = std::move(reason);
+    return false;
+  };
+  if (s.empty()) return bad("no value: expected numbers separated by ','");
+  size_t at = 0;
+  for (;;) {
+    const size_t comma = s.find(',', at);
+    const std::string part = s.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
     char* end = nullptr;
+    errno = 0;
     double v = std::strtod(part.c_str(), &end);
+    if (part.empty()) return bad(fmt::format("'{}' has an empty component", s));
+    if (end == part.c_str() || *end != '\0') return bad(fmt::format("'{}' is not a number", part));
+    if (!std::isfinite(v) && errno != ERANGE) return bad(fmt::format("'{}' is not a finite number", part));
     // Values go into fp32 uniforms: beyond ±1e30 they would overflow there.
-    if (part.empty() || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e30) return false;
+    if (!std::isfinite(v) || std::abs(v) > 1e30)
+      return bad(fmt::format("'{}' is out of the fp32 range glint uses (magnitude at most 1e30)", part));
     out.push_back(v);
+    if (comma == std::string::npos) break;
+    at = comma + 1;
   }
   return true;
 }
 
-bool parse_vec3(const std::string& s, glm::dvec3& out) {
+bool parse_vec3(const std::string& s, glm::dvec3& out, std::string* why) {
   std::vector<double> v;
-  if (!parse_numbers(s, v) || v.size() != 3) return false;
+  if (!parse_numbers(s, v, why)) return false;
+  if (v.size() != 3) {
+    if (why) *why = fmt::format("expected x,y,z, got {} value{}", v.size(), v.size() == 1 ? "" : "s");
+    return false;
+  }
   out = {v[0], v[1], v[2]};
   return true;
 }

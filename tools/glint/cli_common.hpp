@@ -18,9 +18,12 @@ namespace glint::cli {
 // Loads and analyses the files; prints diagnostics. nullopt on any error.
 std::optional<Library> load_library(const std::vector<std::string>& files, SourceFiles* texts = nullptr);
 
-// "x,y,z" → vector; false on anything else.
-bool parse_vec3(const std::string& s, glm::dvec3& out);
-bool parse_numbers(const std::string& s, std::vector<double>& out);
+// "x,y,z" → vector; false on anything else, with `why` (when given) saying
+// what is wrong with the value: not a number, not finite (nan, inf), out of
+// the fp32 range (magnitude above 1e30), an empty component, or for
+// parse_vec3 the wrong count.
+bool parse_vec3(const std::string& s, glm::dvec3& out, std::string* why = nullptr);
+bool parse_numbers(const std::string& s, std::vector<double>& out, std::string* why = nullptr);
 
 // Vulkan context or a printed error (naming the package to install).
 std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validation);

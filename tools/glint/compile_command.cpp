@@ -1,5 +1,6 @@
 // `glint compile`: parse → plan → emit → compile → cross-compile → package.
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <memory>
 
@@ -28,7 +29,7 @@ struct CompileArgs {
   std::string cache_dir;
   bool no_cache = false;
   int max_lights = kDefaultMaxLights;
-  std::vector<int> lights;
+  std::vector<std::string> lights;  // parsed in run_compile, so '' and 'x' are named
   std::vector<std::string> precisions;
   std::vector<std::string> targets;
   std::vector<std::string> materials;
@@ -47,12 +48,31 @@ int run_compile(const CompileArgs& a) {
 
   // Options → filter and build settings; bad values are usage errors.
   SceneFilter filter;
-  for (int n : a.lights)
+  // Split here, not by CLI11, which drops the empty entry of '1,,2'.
+  std::vector<std::string> light_entries;
+  for (const std::string& arg : a.lights)
+    for (size_t at = 0;;) {
+      const size_t comma = arg.find(',', at);
+      light_entries.push_back(arg.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+  std::vector<int> lights;
+  for (const std::string& s : light_entries) {
+    int n = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
+    if (s.empty() || ec != std::errc{} || end != s.data() + s.size()) {
+      fmt::print(stderr, "glint: error: --lights '{}': expected a light count, a whole number in 1..{} (as in --lights 1,2)\n",
+                 s, a.max_lights);
+      return kExitUsage;
+    }
     if (n < 1 || n > a.max_lights) {
       fmt::print(stderr, "glint: error: --lights {} is outside 1..{} (--max-lights)\n", n, a.max_lights);
       return kExitUsage;
     }
-  if (!a.lights.empty()) filter.light_counts = std::set<int>(a.lights.begin(), a.lights.end());
+    lights.push_back(n);
+  }
+  if (!lights.empty()) filter.light_counts = std::set<int>(lights.begin(), lights.end());
   if (!a.precisions.empty()) {
     filter.precisions.emplace();
     for (const auto& p : a.precisions) {
@@ -76,8 +96,15 @@ int run_compile(const CompileArgs& a) {
         fmt::print(stderr, "glint: error: unknown target '{}': expected spv, glsl330, essl300, hlsl50, hlsl60 or msl21\n", id);
         return kExitUsage;
       }
-      build.compile.targets.push_back(t);
+      // A target named twice is built and recorded once.
+      if (std::find(build.compile.targets.begin(), build.compile.targets.end(), t) == build.compile.targets.end())
+        build.compile.targets.push_back(t);
     }
+  }
+  if (std::error_code ec; !a.root.empty() && !std::filesystem::is_directory(a.root, ec)) {
+    fmt::print(stderr, "glint: error: --root {}: {}\n", a.root,
+               std::filesystem::exists(a.root, ec) ? "is not a directory" : "no such directory");
+    return kExitUserError;
   }
   if (!a.no_cache) build.cache = a.cache_dir.empty() ? Cache::default_dir() : std::filesystem::path(a.cache_dir);
   if (std::error_code ec; !a.output.empty() && std::filesystem::exists(a.output, ec) &&
@@ -157,6 +184,22 @@ int run_compile(const CompileArgs& a) {
   return kExitOk;
 }
 
+// -j N: a whole number of threads in 0..256 (0: core count). CLI11's range
+// check alone calls 'abc' out of range.
+CLI::Validator jobs_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        int n = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
+        if (s.empty() || ec == std::errc::invalid_argument || end != s.data() + s.size())
+          return fmt::format("'{}' is not a whole number of worker threads", s);
+        if (ec != std::errc{} || n < 0 || n > 256)
+          return fmt::format("{} worker threads is outside 0..256 (0: one per core)", s);
+        return "";
+      },
+      "0..256");
+}
+
 }  // namespace
 
 Runner add_compile_command(CLI::App& app) {
@@ -165,14 +208,14 @@ Runner add_compile_command(CLI::App& app) {
   c->add_option("inputs", args->inputs, "Material files (.glint)")->required();
   c->add_option("-o,--output", args->output, "Output package directory");
   c->add_flag("--list", args->list, "Print the permutation funnel per material (space -> valid -> selected)");
-  c->add_option("-j,--jobs", args->jobs, "Worker threads (default: core count)")->check(CLI::Range(0, 256));
+  c->add_option("-j,--jobs", args->jobs, "Worker threads (default: core count)")->check(jobs_validator());
   c->add_option("-O", args->opt, "spirv-opt level: perf (default), s (size) or 0 (none)")
       ->check(CLI::IsMember({"perf", "s", "0"}));
   c->add_option("--cache", args->cache_dir, "Cache directory (default: $GLINT_CACHE_DIR or ~/.cache/glint)");
   c->add_flag("--no-cache", args->no_cache, "Compile everything; neither read nor write the cache");
   c->add_option("--root", args->root, "Directory tree that imports must stay inside (default: the inputs' common directory)");
   c->add_option("--max-lights", args->max_lights, "Largest point-light count to plan for")->check(CLI::Range(1, 16));
-  c->add_option("--lights", args->lights, "Scene filter: light counts to build (e.g. 1,2)")->delimiter(',');
+  c->add_option("--lights", args->lights, "Scene filter: light counts to build (e.g. 1,2)");
   c->add_option("--precision", args->precisions, "Scene filter: full and/or relaxed")->delimiter(',');
   c->add_option("--targets", args->targets, "Targets: spv,glsl330,essl300,hlsl50,hlsl60,msl21 (default: all)")->delimiter(',');
   c->add_option("--material", args->materials, "Scene filter: only these materials")->delimiter(',');

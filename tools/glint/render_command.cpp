@@ -56,8 +56,10 @@ bool apply_param(Material& m, const std::string& spec, std::string& error) {
   std::vector<double> v;
   for (auto& p : m.params) {
     if (p.name != name) continue;
-    if (!parse_numbers(spec.substr(eq + 1), v) || v.size() != (p.type == ParamType::color ? 3u : 1u))
-      return error = fmt::format("--param {}: expected {}", name, p.type == ParamType::color ? "r,g,b" : "one number"),
+    std::string why;
+    if (!parse_numbers(spec.substr(eq + 1), v, &why) || v.size() != (p.type == ParamType::color ? 3u : 1u))
+      return error = fmt::format("--param {}: {}expected {}", name, why.empty() ? "" : why + "; ",
+                                 p.type == ParamType::color ? "r,g,b" : "one number"),
              false;
     for (double x : v)
       if (std::isfinite(p.min) && (x < p.min || x > p.max))
@@ -111,8 +113,8 @@ int run_render(const RenderArgs& a) {
   if (std::string error; !image::load_module(error)) return fail(error);
   d.width = w;
   d.height = h;
-  if (!parse_vec3(a.eye, d.camera.eye) || !parse_vec3(a.target, d.camera.target))
-    return fail("--eye and --target expect x,y,z");
+  if (std::string why; !parse_vec3(a.eye, d.camera.eye, &why)) return fail(fmt::format("--eye: {}", why));
+  if (std::string why; !parse_vec3(a.target, d.camera.target, &why)) return fail(fmt::format("--target: {}", why));
   if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be between 0 and 180 degrees");
   if (glm::length(d.camera.target - d.camera.eye) < 1e-9) return fail("--eye and --target must differ");
   // Looking straight up or down: +Y cannot be the up vector.
