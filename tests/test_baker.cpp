@@ -2,6 +2,7 @@
 // stability cases of the baker issue.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include <OpenImageIO/imageio.h>
@@ -215,6 +216,31 @@ TEST(BakeCli, RadianceHdrInput) {
   std::string error;
   ASSERT_TRUE(cube::read_ktx2(ktx, chain, kv, error)) << error;
   EXPECT_GT(chain.levels[0].at(cube::pos_y, 4, 4).x, chain.levels[0].at(cube::neg_y, 4, 4).x) << "+Y is the top row";
+}
+
+TEST(BakeCli, HostileHdrHeadersFailFastWithAMessage) {
+  using namespace glint::test;
+  TempDir dir;
+  struct Case {
+    int w, h;
+    const char* message;
+  };
+  // 20000x10000 in 4 KB took 2.5 GB and 10 s; 46000x23000 ended in std::bad_alloc.
+  for (const Case c : {Case{20000, 10000, "header claims 20000x10000 pixels, but the file has 4096 bytes"},
+                       Case{46000, 23000, "46000x23000 is 1058000000 pixels, over the budget"}}) {
+    std::string text = fmt::format("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {} +X {}\n", c.h, c.w);
+    text.resize(4096, '\0');
+    const auto hdr = dir.write("big.hdr", text);
+    const auto start = std::chrono::steady_clock::now();
+    auto r = run(fmt::format("{} bake {} -o {} --size 8 -q", shell_quote(glint_exe()), shell_quote(hdr.string()),
+                             shell_quote((dir.path() / "big.ktx2").string())));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+    EXPECT_LT(seconds, 3.0) << "the header is refused before any pixel memory";
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "big.ktx2"));
+  }
 }
 
 TEST(BakeCli, ExactIsRefusedAboveItsSizeAndUnknownMethodsNamed) {

@@ -5,6 +5,7 @@
 
 #include <sys/mount.h>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -103,4 +104,51 @@ TEST(ImageFile, AFullDiskFailsAndLeavesNothing) {
   EXPECT_FALSE(exr);
   EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
   EXPECT_TRUE(empty) << "neither target nor temporary is left";
+}
+
+namespace {
+// A Radiance header claiming `w`x`h` and `bytes` bytes in all: no pixels.
+fs::path hostile_hdr(const TempDir& dir, int w, int h, size_t bytes) {
+  std::string text = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " + std::to_string(h) + " +X " + std::to_string(w) + "\n";
+  text.resize(bytes, '\0');
+  return dir.write("hostile.hdr", text);
+}
+}  // namespace
+
+TEST(ImageFile, HeaderLargerThanTheFileFailsFast) {
+  TempDir dir;
+  const auto path = hostile_hdr(dir, 20000, 10000, 4096);  // 2.5 GB and 10 s before
+  std::string error;
+  img::ImageReader r;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(r.open(path, error));
+  EXPECT_NE(error.find("header claims 20000x10000 pixels, but the file has 4096 bytes"), std::string::npos) << error;
+  EXPECT_NE(error.find("truncated or its header is wrong"), std::string::npos) << error;
+  img::FloatImage out;
+  EXPECT_FALSE(img::read_image(path, 3, out, error));
+  EXPECT_TRUE(out.pixels.empty());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+}
+
+TEST(ImageFile, HeaderPastThePixelBudgetFails) {
+  TempDir dir;
+  const auto path = hostile_hdr(dir, 46000, 23000, 4096);  // std::bad_alloc before
+  std::string error;
+  img::ImageReader r;
+  EXPECT_FALSE(r.open(path, error));
+  EXPECT_NE(error.find("46000x23000 is 1058000000 pixels, over the budget of 268435456 pixels"), std::string::npos)
+      << error;
+}
+
+TEST(ImageFile, MinimumFileSizesPerFormat) {
+  // An RLE Radiance scanline of 20000 pixels: 4 + 4 * 2 * ceil(20000/127).
+  EXPECT_EQ(img::min_file_bytes({20000, 1, 3, "hdr"}), 4u + 8u * 158u);
+  EXPECT_EQ(img::min_file_bytes({4, 10, 3, "hdr"}), 10u * 16u) << "narrower than 8: flat";
+  EXPECT_EQ(img::min_file_bytes({8192, 8192, 4, "png"}), 8192u * (1u + 4096u) / 1032u);
+  EXPECT_EQ(img::min_file_bytes({64, 64, 3, "tiff"}), 0u);
+  std::string error;
+  EXPECT_TRUE(img::check_budget("a.hdr", {64, 32, 3, "hdr"}, uintmax_t(64 * 32 * 4), error)) << error;
+  EXPECT_TRUE(img::check_budget("a.hdr", {64, 32, 3, "hdr"}, std::nullopt, error)) << error;
+  EXPECT_FALSE(img::check_budget("a.png", {0, 32, 3, "png"}, std::nullopt, error));
+  EXPECT_NE(error.find("header claims 0x32"), std::string::npos) << error;
 }

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <new>
+#include <optional>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -135,6 +137,56 @@ bool ImageReader::open(const fs::path& path, std::string& error) {
   reader_ = m->open(path.c_str(), &h, message, sizeof message);
   if (!reader_) return error = fmt::format("{}: cannot read image: {}", path.string(), message), false;
   info_ = ImageInfo{h.width, h.height, h.channels, std::string(h.format, strnlen(h.format, sizeof h.format))};
+  // Budgets before any pixel memory: a hostile header must fail here, in
+  // microseconds, not after gigabytes are allocated (or bad_alloc).
+  std::error_code ec;
+  const uintmax_t file_bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+  if (!check_budget(path, info_, ec ? std::optional<uintmax_t>() : std::optional<uintmax_t>(file_bytes), error)) {
+    m->close(static_cast<glint_image_reader*>(reader_));
+    reader_ = nullptr;
+    return false;
+  }
+  return true;
+}
+
+uintmax_t min_file_bytes(const ImageInfo& i) {
+  const uint64_t w = uint64_t(i.width), h = uint64_t(i.height), c = uint64_t(std::max(i.channels, 1));
+  if (i.format == "hdr") {
+    // Radiance RGBE as OpenImageIO reads it: a scanline is either flat (4
+    // bytes a pixel) or, for widths 8..32767, run-length coded: a 4-byte
+    // marker and, per component, at least 2 bytes per 127 pixels.
+    const uint64_t flat = 4 * w;
+    const uint64_t rle = (w >= 8 && w <= 0x7fff) ? 4 + 4 * 2 * ((w + 126) / 127) : flat;
+    return h * std::min(flat, rle);
+  }
+  if (i.format == "png") {
+    // Deflate expands at most 1032:1; a row holds a filter byte and at
+    // least one bit per sample.
+    return h * (1 + (w * c + 7) / 8) / 1032;
+  }
+  if (i.format == "openexr") {
+    // At least 2 bytes a sample (half); no EXR codec beats 2^20:1.
+    return h * w * c * 2 >> 20;
+  }
+  return 0;  // other formats: the pixel budget alone
+}
+
+bool check_budget(const fs::path& path, const ImageInfo& i, std::optional<uintmax_t> file_bytes, std::string& error) {
+  if (i.width < 1 || i.height < 1 || i.channels < 1)
+    return error = fmt::format("{}: cannot read image: header claims {}x{} with {} channels", path.string(), i.width,
+                               i.height, i.channels),
+           false;
+  const uint64_t pixels = uint64_t(i.width) * uint64_t(i.height);
+  if (pixels > kMaxImagePixels)
+    return error = fmt::format("{}: cannot read image: {}x{} is {} pixels, over the budget of {} pixels ({}x{})",
+                               path.string(), i.width, i.height, pixels, kMaxImagePixels, 16384, 16384),
+           false;
+  const uintmax_t need = min_file_bytes(i);
+  if (file_bytes && *file_bytes < need)
+    return error = fmt::format("{}: cannot read image: header claims {}x{} pixels, but the file has {} bytes and a {} "
+                               "image that large needs at least {}: the file is truncated or its header is wrong",
+                               path.string(), i.width, i.height, *file_bytes, i.format, need),
+           false;
   return true;
 }
 
@@ -142,7 +194,13 @@ bool ImageReader::read(int channels, std::vector<float>& pixels, std::string& er
   if (!reader_) return error = "image read before open", false;
   if (channels < 1 || channels > info_.channels)
     return error = fmt::format("{}: has {} channels, {} requested", path_.string(), info_.channels, channels), false;
-  pixels.resize(size_t(info_.width) * size_t(info_.height) * size_t(channels));
+  try {
+    pixels.resize(size_t(info_.width) * size_t(info_.height) * size_t(channels));
+  } catch (const std::bad_alloc&) {
+    return error = fmt::format("{}: not enough memory for {}x{} pixels of {} channels", path_.string(), info_.width,
+                               info_.height, channels),
+           false;
+  }
   char message[1024] = "";
   std::string ignore;
   if (!module(ignore)->read(static_cast<glint_image_reader*>(reader_), channels, pixels.data(), message,

@@ -32,7 +32,7 @@ using LatLong = RgbImage;
 // Reads any format the image module reads (OpenImageIO's) with at least three channels (extra channels
 // are dropped), refusing images larger than `max_pixels`.
 bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbImage& out, std::string& error,
-                    size_t max_pixels = size_t(1) << 31);
+                    size_t max_pixels = size_t(1) << 28);  // image::kMaxImagePixels
 
 // Reads an EXR/HDR lat-long map (any width:height; 2:1 is usual).
 bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error);

@@ -18,7 +18,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -37,8 +39,24 @@ struct FloatImage {
   std::vector<float> pixels;
 };
 
+// The most pixels any image reader accepts: 16384², 2^28 (docs/cli.md,
+// "Image inputs").
+inline constexpr size_t kMaxImagePixels = size_t(1) << 28;
+
+// Checks a header against the budgets before any pixel memory exists: both
+// sides at least 1, at most kMaxImagePixels pixels, and (when `file_bytes` is
+// known) no more pixels than a file of that size can hold in its format
+// (min_file_bytes). ImageReader::open runs it, so every reader is covered.
+bool check_budget(const std::filesystem::path& path, const ImageInfo& info, std::optional<uintmax_t> file_bytes,
+                  std::string& error);
+// The fewest bytes a file of `info`'s format and size can take: Radiance
+// .hdr by its scanline coding, PNG by deflate's 1032:1 limit, OpenEXR at
+// 2^20:1; 0 for other formats.
+uintmax_t min_file_bytes(const ImageInfo& info);
+
 // Reads in two steps, so a caller can check the header (size, channel
-// count, format, budgets) before any pixel memory is allocated.
+// count, format, budgets) before any pixel memory is allocated. open()
+// refuses a header past the budgets (check_budget).
 class ImageReader {
  public:
   ImageReader() = default;
@@ -62,7 +80,7 @@ class ImageReader {
 // Reads the first `channels` channels as float after checking that the image
 // has at least `channels` channels and at most `max_pixels` pixels.
 bool read_image(const std::filesystem::path& path, int channels, FloatImage& out, std::string& error,
-                size_t max_pixels = size_t(1) << 31);
+                size_t max_pixels = kMaxImagePixels);
 
 // A 32-bit float OpenEXR of `channels` (1..4) interleaved channels per pixel;
 // `pixels` holds width·height·channels values, written as they are.
