@@ -12,4 +12,10 @@ function(glint_target_defaults target)
   if(GLINT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # GLINT_FUZZ: glint's own code is instrumented for libFuzzer and checked by
+  # ASan and UBSan; third-party targets keep their packagers' flags.
+  if(GLINT_FUZZ)
+    target_compile_options(${target} PRIVATE ${GLINT_SANITIZE_FLAGS})
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
 endfunction()

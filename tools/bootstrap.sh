@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine (run as root) and for CI:
 #   bash tools/bootstrap.sh run    install what is missing, build, run the main job
-#   bash tools/bootstrap.sh test   install what is missing, build, run the whole test suite
+#   bash tools/bootstrap.sh test   install what is missing, build, run the whole test suite,
+#                                  then the fuzz smoke (fuzz/README.md) in build-fuzz
 # Every step is skipped when there is nothing to do, so reruns are quick.
 set -euo pipefail
 
@@ -26,6 +27,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libdraco-dev libxxhash-dev
   libgtest-dev libbenchmark-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -100,7 +102,28 @@ case "$mode" in
       --preview "$build/probes/bathroom-preview"
     ;;
   test)
-    ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    status=0
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=1
+    # The fuzz smoke: every libFuzzer harness on its seed corpus for a fixed
+    # time, in a build folder of its own (clang, glint's code under ASan and
+    # UBSan); any crash fails the run. GLINT_FUZZ_SMOKE=0 skips it.
+    if [[ "${GLINT_FUZZ_SMOKE:-1}" != 0 ]]; then
+      fuzz_build="${GLINT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+      if [[ ! -f "$fuzz_build/CMakeCache.txt" ]]; then
+        cmake -S "$root" -B "$fuzz_build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+          -DCMAKE_CXX_COMPILER=clang++ -DGLINT_FUZZ=ON -DGLINT_BUILD_TESTS=OFF -DGLINT_BUILD_BENCH=OFF >/dev/null
+      fi
+      mkdir -p "$fuzz_build"
+      if cmake --build "$fuzz_build" --target glint_fuzz -j "$jobs" -- --no-print-directory >/dev/null \
+        2>"$fuzz_build/build-errors.log"; then
+        say "fuzz smoke: each harness for ${GLINT_FUZZ_SMOKE_SECONDS:-10} s"
+        ctest --test-dir "$fuzz_build" --output-on-failure -j "$jobs" || status=1
+      else
+        cat "$fuzz_build/build-errors.log" >&2
+        status=1
+      fi
+    fi
+    exit "$status"
     ;;
   *)
     say "unknown mode '$mode': expected run or test"
