@@ -4,7 +4,9 @@
 // other) may import. Nothing touches the disk.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -20,7 +22,7 @@ namespace {
 // loader were to fall back to the disk.
 const fs::path kRoot = "/nonexistent-glint-fuzz-root";
 constexpr std::string_view kMarker = "//@file ";
-constexpr size_t kMaxEmitted = 32;  // variants emitted per input: keeps an input fast
+constexpr size_t kMaxEmitted = 16;  // variants emitted per input: keeps an input fast
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -52,15 +54,36 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const auto& d : sink.all()) (void)glint::format_diagnostic(d, &set.texts);
   if (sink.has_errors()) return 0;
 
-  glint::PlanOptions plan_options;
-  plan_options.max_lights = 2;
-  const glint::Plan plan = glint::plan_variants(library.buildable(), glint::SceneFilter{}, plan_options);
-  (void)glint::first_material_per_variant(plan);
+  // The folded variants of every buildable material: its static features
+  // with each light count (1..kMaxLights when lit, 0 when not) and each
+  // precision, as the planner selects them with no scene filter.
+  // plan_variants itself walks the whole 1.5M-point feature space per
+  // material (~0.3 s a material under the sanitizers, whatever the input),
+  // so it runs on one input in 64 and must agree with the set built here.
+  constexpr int kMaxLights = 2;
+  std::set<uint64_t> keys;
   size_t emitted = 0;
-  for (const auto& v : plan.variants) {
-    if (emitted++ == kMaxEmitted) break;
-    const glint::GlslSource glsl = glint::emit_glsl(v.features);
-    if (glsl.vertex.empty() || glsl.fragment.empty()) __builtin_trap();
+  for (const glint::Material* m : library.buildable()) {
+    const glint::Features folded = glint::fold_material(*m);
+    for (int lights = folded.lit() ? 1 : 0; lights <= (folded.lit() ? kMaxLights : 0); ++lights)
+      for (auto precision : {glint::Precision::full, glint::Precision::relaxed}) {
+        glint::Features f = folded;
+        f.lights = lights;
+        f.precision = precision;
+        if (!f.consistent(kMaxLights)) continue;
+        if (!keys.insert(f.key()).second || emitted++ >= kMaxEmitted) continue;
+        const glint::GlslSource glsl = glint::emit_glsl(f);
+        if (glsl.vertex.empty() || glsl.fragment.empty()) __builtin_trap();
+      }
+  }
+  if (std::hash<std::string_view>{}(text) % 64 == 0) {
+    glint::PlanOptions plan_options;
+    plan_options.max_lights = kMaxLights;
+    const glint::Plan plan = glint::plan_variants(library.buildable(), glint::SceneFilter{}, plan_options);
+    (void)glint::first_material_per_variant(plan);
+    std::set<uint64_t> planned;
+    for (const auto& v : plan.variants) planned.insert(v.key);
+    if (planned != keys) __builtin_trap();
   }
   return 0;
 }

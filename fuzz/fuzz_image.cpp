@@ -53,6 +53,13 @@ const char* extension_of(const uint8_t* data, size_t size) {
 
 }  // namespace
 
+// OpenImageIO's plugins (the DICOM ones among them) keep dictionaries they
+// never free, which LeakSanitizer reports at exit; and the readers' large
+// short-lived buffers fill ASan's quarantine to the RSS limit. Both are
+// third-party behaviour: leak checking is off here and the quarantine
+// small, while glint's own code keeps every other check.
+extern "C" const char* __asan_default_options() { return "detect_leaks=0:quarantine_size_mb=32"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static TempDir temp;
   const std::string ext = extension_of(data, size);
@@ -65,16 +72,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
 
   std::string error;
+  bool square = false;
   {
     glint::image::ImageReader reader;
     if (!reader.open(input, error)) return 0;
     const auto& info = reader.info();
     if (info.width < 1 || info.height < 1 || size_t(info.width) * size_t(info.height) > kMaxPixels) return 0;
+    square = info.width == info.height;
   }
   glint::cube::Level level;
   size_t negatives = 0;
   (void)glint::bake::load_environment(input.string(), glint::bake::NegativeRule::clamp, 2, level, negatives, error);
-  (void)glint::bake::load_environment((temp.dir / ("face_{face}" + ext)).string(), glint::bake::NegativeRule::error, 2,
-                                      level, negatives, error);
+  // Six faces must be square: other sizes are refused after six reads.
+  if (square)
+    (void)glint::bake::load_environment((temp.dir / ("face_{face}" + ext)).string(), glint::bake::NegativeRule::error, 2,
+                                        level, negatives, error);
   return 0;
 }

@@ -73,6 +73,30 @@ TEST(ImageFile, HeaderChecksComeBeforeThePixels) {
   EXPECT_NE(error.find("has 4 channels, 5 requested"), std::string::npos) << error;
 }
 
+// A 300-byte EXR whose first header attribute claims 1 GB: OpenEXR would
+// allocate the claim before reading it (found by fuzz_image, docs/reliability.md).
+TEST(ImageFile, ExrAttributeLargerThanTheFileIsRefusedBeforeDecoding) {
+  TempDir dir;
+  std::string error;
+  ASSERT_TRUE(img::write_exr(dir.path() / "a.exr", 2, 2, 3, std::vector<float>(12, 0.5f), error)) << error;
+  std::string bytes = read_text(dir.path() / "a.exr");
+  // magic, version, then the first attribute: name\0 type\0 int32 size.
+  size_t at = 8;
+  at = bytes.find('\0', at) + 1;
+  at = bytes.find('\0', at) + 1;
+  ASSERT_LT(at + 4, bytes.size());
+  const uint32_t huge = 0x40000000u;
+  for (int i = 0; i < 4; ++i) bytes[at + size_t(i)] = char((huge >> (8 * i)) & 0xffu);
+  dir.write("b.exr", bytes);
+  img::ImageReader r;
+  EXPECT_FALSE(r.open(dir.path() / "b.exr", error));
+  EXPECT_NE(error.find("claims 1073741824 bytes, more than the file holds"), std::string::npos) << error;
+  bytes.resize(at + 2);  // cut inside the size field
+  dir.write("c.exr", bytes);
+  EXPECT_FALSE(r.open(dir.path() / "c.exr", error));
+  EXPECT_NE(error.find("truncated EXR header"), std::string::npos) << error;
+}
+
 TEST(ImageFile, MissingAndMisSizedAreErrors) {
   TempDir dir;
   std::string error;
