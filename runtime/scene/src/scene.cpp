@@ -203,7 +203,10 @@ struct Loader {
       } else if (box) {
         Object b(*box, o.field("box"), label, errors);
         p.shape = ProxyShape::box;
-        const bool have = b.vec3("min", p.box_min, true) & b.vec3("max", p.box_max, true);
+        // Both are read (and both reported when wrong) before deciding.
+        const bool have_min = b.vec3("min", p.box_min, true);
+        const bool have_max = b.vec3("max", p.box_max, true);
+        const bool have = have_min && have_max;
         b.finish();
         if (have) {
           proxy_ok = true;
