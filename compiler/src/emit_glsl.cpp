@@ -215,7 +215,7 @@ std::string fragment_shader(const Features& f) {
   // Colour math is mediump (RelaxedPrecision) in relaxed variants; positions,
   // normals and directions stay highp.
   const std::string cp = relaxed ? "mediump " : "";
-  const bool local = f.has(Term::ambient) || f.lit() || f.has(Term::emissive);
+  const bool local = f.has_local();
   const bool reflection = f.reflection != ReflectionMode::off;
   // Reflection always reads k (the table's `reflectance` row): without local
   // terms the result is k * env (k = 1 for a folded mirror), with them

@@ -18,8 +18,6 @@ constexpr double kCaptureFar = 1e4;
 
 std::string vec_text(const glm::dvec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
 
-bool has_local_terms(const Features& f) { return f.has(Term::ambient) || f.lit() || f.has(Term::emissive); }
-
 }  // namespace
 
 std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces) {
@@ -28,7 +26,7 @@ std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces) {
     if (d.is_view_object) continue;
     const Features local = capture_features(d);
     if (d.reflective() && bounces > 0) out.push_back(d.features);
-    if (has_local_terms(local)) out.push_back(local);
+    if (local.has_local()) out.push_back(local);
   }
   return out;
 }
@@ -59,7 +57,7 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
         const Features local = capture_features(d);
         // A surface with no local term at all (a folded mirror has none
         // left) shows black in the capture: it is not drawn.
-        if (!has_local_terms(local)) continue;
+        if (!local.has_local()) continue;
         it.variant = &variants.at(local);
       }
       items.push_back(it);

@@ -207,11 +207,10 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
     const scene::View& v = *p.view;
     vk::Camera cam{v.eye, v.target, v.up, v.fov_degrees};
     FrameView fv;
-    fv.view_proj = cam.view_proj(std::max(1, int(std::lround(v.width * o.view_scale))),
-                                 std::max(1, int(std::lround(v.height * o.view_scale))));
-    fv.eye = v.eye;
     fv.width = std::max(1, int(std::lround(v.width * o.view_scale)));
     fv.height = std::max(1, int(std::lround(v.height * o.view_scale)));
+    fv.view_proj = cam.view_proj(fv.width, fv.height);
+    fv.eye = v.eye;
     auto items_for = [&](const std::optional<KindSpec>& kind) {
       std::vector<DrawItem> items;
       for (size_t i = 0; i < p.draws.size(); ++i) {

@@ -16,12 +16,6 @@ namespace {
 // they leave, short of anything a room holds.
 constexpr double kRayOffset = 1e-4;
 
-glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
-  return glm::dot(v, v) > 1e-30 ? glm::normalize(v) : fallback;
-}
-
-bool has_local_terms(const Features& f) { return f.has(Term::ambient) || f.lit() || f.has(Term::emissive); }
-
 // The local part of a reflective draw: its own features without reflection.
 Features local_part(Features f) {
   f.reflection = ReflectionMode::off;
@@ -32,7 +26,20 @@ Features local_part(Features f) {
 }
 
 glm::dvec3 shade_local(const SceneDraw& d, const Features& f, const glm::dvec3& eye, const reference::PixelInputs& px) {
-  return has_local_terms(f) ? shade_point(d, f, eye, px) : glm::dvec3(0.0);
+  return f.has_local() ? shade_point(d, f, eye, px) : glm::dvec3(0.0);
+}
+
+// A reflective pixel as the shader mixes it (method §5): its local terms
+// against the environment radiance `env` by the reflectance.
+glm::dvec3 mix_reflection(const SceneDraw& d, const glm::dvec3& eye, const reference::PixelInputs& px,
+                          const glm::dvec3& env) {
+  const double k = std::clamp(d.values.reflectance, 0.0, 1.0);
+  return shade_local(d, local_part(d.features), eye, px) * (1.0 - k) + env * k;
+}
+
+reference::PixelInputs pixel_inputs(const SceneFrame& f, size_t i) {
+  return {glm::dvec3(f.position.pixels[i]), glm::dvec3(f.normal.pixels[i]),
+          glm::dvec2(f.uv.pixels[i].x, f.uv.pixels[i].y)};
 }
 
 }  // namespace
@@ -79,13 +86,11 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
   out.color = ImageRGBA{w, h, std::vector<glm::vec4>(size_t(w) * size_t(h), glm::vec4(0.0f))};
   out.hit = out.color;
   out.std_error = out.color;
-  const glm::dvec3 up(0.0, 1.0, 0.0);
   parallel_for(size_t(w) * size_t(h), o.threads, [&](size_t i) {
     const int k = frame.draw[i];
     if (k < 0) return;
     const SceneDraw& d = *draws[size_t(k)].draw;
-    const reference::PixelInputs px{glm::dvec3(frame.position.pixels[i]), glm::dvec3(frame.normal.pixels[i]),
-                                    glm::dvec2(frame.uv.pixels[i].x, frame.uv.pixels[i].y)};
+    const reference::PixelInputs px = pixel_inputs(frame, i);
     if (!d.reflective()) {
       out.color.pixels[i] = glm::vec4(glm::vec3(shade_local(d, d.features, view.eye, px)), 1.0f);
       return;
@@ -93,27 +98,20 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
     // The mirror direction with the reference's fallbacks for degenerate
     // normals and eyes.
     const glm::dvec3 P = px.position;
-    const glm::dvec3 V = unit_or(view.eye - P, unit_or(px.normal, up));
-    const glm::dvec3 N = unit_or(px.normal, V);
-    const glm::dvec3 I = -V;
-    const glm::dvec3 R = I - 2.0 * glm::dot(N, I) * N;
+    const reference::SurfaceFrame s = reference::surface_frame(view.eye, P, px.normal, true);
+    const glm::dvec3 R = reference::mirror_direction(s);
     const auto hit = tracer.trace(P, R);
     glm::dvec3 env = hit ? tracer.shade(P, *hit) : glm::dvec3(0.0);
     if (hit) out.hit.pixels[i] = glm::vec4(glm::vec3(hit->position), 1.0f);
     if (d.features.reflection == ReflectionMode::blurred) {
       const double n = gloss_exponent(std::clamp(d.values.gloss, 0.0, 1.0));
       const truth::LobeEstimate e = truth::integrate_lobe(
-          R, N, n, o.samples, o.seed * 0x9e3779b97f4a7c15ull + i,
+          R, s.N, n, o.samples, o.seed * 0x9e3779b97f4a7c15ull + i,
           [&](const glm::dvec3& dir) { return tracer.radiance(P, dir); });
       env = e.mean;
       out.std_error.pixels[i] = glm::vec4(glm::vec3(e.standard_error), 1.0f);
     }
-    const Features local_f = local_part(d.features);
-    const double k_refl = std::clamp(d.values.reflectance, 0.0, 1.0);
-    const glm::dvec3 c = has_local_terms(local_f)
-                             ? shade_local(d, local_f, view.eye, px) * (1.0 - k_refl) + env * k_refl
-                             : env * k_refl;
-    out.color.pixels[i] = glm::vec4(glm::vec3(c), 1.0f);
+    out.color.pixels[i] = glm::vec4(glm::vec3(mix_reflection(d, view.eye, px, env)), 1.0f);
   });
   return out;
 }
@@ -121,18 +119,13 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
 ImageRGBA render_floor(const std::vector<DrawItem>& draws, const SceneFrame& frame, const TruthImage& truth,
                        const FrameView& view) {
   ImageRGBA out = truth.color;
-  const glm::dvec3 up(0.0, 1.0, 0.0);
   for (size_t i = 0; i < out.pixels.size(); ++i) {
     const int k = frame.draw[i];
     if (k < 0 || !draws[size_t(k)].draw->reflective() || !draws[size_t(k)].environment) continue;
     const DrawItem& item = draws[size_t(k)];
     const SceneDraw& d = *item.draw;
-    const reference::PixelInputs px{glm::dvec3(frame.position.pixels[i]), glm::dvec3(frame.normal.pixels[i]),
-                                    glm::dvec2(frame.uv.pixels[i].x, frame.uv.pixels[i].y)};
-    const glm::dvec3 P = px.position;
-    const glm::dvec3 V = unit_or(view.eye - P, unit_or(px.normal, up));
-    const glm::dvec3 N = unit_or(px.normal, V);
-    const glm::dvec3 R = -V + 2.0 * glm::dot(N, V) * N;
+    const reference::PixelInputs px = pixel_inputs(frame, i);
+    const glm::dvec3 R = reference::mirror_direction(reference::surface_frame(view.eye, px.position, px.normal, true));
     const glm::vec4 hit = truth.hit.pixels[i];
     const glm::dvec3 dir = hit.w == 1.0f ? glm::dvec3(hit) - item.probe.center : R;
     const int levels = item.environment->level_count();
@@ -140,12 +133,7 @@ ImageRGBA render_floor(const std::vector<DrawItem>& draws, const SceneFrame& fra
                            ? (1.0 - std::clamp(d.values.gloss, 0.0, 1.0)) * std::max(levels - 1, 0)
                            : 0.0;
     const glm::dvec3 env = glm::dvec3(cube::sample_trilinear(*item.environment, lod, dir));
-    const Features local_f = local_part(d.features);
-    const double k_refl = std::clamp(d.values.reflectance, 0.0, 1.0);
-    const glm::dvec3 c = has_local_terms(local_f)
-                             ? shade_local(d, local_f, view.eye, px) * (1.0 - k_refl) + env * k_refl
-                             : env * k_refl;
-    out.pixels[i] = glm::vec4(glm::vec3(c), 1.0f);
+    out.pixels[i] = glm::vec4(glm::vec3(mix_reflection(d, view.eye, px, env)), 1.0f);
   }
   return out;
 }

@@ -164,16 +164,25 @@ double distance_blur_level(double gloss, int levels, double ratio) {
   return std::clamp((1.0 - g) * level_max, 0.0, level_max);
 }
 
-glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene, const PixelInputs& px,
-                 const TextureLookup& texture) {
-  const glm::dvec3 P = px.position;
+SurfaceFrame surface_frame(const glm::dvec3& eye, const glm::dvec3& P, const glm::dvec3& normal, bool has_eye) {
   // Degenerate vectors (docs/shading.md): a zero normal faces the eye, an eye
   // on the surface looks along the normal, both at once: +Y.
   const glm::dvec3 up(0.0, 1.0, 0.0);
-  const glm::dvec3 n_or_up = unit_or(px.normal, up);
-  const glm::dvec3 V = unit_or(scene.eye - P, n_or_up);
+  const glm::dvec3 n_or_up = unit_or(normal, up);
+  const glm::dvec3 V = unit_or(eye - P, n_or_up);
   // Variants without an eye fall back to +Y directly (they have no V).
-  const glm::dvec3 N = f.needs_eye() ? unit_or(px.normal, V) : n_or_up;
+  return {V, has_eye ? unit_or(normal, V) : n_or_up};
+}
+
+glm::dvec3 mirror_direction(const SurfaceFrame& s) {
+  const glm::dvec3 I = -s.V;  // normalize(P - E)
+  return I - 2.0 * glm::dot(s.N, I) * s.N;
+}
+
+glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene, const PixelInputs& px,
+                 const TextureLookup& texture) {
+  const glm::dvec3 P = px.position;
+  const auto [V, N] = surface_frame(scene.eye, P, px.normal, f.needs_eye());
   // Relaxed variants keep every colour in fp16's finite range at the same
   // points the generated shader does (docs/shading.md).
   const bool relaxed = f.precision == Precision::relaxed;
@@ -185,7 +194,7 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
     return c;
   };
 
-  const bool local = f.has(Term::ambient) || f.has(Term::diffuse) || f.has(Term::specular) || f.has(Term::emissive);
+  const bool local = f.has_local();
   glm::dvec3 sum(0.0);
   if (f.has(Term::ambient)) sum = limit(sum + limit(term_color(Term::ambient) * m.intensity[0]));  // §1: C_a I_a
   const glm::dvec3 c_diffuse = limit(term_color(Term::diffuse) * m.intensity[1]);
@@ -215,8 +224,7 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   if (f.reflection == ReflectionMode::off || !scene.environment) return limit(c_local);
 
   // §2: mirror direction of the incident ray, in world space.
-  const glm::dvec3 I = -V;
-  glm::dvec3 R = I - 2.0 * glm::dot(N, I) * N;
+  glm::dvec3 R = mirror_direction({V, N});
   // §3: corrected lookup, from the draw's probe.
   const Corrected corrected = correct(f, P, R, scene.probe);
   if (f.correction != CorrectionKind::none) R = corrected.direction;

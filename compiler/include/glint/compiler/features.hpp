@@ -39,6 +39,8 @@ struct Features {
   bool lit() const { return has(Term::diffuse) || has(Term::specular); }
   bool any_texture() const { return textured[0] || textured[1] || textured[2] || textured[3]; }
   bool needs_eye() const { return has(Term::specular) || reflection != ReflectionMode::off; }
+  // Any of the local terms (method §1): without one the local colour is 0.
+  bool has_local() const { return term[0] || term[1] || term[2] || term[3]; }
   bool corrected() const { return correction != CorrectionKind::none; }
 
   // Internally consistent: no axis set that its feature does not use.

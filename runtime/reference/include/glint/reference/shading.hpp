@@ -63,6 +63,15 @@ struct PixelInputs {
 // Texture lookup of a textured term's colour at uv (linear RGB).
 using TextureLookup = std::function<glm::dvec3(Term, const glm::dvec2&)>;
 
+// The view and normal directions shade() uses at P, with its fallbacks for
+// degenerate inputs (docs/shading.md); `has_eye`: the variant reads E.
+struct SurfaceFrame {
+  glm::dvec3 V, N;
+};
+SurfaceFrame surface_frame(const glm::dvec3& eye, const glm::dvec3& P, const glm::dvec3& normal, bool has_eye);
+// §2: R = I − 2(N·I)N with I = −V, the mirror direction of the incident ray.
+glm::dvec3 mirror_direction(const SurfaceFrame& s);
+
 glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene, const PixelInputs& px,
                  const TextureLookup& texture = {});
 
