@@ -22,6 +22,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(GlintTargets)
 include(GlintDependencies)
 
@@ -30,6 +31,9 @@ add_subdirectory(runtime)
 add_subdirectory(baker)
 add_subdirectory(tools/glint)
 add_subdirectory(tools/scenegen)
+# cmake --install: the glint executable, the libraries, headers and the
+# relocatable CMake package (docs/integration.md).
+include(GlintInstall)
 
 if(GLINT_BUILD_TESTS)
   enable_testing()

@@ -20,17 +20,12 @@ find_package(TinyGLTF REQUIRED CONFIG)
 # The @pmndrs/assets models are Draco-compressed glTF.
 find_package(draco REQUIRED CONFIG)
 
-# SPIRV-Cross ships static libraries and no CMake config. Link order matters:
-# hlsl/msl before glsl before core.
-set(_glint_spvc_libs)
-foreach(part hlsl msl reflect glsl core)
-  find_library(GLINT_SPIRV_CROSS_${part} NAMES spirv-cross-${part} REQUIRED)
-  list(APPEND _glint_spvc_libs ${GLINT_SPIRV_CROSS_${part}})
-endforeach()
-find_path(GLINT_SPIRV_CROSS_INCLUDE spirv_cross/spirv_cross.hpp REQUIRED)
-add_library(glint_spirv_cross INTERFACE)
-target_link_libraries(glint_spirv_cross INTERFACE ${_glint_spvc_libs})
-target_include_directories(glint_spirv_cross SYSTEM INTERFACE ${GLINT_SPIRV_CROSS_INCLUDE})
+# SPIRV-Cross ships static libraries and no CMake config (GlintSpirvCross.cmake,
+# installed with the package).
+include(GlintSpirvCross)
+set(_glint_spvc_libs ${GLINT_SPIRV_CROSS_LIBRARIES})
+# glm is header-only; compiler headers include it.
+find_package(glm REQUIRED CONFIG)
 
 # The on-disk cache is keyed by the exact tool binaries: fingerprint the
 # static libraries we link, so a package upgrade invalidates old entries.

@@ -36,17 +36,20 @@ add_library(glint_compiler STATIC
   src/reflection.cpp
   src/hash.cpp
   src/atomic_file.cpp
+  src/depfile.cpp
   src/cache.cpp
   src/thread_pool.cpp
   src/variant_compiler.cpp
   src/package.cpp
   src/version.cpp
 )
+add_library(glint::compiler ALIAS glint_compiler)
 glint_target_defaults(glint_compiler)
+set_target_properties(glint_compiler PROPERTIES EXPORT_NAME compiler)
 target_include_directories(glint_compiler
-  PUBLIC include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(glint_compiler
-  PUBLIC nlohmann_json::nlohmann_json fmt::fmt
+  PUBLIC nlohmann_json::nlohmann_json fmt::fmt glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools-static glint_spirv_cross PkgConfig::XXHASH Threads::Threads)
+          SPIRV-Tools-opt SPIRV-Tools-static glint::spirv_cross PkgConfig::XXHASH Threads::Threads)

@@ -30,6 +30,10 @@ set_target_properties(glint_oiio PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(glint_oiio PRIVATE PkgConfig::OIIO)
 target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>")
+# An installed glint finds the module relative to its own path: bin/glint →
+# lib/glint/libglint_oiio.so (GNUInstallDirs; cmake/GlintInstall.cmake).
+file(RELATIVE_PATH _glint_module_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/glint/libglint_oiio.so)
+target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_FROM_BINDIR="${_glint_module_from_bin}")
 # Whatever links glint_image gets a module to load.
 add_dependencies(glint_image glint_oiio)
 

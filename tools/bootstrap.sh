@@ -28,6 +28,7 @@ packages=(
   libgtest-dev libbenchmark-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev
   clang libclang-rt-14-dev
+  chromium ninja-build
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -70,14 +71,22 @@ if [[ -f "$assets_dir/package.json" && ! -f "$decoded/.complete-$assets_version"
   touch "$decoded/.complete-$assets_version"
 fi
 
-# ktx-parse: an independent KTX 2.0 reader the tests check glint's files with.
+# npm tools the tests use, pinned, installed into .cache/node:
+#   ktx-parse        an independent KTX 2.0 reader the tests check glint's files with;
+#   playwright-core  drives Debian's chromium headless (tests/browser/); it never
+#                    downloads a browser of its own.
 node_dir="$root/.cache/node"
-if [[ ! -f "$node_dir/node_modules/ktx-parse/package.json" ]]; then
-  say "installing ktx-parse@2"
+node_packages=(ktx-parse@2.0.0 playwright-core@1.66.0)
+for spec in "${node_packages[@]}"; do
+  name="${spec%@*}"
+  want="${spec##*@}"
+  have="$(node -p "require('$node_dir/node_modules/$name/package.json').version" 2>/dev/null || true)"
+  [[ "$have" == "$want" ]] && continue
+  say "installing $spec"
   mkdir -p "$node_dir"
-  npm install --silent --no-audit --no-fund --prefix "$node_dir" ktx-parse@2 >/dev/null 2>&1 ||
-    say "warning: could not install ktx-parse (offline?); the KTX2 read-back test will say so"
-fi
+  PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$node_dir" "$spec" \
+    >/dev/null 2>&1 || say "warning: could not install $spec (offline?); the tests that need it will say so"
+done
 
 # --- build ---------------------------------------------------------------------
 if [[ ! -f "$build/CMakeCache.txt" ]]; then

@@ -8,6 +8,8 @@
 
 #include "commands.hpp"
 #include "console.hpp"
+#include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/depfile.hpp"
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/compiler/planner.hpp"
@@ -27,6 +29,7 @@ struct CompileArgs {
   int jobs = 0;
   std::string opt = "perf";
   std::string cache_dir;
+  std::string depfile;
   bool no_cache = false;
   int max_lights = kDefaultMaxLights;
   std::vector<std::string> lights;  // parsed in run_compile, so '' and 'x' are named
@@ -112,6 +115,10 @@ int run_compile(const CompileArgs& a) {
     fmt::print(stderr, "glint: error: -o {}: exists and is not a directory\n", a.output);
     return kExitUserError;
   }
+  if (!a.depfile.empty() && a.output.empty()) {
+    fmt::print(stderr, "glint: error: --depfile needs -o OUT: the depfile names OUT/manifest.json as its target\n");
+    return kExitUsage;
+  }
   if (a.output.empty() && !a.list) {
     fmt::print(stderr, "glint: error: no output directory: pass -o OUT (or --list to only plan)\n");
     return kExitUsage;
@@ -172,6 +179,19 @@ int run_compile(const CompileArgs& a) {
     print_diagnostics(out_sink, nullptr);
     return kExitUserError;
   }
+  // The depfile: every file the package was made from, the inputs and all
+  // they import (a package built without a scene ships no texture files, so
+  // none is a dependency). Written after the package, so it is never newer
+  // than a package it does not describe.
+  if (!a.depfile.empty()) {
+    std::error_code ec;
+    const std::filesystem::path target = std::filesystem::absolute(a.output, ec) / "manifest.json";
+    std::string error;
+    if (!write_file_atomic(a.depfile, make_depfile(target.lexically_normal(), sources.paths), error)) {
+      fmt::print(stderr, "glint: error: --depfile: {}\n", error);
+      return kExitUserError;
+    }
+  }
   if (!a.quiet) {
     size_t modules = 0;
     for (const auto& art : artifacts) modules += art.blobs.size() - 1;
@@ -212,6 +232,8 @@ Runner add_compile_command(CLI::App& app) {
   c->add_option("-O", args->opt, "spirv-opt level: perf (default), s (size) or 0 (none)")
       ->check(CLI::IsMember({"perf", "s", "0"}));
   c->add_option("--cache", args->cache_dir, "Cache directory (default: $GLINT_CACHE_DIR or ~/.cache/glint)");
+  c->add_option("--depfile", args->depfile,
+                 "Write a Make-format depfile: OUT/manifest.json depends on every input and imported file");
   c->add_flag("--no-cache", args->no_cache, "Compile everything; neither read nor write the cache");
   c->add_option("--root", args->root, "Directory tree that imports must stay inside (default: the inputs' common directory)");
   c->add_option("--max-lights", args->max_lights, "Largest point-light count to plan for")->check(CLI::Range(1, 16));

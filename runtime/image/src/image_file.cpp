@@ -67,6 +67,10 @@ Module load() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) candidates.push_back((exe.parent_path() / kModuleName).string());
+#ifdef GLINT_IMAGE_MODULE_FROM_BINDIR
+  // An installed glint: PREFIX/bin/glint → PREFIX/lib/glint/libglint_oiio.so.
+  if (!ec) candidates.push_back((exe.parent_path() / GLINT_IMAGE_MODULE_FROM_BINDIR).lexically_normal().string());
+#endif
 #ifdef GLINT_IMAGE_MODULE_BUILD_PATH
   candidates.push_back(GLINT_IMAGE_MODULE_BUILD_PATH);
 #endif
