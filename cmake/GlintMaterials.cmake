@@ -101,7 +101,7 @@ function(glint_add_materials)
     set(_manifest "${_out}.stamp")
     add_custom_command(OUTPUT "${_manifest}"
       BYPRODUCTS "${_out}/package/manifest.json"
-      COMMAND "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" ${_options}
+      COMMAND "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" --depfile-target "${_manifest}" ${_options}
       COMMAND "${CMAKE_COMMAND}" -E touch "${_manifest}"
       DEPENDS "${_scene}" ${_exe_dep}
       DEPFILE "${_out}.d"
@@ -124,7 +124,7 @@ function(glint_add_materials)
       # tell the build system the step ran.
       add_custom_command(OUTPUT "${_pkg}.stamp"
         BYPRODUCTS "${_pkg}/manifest.json"
-        COMMAND "${_exe}" compile "${_abs}" -o "${_pkg}" --root "${_root}" --depfile "${_pkg}.d" ${_options}
+        COMMAND "${_exe}" compile "${_abs}" -o "${_pkg}" --root "${_root}" --depfile "${_pkg}.d" --depfile-target "${_pkg}.stamp" ${_options}
         COMMAND "${CMAKE_COMMAND}" -E touch "${_pkg}.stamp"
         DEPENDS "${_abs}" ${_exe_dep}
         DEPFILE "${_pkg}.d"

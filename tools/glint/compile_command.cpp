@@ -30,6 +30,7 @@ struct CompileArgs {
   std::string opt = "perf";
   std::string cache_dir;
   std::string depfile;
+  std::string depfile_target;  // default: OUT/manifest.json
   bool no_cache = false;
   int max_lights = kDefaultMaxLights;
   std::vector<std::string> lights;  // parsed in run_compile, so '' and 'x' are named
@@ -185,7 +186,9 @@ int run_compile(const CompileArgs& a) {
   // than a package it does not describe.
   if (!a.depfile.empty()) {
     std::error_code ec;
-    const std::filesystem::path target = std::filesystem::absolute(a.output, ec) / "manifest.json";
+    const std::filesystem::path target = a.depfile_target.empty()
+                                             ? std::filesystem::absolute(a.output, ec) / "manifest.json"
+                                             : std::filesystem::path(a.depfile_target);
     std::string error;
     if (!write_file_atomic(a.depfile, make_depfile(target.lexically_normal(), sources.paths), error)) {
       fmt::print(stderr, "glint: error: --depfile: {}\n", error);
@@ -234,6 +237,8 @@ Runner add_compile_command(CLI::App& app) {
   c->add_option("--cache", args->cache_dir, "Cache directory (default: $GLINT_CACHE_DIR or ~/.cache/glint)");
   c->add_option("--depfile", args->depfile,
                  "Write a Make-format depfile: OUT/manifest.json depends on every input and imported file");
+  c->add_option("--depfile-target", args->depfile_target,
+                 "The rule's target in the depfile, as the build system names the output (default: OUT/manifest.json)");
   c->add_flag("--no-cache", args->no_cache, "Compile everything; neither read nor write the cache");
   c->add_option("--root", args->root, "Directory tree that imports must stay inside (default: the inputs' common directory)");
   c->add_option("--max-lights", args->max_lights, "Largest point-light count to plan for")->check(CLI::Range(1, 16));
