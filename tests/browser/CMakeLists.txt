@@ -21,3 +21,19 @@ foreach(fixture_reason "corrupt_image|image not decoded: corrupt.png"
            COMMAND sh -c "out=$(\"$0\" \"$1\" \"$2\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; [ $rc -eq 1 ] && printf '%s\\n' \"$out\" | grep -q -- \"$3\""
                    ${GLINT_NODE} ${_browser}/page_check.mjs ${_browser}/fixtures/${_fixture}.html "FAIL: ${_reason}")
 endforeach()
+
+# ESSL 3.00 in the browser: every variant of the sample library compiled and
+# linked in WebGL2 with empty logs, and verified by pixels against the CPU
+# reference shaded from the browser's own AOVs (glint-webgl-reference).
+add_executable(glint-webgl-reference webgl_reference.cpp)
+glint_target_defaults(glint-webgl-reference)
+target_link_libraries(glint-webgl-reference PRIVATE glint_runtime glint_compiler fmt::fmt)
+# The sample library, and axes.glint for the feature values it does not use.
+file(GLOB _glint_sample_materials ${PROJECT_SOURCE_DIR}/materials/*.glint)
+list(APPEND _glint_sample_materials ${_browser}/materials/axes.glint)
+add_test(NAME browser_essl300_variants
+         COMMAND ${GLINT_NODE} ${_browser}/essl_variants.mjs --glint $<TARGET_FILE:glint>
+                 --reference $<TARGET_FILE:glint-webgl-reference> --work ${CMAKE_CURRENT_BINARY_DIR}/essl300
+                 ${_glint_sample_materials})
+set_tests_properties(browser_essl300_variants PROPERTIES
+  ENVIRONMENT "GLINT_CACHE_DIR=${CMAKE_BINARY_DIR}/tests/test-cache;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/tests/xdg-runtime")
