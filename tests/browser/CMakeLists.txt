@@ -9,18 +9,15 @@ set(_browser ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME browser_page_check_good
          COMMAND ${GLINT_NODE} ${_browser}/page_check.mjs ${_browser}/fixtures/good.html)
 set_tests_properties(browser_page_check_good PROPERTIES PASS_REGULAR_EXPRESSION "1 decoded: swatch.png 4x3.*page_check: ok")
-foreach(fixture_reason "corrupt_image|image not decoded: corrupt.png"
-                       "missing_image|failed request: .*no-such-file.png"
-                       "missing_image|console error: fixture: a console error")
-  string(REPLACE "|" ";" _fr "${fixture_reason}")
-  list(GET _fr 0 _fixture)
-  list(GET _fr 1 _reason)
-  string(MAKE_C_IDENTIFIER "${_reason}" _id)
-  string(SUBSTRING "${_id}" 0 24 _id)
-  add_test(NAME browser_page_check_fails_${_fixture}_${_id}
-           COMMAND sh -c "out=$(\"$0\" \"$1\" \"$2\" 2>&1); rc=$?; printf '%s\\n' \"$out\"; [ $rc -eq 1 ] && printf '%s\\n' \"$out\" | grep -q -- \"$3\""
-                   ${GLINT_NODE} ${_browser}/page_check.mjs ${_browser}/fixtures/${_fixture}.html "FAIL: ${_reason}")
-endforeach()
+# Each failing fixture: exit status 1 and every expected reason printed.
+set(_expect_fail [=[out=$("$0" "$1" "$2" 2>&1); rc=$?; printf '%s\n' "$out"; [ $rc -eq 1 ] || exit 1; shift 2; for re in "$@"; do printf '%s\n' "$out" | grep -q -- "FAIL: $re" || { echo "missing: $re"; exit 1; }; done]=])
+add_test(NAME browser_page_check_fails_corrupt_image
+         COMMAND sh -c "${_expect_fail}" ${GLINT_NODE} ${_browser}/page_check.mjs ${_browser}/fixtures/corrupt_image.html
+                 "image not decoded: corrupt.png")
+add_test(NAME browser_page_check_fails_missing_image
+         COMMAND sh -c "${_expect_fail}" ${GLINT_NODE} ${_browser}/page_check.mjs ${_browser}/fixtures/missing_image.html
+                 "failed request: .*no-such-file.png" "console error: fixture: a console error"
+                 "image not decoded: no-such-file.png")
 
 # ESSL 3.00 in the browser: every variant of the sample library compiled and
 # linked in WebGL2 with empty logs, and verified by pixels against the CPU
