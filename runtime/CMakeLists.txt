@@ -4,6 +4,17 @@ glint_target_defaults(glint_cubemap)
 target_include_directories(glint_cubemap PUBLIC cubemap/include)
 target_link_libraries(glint_cubemap PRIVATE glint_compiler)  # write_file_atomic
 
+# glint_package: the package consumer library (runtime/package): open a
+# package, select variants, read modules, pack uniform blocks. nlohmann_json
+# only (xxhash is compiled in inline), so it installs on its own.
+add_library(glint_package STATIC package/src/package.cpp package/src/block_writer.cpp package/src/material_block.cpp)
+add_library(glint::package ALIAS glint_package)
+glint_target_defaults(glint_package)
+target_include_directories(glint_package PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/package/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(glint_package PUBLIC nlohmann_json::nlohmann_json)
+
 # glint_reference: the independent double-precision CPU reference shading.
 add_library(glint_reference STATIC reference/src/shading.cpp)
 glint_target_defaults(glint_reference)
@@ -51,7 +62,7 @@ target_include_directories(glint_runtime PUBLIC vulkan/include)
 # Vulkan structs are initialised as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`, the
 # idiomatic zero-fill; -Wextra would flag every one of them.
 target_compile_options(glint_runtime PRIVATE -Wno-missing-field-initializers)
-target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(glint_runtime PUBLIC glint_reference glint_compiler glint_package Vulkan::Vulkan fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE glint_image TinyGLTF::TinyGLTF draco::draco)
 
 # glint_gl: the EGL/GL route that draws the GLSL 330 and ES 300 outputs.

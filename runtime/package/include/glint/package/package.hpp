@@ -37,7 +37,9 @@ struct Variant {
   std::string precision;   // "full" or "relaxed"
   std::string reflection;  // "off", "mirror" or "blurred"
   std::string correction;  // "none", "offset", "sphere", "box", "depth"
+  std::string canonical;   // Features::canonical(); the key is XXH3-64 of "glint.variant.v1|" + canonical
   nlohmann::json features;                                   // the manifest's whole feature record
+  nlohmann::json resources;                                  // {"blocks": [...], "samplers": [...]}
   std::map<std::string, std::map<std::string, ModuleFile>> targets;  // target id → stage → file
   ModuleFile reflection_file;
 };
@@ -53,13 +55,16 @@ struct TextureDescriptor {
   std::string wrap;         // "repeat"
   std::string filter;       // "linear"
   bool mipmaps = false;
+  int width = 0, height = 0;  // 0 when not shipped
 };
 
 // The reflection environment of a probe: the cube file and how to sample it.
 struct EnvironmentDescriptor {
   std::string probe;
   std::string file;           // relative to the package directory; "" if not shipped
+  std::string file_hash;      // content hash (XXH3-128) of the file
   std::string distance_file;  // inverse-distance cube for depth corrections, or ""
+  std::string distance_hash;
   std::string format;         // "rgba16f" or "rgba32f"
   int face_size = 0;
   int levels = 0;             // the shader's environment_levels
@@ -81,7 +86,8 @@ struct Param {
 
 struct Material {
   std::string name;
-  std::string probe;  // "" when it does not reflect
+  std::string probe;       // "" when it does not reflect
+  std::string correction;  // the reflection's correction kind, "none" without one
   std::vector<Param> params;
   nlohmann::json uniforms;  // the manifest's uniform record (values padded to their type)
   std::vector<TextureDescriptor> textures;
@@ -99,6 +105,17 @@ struct Query {
   int lights = 0;                   // lights reaching the draw (ignored by unlit materials)
   std::string precision = "full";
 };
+
+// "59ca511c44e4f04d (lights 2, precision full, correction box)": how every
+// error names a variant.
+std::string describe_variant(std::string_view key_hex, int lights, std::string_view precision,
+                             std::string_view correction);
+
+// The variant key (16 hex digits) of a canonical feature string.
+std::string variant_key(std::string_view canonical);
+
+// A file's content hash as the manifest spells it (XXH3-128, 32 hex digits).
+std::string content_hash(std::string_view bytes);
 
 // The variant a query selected, with what it binds.
 struct Selection {
@@ -139,6 +156,9 @@ class Package {
                                          std::string& error) const;
   // The variant's reflection JSON.
   std::optional<nlohmann::json> read_reflection(const Variant& v, std::string& error) const;
+  // A file the manifest names (a texture, a probe), checked against `hash`
+  // when it is not empty.
+  std::optional<std::string> read_file(std::string_view relative, std::string_view hash, std::string& error) const;
 
  private:
   std::filesystem::path dir_;
@@ -157,7 +177,11 @@ class BlockWriter {
   size_t size() const { return bytes_.size(); }
   bool has(std::string_view member) const;
   // Writes `values` (as floats, or ints for int members) at the member's
-  // offset; fails for an unknown member or a component count the type lacks.
+  // offset; fails for an unknown member or a component count the type lacks
+  // (a vec4 also takes 3 values, w left 0; a matN takes N*N, column-major).
+  // `member` is a top-level name ("diffuse_color"; HLSL's flattened
+  // "material_diffuse_color" also matches) or an element of an array of
+  // structs ("lights[1].position").
   bool set(std::string_view member, const std::vector<double>& values, std::string& error);
   const std::vector<unsigned char>& bytes() const { return bytes_; }
 

@@ -1,0 +1,78 @@
+// The Material block of a selected variant, from the manifest's uniform
+// record: constants, parameter defaults or the caller's values, member
+// overrides, and environment_levels from the bound environment.
+#include "glint/package/package.hpp"
+
+namespace glint::package {
+namespace {
+
+using json = nlohmann::json;
+
+std::vector<double> numbers(const json& j) {
+  std::vector<double> out;
+  if (j.is_number()) out.push_back(j.get<double>());
+  if (j.is_array())
+    for (const auto& x : j)
+      if (x.is_number()) out.push_back(x.get<double>());
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<unsigned char>> pack_material_block(const Package&, const Selection& s,
+                                                              const json& reflection, const Values& values,
+                                                              std::string& error) {
+  if (!s.material || !s.variant) {
+    error = "pack_material_block: an empty selection";
+    return std::nullopt;
+  }
+  const Material& m = *s.material;
+  const json* block = nullptr;
+  if (reflection.contains("uniform_blocks") && reflection["uniform_blocks"].is_array())
+    for (const auto& b : reflection["uniform_blocks"])
+      if (b.is_object() && b.value("block", std::string()) == "Material") block = &b;
+  if (!block) {
+    error = "variant " + s.variant->key_hex + ": the reflection declares no Material block";
+    return std::nullopt;
+  }
+  for (const auto& [name, v] : values.params) {
+    bool known = false;
+    for (const auto& p : m.params) known = known || p.name == name;
+    if (!known) {
+      error = "material '" + m.name + "' has no parameter '" + name + "'";
+      return std::nullopt;
+    }
+  }
+  BlockWriter w(*block);
+  for (const auto& member : (*block)["members"]) {
+    const std::string name = member.value("name", std::string());
+    std::vector<double> v;
+    if (auto o = values.members.find(name); o != values.members.end()) {
+      v = o->second;
+    } else if (name == "environment_levels") {
+      if (!s.environment) {
+        error = "material '" + m.name + "', member environment_levels: no environment is bound; give its level "
+                "count in Values::members";
+        return std::nullopt;
+      }
+      v = {double(s.environment->levels)};
+    } else if (m.uniforms.contains(name)) {
+      const json& u = m.uniforms[name];
+      if (u.contains("param")) {
+        const std::string param = u["param"].get<std::string>();
+        auto p = values.params.find(param);
+        v = p != values.params.end() ? p->second : numbers(u.value("default", json()));
+      } else {
+        v = numbers(u.value("value", json()));
+      }
+    } else {
+      error = "material '" + m.name + "' (variant " + s.variant->key_hex + "): the reflection declares Material." +
+              name + " and the manifest gives no value for it";
+      return std::nullopt;
+    }
+    if (!w.set(name, v, error)) return std::nullopt;
+  }
+  return w.bytes();
+}
+
+}  // namespace glint::package
