@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # ctest install_consumer_example: examples/consumer configured against the
 # installed (and moved) prefix with Ninja, built (its materials compiled by
 # glint_add_materials with the installed glint), and run. Also reads glint.pc.

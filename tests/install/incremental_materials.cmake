@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # ctest install_incremental_materials: a tiny project using glint_add_materials
 # (tests/install/incremental), configured with Ninja against the installed
 # prefix. Counts the glint steps Ninja runs: a full build runs one per source;

@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # ctest install_prefix: `cmake --install` of this build into a fresh prefix,
 # which is then moved (a relocatable package works from anywhere). Checks the
 # layout, that no installed text file names the build or source tree, that the
