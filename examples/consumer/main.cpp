@@ -9,6 +9,14 @@
 
 #include <glint/package/package.hpp>
 
+namespace {
+int fail(const std::string& error) {
+  std::fflush(stdout);  // what was printed comes before the error
+  std::fprintf(stderr, "consumer: %s\n", error.c_str());
+  return 1;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : CONSUMER_PACKAGE;
   const std::string material = argc > 2 ? argv[2] : "red_lacquer";
@@ -20,29 +28,29 @@ int main(int argc, char** argv) {
 
   std::string error;
   auto package = glint::package::Package::open(dir, error);
-  if (!package) return std::fprintf(stderr, "consumer: %s\n", error.c_str()), 1;
+  if (!package) return fail(error);
   std::printf("package %s: %zu materials, %zu variants, targets:", dir.c_str(), package->materials().size(),
               package->variants().size());
   for (const auto& t : package->targets()) std::printf(" %s", t.c_str());
   std::printf("\n");
 
   auto selection = package->select(material, query, error);
-  if (!selection) return std::fprintf(stderr, "consumer: %s\n", error.c_str()), 1;
+  if (!selection) return fail(error);
   const glint::package::Variant& v = *selection->variant;
   std::printf("material %s, %d lights, %s precision -> variant %s (%s)\n", material.c_str(), query.lights,
               query.precision.c_str(), v.name.c_str(), v.key_hex.c_str());
   for (const auto& [target, stages] : v.targets)
     for (const auto& [stage, file] : stages) {
       auto bytes = package->read_module(v, target, stage, error);
-      if (!bytes) return std::fprintf(stderr, "consumer: %s\n", error.c_str()), 1;
+      if (!bytes) return fail(error);
       std::printf("  module %-8s %-5s %-48s %6zu bytes\n", target.c_str(), stage.c_str(), file.file.c_str(),
                   bytes->size());
     }
 
   auto reflection = package->read_reflection(v, error);
-  if (!reflection) return std::fprintf(stderr, "consumer: %s\n", error.c_str()), 1;
+  if (!reflection) return fail(error);
   auto block = glint::package::pack_material_block(*package, *selection, *reflection, values, error);
-  if (!block) return std::fprintf(stderr, "consumer: %s\n", error.c_str()), 1;
+  if (!block) return fail(error);
   for (const auto& b : (*reflection)["uniform_blocks"]) {
     if (b["block"] != "Material") continue;
     std::printf("Material block: %zu bytes (std140)\n", block->size());
