@@ -44,7 +44,7 @@ function(glint_add_materials)
   if(_gam_SOURCES AND _gam_SCENE)
     message(FATAL_ERROR "glint_add_materials(${_gam_TARGET}): SOURCES and SCENE exclude each other (the scene names its materials)")
   endif()
-  if(_gam_OPT AND NOT _gam_OPT MATCHES "^(perf|s|0)$")
+  if(DEFINED _gam_OPT AND NOT _gam_OPT MATCHES "^(perf|s|0)$")
     message(FATAL_ERROR "glint_add_materials(${_gam_TARGET}): OPT must be perf, s or 0, not '${_gam_OPT}'")
   endif()
 
@@ -75,7 +75,7 @@ function(glint_add_materials)
     string(REPLACE ";" "," _t "${_gam_TARGETS}")
     list(APPEND _options --targets "${_t}")
   endif()
-  if(_gam_OPT)
+  if(DEFINED _gam_OPT)
     list(APPEND _options -O "${_gam_OPT}")
   endif()
   if(_gam_LIGHTS)
@@ -86,28 +86,41 @@ function(glint_add_materials)
     string(REPLACE ";" "," _p "${_gam_PRECISION}")
     list(APPEND _options --precision "${_p}")
   endif()
-  if(_gam_MAX_LIGHTS)
+  if(DEFINED _gam_MAX_LIGHTS)
     list(APPEND _options --max-lights "${_gam_MAX_LIGHTS}")
   endif()
-  if(_gam_JOBS)
+  if(DEFINED _gam_JOBS)
     list(APPEND _options -j "${_gam_JOBS}")
   endif()
 
   set(_outputs)
   set(_packages)
   if(_gam_SCENE)
+    # The scene decides targets, light counts and precision: the compile
+    # filters have no meaning here.
+    foreach(_opt TARGETS OPT LIGHTS PRECISION MAX_LIGHTS ROOT)
+      if(DEFINED _gam_${_opt})
+        message(FATAL_ERROR "glint_add_materials(${_gam_TARGET}): ${_opt} applies to SOURCES; with SCENE the scene decides")
+      endif()
+    endforeach()
     get_filename_component(_scene "${_gam_SCENE}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
     get_filename_component(_name "${_scene}" NAME)
-    set(_manifest "${_out}.stamp")
-    add_custom_command(OUTPUT "${_manifest}"
-      BYPRODUCTS "${_out}/package/manifest.json"
-      COMMAND "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" --depfile-target "${_manifest}" ${_options}
-      COMMAND "${CMAKE_COMMAND}" -E touch "${_manifest}"
+    set(_stamp "${_out}.stamp")
+    set(_jobs)
+    if(DEFINED _gam_JOBS)
+      set(_jobs --threads "${_gam_JOBS}")
+    endif()
+    # glint build takes its cache from GLINT_CACHE_DIR.
+    add_custom_command(OUTPUT "${_stamp}"
+      BYPRODUCTS "${_out}/package/manifest.json" "${_out}/report.json"
+      COMMAND "${CMAKE_COMMAND}" -E env "GLINT_CACHE_DIR=${_cache}"
+              "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" --depfile-target "${_stamp}" -q ${_jobs}
+      COMMAND "${CMAKE_COMMAND}" -E touch "${_stamp}"
       DEPENDS "${_scene}" ${_exe_dep}
       DEPFILE "${_out}.d"
       COMMENT "glint build ${_name}"
       VERBATIM)
-    list(APPEND _outputs "${_manifest}")
+    list(APPEND _outputs "${_stamp}")
     list(APPEND _packages "${_out}/package")
   else()
     set(_seen)

@@ -19,6 +19,15 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configure failed (${rc}):\n${out}\n${err}")
 endif()
 
+# The options reach glint (OPT 0 is a value, not a false).
+file(READ "${build}/build.ninja" ninja)
+foreach(arg "--targets spv,essl300" "--lights 1" "--precision full" "-O 0" "--depfile-target")
+  string(FIND "${ninja}" " ${arg}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "build.ninja does not pass '${arg}' to glint")
+  endif()
+endforeach()
+
 # Runs ninja, returns the sorted names of the glint steps it ran.
 function(build_and_count label expected)
   execute_process(COMMAND ninja -C "${build}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -8,4 +8,5 @@ glint_add_materials(TARGET materials
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/packages
   TARGETS spv essl300
   LIGHTS 1
-  PRECISION full)
+  PRECISION full
+  OPT 0)
