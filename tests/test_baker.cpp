@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include <OpenImageIO/imageio.h>
 
@@ -11,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/baker/baker.hpp"
+#include "glint/compiler/loader.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "support/test_support.hpp"
@@ -216,6 +218,68 @@ TEST(BakeCli, RadianceHdrInput) {
   std::string error;
   ASSERT_TRUE(cube::read_ktx2(ktx, chain, kv, error)) << error;
   EXPECT_GT(chain.levels[0].at(cube::pos_y, 4, 4).x, chain.levels[0].at(cube::neg_y, 4, 4).x) << "+Y is the top row";
+}
+
+TEST(BakeCli, FormatAutoKeepsASunPastFp16AndRgba16fWarnsOfTheClip) {
+  using namespace glint::test;
+  TempDir dir;
+  // A dim 64x32 sky with a 10^6 sun texel: beyond fp16's 65504.
+  const auto exr = dir.path() / "sun.exr";
+  {
+    std::vector<float> px(64 * 32 * 3, 0.5f);
+    for (int c = 0; c < 3; ++c) px[size_t((8 * 64 + 20) * 3 + c)] = 1e6f;
+    auto out = OIIO::ImageOutput::create(exr.string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(exr.string(), OIIO::ImageSpec(64, 32, 3, OIIO::TypeDesc::FLOAT)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+    out->close();
+  }
+  auto bake = [&](const std::string& extra, const std::filesystem::path& ktx) {
+    return run(fmt::format("{} bake {} -o {} --size 8 {}", shell_quote(glint_exe()), shell_quote(exr.string()),
+                           shell_quote(ktx.string()), extra));
+  };
+  auto level0_max = [](const cube::Chain& c) {
+    float m = 0.0f;
+    for (const auto& face : c.levels[0].faces)
+      for (const auto& t : face) m = std::max(m, t.x);
+    return m;
+  };
+  cube::Chain chain;
+  std::map<std::string, std::string> kv;
+  std::string error;
+
+  // Default (auto): RGBA32F, so level 0 keeps the sun's texel, no warning.
+  const auto a = dir.path() / "auto.ktx2";
+  auto r = bake("", a);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rgba32f"), std::string::npos) << "the summary names the chosen format: " << r.output;
+  ASSERT_TRUE(cube::read_ktx2(a, chain, kv, error)) << error;
+  EXPECT_GT(level0_max(chain), cube::kHalfMax);
+
+  // Explicit rgba16f: written (exit 0, as asked) but the clip is reported with its count and maximum.
+  const auto h = dir.path() / "half.ktx2";
+  r = bake("--format rgba16f", h);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("were clipped"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("largest "), std::string::npos) << r.output;
+  ASSERT_TRUE(cube::read_ktx2(h, chain, kv, error)) << error;
+  EXPECT_EQ(level0_max(chain), cube::kHalfMax);
+  EXPECT_EQ(bake("--format rgba16f -q", dir.path() / "q.ktx2").output, "") << "--quiet silences the warning too";
+
+  // A map within fp16's range gets the smaller format by default.
+  const auto venice = source_dir() / ".cache/assets/decoded/venice.exr";
+  if (std::filesystem::exists(venice)) {
+    const auto v = dir.path() / "venice.ktx2";
+    r = run(fmt::format("{} bake {} -o {} --size 8 -q", shell_quote(glint_exe()), shell_quote(venice.string()),
+                        shell_quote(v.string())));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string bytes = *read_file_bytes(v);
+    uint32_t vk_format = 0;
+    std::memcpy(&vk_format, bytes.data() + 12, 4);
+    EXPECT_EQ(vk_format, 97u) << "VK_FORMAT_R16G16B16A16_SFLOAT";
+  }
 }
 
 TEST(BakeCli, HostileHdrHeadersFailFastWithAMessage) {

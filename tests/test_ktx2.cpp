@@ -50,6 +50,21 @@ TEST(Ktx2, Rgba16fRoundTripWithinHalfPrecisionAndClamps) {
       }
 }
 
+TEST(Ktx2, RangeCheckCountsWhatFp16WouldClipAndPicksTheSmallestFormat) {
+  Chain c = make_test_pattern(8, 4);
+  RangeCheck r = check_range(c);
+  EXPECT_EQ(r.clipped, 0u);
+  EXPECT_LE(r.max_abs, kHalfMax);
+  EXPECT_EQ(smallest_format(r), Ktx2Format::rgba16f) << "values within fp16: the smaller format";
+  c.levels[0].at(2, 0, 0) = glm::vec4(1e6f, -7e4f, kHalfMax, 1.0f);  // two past the range, one exactly on it
+  c.levels[3].at(5, 0, 0).z = 65505.0f;
+  r = check_range(c);
+  EXPECT_EQ(r.clipped, 3u);
+  EXPECT_EQ(r.max_abs, 1e6f);
+  EXPECT_EQ(smallest_format(r), Ktx2Format::rgba32f);
+  EXPECT_STREQ(format_name(smallest_format(r)), "rgba32f");
+}
+
 TEST(Ktx2, OneTexelFaces) {
   Chain c = make_test_pattern(1, 1);
   Chain back;

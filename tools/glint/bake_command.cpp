@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/baker/baker.hpp"
@@ -31,7 +32,7 @@ struct BakeArgs {
   int threads = 0;
   double gloss_scale = 10.0, gloss_bias = 1.0;
   std::string negative = "clamp";
-  std::string format = "rgba16f";
+  std::string format = "auto";
   std::string exr_dir, cross_dir, preview_dir;
   double exposure = 0;
   std::string device;
@@ -126,7 +127,7 @@ int run_bake(const BakeArgs& a) {
   const cube::Chain& chain = filtered.chain;
 
   cube::Ktx2Options k;
-  k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
+  k.format = choose_cube_format(a.format, chain, a.output, a.quiet);
   k.key_values = {{"KTXwriter", "glint"},
                   {"glint.gloss_scale", fmt::format("{}", a.gloss_scale)},
                   {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
@@ -142,7 +143,8 @@ int run_bake(const BakeArgs& a) {
   if (!a.preview_dir.empty() && !bake::add_previews(a.preview_dir, chain, a.exposure, outputs, error)) return fail(error);
   if (!outputs.commit(error)) return fail(error);
   if (!a.quiet)
-    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method, a.format);
+    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method,
+               cube::format_name(k.format));
   return kExitOk;
 }
 
@@ -168,7 +170,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--gloss-bias", a->gloss_bias, "n = 2^(scale * gloss + bias)");
   c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")
       ->check(CLI::IsMember({"clamp", "error"}));
-  c->add_option("--format", a->format, "rgba16f (default) or rgba32f")->check(CLI::IsMember({"rgba16f", "rgba32f"}));
+  c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--exr", a->exr_dir, "Also write DIR/level{l}_{face}.exr");
   c->add_option("--cross", a->cross_dir, "Also write DIR/level{l}_cross.exr (horizontal cross)");
   c->add_option("--preview", a->preview_dir, "Also write sRGB PNG previews DIR/level{l}.png and DIR/chain.png");

@@ -24,7 +24,7 @@ namespace {
 struct CaptureArgs {
   std::string scene, probe, output, distance, preview;
   int size = 0, levels = 0, bounces = 0, threads = 0;
-  std::string format = "rgba16f";
+  std::string format = "auto";
   std::string method = "fast";
   std::string device;
   bool quiet = false;
@@ -71,7 +71,7 @@ int run_capture(const CaptureArgs& a) {
   progress.finish();
 
   cube::Ktx2Options k;
-  k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
+  k.format = choose_cube_format(a.format, cap.environment, a.output, a.quiet);
   k.key_values = probes::capture_key_values(*probe, o, false);
   // Every output as one set (OutputSet): all or none.
   OutputSet outputs;
@@ -107,7 +107,7 @@ Runner add_capture_command(CLI::App& app) {
                 "0 (default): reflective surfaces show their local colour; N: they show the previous bounce's capture");
   c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
       ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
-  c->add_option("--format", a->format, "rgba16f (default) or rgba32f")->check(CLI::IsMember({"rgba16f", "rgba32f"}));
+  c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--preview", a->preview, "Also write sRGB PNG previews of every level to DIR");
   c->add_option("--threads", a->threads, "Worker threads (0: core count)");
   c->add_option("--device", a->device, "Vulkan device: index or name substring");

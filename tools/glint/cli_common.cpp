@@ -69,4 +69,17 @@ std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validat
   return ctx;
 }
 
+cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain& chain, const std::string& what,
+                                    bool quiet) {
+  if (option == "rgba32f") return cube::Ktx2Format::rgba32f;
+  const cube::RangeCheck range = cube::check_range(chain);
+  if (option == "auto") return cube::smallest_format(range);
+  if (range.clipped && !quiet)
+    fmt::print(stderr,
+               "glint: warning: {}: {} channel values are beyond fp16's ±{} (largest {:.6g}) and were clipped by "
+               "--format rgba16f; --format auto or rgba32f keeps them\n",
+               what, range.clipped, cube::kHalfMax, range.max_abs);
+  return cube::Ktx2Format::rgba16f;
+}
+
 }  // namespace glint::cli

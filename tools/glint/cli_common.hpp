@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "glint/compiler/sema.hpp"
+#include "glint/cubemap/ktx2.hpp"
 #include "glint/runtime/context.hpp"
 
 namespace glint::cli {
@@ -27,5 +28,14 @@ bool parse_numbers(const std::string& s, std::vector<double>& out, std::string* 
 
 // Vulkan context or a printed error (naming the package to install).
 std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validation);
+
+// The --format of a cube output: "auto" picks the smallest float format
+// that holds `chain` (docs/baking.md, "Output range"); an explicit rgba16f
+// that clips values prints a warning with their count and the largest
+// value (unless quiet). `what` names the output in the message.
+cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain& chain, const std::string& what,
+                                    bool quiet);
+inline constexpr const char* kCubeFormatHelp =
+    "auto (default: rgba16f unless a value is past fp16's 65504, then rgba32f), rgba16f or rgba32f";
 
 }  // namespace glint::cli

@@ -65,6 +65,25 @@ std::string data_format_descriptor(bool half) {
 
 }  // namespace
 
+const char* format_name(Ktx2Format f) { return f == Ktx2Format::rgba16f ? "rgba16f" : "rgba32f"; }
+
+RangeCheck check_range(const Chain& chain) {
+  RangeCheck r;
+  for (const Level& lv : chain.levels)
+    for (const auto& face : lv.faces)
+      for (const glm::vec4& t : face)
+        for (int c = 0; c < 4; ++c) {
+          const float a = std::fabs(t[c]);
+          r.max_abs = std::max(r.max_abs, a);
+          r.clipped += a > kHalfMax;
+        }
+  return r;
+}
+
+Ktx2Format smallest_format(const RangeCheck& range) {
+  return range.clipped ? Ktx2Format::rgba32f : Ktx2Format::rgba16f;
+}
+
 std::string encode_ktx2(const Chain& chain, const Ktx2Options& o) {
   const bool half = o.format == Ktx2Format::rgba16f;
   const uint32_t levels = uint32_t(chain.level_count());
@@ -107,7 +126,7 @@ std::string encode_ktx2(const Chain& chain, const Ktx2Options& o) {
       for (const glm::vec4& t : lv.faces[size_t(face)])
         for (int c = 0; c < 4; ++c) {
           if (half) {
-            const uint16_t h = glm::packHalf1x16(std::clamp(t[c], -65504.0f, 65504.0f));
+            const uint16_t h = glm::packHalf1x16(std::clamp(t[c], -kHalfMax, kHalfMax));
             f.push_back(char(h & 0xff));
             f.push_back(char(h >> 8));
           } else {

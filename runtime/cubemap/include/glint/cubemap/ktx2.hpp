@@ -13,6 +13,21 @@
 namespace glint::cube {
 
 enum class Ktx2Format { rgba16f, rgba32f };
+const char* format_name(Ktx2Format f);  // "rgba16f", "rgba32f"
+
+// fp16's largest finite value: RGBA16F output clamps every channel to ±this.
+inline constexpr float kHalfMax = 65504.0f;
+
+// How much of a chain lies beyond fp16's range: what RGBA16F would clip.
+struct RangeCheck {
+  size_t clipped = 0;    // channel values with |v| > kHalfMax, over every level and face
+  float max_abs = 0.0f;  // the largest |v| in the chain
+};
+RangeCheck check_range(const Chain& chain);
+
+// The smallest float format that holds a chain's values: RGBA16F unless a
+// value lies beyond fp16's range (`--format auto`).
+Ktx2Format smallest_format(const RangeCheck& range);
 
 struct Ktx2Options {
   Ktx2Format format = Ktx2Format::rgba32f;
