@@ -12,6 +12,7 @@ add_library(glint_baker STATIC
   src/filter_vulkan.cpp
   src/report_sweep.cpp
   src/metrics.cpp
+  src/end_to_end.cpp
   src/report.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)

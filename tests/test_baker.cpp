@@ -282,6 +282,23 @@ TEST(BakeCli, FormatAutoKeepsASunPastFp16AndRgba16fWarnsOfTheClip) {
   }
 }
 
+TEST(BakeCli, EndToEndPrintsEveryGlossBandBesideTheFloor) {
+  using namespace glint::test;
+  TempDir dir;
+  const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
+  ASSERT_TRUE(std::filesystem::exists(map)) << "run tools/bootstrap.sh";
+  auto r = run(fmt::format("{} bake {} -o {} --size 16 --end-to-end 200 -q", shell_quote(glint_exe()),
+                           shell_quote(map.string()), shell_quote((dir.path() / "v.ktx2").string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* band : {"[0.00, 0.25)", "[0.25, 0.50)", "[0.50, 0.75)", "[0.75, 0.90)", "[0.90, 1.00)"})
+    EXPECT_NE(r.output.find(band), std::string::npos) << band << "\n" << r.output;
+  EXPECT_NE(r.output.find("floor"), std::string::npos) << r.output;
+  // --end-to-end takes a lookup count of at least 1.
+  auto bad = run(fmt::format("{} bake {} -o {} --size 16 --end-to-end 0", shell_quote(glint_exe()),
+                             shell_quote(map.string()), shell_quote((dir.path() / "w.ktx2").string())));
+  EXPECT_NE(bad.exit_code, 0) << "0 lookups is refused: " << bad.output;
+}
+
 TEST(BakeCli, HostileHdrHeadersFailFastWithAMessage) {
   using namespace glint::test;
   TempDir dir;

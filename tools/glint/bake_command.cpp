@@ -11,6 +11,7 @@
 #include "console.hpp"
 #include "glint/baker/baker.hpp"
 #include "glint/baker/cube_io.hpp"
+#include "glint/baker/end_to_end.hpp"
 #include "glint/baker/report.hpp"
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/thread_pool.hpp"
@@ -39,6 +40,7 @@ struct BakeArgs {
   std::string report_dir, update_doc;
   std::vector<std::string> report_maps;
   int report_small = 32, report_subset = 32;
+  size_t end_to_end = 0;  // lookups per direction set; 0: not judged
   bool quiet = false;
 };
 
@@ -47,6 +49,29 @@ struct BakeArgs {
 constexpr int kExactMaxSize = 64;
 
 int fail(const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; }
+
+// The chain judged end to end against the source map, beside the floor of
+// its layout (baker/end_to_end.hpp), per gloss band and direction set.
+int print_end_to_end(const BakeArgs& a, const cube::Chain& chain, const bake::FilterOptions& o) {
+  bake::LatLong source;
+  std::string error;
+  if (!bake::load_latlong(a.input, bake::NegativeRule::clamp, source, error))
+    return fail(fmt::format("--end-to-end needs a lat-long source map: {}", error));
+  bake::FilterOptions fo = o;
+  fo.progress = nullptr;
+  const bake::EndToEnd e = bake::judge_end_to_end(chain, source, bake::make_lookups(source, a.end_to_end, 1), fo);
+  fmt::print("end to end against the convolved source ({} lookups per set; rel RMSE, p99; floor = exact chain of "
+             "this layout):\n",
+             a.end_to_end);
+  fmt::print("{:<13} {:>9} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9} {:>9}\n", "gloss", "uniform", "p99", "floor",
+             "p99", "peaks", "p99", "floor", "p99");
+  for (size_t b = 0; b < bake::kGlossBands; ++b)
+    fmt::print("[{:.2f}, {:.2f}) {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}   {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}\n",
+               bake::kGlossBandEdges[b], bake::kGlossBandEdges[b + 1], e.uniform[b].rel_rmse, e.uniform[b].p99,
+               e.floor_uniform[b].rel_rmse, e.floor_uniform[b].p99, e.near_peak[b].rel_rmse, e.near_peak[b].p99,
+               e.floor_near_peak[b].rel_rmse, e.floor_near_peak[b].p99);
+  return kExitOk;
+}
 
 int run_report(const BakeArgs& a) {
   bake::SweepOptions so;
@@ -145,6 +170,7 @@ int run_bake(const BakeArgs& a) {
   if (!a.quiet)
     fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method,
                cube::format_name(k.format));
+  if (a.end_to_end) return print_end_to_end(a, chain, o);
   return kExitOk;
 }
 
@@ -181,6 +207,10 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--report-small", a->report_small, "--report: the size with a full exact reference (default 32)");
   c->add_option("--report-subset", a->report_subset, "--report: exact texels per level at --size (default 32)");
   c->add_option("--update-doc", a->update_doc, "--report: also replace the marked section of this markdown file");
+  c->add_option("--end-to-end", a->end_to_end,
+                "Judge the chain as a shader sees it: N lookups per direction set against the convolved source, "
+                "beside the floor of the layout")
+      ->check(CLI::Range(size_t(1), size_t(1) << 20));
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_bake(*a); };
 }

@@ -1,0 +1,254 @@
+#include "glint/baker/end_to_end.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+#include "glint/compiler/thread_pool.hpp"
+
+namespace glint::bake {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Where convolve_source cuts the lobe, relative to its peak.
+constexpr double kCutoff = 1e-7;
+
+// SplitMix64: a generator of our own, so the lookups are the same everywhere.
+struct Random {
+  uint64_t state;
+  uint64_t next() {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+};
+
+glm::dvec3 uniform_direction(Random& r) {
+  const double z = 1.0 - 2.0 * r.uniform(), phi = 2.0 * kPi * r.uniform();
+  const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return {s * std::cos(phi), s * std::sin(phi), z};
+}
+
+// A direction uniformly within `angle` radians of the unit vector `axis`.
+glm::dvec3 direction_in_cap(Random& r, const glm::dvec3& axis, double angle) {
+  const double c = 1.0 - r.uniform() * (1.0 - std::cos(angle)), phi = 2.0 * kPi * r.uniform();
+  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 t = glm::normalize(glm::cross(axis, helper)), b = glm::cross(axis, t);
+  return glm::normalize(c * axis + s * (std::cos(phi) * t + std::sin(phi) * b));
+}
+
+double luminance(const glm::vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+
+// Bilinear lat-long lookup (wrapping in u, clamped in v): the mirror's truth.
+glm::dvec3 source_bilinear(const LatLong& src, const glm::dvec3& dir) {
+  double u, v;
+  cube::latlong_uv(dir, u, v);
+  const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int xi, int yi) {
+    xi = ((xi % src.width) + src.width) % src.width;
+    yi = std::clamp(yi, 0, src.height - 1);
+    return glm::dvec3(src.pixels[size_t(yi) * size_t(src.width) + size_t(xi)]);
+  };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+// k×k quadrature points per source texel, so a lobe narrower than a texel
+// is still integrated over the texel's area rather than point-sampled.
+int subdivisions(const LatLong& src, const Lobe& lobe) {
+  const double texel = kPi / src.height;
+  return std::clamp(int(std::ceil(2.0 * texel * std::sqrt(lobe.phong_equivalent()))), 1, 8);
+}
+
+// Σ L·w·dΩ / Σ w·dΩ over the sub-texels of rows [y0, y1], with the columns
+// of each sub-row chosen by `columns(theta) → (x_first, count)`.
+template <class Columns>
+glm::dvec3 convolve_rows(const LatLong& src, const glm::dvec3& dir, const Lobe& lobe, int y0, int y1,
+                         const Columns& columns) {
+  const int k = subdivisions(src, lobe);
+  const double dphi = 2.0 * kPi / (double(src.width) * k);
+  glm::dvec3 sum(0.0);
+  double weight = 0.0;
+  for (int y = y0; y <= y1; ++y)
+    for (int sy = 0; sy < k; ++sy) {
+      const double ta = kPi * (y + double(sy) / k) / src.height, tb = kPi * (y + double(sy + 1) / k) / src.height;
+      const double theta = 0.5 * (ta + tb), d_omega = dphi * (std::cos(ta) - std::cos(tb));
+      const double st = std::sin(theta), ct = std::cos(theta);
+      const auto [first, count] = columns(theta);
+      for (int c = 0; c < count; ++c) {
+        const int sx = first + c;
+        const int xk = ((sx % (src.width * k)) + src.width * k) % (src.width * k);
+        const double phi = 2.0 * kPi * ((xk + 0.5) / (double(src.width) * k) - 0.5);
+        const glm::dvec3 w_dir(st * std::sin(phi), ct, -st * std::cos(phi));
+        const double w = lobe.weight(glm::dot(dir, w_dir)) * d_omega;
+        if (w <= 0.0) continue;
+        sum += w * glm::dvec3(src.pixels[size_t(y) * size_t(src.width) + size_t(xk / k)]);
+        weight += w;
+      }
+    }
+  return weight > 0.0 ? sum / weight : source_bilinear(src, dir);
+}
+
+}  // namespace
+
+LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, double peak_degrees,
+                        size_t peak_texels) {
+  Random r{seed};
+  LookupSets s;
+  for (size_t i = 0; i < per_set; ++i) {
+    Lookup l;
+    l.direction = uniform_direction(r);
+    l.gloss = r.uniform();
+    s.uniform.push_back(l);
+  }
+  std::vector<size_t> order(source.pixels.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  const size_t top = std::min(std::max<size_t>(peak_texels, 1), order.size());
+  std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(top), order.end(), [&](size_t a, size_t b) {
+    const double la = luminance(source.pixels[a]), lb = luminance(source.pixels[b]);
+    return la != lb ? la > lb : a < b;  // ties by index: deterministic
+  });
+  for (size_t i = 0; i < per_set && top > 0; ++i) {
+    const size_t t = order[size_t(r.next() % top)];
+    const double u = (double(t % size_t(source.width)) + 0.5) / source.width;
+    const double v = (double(t / size_t(source.width)) + 0.5) / source.height;
+    Lookup l;
+    l.direction = direction_in_cap(r, cube::latlong_direction(u, v), peak_degrees * kPi / 180.0);
+    l.gloss = r.uniform();
+    s.near_peak.push_back(l);
+  }
+  return s;
+}
+
+double gloss_exponent(double gloss, const FilterOptions& o) {
+  if (gloss >= 1.0) return std::numeric_limits<double>::infinity();
+  return std::exp2(o.gloss_scale * gloss + o.gloss_bias);
+}
+
+double gloss_level(double gloss, int levels) {
+  return (1.0 - std::clamp(gloss, 0.0, 1.0)) * std::max(levels - 1, 0);
+}
+
+glm::dvec3 convolve_source(const LatLong& src, const glm::dvec3& direction, const Lobe& lobe) {
+  if (lobe.is_mirror()) return source_bilinear(src, direction);
+  const glm::dvec3 dir = glm::normalize(direction);
+  const double cut = lobe.cutoff_cos(kCutoff);
+  if (cut <= -1.0) return convolve_source_brute(src, dir, lobe);
+  const double alpha = std::acos(std::clamp(cut, -1.0, 1.0));
+  const double theta_r = std::acos(std::clamp(dir.y, -1.0, 1.0));
+  const double phi_r = std::atan2(dir.x, -dir.z);
+  const int y0 = std::max(0, int(std::floor((theta_r - alpha) / kPi * src.height)));
+  const int y1 = std::min(src.height - 1, int(std::floor((theta_r + alpha) / kPi * src.height)));
+  const int k = subdivisions(src, lobe);
+  const int row = src.width * k;
+  const double st_r = std::sin(theta_r), ct_r = std::cos(theta_r);
+  // Columns of a sub-row whose centres can lie inside the cone: from
+  // cos γ = cos θ cos θR + sin θ sin θR cos Δφ ≥ cut.
+  return convolve_rows(src, dir, lobe, y0, y1, [&](double theta) -> std::pair<int, int> {
+    const double denom = std::sin(theta) * st_r;
+    double dphi = kPi;
+    if (denom > 1e-12) {
+      const double c = (cut - std::cos(theta) * ct_r) / denom;
+      if (c > 1.0) return {0, 0};
+      if (c > -1.0) dphi = std::acos(c);
+    }
+    if (dphi >= kPi) return {0, row};
+    const double centre = (phi_r / (2.0 * kPi) + 0.5) * row - 0.5;  // sub-column index at φR
+    const double half = dphi / (2.0 * kPi) * row;
+    const int first = int(std::floor(centre - half)), last = int(std::ceil(centre + half));
+    return {first, std::min(last - first + 1, row)};
+  });
+}
+
+glm::dvec3 convolve_source_brute(const LatLong& src, const glm::dvec3& direction, const Lobe& lobe) {
+  if (lobe.is_mirror()) return source_bilinear(src, direction);
+  const int row = src.width * subdivisions(src, lobe);
+  return convolve_rows(src, glm::normalize(direction), lobe, 0, src.height - 1,
+                       [&](double) { return std::pair<int, int>(0, row); });
+}
+
+std::vector<glm::dvec3> exact_lookups(const LatLong& source, const std::vector<Lookup>& lookups,
+                                      const FilterOptions& o) {
+  std::vector<glm::dvec3> out(lookups.size());
+  parallel_for(lookups.size(), o.threads, [&](size_t i) {
+    out[i] = convolve_source(source, lookups[i].direction, Lobe{o.lobe, gloss_exponent(lookups[i].gloss, o)});
+  });
+  return out;
+}
+
+cube::Chain exact_center_chain(const LatLong& source, int size, int levels, const FilterOptions& o) {
+  cube::Chain chain = cube::make_chain(size, levels);
+  chain.levels[0] = latlong_to_cube(source, size);
+  for (int l = 1; l < levels; ++l) {
+    cube::Level& out = chain.levels[size_t(l)];
+    const int n = out.size;
+    const Lobe lobe = level_lobe(l, levels, o);
+    parallel_for(size_t(6) * size_t(n) * size_t(n), o.threads, [&](size_t t) {
+      const int f = int(t / (size_t(n) * size_t(n))), j = int(t / size_t(n) % size_t(n)), i = int(t % size_t(n));
+      out.at(f, i, j) = glm::vec4(glm::vec3(convolve_source(source, cube::texel_direction(f, n, i, j), lobe)), 1.0f);
+    });
+  }
+  return chain;
+}
+
+size_t gloss_band(double gloss) {
+  for (size_t b = 1; b < kGlossBandEdges.size(); ++b)
+    if (gloss < kGlossBandEdges[b]) return b - 1;
+  return kGlossBands - 1;
+}
+
+BandErrors judge_chain(const cube::Chain& chain, const std::vector<Lookup>& lookups,
+                       const std::vector<glm::dvec3>& truth) {
+  struct Accum {
+    double d2 = 0, r2 = 0;
+    std::vector<std::pair<double, double>> pairs;  // (|got − ref|, |ref|)
+  };
+  std::array<Accum, kGlossBands> acc;
+  for (size_t k = 0; k < lookups.size() && k < truth.size(); ++k) {
+    const Lookup& l = lookups[k];
+    const glm::dvec3 got(cube::sample_trilinear(chain, gloss_level(l.gloss, chain.level_count()), l.direction));
+    const glm::dvec3 d = got - truth[k];
+    Accum& a = acc[gloss_band(l.gloss)];
+    a.d2 += glm::dot(d, d);
+    a.r2 += glm::dot(truth[k], truth[k]);
+    a.pairs.emplace_back(glm::length(d), glm::length(truth[k]));
+  }
+  BandErrors out{};
+  for (size_t b = 0; b < kGlossBands; ++b) {
+    Accum& a = acc[b];
+    BandError& e = out[b];
+    e.lookups = a.pairs.size();
+    if (a.pairs.empty()) continue;
+    e.rel_rmse = a.r2 > 0 ? std::sqrt(a.d2 / a.r2) : (a.d2 == 0 ? 0.0 : std::numeric_limits<double>::infinity());
+    const double noise = 1e-3 * std::sqrt(a.r2 / double(a.pairs.size()));
+    std::vector<double> rel;
+    rel.reserve(a.pairs.size());
+    for (const auto& [err, ref] : a.pairs) rel.push_back(ref + noise > 0 ? err / (ref + noise) : (err > 0 ? 1.0 : 0.0));
+    const size_t at = std::min(rel.size() - 1, size_t(std::ceil(0.99 * double(rel.size()))) - 1);
+    std::nth_element(rel.begin(), rel.begin() + std::ptrdiff_t(at), rel.end());
+    e.p99 = rel[at];
+  }
+  return out;
+}
+
+EndToEnd judge_end_to_end(const cube::Chain& chain, const LatLong& source, const LookupSets& lookups,
+                          const FilterOptions& o) {
+  const std::vector<glm::dvec3> truth_u = exact_lookups(source, lookups.uniform, o);
+  const std::vector<glm::dvec3> truth_p = exact_lookups(source, lookups.near_peak, o);
+  const cube::Chain floor = exact_center_chain(source, chain.size(), chain.level_count(), o);
+  EndToEnd e;
+  e.uniform = judge_chain(chain, lookups.uniform, truth_u);
+  e.near_peak = judge_chain(chain, lookups.near_peak, truth_p);
+  e.floor_uniform = judge_chain(floor, lookups.uniform, truth_u);
+  e.floor_near_peak = judge_chain(floor, lookups.near_peak, truth_p);
+  return e;
+}
+
+}  // namespace glint::bake
