@@ -6,7 +6,7 @@
 #                       OUTPUT dir
 #                       [TARGETS spv;essl300;...] [OPT perf|s|0]
 #                       [LIGHTS 1;2] [PRECISION full;relaxed] [MAX_LIGHTS n]
-#                       [ROOT dir] [CACHE dir] [JOBS n])
+#                       [ROOT dir] [CACHE dir] [JOBS n] [OPTIONS ...])
 #
 # The unit of work is one package per source file: SOURCES a.glint gives the
 # package OUTPUT/a/ (OUTPUT/a/manifest.json), built by one `glint compile`
@@ -20,7 +20,8 @@
 # variable (default BUILD/glint-cache). Processes sharing a cache are safe, so
 # it may be a directory shared between machines (docs/integration.md).
 #
-# The glint executable is GLINT_EXECUTABLE when set, else the imported target
+# OPTIONS are further glint options, passed as they are (for a scene, e.g.
+# --probe-quality 4). The glint executable is GLINT_EXECUTABLE when set, else the imported target
 # glint::glint (find_package(glint)). The custom target `name` is built by
 # default (ALL); its property GLINT_PACKAGES lists the package directories.
 set(GLINT_CACHE_DIR "${CMAKE_BINARY_DIR}/glint-cache" CACHE PATH
@@ -28,7 +29,7 @@ set(GLINT_CACHE_DIR "${CMAKE_BINARY_DIR}/glint-cache" CACHE PATH
 
 function(glint_add_materials)
   cmake_parse_arguments(PARSE_ARGV 0 _gam ""
-    "TARGET;SCENE;OUTPUT;OPT;ROOT;CACHE;JOBS;MAX_LIGHTS" "SOURCES;TARGETS;LIGHTS;PRECISION")
+    "TARGET;SCENE;OUTPUT;OPT;ROOT;CACHE;JOBS;MAX_LIGHTS" "SOURCES;TARGETS;LIGHTS;PRECISION;OPTIONS")
   if(_gam_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "glint_add_materials: unknown arguments: ${_gam_UNPARSED_ARGUMENTS}")
   endif()
@@ -110,11 +111,13 @@ function(glint_add_materials)
     if(DEFINED _gam_JOBS)
       set(_jobs --threads "${_gam_JOBS}")
     endif()
-    # glint build takes its cache from GLINT_CACHE_DIR.
+    # glint build takes its cache from GLINT_CACHE_DIR. The byproduct is
+    # report.json, directly in OUTPUT: Ninja creates a byproduct's directory,
+    # and glint build refuses a non-empty OUTPUT that holds no report.json.
     add_custom_command(OUTPUT "${_stamp}"
-      BYPRODUCTS "${_out}/package/manifest.json" "${_out}/report.json"
+      BYPRODUCTS "${_out}/report.json"
       COMMAND "${CMAKE_COMMAND}" -E env "GLINT_CACHE_DIR=${_cache}"
-              "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" --depfile-target "${_stamp}" -q ${_jobs}
+              "${_exe}" build "${_scene}" -o "${_out}" --depfile "${_out}.d" --depfile-target "${_stamp}" -q ${_jobs} ${_gam_OPTIONS}
       COMMAND "${CMAKE_COMMAND}" -E touch "${_stamp}"
       DEPENDS "${_scene}" ${_exe_dep}
       DEPFILE "${_out}.d"
@@ -138,7 +141,7 @@ function(glint_add_materials)
       # tell the build system the step ran.
       add_custom_command(OUTPUT "${_pkg}.stamp"
         BYPRODUCTS "${_pkg}/manifest.json"
-        COMMAND "${_exe}" compile "${_abs}" -o "${_pkg}" --root "${_root}" --depfile "${_pkg}.d" --depfile-target "${_pkg}.stamp" ${_options}
+        COMMAND "${_exe}" compile "${_abs}" -o "${_pkg}" --root "${_root}" --depfile "${_pkg}.d" --depfile-target "${_pkg}.stamp" ${_options} ${_gam_OPTIONS}
         COMMAND "${CMAKE_COMMAND}" -E touch "${_pkg}.stamp"
         DEPENDS "${_abs}" ${_exe_dep}
         DEPFILE "${_pkg}.d"
