@@ -33,6 +33,7 @@ add_library(glint_compiler STATIC
   src/emit_glsl.cpp
   src/shader_tools.cpp
   src/cross_compile.cpp
+  src/conventions.cpp
   src/reflection.cpp
   src/hash.cpp
   src/atomic_file.cpp

@@ -30,6 +30,10 @@ glint_test(test_cache test_cache.cpp)
 glint_test(test_permutations test_permutations.cpp)
 glint_test(test_cli test_cli.cpp)
 glint_test(test_package test_package.cpp)
+# The consumer library (runtime/package) against compiled packages; its
+# uniform writer against the runtime's fill_block.
+glint_test(test_package_api test_package_api.cpp)
+target_link_libraries(test_package_api PRIVATE glint_package glint_runtime)
 glint_test(test_cubemap test_cubemap.cpp)
 target_link_libraries(test_cubemap PRIVATE glint_cubemap)
 glint_test(test_reference test_reference.cpp)

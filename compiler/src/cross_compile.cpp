@@ -41,55 +41,60 @@ bool parse_target(std::string_view id, Target& out) {
   return false;
 }
 
+std::span<const BindingPoint> binding_points() {
+  using namespace binding;
+  // Texture binding = kTextureBindingBase + Term index; registers and MSL
+  // indices of samplers equal their binding.
+  static constexpr BindingPoint kPoints[] = {
+      {"Transform", true, kFrameSet, kTransformBinding, 0, 16},
+      {"Lighting", true, kFrameSet, kLightingBinding, 1, 17},
+      {"Material", true, kMaterialSet, kMaterialBinding, 2, 18},
+      {"Probe", true, kFrameSet, kProbeBinding, 3, 19},
+      {"ambient_texture", false, kMaterialSet, kTextureBindingBase + 0, kTextureBindingBase + 0, kTextureBindingBase + 0},
+      {"diffuse_texture", false, kMaterialSet, kTextureBindingBase + 1, kTextureBindingBase + 1, kTextureBindingBase + 1},
+      {"specular_texture", false, kMaterialSet, kTextureBindingBase + 2, kTextureBindingBase + 2, kTextureBindingBase + 2},
+      {"emissive_texture", false, kMaterialSet, kTextureBindingBase + 3, kTextureBindingBase + 3, kTextureBindingBase + 3},
+      {"environment", false, kMaterialSet, kEnvironmentBinding, kEnvironmentBinding, kEnvironmentBinding},
+      {"probe_distance", false, kMaterialSet, kProbeDistanceBinding, kProbeDistanceBinding, kProbeDistanceBinding},
+  };
+  return kPoints;
+}
+
 namespace {
 
 spv::ExecutionModel model_of(Stage s) {
   return s == Stage::vertex ? spv::ExecutionModelVertex : spv::ExecutionModelFragment;
 }
 
-// HLSL registers: b0 Transform, b1 Lighting, b2 Material, b3 Probe; texture
-// and sampler i for material binding i (1..6: the term textures, environment,
-// probe_distance). All in space 0 for SM 5.0 and 6.0 alike.
+// HLSL: one register per resource (b for blocks, t and s for samplers), all
+// in space 0 for SM 5.0 and 6.0 alike.
 void apply_hlsl_bindings(spirv_cross::CompilerHLSL& c, Stage stage) {
-  auto add = [&](uint32_t set, uint32_t binding, uint32_t reg) {
+  for (const BindingPoint& p : binding_points()) {
     spirv_cross::HLSLResourceBinding b;
     b.stage = model_of(stage);
-    b.desc_set = set;
-    b.binding = binding;
-    b.cbv.register_binding = reg;
-    b.srv.register_binding = reg;
-    b.sampler.register_binding = reg;
+    b.desc_set = uint32_t(p.set);
+    b.binding = uint32_t(p.binding);
+    b.cbv.register_binding = uint32_t(p.hlsl_register);
+    b.srv.register_binding = uint32_t(p.hlsl_register);
+    b.sampler.register_binding = uint32_t(p.hlsl_register);
     c.add_hlsl_resource_binding(b);
-  };
-  add(binding::kFrameSet, binding::kTransformBinding, 0);
-  add(binding::kFrameSet, binding::kLightingBinding, 1);
-  add(binding::kMaterialSet, binding::kMaterialBinding, 2);
-  add(binding::kFrameSet, binding::kProbeBinding, 3);
-  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kProbeDistanceBinding); ++b)
-    add(binding::kMaterialSet, b, b);
+  }
 }
 
-// MSL: Transform, Lighting, Material, Probe at buffer(16), (17), (18), (19),
-// clear of the low buffer indices that vertex fetch uses; texture(i)/
-// sampler(i) for material binding i (1..6).
+// MSL: blocks at buffer(16..19), clear of the low buffer indices that vertex
+// fetch uses; texture(i)/sampler(i) for material binding i (1..6).
 void apply_msl_bindings(spirv_cross::CompilerMSL& c, Stage stage) {
-  auto add = [&](uint32_t set, uint32_t binding, uint32_t buffer, uint32_t tex) {
+  for (const BindingPoint& p : binding_points()) {
     spirv_cross::MSLResourceBinding b;
     b.stage = model_of(stage);
-    b.desc_set = set;
-    b.binding = binding;
+    b.desc_set = uint32_t(p.set);
+    b.binding = uint32_t(p.binding);
     b.count = 1;
-    b.msl_buffer = buffer;
-    b.msl_texture = tex;
-    b.msl_sampler = tex;
+    b.msl_buffer = p.block ? uint32_t(p.msl_index) : 0;
+    b.msl_texture = p.block ? 0 : uint32_t(p.msl_index);
+    b.msl_sampler = p.block ? 0 : uint32_t(p.msl_index);
     c.add_msl_resource_binding(b);
-  };
-  add(binding::kFrameSet, binding::kTransformBinding, 16, 0);
-  add(binding::kFrameSet, binding::kLightingBinding, 17, 0);
-  add(binding::kMaterialSet, binding::kMaterialBinding, 18, 0);
-  add(binding::kFrameSet, binding::kProbeBinding, 19, 0);
-  for (uint32_t b = binding::kTextureBindingBase; b <= uint32_t(binding::kProbeDistanceBinding); ++b)
-    add(binding::kMaterialSet, b, 0, b);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "glint/compiler/package.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <map>
@@ -21,6 +22,7 @@
 
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/block_members.hpp"
+#include "glint/compiler/conventions.hpp"
 #include "glint/compiler/hash.hpp"
 #include "glint_build_info.hpp"
 
@@ -81,7 +83,173 @@ PropertyRange effective_range(const Material& m, const Param& p) {
   return r;
 }
 
+
+// The scene's textures as shipped: name → {file "textures/<hash>.<ext>",
+// hash, the source's bytes}. Read here so the manifest names exactly the
+// bytes the writer copies.
+struct ShippedTexture {
+  const PackageTexture* texture = nullptr;
+  std::string rel, hash, bytes;
+};
+using SceneTextures = std::map<std::string, ShippedTexture>;
+
+SceneTextures scene_textures(const PackageScene* scene) {
+  SceneTextures out;
+  if (!scene) return out;
+  for (const PackageTexture& t : scene->textures) {
+    ShippedTexture s;
+    s.texture = &t;
+    if (auto bytes = read_file_bytes(t.source)) s.bytes = std::move(*bytes);
+    s.hash = content_hash(s.bytes);
+    std::string ext = t.source.extension().string();
+    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    s.rel = fmt::format("textures/{}{}", s.hash, ext);
+    out.emplace(t.name, std::move(s));
+  }
+  return out;
+}
+
+// How a material's texture is bound and sampled: what the Vulkan runtime
+// does (vk_objects.cpp make_sampler: 2D textures REPEAT, linear, one level;
+// the values are decoded to linear before upload).
+json texture_descriptor(Term t, const std::string& name, const SceneTextures& shipped) {
+  json j;
+  j["term"] = term_name(t);
+  j["name"] = name;
+  j["sampler"] = fmt::format("{}_texture", term_name(t));
+  auto it = shipped.find(name);
+  if (it != shipped.end()) {
+    j["file"] = it->second.rel;
+    j["hash"] = it->second.hash;
+    j["color_space"] = it->second.texture->color_space;
+    j["width"] = it->second.texture->width;
+    j["height"] = it->second.texture->height;
+  } else {
+    j["file"] = nullptr;          // a package without a scene ships no texture
+    j["color_space"] = nullptr;   // the scene that binds the texture says
+  }
+  j["wrap"] = "repeat";
+  j["filter"] = "linear";
+  j["mipmaps"] = false;
+  return j;
+}
+
+// Who supplies a block's values at draw time.
+const char* block_supplier(const std::string& block) {
+  if (block == "Material") return "material";  // the manifest's uniforms; environment_levels: the application
+  if (block == "Probe") return "probe";        // the draw's probe (probes[].block)
+  return "application";                        // Transform, Lighting: per draw and frame
+}
+
+// A variant's resources from its reflection: blocks and samplers with their
+// set/binding, size and what they hold.
+json variant_resources(const nlohmann::json& refl) {
+  json r;
+  json blocks = json::array(), samplers = json::array();
+  if (refl.is_object()) {
+    for (const auto& b : refl.value("uniform_blocks", nlohmann::json::array())) {
+      json j;
+      j["name"] = b.value("block", std::string());
+      j["set"] = b.value("set", 0);
+      j["binding"] = b.value("binding", 0);
+      j["size"] = b.value("size", 0);
+      j["stages"] = b.value("stages", nlohmann::json::array());
+      j["supplied_by"] = block_supplier(j["name"].get<std::string>());
+      blocks.push_back(std::move(j));
+    }
+    for (const auto& smp : refl.value("samplers", nlohmann::json::array())) {
+      const std::string name = smp.value("name", std::string());
+      json j;
+      j["name"] = name;
+      j["set"] = smp.value("set", 0);
+      j["binding"] = smp.value("binding", 0);
+      j["dim"] = smp.value("dim", std::string());
+      if (name == "environment") {
+        j["samples"] = "environment";  // the material's probe: probes[].file
+      } else if (name == "probe_distance") {
+        j["samples"] = "probe_distance";  // the probe's inverse-distance cube: probes[].distance_file
+      } else {
+        // "<term>_texture": the material's textures[] entry of that term.
+        j["samples"] = "texture";
+        j["term"] = name.substr(0, name.find('_'));
+      }
+      samplers.push_back(std::move(j));
+    }
+  }
+  r["blocks"] = blocks;
+  r["samplers"] = samplers;
+  return r;
+}
+
+json vec4_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z, 0.0}); }
+
+json probe_json(const PackageProbe& p) {
+  json j;
+  j["name"] = p.name;
+  j["file"] = p.file;
+  j["hash"] = p.file_hash;
+  if (!p.distance_file.empty()) {
+    j["distance_file"] = p.distance_file;
+    j["distance_hash"] = p.distance_hash;
+  } else {
+    j["distance_file"] = nullptr;
+  }
+  j["format"] = p.format;
+  j["face_size"] = p.face_size;
+  j["levels"] = p.levels;
+  j["levels_baked"] = p.levels_baked;
+  j["gloss"] = json{{"scale", p.gloss_scale},
+                    {"bias", p.gloss_bias},
+                    {"level", "(1 - gloss) * (levels - 1)"},
+                    {"exponent", "2^(scale * (1 - level / (levels - 1)) + bias)"}};
+  // vk_objects.cpp make_sampler for cubes; seamless is Vulkan's (and ES 3's) only behaviour.
+  j["sampler"] = json{{"wrap", "clamp_to_edge"}, {"filter", "linear"}, {"mipmap", "linear"}, {"seamless", true}};
+  // The Probe block's values, padded to the block table's types.
+  j["block"] = json{{member(MemberId::probe_center).name, vec4_json(p.center)},
+                    {member(MemberId::probe_offset_distance).name, p.offset_distance},
+                    {member(MemberId::probe_radius).name, p.radius},
+                    {member(MemberId::probe_box_min).name, vec4_json(p.box_min)},
+                    {member(MemberId::probe_box_max).name, vec4_json(p.box_max)}};
+  return j;
+}
+
+json scene_json(const PackageScene& sc, const SceneTextures& shipped) {
+  json j;
+  j["file"] = sc.scene;
+  json textures = json::array();
+  for (const auto& [name, t] : shipped)
+    textures.push_back(json{{"name", name},
+                            {"file", t.rel},
+                            {"hash", t.hash},
+                            {"color_space", t.texture->color_space},
+                            {"width", t.texture->width},
+                            {"height", t.texture->height}});
+  j["textures"] = textures;
+  json draws = json::array();
+  for (const PackageDraw& d : sc.draws)
+    draws.push_back(json{{"name", d.name},
+                         {"material", d.material},
+                         {"variant", key_hex(d.key)},
+                         {"lights", d.lights},
+                         {"precision", d.precision},
+                         {"probe", d.probe.empty() ? json(nullptr) : json(d.probe)}});
+  j["draws"] = draws;
+  return j;
+}
+
 }  // namespace
+
+// A member's value padded to its type from the block table: a vec4 member
+// gets 4 components (w = 0), a vec3 3, a float one number.
+static json padded(MemberId id, json value) {
+  const BlockMember& bm = member(id);
+  const std::string_view type = bm.glsl_type;
+  const size_t n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
+  if (n == 1) return value.is_array() && !value.empty() ? value[0] : value;
+  if (!value.is_array()) value = json::array({value});
+  while (value.size() < n) value.push_back(0.0);
+  return value;
+}
 
 json material_uniforms(const Material& m) {
   // Names from the block table; only Material members the material supplies.
@@ -102,6 +270,15 @@ json material_uniforms(const Material& m) {
     u[name(MemberId::reflectance)] = scalar_json(m.reflection.reflectance, m);
     u[name(MemberId::gloss)] = scalar_json(m.reflection.gloss, m);
   }
+  // Each record says its member's type, and its values are padded to it.
+  for (auto& [n, rec] : u.items()) {
+    const BlockMember* bm = find_member(Block::material, n);
+    if (!bm) continue;
+    json out;
+    out["type"] = bm->glsl_type;
+    for (auto& [k, v] : rec.items()) out[k] = (k == "value" || k == "default") ? padded(bm->id, v) : v;
+    rec = std::move(out);
+  }
   return u;
 }
 
@@ -120,7 +297,7 @@ static json material_reflection(const Material& m) {
 json build_manifest(const PackageInput& in) {
   json m;
   m["format"] = "glint-package";
-  m["format_version"] = 1;
+  m["format_version"] = 2;
   m["glint_version"] = GLINT_VERSION;
   m["tools"] = tool_versions();
   json opts;
@@ -130,6 +307,10 @@ json build_manifest(const PackageInput& in) {
   for (Target t : in.options.targets) targets.push_back(target_id(t));
   opts["targets"] = targets;
   m["options"] = opts;
+  json conventions;
+  for (Target t : in.options.targets) conventions[target_id(t)] = target_conventions(t);
+  m["conventions"] = conventions;
+  const SceneTextures shipped = scene_textures(in.scene);
 
   json mats = json::array();
   for (size_t i = 0; i < in.plan->materials.size(); ++i) {
@@ -159,11 +340,11 @@ json build_manifest(const PackageInput& in) {
     j["params"] = params;
     if (mat) {
       j["uniforms"] = material_uniforms(*mat);
-      json textures = json::object();
+      json textures = json::array();
       for (Term t : kAllTerms) {
         const ColorInput& c = t == Term::emissive ? mat->emissive : mat->term(t).color;
         if (c.texture && (t == Term::emissive ? mat->emissive_present : mat->term(t).present))
-          textures[term_name(t)] = *c.texture;
+          textures.push_back(texture_descriptor(t, *c.texture, shipped));
       }
       j["textures"] = textures;
       if (mat->reflection.present) {
@@ -186,10 +367,12 @@ json build_manifest(const PackageInput& in) {
     json j;
     j["key"] = key_hex(v.key);
     j["name"] = v.name;
+    j["canonical"] = v.features.canonical();
     j["features"] = features_json(v.features);
     if (auto it = blobs.find("reflection.json"); it != blobs.end()) {
       std::string h = content_hash(it->second);
       j["reflection"] = json{{"file", fmt::format("reflection/{}.json", h)}, {"hash", h}};
+      j["resources"] = variant_resources(json::parse(it->second, nullptr, false));
     }
     json targets_j;
     for (Target t : in.options.targets) {
@@ -208,6 +391,12 @@ json build_manifest(const PackageInput& in) {
     vars.push_back(std::move(j));
   }
   m["variants"] = vars;
+  if (in.scene) {
+    m["scene"] = scene_json(*in.scene, shipped);
+    json probes = json::array();
+    for (const PackageProbe& p : in.scene->probes) probes.push_back(probe_json(p));
+    m["probes"] = probes;
+  }
   return m;
 }
 
@@ -297,22 +486,24 @@ bool directory_matches(int dirfd, const char* sub, const PackageFiles& files, st
   return ok;
 }
 
-bool package_matches(const fs::path& dir, const PackageFiles& files, const std::string& manifest) {
+bool package_matches(const fs::path& dir, const PackageFiles& files, const std::string& manifest, bool textures) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return false;
   std::string buffer;
   size_t seen = 0;
   bool ok = file_equals(fd, "manifest.json", manifest, buffer);
   if (ok) {
-    // Nothing but the three names at the top.
+    // Nothing but these names at the top (textures/ only when the package ships textures).
     DIR* d = ::fdopendir(::dup(fd));
-    ok = d && every_entry(d, [](std::string_view n) {
-      return n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection";
+    ok = d && every_entry(d, [&](std::string_view n) {
+      return n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection" ||
+             (textures && n == "textures");
     });
     if (d) ::closedir(d);
   }
   ok = ok && directory_matches(fd, "modules", files, buffer, seen) &&
-       directory_matches(fd, "reflection", files, buffer, seen);
+       directory_matches(fd, "reflection", files, buffer, seen) &&
+       (!textures || directory_matches(fd, "textures", files, buffer, seen));
   ::close(fd);
   return ok && seen == files.size();
 }
@@ -362,9 +553,20 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
       if (files.emplace(rel, bytes).second) order.emplace_back(rel, bytes);
     }
   }
+  // The scene's textures, copied under their content hash.
+  const SceneTextures shipped = scene_textures(in.scene);
+  for (const auto& [name, t] : shipped) {
+    if (t.bytes.empty()) {
+      sink.error(DiagCode::output, {t.texture->source.string(), 0, 0},
+                 fmt::format("cannot read texture '{}' to ship it", name));
+      return false;
+    }
+    if (files.emplace(t.rel, t.bytes).second) order.emplace_back(t.rel, t.bytes);
+  }
+  const bool has_textures = !shipped.empty();
   const std::string manifest = build_manifest(in).dump(2) + "\n";
   // Exactly this package is already there (so it is a glint package): done.
-  if (package_matches(target, files, manifest)) {
+  if (package_matches(target, files, manifest, has_textures)) {
     remove_stale_temporaries(target.parent_path(), target.filename().string());
     return true;
   }
@@ -385,8 +587,10 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
     fs::remove_all(staging, ignore);
     return false;
   };
-  for (const char* sub : {"modules", "reflection"})
+  for (const char* sub : {"modules", "reflection", "textures"}) {
+    if (std::string_view(sub) == "textures" && !has_textures) continue;
     if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
+  }
   for (const auto& [rel, bytes] : order)
     if (!write_blob(staging / rel, bytes, out_dir / rel, sink)) return fail("");
   std::string err;

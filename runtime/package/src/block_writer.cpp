@@ -74,13 +74,17 @@ std::string lower(std::string s) {
   return s;
 }
 
-// The member named `name` in `members`, also as "<prefix>name".
+// The member named `name` in `members`, one of them possibly "<prefix>name".
 const json* find_in(const json& members, std::string_view name, const std::string& prefix) {
   for (const auto& m : members) {
     const std::string& n = m["name"].get_ref<const std::string&>();
-    if (n == name || (!prefix.empty() && n.size() == prefix.size() + name.size() && n.rfind(prefix, 0) == 0 &&
-                      std::string_view(n).substr(prefix.size()) == name))
-      return &m;
+    // Either side may carry the prefix: a flattened reflection, or a caller
+    // naming the HLSL member.
+    auto prefixed = [&](std::string_view longer, std::string_view shorter) {
+      return !prefix.empty() && longer.size() == prefix.size() + shorter.size() && longer.substr(0, prefix.size()) == prefix &&
+             longer.substr(prefix.size()) == shorter;
+    };
+    if (n == name || prefixed(n, name) || prefixed(name, n)) return &m;
   }
   return nullptr;
 }

@@ -8,62 +8,57 @@
 #include <glm/matrix.hpp>
 
 #include "glint/compiler/block_members.hpp"
+#include "glint/package/package.hpp"
 
 namespace glint::vk {
 namespace {
 
 using json = nlohmann::json;
 
-struct Writer {
-  std::vector<unsigned char>& bytes;
-  void floats(size_t offset, const float* v, size_t n) {
-    if (offset + n * 4 > bytes.size()) return;
-    std::memcpy(bytes.data() + offset, v, n * 4);
-  }
-  void scalar(size_t offset, double v) {
-    float f = float(v);
-    floats(offset, &f, 1);
-  }
-  void vec3(size_t offset, const glm::dvec3& v) {
-    float f[3] = {float(v.x), float(v.y), float(v.z)};
-    floats(offset, f, 3);
-  }
-  void mat4(size_t offset, const glm::mat4& m) { floats(offset, glm::value_ptr(m), 16); }
-};
+std::vector<double> v3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+std::vector<double> m4(const glm::mat4& m) {
+  const float* f = glm::value_ptr(m);  // column-major, as std140 stores it
+  return std::vector<double>(f, f + 16);
+}
 
 }  // namespace
 
+// The values come from the frame and the material; the packing (offsets,
+// strides, padding) is glint::package::BlockWriter's, the one std140 writer.
 std::vector<unsigned char> fill_block(const json& block, const FrameValues& frame,
                                       const reference::MaterialValues& m, std::string& error) {
-  std::vector<unsigned char> bytes(block["size"].get<size_t>(), 0);
-  Writer w{bytes};
+  package::BlockWriter w(block);
   const std::string name = block["block"];
   // HLSL cbuffers carry their members flattened as "<instance>_<member>".
   std::string prefix = name;
   for (auto& ch : prefix) ch = char(std::tolower(static_cast<unsigned char>(ch)));
   prefix += "_";
+  auto set = [&](const std::string& member, const std::vector<double>& values) {
+    std::string why;
+    if (!w.set(member, values, why)) error = why;
+  };
   for (const auto& member : block["members"]) {
-    std::string n = member["name"];
+    const std::string full = member["name"];
+    std::string n = full;
     if (n.rfind(prefix, 0) == 0) n = n.substr(prefix.size());
-    const size_t off = member["offset"];
     if (name == "Transform") {
-      if (n == "model") w.mat4(off, frame.model);
-      else if (n == "view_proj") w.mat4(off, frame.view_proj);
-      else if (n == "normal_matrix") w.mat4(off, glm::transpose(glm::inverse(frame.model)));
+      if (n == "model") set(full, m4(frame.model));
+      else if (n == "view_proj") set(full, m4(frame.view_proj));
+      else if (n == "normal_matrix") set(full, m4(glm::transpose(glm::inverse(frame.model))));
       else error = fmt::format("unknown Transform member '{}'", n);
     } else if (name == "Lighting") {
       if (n == "eye") {
-        w.vec3(off, frame.eye);
+        set(full, v3(frame.eye));
       } else if (n == "lights") {
-        const size_t count = member["array"], stride = member["array_stride"];
+        const size_t count = member["array"];
         for (size_t i = 0; i < count && i < frame.lights.size(); ++i)
           for (const auto& field : member["members"]) {
             const std::string f = field["name"];
-            const size_t at = off + i * stride + field["offset"].get<size_t>();
+            const std::string at = fmt::format("{}[{}].{}", full, i, f);
             const auto& l = frame.lights[i];
-            if (f == "position") w.vec3(at, l.position);
-            else if (f == "diffuse") w.vec3(at, l.diffuse);
-            else if (f == "specular") w.vec3(at, l.specular);
+            if (f == "position") set(at, v3(l.position));
+            else if (f == "diffuse") set(at, v3(l.diffuse));
+            else if (f == "specular") set(at, v3(l.specular));
             else error = fmt::format("unknown PointLight member '{}'", f);
           }
       } else {
@@ -78,28 +73,28 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
       }
       const reference::ProbeValues& p = frame.probe;
       switch (bm->id) {
-        case MemberId::ambient_color: w.vec3(off, m.color[0]); break;
-        case MemberId::diffuse_color: w.vec3(off, m.color[1]); break;
-        case MemberId::specular_color: w.vec3(off, m.color[2]); break;
-        case MemberId::emissive_color: w.vec3(off, m.color[3]); break;
-        case MemberId::ambient_intensity: w.scalar(off, m.intensity[0]); break;
-        case MemberId::diffuse_intensity: w.scalar(off, m.intensity[1]); break;
-        case MemberId::specular_intensity: w.scalar(off, m.intensity[2]); break;
-        case MemberId::specular_power: w.scalar(off, m.power); break;
-        case MemberId::reflectance: w.scalar(off, m.reflectance); break;
-        case MemberId::gloss: w.scalar(off, m.gloss); break;
-        case MemberId::environment_levels: w.scalar(off, frame.environment_levels); break;
-        case MemberId::probe_center: w.vec3(off, p.center); break;
-        case MemberId::probe_offset_distance: w.scalar(off, p.offset_distance); break;
-        case MemberId::probe_radius: w.scalar(off, p.radius); break;
-        case MemberId::probe_box_min: w.vec3(off, p.box_min); break;
-        case MemberId::probe_box_max: w.vec3(off, p.box_max); break;
+        case MemberId::ambient_color: set(full, v3(m.color[0])); break;
+        case MemberId::diffuse_color: set(full, v3(m.color[1])); break;
+        case MemberId::specular_color: set(full, v3(m.color[2])); break;
+        case MemberId::emissive_color: set(full, v3(m.color[3])); break;
+        case MemberId::ambient_intensity: set(full, {m.intensity[0]}); break;
+        case MemberId::diffuse_intensity: set(full, {m.intensity[1]}); break;
+        case MemberId::specular_intensity: set(full, {m.intensity[2]}); break;
+        case MemberId::specular_power: set(full, {m.power}); break;
+        case MemberId::reflectance: set(full, {m.reflectance}); break;
+        case MemberId::gloss: set(full, {m.gloss}); break;
+        case MemberId::environment_levels: set(full, {double(frame.environment_levels)}); break;
+        case MemberId::probe_center: set(full, v3(p.center)); break;
+        case MemberId::probe_offset_distance: set(full, {p.offset_distance}); break;
+        case MemberId::probe_radius: set(full, {p.radius}); break;
+        case MemberId::probe_box_min: set(full, v3(p.box_min)); break;
+        case MemberId::probe_box_max: set(full, v3(p.box_max)); break;
       }
     } else {
       error = fmt::format("unknown uniform block '{}'", name);
     }
   }
-  return bytes;
+  return w.bytes();
 }
 
 }  // namespace glint::vk
