@@ -34,6 +34,9 @@ glint_test(test_package test_package.cpp)
 # uniform writer against the runtime's fill_block.
 glint_test(test_package_api test_package_api.cpp)
 target_link_libraries(test_package_api PRIVATE glint_package glint_runtime)
+# glint check and the scene section of a package (the bathroom scene).
+glint_test(test_check test_check.cpp)
+target_link_libraries(test_check PRIVATE glint_package glint_probes)
 glint_test(test_cubemap test_cubemap.cpp)
 target_link_libraries(test_cubemap PRIVATE glint_cubemap)
 glint_test(test_reference test_reference.cpp)

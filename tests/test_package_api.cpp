@@ -124,9 +124,7 @@ TEST(PackageApi, SelectNamesTheMissingVariant) {
   // chrome is box-corrected; the sample build plans up to 4 lights.
   const package::Material* chrome = p.find_material("chrome");
   ASSERT_TRUE(chrome);
-  const bool lit = p.find_variant(chrome->variant_keys[0])->features["diffuse"].get<bool>() ||
-                   p.find_variant(chrome->variant_keys[0])->features["specular"].get<bool>();
-  ASSERT_TRUE(lit);
+  EXPECT_TRUE(chrome->lit);
   EXPECT_FALSE(p.select("chrome", {9, "full"}, error));
   EXPECT_NE(error.find("material 'chrome': the package lacks variant "), std::string::npos) << error;
   EXPECT_NE(error.find("(lights 9, precision full, correction " + chrome->correction + ")"), std::string::npos)

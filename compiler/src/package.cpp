@@ -352,6 +352,13 @@ json build_manifest(const PackageInput& in) {
         j["reflection"] = material_reflection(*mat);
       }
     }
+    if (mat) {
+      // The variant template: its folded features, light count and precision
+      // left to the draw (a consumer substitutes l= and p= and hashes).
+      const Features folded = fold_material(*mat);
+      j["canonical"] = folded.canonical();
+      j["lit"] = folded.lit();
+    }
     j["funnel"] = json{{"space", mp.space}, {"valid", mp.valid}, {"selected", mp.variants.size()}};
     json keys = json::array();
     for (uint64_t k : mp.variants) keys.push_back(key_hex(k));

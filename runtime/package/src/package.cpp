@@ -85,6 +85,8 @@ Material parse_material(const json& j) {
   m.name = str(j, "name");
   m.probe = str(j, "probe");
   m.correction = j.contains("reflection") ? str(j["reflection"], "correction", "none") : "none";
+  m.canonical = str(j, "canonical");
+  m.lit = j.value("lit", false);
   for (const auto& p : j.value("params", json::array())) {
     Param q;
     q.name = str(p, "name");
@@ -101,6 +103,7 @@ Material parse_material(const json& j) {
     d.name = str(t, "name");
     d.sampler = str(t, "sampler");
     d.file = str(t, "file");
+    d.hash = str(t, "hash");
     d.color_space = str(t, "color_space");
     d.wrap = str(t, "wrap", "repeat");
     d.filter = str(t, "filter", "linear");
@@ -252,21 +255,17 @@ std::optional<Selection> Package::select(std::string_view material, const Query&
     return std::nullopt;
   }
   // Every variant of a material shares its folded features; light count and
-  // precision are the query's. A listed variant is the template.
-  const Variant* templ = nullptr;
-  for (const auto& k : m->variant_keys)
-    if ((templ = find_variant(k))) break;
-  if (!templ || templ->canonical.empty()) {
-    error = "material '" + m->name + "': the package lists no variant of it to select from";
+  // precision are the query's.
+  if (m->canonical.empty()) {
+    error = "material '" + m->name + "': the manifest gives no variant template (canonical)";
     return std::nullopt;
   }
-  const bool lit = templ->features.value("diffuse", false) || templ->features.value("specular", false);
-  const int lights = lit ? query.lights : 0;
+  const int lights = m->lit ? query.lights : 0;
   if (query.precision != "full" && query.precision != "relaxed") {
     error = "precision '" + query.precision + "': expected full or relaxed";
     return std::nullopt;
   }
-  const std::string key = variant_key(with_axes(templ->canonical, lights, query.precision));
+  const std::string key = variant_key(with_axes(m->canonical, lights, query.precision));
   const Variant* v = find_variant(key);
   if (!v) {
     std::string have;

@@ -51,7 +51,8 @@ struct TextureDescriptor {
   std::string name;         // texture("NAME") in the material
   std::string sampler;      // the shader's sampler name, e.g. "diffuse_texture"
   std::string file;         // relative to the package directory; "" if not shipped
-  std::string color_space;  // "srgb" or "linear"
+  std::string hash;         // content hash of the shipped file
+  std::string color_space;  // "srgb" or "linear" ("" if not shipped: the scene binding it says)
   std::string wrap;         // "repeat"
   std::string filter;       // "linear"
   bool mipmaps = false;
@@ -88,6 +89,11 @@ struct Material {
   std::string name;
   std::string probe;       // "" when it does not reflect
   std::string correction;  // the reflection's correction kind, "none" without one
+  // The variants' template: Features::canonical() of the folded material
+  // (l=0, p=full); a variant's key is variant_key() of it with the draw's
+  // light count (0 when unlit) and precision substituted.
+  std::string canonical;
+  bool lit = false;
   std::vector<Param> params;
   nlohmann::json uniforms;  // the manifest's uniform record (values padded to their type)
   std::vector<TextureDescriptor> textures;

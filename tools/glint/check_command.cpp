@@ -1,0 +1,143 @@
+// `glint check SCENE --package DIR`: is the package complete for the scene?
+// Every draw (the scene's instances and the views' own objects) is resolved,
+// its variant key derived from its features, and the package is asked,
+// through the consumer library (glint::package) alone, for the material, that
+// variant, a module per listed target, its reflection, its textures and its
+// probe's files (hash-checked). One error line per missing thing.
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "glint/compiler/features.hpp"
+#include "glint/package/package.hpp"
+#include "scene_common.hpp"
+
+namespace fs = std::filesystem;
+
+namespace glint::cli {
+namespace {
+
+struct CheckArgs {
+  std::string scene;
+  std::string package;
+};
+
+struct Tally {
+  std::set<std::string> materials, variants, textures, probes;
+};
+
+// The problems of one draw, each a full line.
+std::vector<std::string> check_draw(const package::Package& pkg, const probes::SceneDraw& d, Tally& tally) {
+  std::vector<std::string> out;
+  const Features& f = d.features;
+  const std::string name = d.instance ? d.instance->name : "?";
+  const std::string material = d.material ? d.material->name : "?";
+  const std::string key = key_hex(f.key());
+  const std::string wanted =
+      package::describe_variant(key, f.lights, precision_name(f.precision), correction_name(f.correction));
+  const std::string who = fmt::format("draw '{}', material '{}', variant {}", name, material, wanted);
+  if (!pkg.find_material(material)) {
+    out.push_back(fmt::format("draw '{}': the package has no material '{}' (needs variant {})", name, material, wanted));
+    return out;
+  }
+  std::string error;
+  auto s = pkg.select(material, {f.lights, precision_name(f.precision)}, error);
+  if (!s) {
+    out.push_back(fmt::format("draw '{}': {}", name, error));
+    return out;
+  }
+  if (s->variant->key_hex != key) {
+    out.push_back(fmt::format("{}: the package selects variant {} instead (its features disagree)", who,
+                              s->variant->key_hex));
+    return out;
+  }
+  tally.materials.insert(material);
+  tally.variants.insert(key);
+  for (const std::string& target : pkg.targets())
+    for (const char* stage : {"vert", "frag"})
+      if (!pkg.read_module(*s->variant, target, stage, error)) out.push_back(fmt::format("{}: {}", who, error));
+  if (!pkg.read_reflection(*s->variant, error)) out.push_back(fmt::format("{}: reflection: {}", who, error));
+  // Textures of the terms the variant samples.
+  for (Term t : kAllTerms) {
+    if (!f.is_textured(t)) continue;
+    const package::TextureDescriptor* td = nullptr;
+    for (const auto& x : s->material->textures)
+      if (x.term == term_name(t)) td = &x;
+    if (!td) {
+      out.push_back(fmt::format("{}: the manifest names no {} texture", who, term_name(t)));
+    } else if (td->file.empty()) {
+      out.push_back(fmt::format("{}: texture '{}' ({}) is not shipped (file null)", who, td->name, term_name(t)));
+    } else if (!pkg.read_file(td->file, td->hash, error)) {
+      out.push_back(fmt::format("{}: texture '{}': {}", who, td->name, error));
+    } else {
+      tally.textures.insert(td->file);
+    }
+  }
+  // The probe a reflective draw samples.
+  if (d.reflective()) {
+    const std::string probe = d.probe ? d.probe->name : s->material->probe;
+    auto env = pkg.environment(probe);
+    if (!env) {
+      out.push_back(fmt::format("{}: the package has no probe '{}'", who, probe));
+    } else {
+      if (env->file.empty() || !pkg.read_file(env->file, env->file_hash, error))
+        out.push_back(fmt::format("{}: probe '{}': {}", who, probe, env->file.empty() ? "no file" : error));
+      if (f.correction == CorrectionKind::depth &&
+          (env->distance_file.empty() || !pkg.read_file(env->distance_file, env->distance_hash, error)))
+        out.push_back(fmt::format("{}: probe '{}' distance cube: {}", who, probe,
+                                  env->distance_file.empty() ? "not in the package" : error));
+      tally.probes.insert(probe);
+    }
+  }
+  return out;
+}
+
+int run_check(const CheckArgs& a) {
+  auto rs = load_resolved_scene(a.scene);
+  if (!rs) return kExitUserError;
+  std::string error;
+  auto pkg = package::Package::open(a.package, error);
+  if (!pkg) {
+    fmt::print(stderr, "glint: error: {}\n", error);
+    return kExitUserError;
+  }
+  // The scene's instances, then each view's own objects (once per name).
+  std::vector<probes::SceneDraw> draws = rs->draws;
+  std::set<std::string> seen;
+  for (const auto& view : rs->scene.views)
+    for (auto& d : probes::view_draws(*rs, view))
+      if (d.is_view_object && seen.insert(d.instance->name).second) draws.push_back(d);
+  Tally tally;
+  size_t problems = 0;
+  for (const auto& d : draws)
+    for (const auto& line : check_draw(*pkg, d, tally)) {
+      fmt::print(stderr, "glint: error: {}\n", line);
+      ++problems;
+    }
+  const std::string scene = fs::path(a.scene).filename().string();
+  if (problems) {
+    fmt::print(stderr, "glint: check: {}: the package {} lacks {} thing{} the scene needs\n", scene, a.package, problems,
+               problems == 1 ? "" : "s");
+    return kExitUserError;
+  }
+  fmt::print("glint: check: {}: package complete: {} draws, {} materials, {} variants x {} targets, {} textures, "
+             "{} probes\n",
+             scene, draws.size(), tally.materials.size(), tally.variants.size(), pkg->targets().size(),
+             tally.textures.size(), tally.probes.size());
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_check_command(CLI::App& app) {
+  auto a = std::make_shared<CheckArgs>();
+  CLI::App* c = app.add_subcommand("check", "Check that a package holds everything a scene's draws need");
+  c->add_option("scene", a->scene, "Scene file (docs/scene.md)")->required();
+  c->add_option("--package", a->package, "Package directory (its manifest.json)")->required();
+  return [a] { return run_check(*a); };
+}
+
+}  // namespace glint::cli
