@@ -124,6 +124,7 @@ TEST(Check, ACompleteScenePackagePasses) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("glint: check: bathroom.scene.json: package complete:"), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one summary line:\n" << r.output;
+  std::cout << r.output;
 
   // The scene section: every draw with its variant, the probes with their
   // block values padded to vec4, the textures shipped under their hash.

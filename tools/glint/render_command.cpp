@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -18,6 +19,8 @@
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/image/image_file.hpp"
+#include "glint/package/package.hpp"
+#include "glint/scene/scene.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
@@ -41,6 +44,8 @@ struct RenderArgs {
   std::string precision = "full";
   std::string device;
   bool debug = false;
+  std::string package;   // --package DIR: draw from the package, --material NAME
+  int light_count = -1;  // --lights N (with --package)
 };
 
 int fail(const std::string& msg) {
@@ -82,21 +87,9 @@ bool parse_light(const std::string& s, reference::PointLight& l) {
 
 nlohmann::ordered_json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-int run_render(const RenderArgs& a) {
-  // material
-  auto colon = a.material.rfind(':');
-  if (colon == std::string::npos) return fail("--material expects FILE.glint:NAME");
-  auto lib = load_library({a.material.substr(0, colon)});
-  if (!lib) return kExitUserError;
-  const Material* found = lib->find(a.material.substr(colon + 1));
-  if (!found) return fail(fmt::format("no material '{}' in {}", a.material.substr(colon + 1), a.material.substr(0, colon)));
-  Material m = *found;
-  for (const auto& p : a.params) {
-    std::string error;
-    if (!apply_param(m, p, error)) return fail(error);
-  }
-  // scene values
-  vk::Draw d;
+// The view: size, output type, camera and the --light list (common to both
+// material sources). Returns 0 or the exit code of the error it printed.
+int setup_view(const RenderArgs& a, vk::Draw& d) {
   int w = 0, h = 0;
   {
     const auto x = a.size.find('x');
@@ -127,11 +120,146 @@ int run_render(const RenderArgs& a) {
   }
   if (d.lights.size() > 16) return fail("at most 16 lights");
   d.camera.fov_degrees = a.fov;
-  Features f = fold_material(m);
-  if (f.lit() && d.lights.empty()) d.lights.push_back({{2.0, 3.0, 4.0}, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}});
-  f.lights = f.lit() ? int(d.lights.size()) : 0;
-  f.precision = a.precision == "relaxed" ? Precision::relaxed : Precision::full;
-  if (!f.consistent(16)) return fail(fmt::format("material '{}' draws nothing: every term folds away", m.name));
+  return kExitOk;
+}
+
+// The default light of a lit render without --light: one white light, the
+// same for both material sources; `--lights N` spreads N of them around the
+// Y axis, each 1/N as bright.
+std::vector<reference::PointLight> default_lights(int n) {
+  std::vector<reference::PointLight> out;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * double(i) / double(n), c = std::cos(a), s = std::sin(a);
+    const glm::dvec3 p{2.0 * c + 4.0 * s, 3.0, -2.0 * s + 4.0 * c};
+    const glm::dvec3 e{1.0 / double(n)};
+    out.push_back({p, e, e});
+  }
+  return out;
+}
+
+// What the shared part of a render needs to know of the variant, whichever
+// source gave it.
+struct VariantInfo {
+  std::string key_hex, name;
+  CorrectionKind correction = CorrectionKind::none;
+};
+
+// --package DIR --material NAME: the variant, its SPIR-V and reflection and
+// its Material block bytes from the package alone (glint::package); no
+// compiler in the loop.
+struct PackageSource {
+  std::optional<package::Package> package;
+  package::Selection selection;           // points into *package
+  package::Values values;                 // --param; environment_levels once bound
+  std::array<vk::ImageRGBA, 4> textures;  // shipped textures, decoded
+};
+
+int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, PackageSource& src) {
+  if (!a.aov.empty()) return fail("--aov is not available with --package (params.json describes compiled materials)");
+  std::string error;
+  src.package = package::Package::open(a.package, error);
+  if (!src.package) return fail(error);
+  const package::Package* pkg = &*src.package;
+  const package::Material* pm = pkg->find_material(a.material);
+  if (!pm) return fail(fmt::format("the package {} has no material '{}'", a.package, a.material));
+  int n = a.light_count >= 0 ? a.light_count : d.lights.empty() ? 1 : int(d.lights.size());
+  if (!d.lights.empty() && int(d.lights.size()) != n)
+    return fail(fmt::format("--lights {} but {} --light given", n, d.lights.size()));
+  if (pm->lit && d.lights.empty()) d.lights = default_lights(n);
+  auto sel = pkg->select(a.material, {pm->lit ? n : 0, a.precision}, error);
+  if (!sel) return fail(error);
+  const package::Variant& v = *sel->variant;
+  auto vert = pkg->read_module(v, "spv", "vert", error);
+  if (!vert) return fail(error);
+  auto frag = pkg->read_module(v, "spv", "frag", error);
+  if (!frag) return fail(error);
+  auto refl = pkg->read_reflection(v, error);
+  if (!refl) return fail(error);
+  d.vertex = bytes_to_words(*vert);
+  d.fragment = bytes_to_words(*frag);
+  d.reflection = *refl;
+  info.key_hex = v.key_hex;
+  info.name = v.name;
+  if (v.correction == "depth") info.correction = CorrectionKind::depth;
+  src.selection = *sel;
+  // Parameters by name, checked against the manifest's ranges.
+  package::Values& values = src.values;
+  for (const auto& spec : a.params) {
+    auto eq = spec.find('=');
+    if (eq == std::string::npos) return fail(fmt::format("--param '{}': expected name=value", spec));
+    const std::string name = spec.substr(0, eq);
+    const package::Param* p = nullptr;
+    for (const auto& q : pm->params)
+      if (q.name == name) p = &q;
+    if (!p) return fail(fmt::format("--param {}: material '{}' has no such parameter", name, pm->name));
+    std::vector<double> x;
+    std::string why;
+    if (!parse_numbers(spec.substr(eq + 1), x, &why) || x.size() != (p->type == "color" ? 3u : 1u))
+      return fail(fmt::format("--param {}: {}expected {}", name, why.empty() ? "" : why + "; ",
+                              p->type == "color" ? "r,g,b" : "one number"));
+    for (double c : x)
+      if (c < p->min || c > p->max)
+        return fail(fmt::format("--param {}: {} is outside the range [{}, {}]", name, c, p->min, p->max));
+    values.params[name] = x;
+  }
+  // Shipped textures (scene packages) replace the procedural ones.
+  for (const auto& t : pm->textures) {
+    if (t.file.empty()) continue;
+    static const char* kTerms[] = {"ambient", "diffuse", "specular", "emissive"};
+    for (size_t i = 0; i < 4; ++i)
+      if (t.term == kTerms[i]) {
+        std::string problem;
+        if (!pkg->read_file(t.file, t.hash, problem)) return fail(problem);
+        if (!scene::decode_texture_file(fs::path(a.package) / t.file, t.color_space != "linear", src.textures[i], problem))
+          return fail(problem);
+      }
+  }
+  return kExitOk;
+}
+
+int run_render(const RenderArgs& a) {
+  vk::Draw d;
+  if (int rc = setup_view(a, d)) return rc;
+  // The material: compiled here from FILE:NAME, or taken from a package.
+  Material m;
+  Features f;
+  Variant v;
+  VariantInfo info;
+  PackageSource src;
+  if (!a.package.empty()) {
+    if (int rc = prepare_from_package(a, d, info, src)) return rc;
+  } else {
+    if (a.light_count >= 0) return fail("--lights selects a package's variant: use --light x,y,z,r,g,b without --package");
+    auto colon = a.material.rfind(':');
+    if (colon == std::string::npos) return fail("--material expects FILE.glint:NAME (or NAME with --package)");
+    auto lib = load_library({a.material.substr(0, colon)});
+    if (!lib) return kExitUserError;
+    const Material* found = lib->find(a.material.substr(colon + 1));
+    if (!found)
+      return fail(fmt::format("no material '{}' in {}", a.material.substr(colon + 1), a.material.substr(0, colon)));
+    m = *found;
+    for (const auto& p : a.params) {
+      std::string error;
+      if (!apply_param(m, p, error)) return fail(error);
+    }
+    f = fold_material(m);
+    if (f.lit() && d.lights.empty()) d.lights = default_lights(1);
+    f.lights = f.lit() ? int(d.lights.size()) : 0;
+    f.precision = a.precision == "relaxed" ? Precision::relaxed : Precision::full;
+    if (!f.consistent(16)) return fail(fmt::format("material '{}' draws nothing: every term folds away", m.name));
+    // compile the variant
+    BuildStats stats;
+    std::string log;
+    v = Variant{f.key(), f.name(), f};
+    VariantArtifacts art = compile_variant(v, CompileOptions{OptLevel::performance, {Target::spirv}}, stats, log);
+    if (!art.ok)
+      return fmt::print(stderr, "glint: error: internal compiler error in variant {}: {}\n", v.name, log), kExitInternal;
+    d.vertex = bytes_to_words(art.blobs.at("spv.vert"));
+    d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
+    d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
+    d.material = vk::material_values(m);
+    info = {key_hex(v.key), v.name, f.correction};
+  }
   // mesh and environment
   vk::Mesh mesh;
   if (!vk::make_named_mesh(a.mesh, mesh)) {
@@ -151,31 +279,39 @@ int run_render(const RenderArgs& a) {
   } else {
     return fail(fmt::format("--env '{}': expected pattern or FILE.ktx2", a.env));
   }
-  // compile the variant
-  BuildStats stats;
-  std::string log;
-  Variant v{f.key(), f.name(), f};
-  VariantArtifacts art = compile_variant(v, CompileOptions{OptLevel::performance, {Target::spirv}}, stats, log);
-  if (!art.ok) return fmt::print(stderr, "glint: error: internal compiler error in variant {}: {}\n", v.name, log), kExitInternal;
   d.mesh = &mesh;
-  d.vertex = bytes_to_words(art.blobs.at("spv.vert"));
-  d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
-  d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
-  d.material = vk::material_values(m);
   // The probe is scene data; without a scene, render uses the verification
   // probe (the bathroom box) captured at the camera target, and for `depth`
-  // the inverse-distance cube of that box.
+  // the inverse-distance cube of that box. A scene package's probe gives its
+  // own block values.
   d.probe = vk::bathroom_probe();
   d.probe.center = d.camera.target;
+  if (const auto& e = src.selection.environment) {
+    d.probe.center = {e->center[0], e->center[1], e->center[2]};
+    d.probe.box_min = {e->box_min[0], e->box_min[1], e->box_min[2]};
+    d.probe.box_max = {e->box_max[0], e->box_max[1], e->box_max[2]};
+    d.probe.radius = e->radius;
+    d.probe.offset_distance = e->offset_distance;
+  }
   cube::Chain probe_distance;
-  if (f.correction == CorrectionKind::depth) {
+  if (info.correction == CorrectionKind::depth) {
     probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
     d.probe.inverse_distance = &probe_distance;
   }
   d.environment = &env;
   d.aovs = !a.aov.empty();
   vk::VerificationScene textures;
-  for (size_t t = 0; t < 4; ++t) d.textures[t] = &textures.textures[t];
+  for (size_t t = 0; t < 4; ++t)
+    d.textures[t] = src.textures[t].pixels.empty() ? &textures.textures[t] : &src.textures[t];
+  if (src.package) {
+    // The Material block from the package's values alone, with the level
+    // count of the environment bound here.
+    src.values.members["environment_levels"] = {double(env.level_count())};
+    std::string error;
+    auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
+    if (!block) return fail(error);
+    d.material_block = std::move(*block);
+  }
   // render
   auto ctx = open_vulkan(a.device, a.debug);
   if (!ctx) return kExitUserError;
@@ -219,7 +355,7 @@ int run_render(const RenderArgs& a) {
     nlohmann::ordered_json p;
     p["schema"] = "glint.params.v1";
     p["material"] = m.name;
-    p["variant"] = {{"key", key_hex(v.key)}, {"name", v.name}};
+    p["variant"] = {{"key", info.key_hex}, {"name", info.name}};
     nlohmann::ordered_json terms;
     const char* names[] = {"ambient", "diffuse", "specular", "emissive"};
     for (int t = 0; t < 4; ++t) {
@@ -250,7 +386,7 @@ int run_render(const RenderArgs& a) {
     p["lights"] = lights;
     p["eye"] = vec(d.camera.eye);
     p["precision"] = precision_name(f.precision);
-    p["size"] = {w, h};
+    p["size"] = {d.width, d.height};
     if (!outputs.add(fs::path(a.aov) / "params.json", p.dump(2) + "\n", error)) return fail(error);
   }
   if (!outputs.commit(error)) return fail(error);
@@ -262,7 +398,10 @@ int run_render(const RenderArgs& a) {
 Runner add_render_command(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* c = app.add_subcommand("render", "Render one material on Vulkan into an EXR (plus PNG preview)");
-  c->add_option("--material", a->material, "FILE.glint:NAME")->required();
+  c->add_option("--material", a->material, "FILE.glint:NAME, or NAME with --package")->required();
+  c->add_option("--package", a->package, "Draw from this package (its SPIR-V, reflection and values; no compiler)");
+  c->add_option("--lights", a->light_count, "With --package: the light count of the variant (default: the --light count, or 1)")
+      ->check(CLI::Range(0, 16));
   c->add_option("--mesh", a->mesh, "sphere, plane, box, torus or FILE.glb");
   c->add_option("--env", a->env, "Environment: pattern (procedural test cube) or FILE.ktx2 (cube, RGBA16F/32F, mips)");
   c->add_option("--eye", a->eye, "Camera position x,y,z");

@@ -113,7 +113,8 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
   GLuint binding = 0;
   for (const auto& block : d.reflection["uniform_blocks"]) {
     std::string error;
-    auto bytes = vk::fill_block(block, frame, d.material, error);
+    auto bytes = d.material_block && block["block"] == "Material" ? *d.material_block
+                                                                   : vk::fill_block(block, frame, d.material, error);
     if (!error.empty()) throw std::runtime_error(error);
     GLuint index = glGetUniformBlockIndex(o.program, block["block"].get<std::string>().c_str());
     if (index == GL_INVALID_INDEX) throw std::runtime_error(fmt::format("GL program has no block {}", block["block"].get<std::string>()));

@@ -55,4 +55,9 @@ bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, 
 }
 
 }  // namespace detail
+
+bool decode_texture_file(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
+  return detail::load_texture(file, srgb, out, problem);
+}
+
 }  // namespace glint::scene

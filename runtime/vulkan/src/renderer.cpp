@@ -41,6 +41,7 @@ Frame render(const Context& ctx, const Draw& d) {
   fd.mesh = r.upload(*d.mesh);
   fd.model = d.model;
   fd.material = d.material;
+  fd.material_block = d.material_block;
   fd.lights = d.lights;
   fd.probe = d.probe;
   // Upload only what the variant samples; a missing input is reported by

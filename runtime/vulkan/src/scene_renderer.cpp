@@ -597,8 +597,14 @@ Frame Renderer::render_frame(const FrameDesc& f) {
       }
       for (const BlockSlot& b : p.blocks) {
         std::string error;
-        std::vector<unsigned char> bytes = fill_block(b.block, draws[i].values, f.draws[i].material, error);
+        const auto& pre = f.draws[i].material_block;
+        std::vector<unsigned char> bytes = pre && b.block["block"] == "Material"
+                                               ? *pre
+                                               : fill_block(b.block, draws[i].values, f.draws[i].material, error);
         if (!error.empty()) throw std::runtime_error(error);
+        if (bytes.size() != b.size)
+          throw std::runtime_error(fmt::format("{} block: {} bytes given, the program declares {}",
+                                               b.block["block"].get<std::string>(), bytes.size(), b.size));
         std::memcpy(static_cast<unsigned char*>(im.ubo.mapped) + offset, bytes.data(), bytes.size());
         buffer_infos.push_back({im.ubo.buffer, offset, b.size});
         offset += align_up(b.size, im.ubo_alignment);

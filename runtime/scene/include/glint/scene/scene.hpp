@@ -98,6 +98,11 @@ struct Scene {
 // "color_space" is "srgb" become linear.
 double srgb_to_linear(double v);
 
+// Decodes an image file to linear RGBA as the scene loader does (sRGB
+// decoded when `srgb`; grey and grey+alpha widened): how a package's
+// shipped texture becomes what the shaders sample.
+bool decode_texture_file(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem);
+
 // Loads and validates a scene file. On failure returns nothing and fills
 // `errors` with every problem found ("FILE: FIELD: message").
 std::optional<Scene> load_scene(const std::filesystem::path& file, std::vector<std::string>& errors);

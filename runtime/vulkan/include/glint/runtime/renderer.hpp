@@ -48,6 +48,8 @@ struct Draw {
   SpirvWords vertex, fragment;
   nlohmann::json reflection;
   reference::MaterialValues material;
+  // The Material block packed ahead (from a package); unset: from `material`.
+  std::optional<std::vector<unsigned char>> material_block;
   // The probe the draw's corrected reflection uses: C, the proxy, and the
   // inverse-distance cube for `depth` (bound as `probe_distance`).
   reference::ProbeValues probe;

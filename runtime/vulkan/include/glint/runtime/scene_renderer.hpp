@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -55,6 +56,9 @@ struct FrameDraw {
   glm::mat4 model{1.0f};
   ProgramHandle program;
   reference::MaterialValues material;
+  // The Material block's bytes, packed ahead (a package's
+  // glint::package::pack_material_block); unset: filled from `material`.
+  std::optional<std::vector<unsigned char>> material_block;
   std::vector<reference::PointLight> lights;  // per draw: each may take its own nearest lights
   std::array<TextureHandle, 4> textures{};   // per Term, for the textured inputs the program samples
   CubeHandle environment;                    // bound as `environment`
