@@ -77,6 +77,7 @@ std::string lower(std::string s) {
 // The member named `name` in `members`, one of them possibly "<prefix>name".
 const json* find_in(const json& members, std::string_view name, const std::string& prefix) {
   for (const auto& m : members) {
+    if (!m.is_object() || !m.contains("name") || !m["name"].is_string()) continue;
     const std::string& n = m["name"].get_ref<const std::string&>();
     // Either side may carry the prefix: a flattened reflection, or a caller
     // naming the HLSL member.
@@ -111,7 +112,7 @@ bool BlockWriter::has(std::string_view member) const {
   const json* m = find_in(block_["members"], p.name, block_prefix(block_));
   if (!m) return false;
   if (p.index < 0) return true;
-  if (!m->contains("array") || p.index >= (*m)["array"].get<long>()) return false;
+  if (!m->contains("array") || p.index >= m->value("array", 0L)) return false;
   return p.field.empty() || (m->contains("members") && find_in((*m)["members"], p.field, {}));
 }
 
@@ -125,11 +126,11 @@ bool BlockWriter::set(std::string_view member, const std::vector<double>& values
   if (!parse_path(member, p)) return fail("not a member name");
   const json* m = find_in(block_["members"], p.name, block_prefix(block_));
   if (!m) return fail("the block has no such member");
-  size_t offset = (*m)["offset"].get<size_t>();
+  size_t offset = m->value("offset", size_t(0));
   if (p.index >= 0) {
     if (!m->contains("array")) return fail("not an array");
-    if (p.index >= (*m)["array"].get<long>()) return fail("index beyond the array's length");
-    offset += size_t(p.index) * (*m)["array_stride"].get<size_t>();
+    if (p.index >= m->value("array", 0L)) return fail("index beyond the array's length");
+    offset += size_t(p.index) * m->value("array_stride", size_t(0));
   } else if (m->contains("array")) {
     return fail("an array: name one element, e.g. " + p.name + "[0]");
   }
@@ -137,19 +138,19 @@ bool BlockWriter::set(std::string_view member, const std::vector<double>& values
     if (!m->contains("members")) return fail("not a struct");
     const json* f = find_in((*m)["members"], p.field, {});
     if (!f) return fail("the struct has no field '" + p.field + "'");
-    offset += (*f)["offset"].get<size_t>();
+    offset += f->value("offset", size_t(0));
     m = f;
   } else if (m->contains("members")) {
     return fail("a struct: name one field");
   }
   Shape s;
-  const std::string type = (*m)["type"].get<std::string>();
+  const std::string type = m->value("type", std::string());
   if (!parse_shape(type, s)) return fail("cannot write a " + type);
   const size_t n = values.size(), full = size_t(s.columns * s.rows);
   const bool ok = n == full || (s.columns == 1 && s.rows == 4 && n == 3);
   if (!ok) return fail("a " + type + " takes " + std::to_string(full) + " values, not " + std::to_string(n));
   // Columns of a matrix sit matrix_stride apart (16 in std140).
-  const size_t column_stride = m->contains("matrix_stride") ? (*m)["matrix_stride"].get<size_t>() : 16;
+  const size_t column_stride = m->value("matrix_stride", size_t(16));
   for (size_t i = 0; i < n; ++i) {
     const size_t at = offset + (i / size_t(s.rows)) * column_stride + (i % size_t(s.rows)) * 4;
     if (at + 4 > bytes_.size()) return fail("offset beyond the block's size");

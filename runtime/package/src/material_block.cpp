@@ -17,11 +17,8 @@ std::vector<double> numbers(const json& j) {
   return out;
 }
 
-}  // namespace
-
-std::optional<std::vector<unsigned char>> pack_material_block(const Package&, const Selection& s,
-                                                              const json& reflection, const Values& values,
-                                                              std::string& error) {
+std::optional<std::vector<unsigned char>> pack(const Selection& s, const json& reflection, const Values& values,
+                                               std::string& error) {
   if (!s.material || !s.variant) {
     error = "pack_material_block: an empty selection";
     return std::nullopt;
@@ -73,6 +70,19 @@ std::optional<std::vector<unsigned char>> pack_material_block(const Package&, co
     if (!w.set(name, v, error)) return std::nullopt;
   }
   return w.bytes();
+}
+
+}  // namespace
+
+std::optional<std::vector<unsigned char>> pack_material_block(const Package&, const Selection& s,
+                                                              const json& reflection, const Values& values,
+                                                              std::string& error) {
+  try {
+    return pack(s, reflection, values, error);
+  } catch (const std::exception& e) {  // a malformed manifest or reflection record
+    error = std::string("pack_material_block: malformed manifest or reflection: ") + e.what();
+    return std::nullopt;
+  }
 }
 
 }  // namespace glint::package

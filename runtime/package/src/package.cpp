@@ -243,8 +243,12 @@ const Variant* Package::find_variant(std::string_view key_hex) const {
 
 std::optional<EnvironmentDescriptor> Package::environment(std::string_view probe) const {
   if (!manifest_.contains("probes") || !manifest_["probes"].is_array()) return std::nullopt;
-  for (const auto& j : manifest_["probes"])
-    if (str(j, "name") == probe) return parse_probe(j);
+  try {
+    for (const auto& j : manifest_["probes"])
+      if (j.is_object() && str(j, "name") == probe) return parse_probe(j);
+  } catch (const std::exception&) {
+    // A malformed probe record is no probe.
+  }
   return std::nullopt;
 }
 
