@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/compiler/hash.hpp"
+#include "glint/cubemap/ktx2.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/package/package.hpp"
 #include "glint/probes/scene_setup.hpp"
@@ -39,8 +40,8 @@ struct ScenePackage {
 
 // What `glint build` will write, assembled from the library calls: the
 // draws' variants compiled for every target, the scene's textures, and a
-// placeholder file per probe (check verifies presence and hash, not the
-// cube's content).
+// small test-pattern cube per probe (check verifies presence and hash, not
+// the cube's content).
 std::unique_ptr<ScenePackage> make_scene_package() {
   auto s = std::make_unique<ScenePackage>();
   std::vector<std::string> errors;
@@ -83,15 +84,16 @@ std::unique_ptr<ScenePackage> make_scene_package() {
   fs::create_directories(s->out / "probes");
   for (const auto& name : probes_used) {
     const scene::Probe* p = s->rs->scene.find_probe(name);
-    const std::string bytes = "placeholder cube for probe " + name;
+    // A small real cube (the test pattern), so render --env package can read it.
+    const std::string bytes = cube::encode_ktx2(cube::make_test_pattern(16, 5), cube::Ktx2Options{});
     std::ofstream(s->out / "probes" / (name + ".ktx2")) << bytes;
     PackageProbe pp;
     pp.name = name;
     pp.file = "../probes/" + name + ".ktx2";
     pp.file_hash = content_hash(bytes);
-    pp.format = "rgba16f";
+    pp.format = "rgba32f";
     pp.face_size = p->face_size;
-    pp.levels = 8;
+    pp.levels = 5;
     pp.levels_baked = {0, 3, 4};
     pp.center = p->center;
     pp.box_min = p->box_min;
@@ -161,6 +163,14 @@ TEST(Check, ACompleteScenePackagePasses) {
   std::ofstream(s->package / t.file, std::ios::app) << "x";
   ASSERT_TRUE(write_package(s->package, s->input, sink)) << dump(sink);
   EXPECT_EQ(read_text(s->package / t.file), read_text(source_dir() / "scenes/tile_albedo.png"));
+
+  // render --package draws a scene package's material with its shipped
+  // texture and its probe's cube (--env package).
+  auto r2 = run(fmt::format("{} render --package {} --material glazed_tile --lights 3 --env package --size 32x32 -o {} 2>&1",
+                            shell_quote(glint_exe()), shell_quote(s->package.string()),
+                            shell_quote((s->dir.path() / "tile.exr").string())));
+  EXPECT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_TRUE(fs::exists(s->dir.path() / "tile.exr"));
 }
 
 TEST(Check, AMissingVariantNamesTheDrawMaterialAndKey) {

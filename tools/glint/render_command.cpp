@@ -271,13 +271,24 @@ int run_render(const RenderArgs& a) {
   std::string env_source = "pattern (glint::cube::make_test_pattern 64, 7 levels)";
   if (a.env == "pattern") {
     env = cube::make_test_pattern(64, 7);
+  } else if (a.env == "package") {
+    // The probe chain a scene package ships for the material, hash-checked.
+    const auto& e = src.selection.environment;
+    if (!src.package || !e || e->file.empty())
+      return fail("--env package: needs --package and a reflective material whose probe the package ships");
+    std::string error;
+    if (!src.package->read_file(e->file, e->file_hash, error)) return fail(error);
+    std::map<std::string, std::string> kv;
+    const fs::path file = fs::path(a.package) / e->file;
+    if (!cube::read_ktx2(file, env, kv, error)) return fail(error);
+    env_source = file.string();
   } else if (fs::path(a.env).extension() == ".ktx2") {
     std::map<std::string, std::string> kv;
     std::string error;
     if (!cube::read_ktx2(a.env, env, kv, error)) return fail(error);
     env_source = a.env;
   } else {
-    return fail(fmt::format("--env '{}': expected pattern or FILE.ktx2", a.env));
+    return fail(fmt::format("--env '{}': expected pattern or FILE.ktx2 (or package with --package)", a.env));
   }
   d.mesh = &mesh;
   // The probe is scene data; without a scene, render uses the verification
@@ -403,7 +414,9 @@ Runner add_render_command(CLI::App& app) {
   c->add_option("--lights", a->light_count, "With --package: the light count of the variant (default: the --light count, or 1)")
       ->check(CLI::Range(0, 16));
   c->add_option("--mesh", a->mesh, "sphere, plane, box, torus or FILE.glb");
-  c->add_option("--env", a->env, "Environment: pattern (procedural test cube) or FILE.ktx2 (cube, RGBA16F/32F, mips)");
+  c->add_option("--env", a->env,
+                "Environment: pattern (procedural test cube), package (the probe a --package ships) or FILE.ktx2 "
+                "(cube, RGBA16F/32F, mips)");
   c->add_option("--eye", a->eye, "Camera position x,y,z");
   c->add_option("--target", a->target, "Camera target x,y,z (also the probe's capture point)");
   c->add_option("--fov", a->fov, "Vertical field of view in degrees");
