@@ -43,7 +43,19 @@ TEST(Package, LayoutManifestAndDedup) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
   EXPECT_EQ(manifest["format"], "glint-package");
+  EXPECT_EQ(manifest["format_version"], 2);
   EXPECT_GE(manifest["materials"].size(), 8u);
+  // Version 2: the conventions of every target, no scene section from compile.
+  for (const auto& t : manifest["options"]["targets"]) {
+    const auto& c = manifest["conventions"][t.get<std::string>()];
+    EXPECT_TRUE(c.contains("clip_space") && c.contains("bindings") && c.contains("version_line")) << t;
+    EXPECT_EQ(c["matrix_order"], "column-major") << t;
+  }
+  EXPECT_EQ(manifest["conventions"]["essl300"]["version_line"], "#version 300 es");
+  EXPECT_EQ(manifest["conventions"]["hlsl50"]["bindings"]["Material"]["register"], "b2");
+  EXPECT_EQ(manifest["conventions"]["msl21"]["bindings"]["environment"]["texture"], 5);
+  EXPECT_FALSE(manifest.contains("scene"));
+  EXPECT_FALSE(fs::exists(out / "textures"));
   std::set<std::string> listed;
   std::set<std::string> suffixes;
   for (const auto& v : manifest["variants"]) {
