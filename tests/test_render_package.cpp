@@ -1,7 +1,8 @@
 // `glint render --package DIR --material NAME`: drawn from the package's
 // SPIR-V, reflection and pack_material_block bytes alone, it gives the same
 // pixels as the on-the-fly `glint render --material FILE:NAME` (lit,
-// textured, reflective, with a parameter, two lights, relaxed precision).
+// textured, reflective, depth-corrected, emissive, a parameter, two
+// lights, relaxed precision).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,6 +41,7 @@ TEST(RenderPackage, SamePixelsAsTheOnTheFlyRender) {
   const std::vector<Case> cases = {
       {"ceramics.glint", "glazed_tile", ""},                      // lit, diffuse texture, box reflection
       {"metals.glint", "chrome", ""},                             // reflective
+      {"metals.glint", "tap_chrome", ""},                         // depth correction (probe_distance)
       {"metals.glint", "brushed_steel", ""},                      // specular texture, distance blur
       {"metals.glint", "mirror", ""},                             // unlit mirror
       {"metals.glint", "chrome_dark", "--param wear=0.7"},        // a parameter

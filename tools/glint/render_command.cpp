@@ -306,7 +306,17 @@ int run_render(const RenderArgs& a) {
   }
   cube::Chain probe_distance;
   if (info.correction == CorrectionKind::depth) {
-    probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
+    const auto& e = src.selection.environment;
+    if (e && !e->distance_file.empty()) {
+      // The probe's own inverse-distance cube, as the package ships it.
+      std::string error;
+      std::map<std::string, std::string> kv;
+      if (!src.package->read_file(e->distance_file, e->distance_hash, error) ||
+          !cube::read_ktx2(fs::path(a.package) / e->distance_file, probe_distance, kv, error))
+        return fail(error);
+    } else {
+      probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
+    }
     d.probe.inverse_distance = &probe_distance;
   }
   d.environment = &env;
