@@ -30,6 +30,13 @@ glint_test(test_cache test_cache.cpp)
 glint_test(test_permutations test_permutations.cpp)
 glint_test(test_cli test_cli.cpp)
 glint_test(test_package test_package.cpp)
+# The consumer library (runtime/package) against compiled packages; its
+# uniform writer against the runtime's fill_block.
+glint_test(test_package_api test_package_api.cpp)
+target_link_libraries(test_package_api PRIVATE glint_package glint_runtime)
+# glint check and the scene section of a package (the bathroom scene).
+glint_test(test_check test_check.cpp)
+target_link_libraries(test_check PRIVATE glint_package glint_probes)
 glint_test(test_cubemap test_cubemap.cpp)
 target_link_libraries(test_cubemap PRIVATE glint_cubemap)
 glint_test(test_reference test_reference.cpp)
@@ -38,6 +45,9 @@ glint_test(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE glint_runtime)
 glint_test(test_render_cli test_render_cli.cpp)
 target_link_libraries(test_render_cli PRIVATE glint_cubemap)
+# glint render --package against the on-the-fly render, pixel for pixel.
+glint_test(test_render_package test_render_package.cpp)
+target_link_libraries(test_render_package PRIVATE glint_image)
 glint_test(test_gl test_gl.cpp)
 target_link_libraries(test_gl PRIVATE glint_gl)
 glint_test(test_baker test_baker.cpp)
