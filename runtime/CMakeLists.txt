@@ -81,3 +81,6 @@ add_subdirectory(truth)
 
 # glint_scene: scene files (runtime/scene, docs/scene.md).
 add_subdirectory(scene)
+
+# glint_scene_build: the scene build (runtime/build/CMakeLists.txt).
+add_subdirectory(build)

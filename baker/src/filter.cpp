@@ -1,5 +1,7 @@
 #include "glint/baker/filter.hpp"
 
+#include <algorithm>
+
 namespace glint::bake {
 
 const char* method_name(Method m) {
@@ -33,7 +35,35 @@ Lobe level_lobe(int level, int levels, const FilterOptions& o) {
   return Lobe{o.lobe, level_exponent(level, levels, o.gloss_scale, o.gloss_bias)};
 }
 
-FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOptions& o) {
+std::vector<int> baked_levels(const FilterOptions& o, int levels) {
+  std::vector<int> out;
+  for (int l = 0; l < levels; ++l)
+    if (l == 0 || o.filters(l)) out.push_back(l);
+  return out;
+}
+
+cube::Level box_reduce(const cube::Level& above) {
+  const int n = std::max(1, above.size / 2);
+  cube::Level out;
+  out.size = n;
+  for (int f = 0; f < 6; ++f) {
+    auto& dst = out.faces[size_t(f)];
+    dst.resize(size_t(n) * size_t(n));
+    if (above.size == 1) {
+      dst = above.faces[size_t(f)];
+      continue;
+    }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        out.at(f, i, j) = 0.25f * (above.at(f, 2 * i, 2 * j) + above.at(f, 2 * i + 1, 2 * j) +
+                                   above.at(f, 2 * i, 2 * j + 1) + above.at(f, 2 * i + 1, 2 * j + 1));
+  }
+  return out;
+}
+
+namespace {
+
+FilterResult filter_masked(const cube::Level& level0, int levels, const FilterOptions& o) {
   switch (o.method) {
     case Method::exact: return {filter_exact(level0, levels, o), {}};
     case Method::cone: return {filter_cone(level0, levels, o), {}};
@@ -42,6 +72,17 @@ FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOpt
     case Method::vulkan: return filter_vulkan(level0, levels, o);
   }
   return {{}, "unknown method"};
+}
+
+}  // namespace
+
+FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOptions& o) {
+  FilterResult r = filter_masked(level0, levels, o);
+  if (!r.error.empty()) return r;
+  // Placeholders, coarsest last: each from the (filtered or placeholder) level above.
+  for (int l = 1; l < levels && size_t(l) < r.chain.levels.size(); ++l)
+    if (!o.filters(l)) r.chain.levels[size_t(l)] = box_reduce(r.chain.levels[size_t(l) - 1]);
+  return r;
 }
 
 }  // namespace glint::bake

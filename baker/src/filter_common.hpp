@@ -32,10 +32,12 @@ cube::Chain filter_per_texel(const cube::Level& level0, int levels, const Filter
   cube::Chain chain = cube::make_chain(n0, levels);
   chain.levels[0] = level0;
   size_t total = 0;
-  for (int l = 1; l < levels; ++l) total += size_t(6) * size_t(cube::level_size(n0, l)) * size_t(cube::level_size(n0, l));
+  for (int l = 1; l < levels; ++l)
+    if (o.filters(l)) total += size_t(6) * size_t(cube::level_size(n0, l)) * size_t(cube::level_size(n0, l));
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
   for (int l = 1; l < levels; ++l) {
+    if (!o.filters(l)) continue;  // a placeholder: filter_chain fills it
     cube::Level& out = chain.levels[size_t(l)];
     const int n = out.size;
     const Lobe lobe = level_lobe(l, levels, o);

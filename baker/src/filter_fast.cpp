@@ -385,6 +385,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   std::vector<int> source(size_t(levels), 0);
   std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
   for (int l = 1; l < levels; ++l) {
+    if (!o.filters(l)) continue;
     const Lobe lobe = level_lobe(l, levels, o);
     source[size_t(l)] = lobe.is_mirror() ? l
                                          : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),

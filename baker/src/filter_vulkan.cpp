@@ -357,9 +357,10 @@ std::string run(const vk::Context& ctx, const cube::Level& level0, int levels, c
 
   size_t total = 0, done = 0;
   for (int l = 1; l < levels; ++l)
-    total += size_t(6) * size_t(cube::level_size(size, l)) * size_t(cube::level_size(size, l));
+    if (o.filters(l)) total += size_t(6) * size_t(cube::level_size(size, l)) * size_t(cube::level_size(size, l));
   const int samples = o.samples > 0 ? o.samples : default_samples();
   for (int l = 1; l < levels; ++l) {
+    if (!o.filters(l)) continue;  // a placeholder: filter_chain fills it
     const int n = cube::level_size(size, l);
     const Lobe lobe = level_lobe(l, levels, o);
     Params params{n, size, lobe.kind == LobeKind::phong ? 0 : 1, samples, lobe.exponent < 1e30 ? 0 : 1,

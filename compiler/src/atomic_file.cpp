@@ -11,6 +11,7 @@
 #include <cstdlib>
 
 #include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -39,6 +40,38 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& name_prefi
     std::error_code ignore;
     fs::remove_all(entry.path(), ignore);
   }
+}
+
+bool swap_directory_into_place(const fs::path& staging, const fs::path& target, std::string& error,
+                               const fs::path& shown_as) {
+  const std::string shown = (shown_as.empty() ? target : shown_as).string();
+  auto fail = [&](const std::string& msg) {
+    error = msg;
+    std::error_code ignore;
+    fs::remove_all(staging, ignore);
+    return false;
+  };
+  std::error_code ec;
+  if (fs::exists(target, ec)) {
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+      fs::remove_all(staging, ec);  // now holds the previous directory
+    } else if (errno == EINVAL || errno == ENOSYS) {
+      fs::path aside = temporary_sibling(target);
+      if (std::rename(target.c_str(), aside.c_str()) != 0)
+        return fail(fmt::format("cannot replace {}: {}", shown, std::strerror(errno)));
+      if (std::rename(staging.c_str(), target.c_str()) != 0) {
+        const int e = errno;
+        std::rename(aside.c_str(), target.c_str());
+        return fail(fmt::format("cannot replace {}: {}", shown, std::strerror(e)));
+      }
+      fs::remove_all(aside, ec);
+    } else {
+      return fail(fmt::format("cannot replace {}: {}", shown, std::strerror(errno)));
+    }
+  } else if (std::rename(staging.c_str(), target.c_str()) != 0) {
+    return fail(fmt::format("cannot create {}: {}", shown, std::strerror(errno)));
+  }
+  return true;
 }
 
 namespace {

@@ -394,27 +394,7 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
     return fail(err);
 
   // Swap the finished package into place in one step.
-  if (fs::exists(target, ec)) {
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
-      fs::remove_all(staging, ec);  // now holds the previous package
-    } else if (errno == EINVAL || errno == ENOSYS) {
-      // File systems without atomic exchange: move the old package aside,
-      // move the new one in, then delete the old. A crash in between leaves
-      // the old package beside OUT, never a half-written OUT.
-      fs::path aside = temporary_sibling(target);
-      if (std::rename(target.c_str(), aside.c_str()) != 0)
-        return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
-      if (std::rename(staging.c_str(), target.c_str()) != 0) {
-        std::rename(aside.c_str(), target.c_str());
-        return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
-      }
-      fs::remove_all(aside, ec);
-    } else {
-      return fail(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
-    }
-  } else if (std::rename(staging.c_str(), target.c_str()) != 0) {
-    return fail(fmt::format("cannot create {}: {}", target.string(), std::strerror(errno)));
-  }
+  if (!swap_directory_into_place(staging, target, err)) return fail(err);
   return true;
 }
 

@@ -16,6 +16,7 @@ Runner add_verify_command(CLI::App& app);
 Runner add_bake_command(CLI::App& app);
 Runner add_capture_command(CLI::App& app);
 Runner add_probes_command(CLI::App& app);
+Runner add_build_command(CLI::App& app);
 
 // Exit codes, documented in docs/cli.md.
 inline constexpr int kExitOk = 0;

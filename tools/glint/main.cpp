@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   glint::cli::Runner bake = glint::cli::add_bake_command(app);
   glint::cli::Runner capture = glint::cli::add_capture_command(app);
   glint::cli::Runner probes = glint::cli::add_probes_command(app);
+  glint::cli::Runner build = glint::cli::add_build_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("bake")) return bake();
     if (app.got_subcommand("capture")) return capture();
     if (app.got_subcommand("probes")) return probes();
+    if (app.got_subcommand("build")) return build();
   } catch (const std::exception& e) {
     fmt::print(stderr, "glint: internal error: {}\n", e.what());
     return glint::cli::kExitInternal;

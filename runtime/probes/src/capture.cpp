@@ -123,6 +123,11 @@ std::map<std::string, std::string> capture_key_values(const scene::Probe& probe,
     kv["glint.gloss_bias"] = fmt::format("{}", o.filter.gloss_bias);
     kv["glint.lobe"] = o.filter.lobe == bake::LobeKind::blinn ? "blinn" : "phong";
     kv["glint.method"] = bake::method_name(o.filter.method);
+    const int size = o.face_size > 0 ? o.face_size : probe.face_size;
+    std::string baked;
+    for (int l : bake::baked_levels(o.filter, o.levels > 0 ? o.levels : cube::max_levels(size)))
+      baked += (baked.empty() ? "" : " ") + std::to_string(l);
+    kv["glint.levels_baked"] = baked;  // the others are 2×2 box placeholders
   }
   return kv;
 }

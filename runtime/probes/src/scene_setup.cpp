@@ -15,16 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-glm::dvec3 world_centre(const scene::Instance& in) {
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (const auto& p : in.mesh.positions) {
-    const glm::dvec3 w = glm::dvec3(in.world * glm::dvec4(glm::dvec3(p), 1.0));
-    lo = glm::min(lo, w);
-    hi = glm::max(hi, w);
-  }
-  return in.mesh.positions.empty() ? glm::dvec3(in.world[3]) : 0.5 * (lo + hi);
-}
-
 // The texture names a material's textured inputs read, per Term.
 std::array<std::optional<std::string>, 4> texture_names(const Material& m) {
   return {m.ambient.color.texture, m.diffuse.color.texture, m.specular.color.texture, m.emissive.texture};
@@ -72,18 +62,17 @@ struct Resolver {
       }
       d.textures[t] = &it->second.image;
     }
-    // The nearest lights reach the draw (the policy caps how many).
-    std::vector<const scene::Light*> lights;
-    for (const auto& l : scene.lights) lights.push_back(&l);
-    const glm::dvec3 c = world_centre(in);
-    std::stable_sort(lights.begin(), lights.end(), [&](auto* a, auto* b) {
-      return glm::dot(a->position - c, a->position - c) < glm::dot(b->position - c, b->position - c);
-    });
-    if (int(lights.size()) > scene.policy.max_lights) lights.resize(size_t(scene.policy.max_lights));
-    for (const auto* l : lights) d.lights.push_back({l->position, l->diffuse, l->specular});
+    // The lights that reach the draw, nearest first (the policy caps how many).
+    for (size_t i : reaching_lights(scene.lights, world_bounds(in), scene.policy.max_lights)) {
+      const scene::Light& l = scene.lights[i];
+      d.lights.push_back({l.position, l.diffuse, l.specular});
+    }
     if (d.features.lit()) {
       if (d.lights.empty()) {
-        error(field, fmt::format("material '{}' is lit but the scene has no lights", in.material.name));
+        error(field, scene.lights.empty()
+                         ? fmt::format("material '{}' is lit but the scene has no lights", in.material.name)
+                         : fmt::format("material '{}' is lit but no light reaches it (every light's range ends "
+                                       "short of its bounding box)", in.material.name));
         return std::nullopt;
       }
       d.features.lights = int(d.lights.size());
@@ -104,6 +93,37 @@ struct Resolver {
 };
 
 }  // namespace
+
+Bounds world_bounds(const scene::Instance& in) {
+  Bounds b;
+  b.min = glm::dvec3(std::numeric_limits<double>::infinity());
+  b.max = -b.min;
+  for (const auto& p : in.mesh.positions) {
+    const glm::dvec3 w = glm::dvec3(in.world * glm::dvec4(glm::dvec3(p), 1.0));
+    b.min = glm::min(b.min, w);
+    b.max = glm::max(b.max, w);
+  }
+  if (in.mesh.positions.empty()) b.min = b.max = glm::dvec3(in.world[3]);
+  return b;
+}
+
+double distance_to_bounds(const glm::dvec3& p, const Bounds& b) {
+  const glm::dvec3 d = glm::max(glm::max(b.min - p, p - b.max), glm::dvec3(0.0));
+  return glm::length(d);
+}
+
+std::vector<size_t> reaching_lights(const std::vector<scene::Light>& lights, const Bounds& b, int max_lights) {
+  std::vector<size_t> out;
+  for (size_t i = 0; i < lights.size(); ++i)
+    if (distance_to_bounds(lights[i].position, b) <= lights[i].range) out.push_back(i);
+  const glm::dvec3 c = 0.5 * (b.min + b.max);
+  std::stable_sort(out.begin(), out.end(), [&](size_t a, size_t e) {
+    const glm::dvec3 da = lights[a].position - c, de = lights[e].position - c;
+    return glm::dot(da, da) < glm::dot(de, de);
+  });
+  if (max_lights >= 0 && out.size() > size_t(max_lights)) out.resize(size_t(max_lights));
+  return out;
+}
 
 std::optional<ResolvedScene> resolve_scene(scene::Scene sc, std::vector<std::string>& errors) {
   ResolvedScene rs;

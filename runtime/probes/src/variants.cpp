@@ -58,6 +58,16 @@ bool VariantSet::build(const std::vector<Features>& features, const std::optiona
   return true;
 }
 
+void VariantSet::adopt(const Features& f, const Blobs& blobs) {
+  CompiledVariant c;
+  c.features = f;
+  c.vertex = bytes_to_words(blobs.at("spv.vert"));
+  c.fragment = bytes_to_words(blobs.at("spv.frag"));
+  c.reflection = nlohmann::json::parse(blobs.at("reflection.json"));
+  c.fragment_instructions = function_instruction_count(c.fragment);
+  variants_.insert_or_assign(f.key(), std::move(c));
+}
+
 const CompiledVariant& VariantSet::at(const Features& f) const {
   auto it = variants_.find(f.key());
   if (it == variants_.end()) throw std::logic_error(fmt::format("variant {} was not built", f.name()));

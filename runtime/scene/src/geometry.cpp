@@ -197,6 +197,8 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
       // docs/scene.md: glint's lights have no falloff, so the intensity (cd)
       // is read as a plain factor on the colour for both terms.
       light.diffuse = light.specular = gl.color * gl.intensity;
+      // KHR_lights_punctual: range undefined (tinygltf reads 0) is infinite.
+      if (gl.range > 0.0) light.range = gl.range;
       lights.push_back(std::move(light));
     }
   }

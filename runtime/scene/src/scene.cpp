@@ -173,6 +173,8 @@ struct Loader {
       colour(o, "diffuse", l.diffuse);
       l.specular = l.diffuse;  // default: the diffuse intensity
       colour(o, "specular", l.specular);
+      if (o.number("range", l.range) && !(l.range > 0.0))
+        o.error(o.field("range"), fmt::format("{} is not a positive distance", l.range));
       o.finish();
       scene.lights.push_back(l);
     }

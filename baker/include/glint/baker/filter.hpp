@@ -46,7 +46,19 @@ struct FilterOptions {
   std::string device;  // vulkan: as --device
   bool validation = false;  // vulkan: run under the Khronos validation layer (tests)
   std::function<void(size_t done, size_t total)> progress;  // called from worker threads, serialised
+  // Which levels are filtered (index = level; level 0 is always the input).
+  // Empty: all. A level outside the mask is not filtered but filled by a 2×2
+  // box reduction of the level above (a placeholder no draw samples).
+  std::vector<bool> level_mask;
+  bool filters(int level) const { return level_mask.empty() || (size_t(level) < level_mask.size() && level_mask[size_t(level)]); }
 };
+
+// The levels a mask filters, level 0 included: what KTX2's
+// `glint.levels_baked` lists.
+std::vector<int> baked_levels(const FilterOptions& o, int levels);
+
+// Level `above` halved by averaging 2×2 texel blocks (a 1×1 level stays).
+cube::Level box_reduce(const cube::Level& above);
 
 double default_quality(Method m);
 int default_samples();

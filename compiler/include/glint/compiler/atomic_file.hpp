@@ -52,6 +52,15 @@ class OutputSet {
 bool write_file_atomic(const std::filesystem::path& path, std::string_view bytes, std::string& error,
                        const WriteOptions& options = {});
 
+// Moves the finished directory `staging` (a temporary_sibling of `target`)
+// into place as `target` in one step: renameat2(RENAME_EXCHANGE) where the
+// file system has it, else the old directory is moved aside, the new one
+// in, and the old removed (a crash in between leaves the old one beside
+// `target`, never a half-written `target`). On failure `staging` is removed
+// and `error` names `shown` (empty: `target`).
+bool swap_directory_into_place(const std::filesystem::path& staging, const std::filesystem::path& target,
+                               std::string& error, const std::filesystem::path& shown = {});
+
 // A unique temporary name beside `path`: `.<name>.glint-tmp-<pid>-...`.
 std::filesystem::path temporary_sibling(const std::filesystem::path& path);
 

@@ -35,6 +35,18 @@ struct ResolvedScene {
   std::vector<SceneDraw> draws;  // the scene's instances, in scene order
 };
 
+// A draw's world-space axis-aligned bounding box.
+struct Bounds {
+  glm::dvec3 min{0.0}, max{0.0};
+};
+Bounds world_bounds(const scene::Instance& in);
+// Euclidean distance from p to the box (0 inside it).
+double distance_to_bounds(const glm::dvec3& p, const Bounds& b);
+// The lights that reach a draw with bounds `b`: those whose distance to the
+// box is at most their range, nearest to the box's centre first (ties in
+// scene order), at most `max_lights` of them. Indices into `lights`.
+std::vector<size_t> reaching_lights(const std::vector<scene::Light>& lights, const Bounds& b, int max_lights);
+
 // Analyses the materials the scene binds and resolves every instance. Errors
 // ("FILE: FIELD: message", or the material diagnostics) go to `errors`.
 std::optional<ResolvedScene> resolve_scene(scene::Scene scene, std::vector<std::string>& errors);

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/compiler/cache.hpp"
 #include "glint/compiler/features.hpp"
 #include "glint/compiler/shader_tools.hpp"
 
@@ -29,6 +30,9 @@ class VariantSet {
   // cache when given). Errors (a glint bug) go to `error`.
   bool build(const std::vector<Features>& features, const std::optional<std::filesystem::path>& cache, int threads,
              std::string& error);
+  // Adds a variant compiled elsewhere (build_variants' artifacts with a
+  // SPIR-V target), so a build that compiles every target compiles once.
+  void adopt(const Features& f, const Blobs& blobs);
   const CompiledVariant& at(const Features& f) const;  // throws if it was not built
   size_t size() const { return variants_.size(); }
   size_t compiled() const { return compiled_; }  // variants that were not cache hits

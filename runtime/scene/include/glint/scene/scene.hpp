@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ struct Light {
   glm::dvec3 position{0.0};
   glm::dvec3 diffuse{1.0};      // I_d
   glm::dvec3 specular{1.0};     // I_s
+  // Reach in metres: the light reaches a draw when its distance to the
+  // draw's world bounding box is at most this (docs/scene.md, Lights).
+  double range = std::numeric_limits<double>::infinity();
 };
 
 enum class ProxyShape { box, sphere };

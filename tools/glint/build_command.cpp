@@ -1,0 +1,177 @@
+// `glint build SCENE -o OUT`: the scene-driven build (runtime/build). This
+// file parses options and prints the funnel, the savings and where the
+// outputs are; the work is glint::build::run_build.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "glint/build/runner.hpp"
+#include "glint/compiler/cache.hpp"
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace glint::cli {
+namespace {
+
+struct BuildArgs {
+  std::string scene, output, device, method = "fast";
+  std::vector<std::string> library;
+  double probe_quality = 2.0, view_scale = 1.0;
+  int max_probe_size = 0, threads = 0;
+  bool compare_full = false, quiet = false, no_cache = false;
+};
+
+std::string bytes_text(double b) {
+  if (b >= 1e6) return fmt::format("{:.2f} MB", b / 1e6);
+  if (b >= 1e3) return fmt::format("{:.1f} kB", b / 1e3);
+  return fmt::format("{} B", b);
+}
+
+std::string ratio(double a, double b) { return b > 0 ? fmt::format("{:.1f}×", a / b) : "n/a"; }
+
+void print_summary(const BuildArgs& a, const build::BuildOutcome& o) {
+  const json& r = o.report;
+  const json& t = r["totals"];
+  const json& s = r["scene_build"];
+  fmt::print("{:<24} {:>8} {:>7} {:>7}\n", "material", "space", "valid", "needed");
+  for (const auto& m : r["funnel"])
+    fmt::print("{:<24} {:>8} {:>7} {:>7}\n", m["material"].get<std::string>(), m["space"].get<uint64_t>(),
+               m["valid"].get<uint64_t>(), m["needed"].get<uint64_t>());
+  const double space = t["space"].get<double>(), needed = t["needed"].get<double>();
+  fmt::print("scene: {} variants needed of {} in the space of its {} materials ({} fewer)\n", t["needed"].get<uint64_t>(),
+             t["space"].get<uint64_t>(), t["materials"].get<uint64_t>(), ratio(space, needed));
+  fmt::print("package: {} variants, {} modules, {}, {} SPIR-V instructions\n", s["variants"].get<uint64_t>(),
+             s["modules"].get<uint64_t>(), bytes_text(s["package_bytes"].get<double>()),
+             s["spirv_instructions"].get<uint64_t>());
+  for (const auto& p : r["probes"]) {
+    std::string levels;
+    for (int l : p["levels_baked"]) levels += (levels.empty() ? "" : " ") + std::to_string(l);
+    fmt::print("probe {}: {}² (probe asks {}²), {} levels, filtered {}; texels filtered {} of {} in the full chain ({})\n",
+               p["name"].get<std::string>(), p["face_size"].get<int>(), p["full_face_size"].get<int>(),
+               p["levels"].get<int>(), levels, p["texels_baked"].get<uint64_t>(), p["texels_full"].get<uint64_t>(),
+               ratio(p["texels_full"].get<double>(), std::max(1.0, p["texels_baked"].get<double>())));
+  }
+  const json& tm = o.timings;
+  fmt::print("savings: levels {}/{} filtered, texels {} of {} ({} fewer)", s["levels_baked"].get<uint64_t>(),
+             s["levels_full"].get<uint64_t>(), s["texels_baked"].get<uint64_t>(), s["texels_full"].get<uint64_t>(),
+             ratio(s["texels_full"].get<double>(), std::max(1.0, s["texels_baked"].get<double>())));
+  if (tm.contains("bake_seconds")) {
+    fmt::print(", bake {:.2f} s", tm["bake_seconds"].get<double>());
+    if (tm.contains("bake_full_seconds"))
+      fmt::print(" against {:.2f} s for the full chains ({})", tm["bake_full_seconds"].get<double>(),
+                 ratio(tm["bake_full_seconds"].get<double>(), tm["bake_seconds"].get<double>()));
+  }
+  fmt::print("\n");
+  if (r.contains("full_library")) {
+    const json& f = r["full_library"];
+    fmt::print("full library: {} variants ({}), {} modules ({}), {} ({}), {} SPIR-V instructions ({})\n",
+               f["variants"].get<uint64_t>(), ratio(f["variants"].get<double>(), s["variants"].get<double>()),
+               f["modules"].get<uint64_t>(), ratio(f["modules"].get<double>(), s["modules"].get<double>()),
+               bytes_text(f["package_bytes"].get<double>()),
+               ratio(f["package_bytes"].get<double>(), s["package_bytes"].get<double>()),
+               f["spirv_instructions"].get<uint64_t>(),
+               ratio(f["spirv_instructions"].get<double>(), s["spirv_instructions"].get<double>()));
+  }
+  const std::string out = a.output;
+  fmt::print("pictures: {}/report.html, views in {}/views/ (.png, .exr), probes in {}/probes/, package in {}/package/\n",
+             out, out, out, out);
+}
+
+int run_build_command(const BuildArgs& a) {
+  if (!(a.probe_quality > 0.0 && a.probe_quality <= 64.0))
+    return fmt::print(stderr, "glint: error: --probe-quality {} is outside (0, 64]\n", a.probe_quality), kExitUsage;
+  if (!(a.view_scale > 0.0 && a.view_scale <= 8.0))
+    return fmt::print(stderr, "glint: error: --view-scale {} is outside (0, 8]\n", a.view_scale), kExitUsage;
+  if (a.max_probe_size < 0 || a.max_probe_size > 4096 || (a.max_probe_size & (a.max_probe_size - 1)))
+    return fmt::print(stderr, "glint: error: --max-probe-size {}: expected a power of two up to 4096\n",
+                      a.max_probe_size),
+           kExitUsage;
+  build::BuildRequest rq;
+  rq.scene = a.scene;
+  rq.out = a.output;
+  rq.settings.probe_quality = a.probe_quality;
+  rq.settings.view_scale = a.view_scale;
+  rq.settings.max_probe_size = a.max_probe_size;
+  if (!a.no_cache) rq.cache = Cache::default_dir();
+  rq.threads = a.threads;
+  rq.device = a.device;
+  rq.method = a.method;
+  rq.compare_full = a.compare_full;
+  rq.library = a.library;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  std::string last_stage;
+  size_t last_quarter = 0;
+  bool drawn = false;
+  rq.progress = [&](const std::string& stage, size_t done, size_t total) {
+    if (a.quiet || total == 0) return;
+    if (tty) {
+      fmt::print(stderr, "\r\033[Kbuild: {} [{}/{}]", stage, done, total);
+      drawn = true;
+    } else {
+      const size_t q = done * 4 / total;
+      if (stage != last_stage || q > last_quarter || done == total) {
+        if (stage == last_stage && q == last_quarter) return;
+        fmt::print(stderr, "build: {} [{}/{}]\n", stage, done, total);
+      }
+      last_stage = stage;
+      last_quarter = q;
+    }
+    std::fflush(stderr);
+  };
+  const build::BuildOutcome o = build::run_build(rq);
+  if (drawn) fmt::print(stderr, "\r\033[K");
+  if (!o.ok) {
+    for (const auto& e : o.errors) {
+      if (!e.empty() && e.back() == '\n') std::fputs(e.c_str(), stderr);
+      else fmt::print(stderr, "glint: error: {}\n", e);
+    }
+    fmt::print(stderr, "glint: build failed; {} was left as it was\n", a.output);
+    return kExitUserError;
+  }
+  if (a.quiet) return kExitOk;
+  fmt::print("glint build: {} -> {}\n", a.scene, a.output);
+  print_summary(a, o);
+  const build::Work& w = o.work;
+  if (o.up_to_date) {
+    fmt::print("up to date: {} variants compiled, {} probes captured, {} levels baked, {} views rendered\n",
+               w.variants_compiled, w.probes_captured, w.levels_baked, w.views_rendered);
+  } else {
+    fmt::print("work: {} variants compiled, {} probes captured, {} levels baked, {} views rendered ({:.2f} s)\n",
+               w.variants_compiled, w.probes_captured, w.levels_baked, w.views_rendered,
+               o.timings.value("total_seconds", 0.0));
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_build_command(CLI::App& app) {
+  auto a = std::make_shared<BuildArgs>();
+  CLI::App* c = app.add_subcommand(
+      "build", "Build exactly what a scene needs: its variants (package), probes, views and a report");
+  c->add_option("scene", a->scene, "Scene file (.scene.json, docs/scene.md)")->required();
+  c->add_option("-o,--output", a->output, "Output directory")->required();
+  c->add_option("--probe-quality", a->probe_quality,
+                "Probe texels per width of the sharpest lobe it serves (default 2; docs/scene.md)");
+  c->add_option("--max-probe-size", a->max_probe_size, "Cap every probe's face size (a power of two; tests)");
+  c->add_option("--view-scale", a->view_scale, "Multiply every view's size (default 1)");
+  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
+      ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
+  c->add_flag("--compare-full", a->compare_full,
+              "Also build the whole material library and the full chains in the same run, and print the ratios");
+  c->add_option("--library", a->library,
+                "The .glint files of the full library (--compare-full; default: every .glint beside the scene's "
+                "materials)");
+  c->add_option("--threads", a->threads, "Worker threads (0: core count)");
+  c->add_option("--device", a->device, "Vulkan device: index or name substring");
+  c->add_flag("--no-cache", a->no_cache, "Neither read nor write the cache");
+  c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
+  return [a] { return run_build_command(*a); };
+}
+
+}  // namespace glint::cli
