@@ -86,3 +86,6 @@ add_test(NAME test_scene COMMAND test_scene)
 # the draw index, pipeline reuse and the cube-face capture matrices.
 glint_test(test_scene_renderer test_scene_renderer.cpp)
 target_link_libraries(test_scene_renderer PRIVATE glint_runtime)
+
+glint_test(test_build test_build.cpp)
+target_link_libraries(test_build PRIVATE glint_scene_build glint_baker)

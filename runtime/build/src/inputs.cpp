@@ -65,6 +65,7 @@ std::optional<InputKey> input_key(const fs::path& scene_file, const std::string&
     out.files.push_back(f);
   }
   out.key = h.hex();
+  out.materials.assign(materials.begin(), materials.end());
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/cache.hpp"
 #include "glint/compiler/hash.hpp"
+#include "glint/compiler/loader.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/cubemap/ktx2.hpp"
@@ -165,7 +166,18 @@ BuildOutcome run_build(const BuildRequest& rq) {
   const std::optional<InputKey> scene_key = input_key(rq.scene, "");
 
   try {
-    // 2. The scene, resolved (materials analysed: errors are file:line:col).
+    // 2. The scene's materials first, so their errors read file:line:col:
+    // error: with the source quoted; then the scene, resolved.
+    if (key && !key->materials.empty()) {
+      DiagnosticSink msink;
+      SourceSet set = load_sources(key->materials, LoadOptions{}, msink);
+      analyze(set, msink);
+      if (msink.has_errors()) {
+        for (const auto& d : msink.all())
+          if (d.severity == Severity::error) out.errors.push_back(format_diagnostic(d, &set.texts));
+        return out;
+      }
+    }
     std::vector<std::string> errors;
     std::optional<probes::ResolvedScene> rs;
     if (auto s = scene::load_scene(rq.scene, errors)) rs = probes::resolve_scene(std::move(*s), errors);
@@ -246,7 +258,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       co.filter = base_filter;
       co.filter.level_mask = pp.mask;
       const std::string stage_key = Hasher{}
-                                        .add("glint-build-capture-v1")
+                                        .add("glint-build-capture-v2")
                                         .add(scene_key->key)
                                         .add(pp.name)
                                         .add(fmt::format("{} {} {}", pp.face_size, pp.levels, mask_text(pp.baked)))
@@ -333,7 +345,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       const ViewPlan& vp = plan.views[vi];
       const std::vector<probes::SceneDraw> draws = probes::view_draws(*rs, *vp.view);
       Hasher h;
-      h.add("glint-build-view-v1").add(scene_key->key).add(vp.name).add(fmt::format("{}x{}", vp.width, vp.height));
+      h.add("glint-build-view-v2").add(scene_key->key).add(vp.name).add(fmt::format("{}x{}", vp.width, vp.height));
       for (const auto& d : draws) {
         h.add(spirv_of(variants.at(d.features)));
         if (d.reflective() && d.probe) h.add(content_hash(probe_by_name.at(d.probe->name)->env_bytes));

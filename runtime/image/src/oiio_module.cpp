@@ -83,6 +83,9 @@ int encode(int32_t encoding, int32_t width, int32_t height, int32_t channels, co
     OIIO::Filesystem::IOVecOutput proxy(bytes);
     // No file is opened under this name: the proxy receives every byte.
     OIIO::ImageSpec spec(width, height, channels, type);
+    // A fixed capture date: OpenImageIO stamps EXRs with the current time
+    // otherwise, and equal pixels must give equal files (reproducible builds).
+    if (!png) spec.attribute("DateTime", "1970:01:01 00:00:00");
     bool ok = out->set_ioproxy(&proxy) && out->open(png ? "memory.png" : "memory.exr", spec);
     ok = ok && out->write_image(type, pixels);
     ok = out->close() && ok;

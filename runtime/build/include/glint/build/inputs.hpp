@@ -16,6 +16,7 @@ namespace glint::build {
 struct InputKey {
   std::string key;                            // 32 hex digits
   std::vector<std::filesystem::path> files;   // every file it covers, sorted
+  std::vector<std::string> materials;         // the .glint files the scene names (imports not included)
 };
 
 // Nothing when the scene file cannot be read or parsed (the full build then
