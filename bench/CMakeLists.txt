@@ -25,3 +25,9 @@ add_executable(bench_startup bench_startup.cpp)
 glint_target_defaults(bench_startup)
 target_link_libraries(bench_startup PRIVATE fmt::fmt)
 target_compile_definitions(bench_startup PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-process scene build, cold against warm: `build/bench/bench_build build/tools/glint/glint`.
+add_executable(bench_build bench_build.cpp)
+glint_target_defaults(bench_build)
+target_link_libraries(bench_build PRIVATE fmt::fmt)
+target_compile_definitions(bench_build PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

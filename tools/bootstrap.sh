@@ -90,16 +90,17 @@ cmake --build "$build" -j "$jobs" -- --no-print-directory >/dev/null 2>"$build/b
 
 case "$mode" in
   run)
-    # The main job: compile the whole sample library into a package, render
-    # every variant on Vulkan and verify it against the CPU reference, and
-    # capture the bathroom scene's reflection probe.
-    "$build/tools/glint/glint" compile "$root"/materials/*.glint -o "$build/package" --list
-    "$build/tools/glint/glint" verify "$root"/materials/*.glint --heatmaps "$build/verify"
-    # The bathroom scene's probe, captured from its centre and baked.
-    mkdir -p "$build/probes"
-    "$build/tools/glint/glint" capture "$root/scenes/bathroom.scene.json" --probe bathroom \
-      -o "$build/probes/bathroom.ktx2" --distance "$build/probes/bathroom-distance.ktx2" \
-      --preview "$build/probes/bathroom-preview"
+    # The main job: build exactly what the bathroom scene needs — its
+    # variants for every target (the package), its probe captured and baked
+    # (only the levels its draws sample), every view rendered — and print the
+    # funnel, the savings and where the pictures are. With nothing changed it
+    # is up to date in milliseconds.
+    "$build/tools/glint/glint" build "$root/scenes/bathroom.scene.json" -o "$build/bathroom"
+    # Every variant of the sample library against the CPU reference (~15 s
+    # warm): GLINT_RUN_VERIFY=1.
+    if [[ "${GLINT_RUN_VERIFY:-0}" != 0 ]]; then
+      "$build/tools/glint/glint" verify "$root"/materials/*.glint --heatmaps "$build/verify"
+    fi
     ;;
   test)
     status=0
