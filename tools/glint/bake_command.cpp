@@ -6,10 +6,12 @@
 
 #include <fmt/format.h>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/baker/baker.hpp"
 #include "glint/baker/cube_io.hpp"
+#include "glint/baker/end_to_end.hpp"
 #include "glint/baker/report.hpp"
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/thread_pool.hpp"
@@ -31,13 +33,14 @@ struct BakeArgs {
   int threads = 0;
   double gloss_scale = 10.0, gloss_bias = 1.0;
   std::string negative = "clamp";
-  std::string format = "rgba16f";
+  std::string format = "auto";
   std::string exr_dir, cross_dir, preview_dir;
   double exposure = 0;
   std::string device;
   std::string report_dir, update_doc;
   std::vector<std::string> report_maps;
   int report_small = 32, report_subset = 32;
+  size_t end_to_end = 0;  // lookups per direction set; 0: not judged
   bool quiet = false;
 };
 
@@ -46,6 +49,29 @@ struct BakeArgs {
 constexpr int kExactMaxSize = 64;
 
 int fail(const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; }
+
+// The chain judged end to end against the source map, beside the floor of
+// its layout (baker/end_to_end.hpp), per gloss band and direction set.
+int print_end_to_end(const BakeArgs& a, const cube::Chain& chain, const bake::FilterOptions& o) {
+  bake::LatLong source;
+  std::string error;
+  if (!bake::load_latlong(a.input, bake::NegativeRule::clamp, source, error))
+    return fail(fmt::format("--end-to-end needs a lat-long source map: {}", error));
+  bake::FilterOptions fo = o;
+  fo.progress = nullptr;
+  const bake::EndToEnd e = bake::judge_end_to_end(chain, source, bake::make_lookups(source, a.end_to_end, 1), fo);
+  fmt::print("end to end against the convolved source ({} lookups per set; rel RMSE, p99; floor = exact chain of "
+             "this layout):\n",
+             a.end_to_end);
+  fmt::print("{:<13} {:>9} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9} {:>9}\n", "gloss", "uniform", "p99", "floor",
+             "p99", "peaks", "p99", "floor", "p99");
+  for (size_t b = 0; b < bake::kGlossBands; ++b)
+    fmt::print("[{:.2f}, {:.2f}) {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}   {:>9.4f} {:>9.4f} {:>9.4f} {:>9.4f}\n",
+               bake::kGlossBandEdges[b], bake::kGlossBandEdges[b + 1], e.uniform[b].rel_rmse, e.uniform[b].p99,
+               e.floor_uniform[b].rel_rmse, e.floor_uniform[b].p99, e.near_peak[b].rel_rmse, e.near_peak[b].p99,
+               e.floor_near_peak[b].rel_rmse, e.floor_near_peak[b].p99);
+  return kExitOk;
+}
 
 int run_report(const BakeArgs& a) {
   bake::SweepOptions so;
@@ -126,7 +152,7 @@ int run_bake(const BakeArgs& a) {
   const cube::Chain& chain = filtered.chain;
 
   cube::Ktx2Options k;
-  k.format = a.format == "rgba32f" ? cube::Ktx2Format::rgba32f : cube::Ktx2Format::rgba16f;
+  k.format = choose_cube_format(a.format, chain, a.output, a.quiet);
   k.key_values = {{"KTXwriter", "glint"},
                   {"glint.gloss_scale", fmt::format("{}", a.gloss_scale)},
                   {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
@@ -142,7 +168,9 @@ int run_bake(const BakeArgs& a) {
   if (!a.preview_dir.empty() && !bake::add_previews(a.preview_dir, chain, a.exposure, outputs, error)) return fail(error);
   if (!outputs.commit(error)) return fail(error);
   if (!a.quiet)
-    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method, a.format);
+    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method,
+               cube::format_name(k.format));
+  if (a.end_to_end) return print_end_to_end(a, chain, o);
   return kExitOk;
 }
 
@@ -168,7 +196,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--gloss-bias", a->gloss_bias, "n = 2^(scale * gloss + bias)");
   c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")
       ->check(CLI::IsMember({"clamp", "error"}));
-  c->add_option("--format", a->format, "rgba16f (default) or rgba32f")->check(CLI::IsMember({"rgba16f", "rgba32f"}));
+  c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--exr", a->exr_dir, "Also write DIR/level{l}_{face}.exr");
   c->add_option("--cross", a->cross_dir, "Also write DIR/level{l}_cross.exr (horizontal cross)");
   c->add_option("--preview", a->preview_dir, "Also write sRGB PNG previews DIR/level{l}.png and DIR/chain.png");
@@ -179,6 +207,10 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--report-small", a->report_small, "--report: the size with a full exact reference (default 32)");
   c->add_option("--report-subset", a->report_subset, "--report: exact texels per level at --size (default 32)");
   c->add_option("--update-doc", a->update_doc, "--report: also replace the marked section of this markdown file");
+  c->add_option("--end-to-end", a->end_to_end,
+                "Judge the chain as a shader sees it: N lookups per direction set against the convolved source, "
+                "beside the floor of the layout")
+      ->check(CLI::Range(size_t(1), size_t(1) << 20));
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_bake(*a); };
 }
