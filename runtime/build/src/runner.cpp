@@ -242,6 +242,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       std::vector<std::string> previews;          // PNG bytes per level
       double capture_seconds = 0, bake_seconds = 0, bake_full_seconds = -1;
       int full_face_size = 0;
+      std::string format;  // "rgba16f", or "rgba32f" when a value lies beyond fp16's range
     };
     std::vector<ProbeOut> probe_out;
     double capture_seconds = 0, bake_seconds = 0, bake_full_seconds = 0;
@@ -258,7 +259,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       co.filter = base_filter;
       co.filter.level_mask = pp.mask;
       const std::string stage_key = Hasher{}
-                                        .add("glint-build-capture-v2")
+                                        .add("glint-build-capture-v3")
                                         .add(scene_key->key)
                                         .add(pp.name)
                                         .add(fmt::format("{} {} {}", pp.face_size, pp.levels, mask_text(pp.baked)))
@@ -274,6 +275,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
         const json meta = json::parse(blobs["meta.json"]);
         po_.capture_seconds = meta["capture_seconds"];
         po_.bake_seconds = meta["bake_seconds"];
+        po_.format = meta["format"];
         for (int l = 0; l < pp.levels; ++l) po_.previews.push_back(blobs[fmt::format("level{}.png", l)]);
       } else {
         probes::FrameRenderer* r = run.gpu();
@@ -283,7 +285,8 @@ BuildOutcome run_build(const BuildRequest& rq) {
         };
         probes::Capture cap = probes::capture_probe(*r, *rs, variants, *pp.probe, cop);
         cube::Ktx2Options k;
-        k.format = cube::Ktx2Format::rgba16f;
+        k.format = cube::smallest_format(cube::check_range(cap.environment));
+        po_.format = k.format == cube::Ktx2Format::rgba16f ? "rgba16f" : "rgba32f";
         k.key_values = probes::capture_key_values(*pp.probe, co, false);
         po_.env_bytes = cube::encode_ktx2(cap.environment, k);
         cube::Ktx2Options kd;
@@ -310,7 +313,8 @@ BuildOutcome run_build(const BuildRequest& rq) {
         }
         Blobs b{{"environment.ktx2", po_.env_bytes},
                 {"distance.ktx2", po_.distance_bytes},
-                {"meta.json", json{{"capture_seconds", po_.capture_seconds}, {"bake_seconds", po_.bake_seconds}}.dump()}};
+                {"meta.json", json{{"capture_seconds", po_.capture_seconds}, {"bake_seconds", po_.bake_seconds},
+                                   {"format", po_.format}}.dump()}};
         for (int l = 0; l < pp.levels; ++l) b[fmt::format("level{}.png", l)] = po_.previews[size_t(l)];
         run.store_stage(stage_key, b);
       }
@@ -417,7 +421,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
         pk.distance_hash = content_hash(p.distance_bytes);
         files.emplace_back(fmt::format("probes/{}-distance.ktx2", pp.name), p.distance_bytes);
       }
-      pk.format = "rgba16f";
+      pk.format = p.format;
       pk.face_size = pp.face_size;
       pk.levels = pp.levels;
       pk.levels_baked = pp.baked;
@@ -555,6 +559,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       probes_j.push_back(json{{"name", pp.name},
                               {"file", fmt::format("probes/{}.ktx2", pp.name)},
                               {"distance_file", pp.distance ? fmt::format("probes/{}-distance.ktx2", pp.name) : ""},
+                              {"format", p.format},
                               {"face_size", pp.face_size},
                               {"full_face_size", p.full_face_size},
                               {"sharpest_gloss", pp.sharpest_gloss},
