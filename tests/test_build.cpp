@@ -264,7 +264,11 @@ TEST_F(BathroomBuild, NeedsAHundredTimesFewerVariantsThanItsMaterialsSpace) {
 TEST_F(BathroomBuild, ASecondBuildDoesNoWorkAndTouchesNothing) {
   ASSERT_EQ(cold_->exit_code, 0) << cold_->output;
   const auto before = snapshot(out());
-  const test::CommandResult warm = glint_build(scene_file(), out());
+  // Neither a Vulkan device nor the image module is touched: a device that
+  // does not exist and a module that cannot load do not matter.
+  const test::CommandResult warm = test::run("GLINT_IMAGE_MODULE=/nonexistent/libglint_oiio.so " + test::glint_exe() +
+                                             " build " + test::shell_quote(scene_file()) + " -o " +
+                                             test::shell_quote(out().string()) + kSmall + " --device 99");
   ASSERT_EQ(warm.exit_code, 0) << warm.output;
   EXPECT_NE(warm.output.find("up to date: 0 variants compiled, 0 probes captured, 0 levels baked, 0 views rendered"),
             std::string::npos)
@@ -354,6 +358,16 @@ TEST(SceneLights, RangeLimitsWhichLightsADrawCounts) {
   EXPECT_FALSE(scene::load_scene(bad, errors));
   ASSERT_FALSE(errors.empty());
   EXPECT_NE(errors[0].find("lights[0].range"), std::string::npos) << errors[0];
+}
+
+TEST(BuildOutput, RefusesADirectoryThatIsNotABuildOutput) {
+  test::TempDir dir;
+  dir.write("mine/precious.txt", "keep me");
+  const test::CommandResult r = glint_build(scene_file(), dir.path() / "mine");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+  EXPECT_EQ(test::read_text(dir.path() / "mine/precious.txt"), "keep me");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path() / "mine"), fs::directory_iterator{}), 1);
 }
 
 TEST(ReportPage, EscapesNamesAndLinksOnlyRelativeFiles) {
