@@ -130,7 +130,7 @@ int run_build_command(const BuildArgs& a) {
       if (!e.empty() && e.back() == '\n') std::fputs(e.c_str(), stderr);
       else fmt::print(stderr, "glint: error: {}\n", e);
     }
-    fmt::print(stderr, "glint: build failed; {} was left as it was\n", a.output);
+    fmt::print(stderr, "glint: build failed; nothing was written to {}\n", a.output);
     return kExitUserError;
   }
   if (a.quiet) return kExitOk;
