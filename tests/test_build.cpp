@@ -237,6 +237,19 @@ TEST_F(BathroomBuild, WritesEveryOutput) {
   EXPECT_GT(links, 6u);
 }
 
+TEST_F(BathroomBuild, ThePackageIsCompleteForTheScene) {
+  ASSERT_EQ(cold_->exit_code, 0) << cold_->output;
+  const test::CommandResult r = test::run(test::glint_exe() + " check " + test::shell_quote(scene_file()) +
+                                          " --package " + test::shell_quote((out() / "package").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("package complete"), std::string::npos) << r.output;
+  const json m = json::parse(test::read_text(out() / "package/manifest.json"));
+  ASSERT_TRUE(m.contains("probes"));
+  ASSERT_EQ(m["probes"].size(), 1u);
+  EXPECT_EQ(m["probes"][0]["file"], "../probes/bathroom.ktx2");
+  EXPECT_EQ(m["probes"][0]["levels_baked"], report()["probes"][0]["levels_baked"]);
+}
+
 TEST_F(BathroomBuild, EveryDrawGetsItsExactVariant) {
   ASSERT_EQ(cold_->exit_code, 0) << cold_->output;
   const json r = report();
