@@ -101,3 +101,6 @@ glint_test(test_scene_renderer test_scene_renderer.cpp)
 target_link_libraries(test_scene_renderer PRIVATE glint_runtime)
 add_subdirectory(browser)
 add_subdirectory(install)
+
+glint_test(test_build test_build.cpp)
+target_link_libraries(test_build PRIVATE glint_scene_build glint_baker)
