@@ -34,3 +34,11 @@ add_test(NAME browser_essl300_variants
                  ${_glint_sample_materials})
 set_tests_properties(browser_essl300_variants PROPERTIES
   ENVIRONMENT "GLINT_CACHE_DIR=${CMAKE_BINARY_DIR}/tests/test-cache;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/tests/xdg-runtime")
+
+# report.html of a scene build (glint build, through glint_add_materials'
+# SCENE mode) in the browser, and the scene step's depfile.
+add_test(NAME browser_report_page
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DNODE=${GLINT_NODE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report -P ${_browser}/report_page.cmake)
+set_tests_properties(browser_report_page PROPERTIES
+  ENVIRONMENT "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/tests/xdg-runtime")

@@ -9,7 +9,10 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "glint/build/inputs.hpp"
 #include "glint/build/runner.hpp"
+#include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/depfile.hpp"
 #include "glint/compiler/cache.hpp"
 
 namespace fs = std::filesystem;
@@ -20,6 +23,7 @@ namespace {
 
 struct BuildArgs {
   std::string scene, output, device, method = "fast";
+  std::string depfile, depfile_target;  // default target: OUT/package/manifest.json
   std::vector<std::string> library;
   double probe_quality = 2.0, view_scale = 1.0;
   int max_probe_size = 0, threads = 0;
@@ -133,6 +137,20 @@ int run_build_command(const BuildArgs& a) {
     fmt::print(stderr, "glint: build failed; nothing was written to {}\n", a.output);
     return kExitUserError;
   }
+  // The depfile: every file the build read (the scene, its geometry and
+  // textures, the materials and all they import), as the input key covers
+  // them; written after the outputs, also when they were up to date.
+  if (!a.depfile.empty()) {
+    const std::optional<build::InputKey> key = build::input_key(a.scene, "");
+    std::string error;
+    const fs::path target = a.depfile_target.empty()
+                                ? (fs::absolute(a.output) / "package" / "manifest.json").lexically_normal()
+                                : fs::path(a.depfile_target);
+    if (!key || !write_file_atomic(a.depfile, make_depfile(target, key->files), error)) {
+      fmt::print(stderr, "glint: error: --depfile: {}\n", key ? error : "cannot read the scene's inputs");
+      return kExitUserError;
+    }
+  }
   if (a.quiet) return kExitOk;
   fmt::print("glint build: {} -> {}\n", a.scene, a.output);
   print_summary(a, o);
@@ -170,6 +188,10 @@ Runner add_build_command(CLI::App& app) {
   c->add_option("--threads", a->threads, "Worker threads (0: core count)");
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("--no-cache", a->no_cache, "Neither read nor write the cache");
+  c->add_option("--depfile", a->depfile,
+                "Write a Make-format depfile: the outputs depend on the scene and every file it reads");
+  c->add_option("--depfile-target", a->depfile_target,
+                "The rule's target in the depfile (default: OUT/package/manifest.json)");
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_build_command(*a); };
 }
