@@ -10,20 +10,22 @@
 #
 # The unit of work is one package per source file: SOURCES a.glint gives the
 # package OUTPUT/a/ (OUTPUT/a/manifest.json), built by one `glint compile`
-# step with its own depfile (OUTPUT/a.d) and stamp (OUTPUT/a.stamp), so a build system rebuilds exactly the packages
-# whose material, imported files or glint itself changed, runs the steps in
-# parallel, and can send each to another machine. With SCENE, the unit is the
-# scene: one `glint build SCENE -o OUTPUT` step (OUTPUT/package/ and the rest
-# of the scene build's outputs; docs/cli.md).
+# step with its own depfile (OUTPUT/a.d) and stamp (OUTPUT/a.stamp), so a
+# build system rebuilds exactly the packages whose material, imported files
+# or glint itself changed, runs the steps in parallel, and can send each to
+# another machine. With SCENE, the unit is the scene: one `glint build SCENE
+# -o OUTPUT` step (OUTPUT/package/ and the rest of the scene build's outputs;
+# docs/cli.md), with its own depfile (OUTPUT.d) and stamp (OUTPUT.stamp).
 #
 # All steps share one cache directory: CACHE, else the GLINT_CACHE_DIR cache
 # variable (default BUILD/glint-cache). Processes sharing a cache are safe, so
 # it may be a directory shared between machines (docs/integration.md).
 #
 # OPTIONS are further glint options, passed as they are (for a scene, e.g.
-# --probe-quality 4). The glint executable is GLINT_EXECUTABLE when set, else the imported target
-# glint::glint (find_package(glint)). The custom target `name` is built by
-# default (ALL); its property GLINT_PACKAGES lists the package directories.
+# --probe-quality 4). The glint executable is GLINT_EXECUTABLE when set, else
+# the imported target glint::glint (find_package(glint)). The custom target
+# `name` is built by default (ALL); its property GLINT_PACKAGES lists the
+# package directories.
 set(GLINT_CACHE_DIR "${CMAKE_BINARY_DIR}/glint-cache" CACHE PATH
     "glint's shader cache for glint_add_materials (may be shared between machines)")
 
