@@ -312,14 +312,13 @@ TEST(BakeCli, HostileHdrHeadersFailFastWithAMessage) {
     std::string text = fmt::format("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y {} +X {}\n", c.h, c.w);
     text.resize(4096, '\0');
     const auto hdr = dir.write("big.hdr", text);
-    const auto start = std::chrono::steady_clock::now();
+    // Refused from the header alone (the reader's memory bound is pinned in
+    // test_image_file.cpp); timing is for benchmarks, not unit tests.
     auto r = run(fmt::format("{} bake {} -o {} --size 8 -q", shell_quote(glint_exe()), shell_quote(hdr.string()),
                              shell_quote((dir.path() / "big.ktx2").string())));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
-    EXPECT_LT(seconds, 3.0) << "the header is refused before any pixel memory";
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "big.ktx2"));
   }
 }

@@ -3,9 +3,10 @@
 // sRGB preview encoding, and the write discipline on a full disk.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <sys/mount.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -132,6 +133,13 @@ TEST(ImageFile, AFullDiskFailsAndLeavesNothing) {
 
 namespace {
 // A Radiance header claiming `w`x`h` and `bytes` bytes in all: no pixels.
+// The process's peak resident set so far, in KiB.
+long peak_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
 fs::path hostile_hdr(const TempDir& dir, int w, int h, size_t bytes) {
   std::string text = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " + std::to_string(h) + " +X " + std::to_string(w) + "\n";
   text.resize(bytes, '\0');
@@ -144,14 +152,16 @@ TEST(ImageFile, HeaderLargerThanTheFileFailsFast) {
   const auto path = hostile_hdr(dir, 20000, 10000, 4096);  // 2.5 GB and 10 s before
   std::string error;
   img::ImageReader r;
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_FALSE(r.open(path, error));
+  EXPECT_FALSE(r.open(path, error));  // also loads the image module (~120 MB of libraries)
   EXPECT_NE(error.find("header claims 20000x10000 pixels, but the file has 4096 bytes"), std::string::npos) << error;
   EXPECT_NE(error.find("truncated or its header is wrong"), std::string::npos) << error;
+  // Refused before any pixel memory: the process's peak resident size may
+  // not grow by the 2.5 GB the header claims (a resource bound, not a timing).
+  const long peak_before = peak_rss_kib();
   img::FloatImage out;
   EXPECT_FALSE(img::read_image(path, 3, out, error));
   EXPECT_TRUE(out.pixels.empty());
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  EXPECT_LT(peak_rss_kib() - peak_before, 64L * 1024) << "KiB of peak RSS added while refusing the header";
 }
 
 TEST(ImageFile, HeaderPastThePixelBudgetFails) {
