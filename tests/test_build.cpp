@@ -5,8 +5,10 @@
 // broken material leaving the previous OUT as it was, and the funnel ratio.
 #include <fstream>
 #include <map>
+#include <iostream>
 #include <regex>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -248,6 +250,23 @@ TEST_F(BathroomBuild, ThePackageIsCompleteForTheScene) {
   ASSERT_EQ(m["probes"].size(), 1u);
   EXPECT_EQ(m["probes"][0]["file"], "../probes/bathroom.ktx2");
   EXPECT_EQ(m["probes"][0]["levels_baked"], report()["probes"][0]["levels_baked"]);
+}
+
+TEST_F(BathroomBuild, CheckNamesTheDrawWhenTheBuiltPackageLacksAVariant) {
+  ASSERT_EQ(cold_->exit_code, 0) << cold_->output;
+  // A copy of the built output (package and probes) without chrome's variant.
+  test::TempDir copy;
+  fs::copy(out(), copy.path() / "out", fs::copy_options::recursive);
+  const fs::path package = copy.path() / "out/package";
+  const std::string key = test::delete_variant(package, "chrome");
+  ASSERT_FALSE(key.empty());
+  const test::CommandResult r = test::run(test::glint_exe() + " check " + test::shell_quote(scene_file()) +
+                                          " --package " + test::shell_quote(package.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find(fmt::format("glint: error: draw 'tap': material 'chrome': the package lacks variant {}", key)),
+            std::string::npos)
+      << r.output;
+  std::cout << "glint check on a built package without chrome's variant:\n" << r.output;
 }
 
 TEST_F(BathroomBuild, EveryDrawGetsItsExactVariant) {

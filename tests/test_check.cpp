@@ -176,28 +176,9 @@ TEST(Check, ACompleteScenePackagePasses) {
 TEST(Check, AMissingVariantNamesTheDrawMaterialAndKey) {
   auto s = make_scene_package();
   ASSERT_TRUE(s->rs);
-  // Delete chrome's variant (drawn by the tap, the towel rail and the ball):
-  // its manifest entries and its fragment modules.
-  json m = json::parse(read_text(s->package / "manifest.json"));
-  std::string key;
-  for (auto& mat : m["materials"])
-    if (mat["name"] == "chrome") {
-      ASSERT_EQ(mat["variants"].size(), 1u);
-      key = mat["variants"][0];
-      mat["variants"] = json::array();
-    }
+  // Delete chrome's variant (drawn by the tap, the towel rail and the ball).
+  const std::string key = test::delete_variant(s->package, "chrome");
   ASSERT_FALSE(key.empty());
-  json variants = json::array();
-  for (auto& v : m["variants"]) {
-    if (v["key"] != key) {
-      variants.push_back(v);
-      continue;
-    }
-    for (auto& [target, stages] : v["targets"].items()) fs::remove(s->package / stages["frag"]["file"].get<std::string>());
-  }
-  m["variants"] = variants;
-  fs::permissions(s->package / "manifest.json", fs::perms::owner_write, fs::perm_options::add);
-  std::ofstream(s->package / "manifest.json", std::ios::trunc) << m.dump(2);
 
   auto r = check(s->package);
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -207,7 +188,8 @@ TEST(Check, AMissingVariantNamesTheDrawMaterialAndKey) {
       key);
   EXPECT_NE(r.output.find(line), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("draw 'towel_rail': material 'chrome'"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("lacks 3 things the scene needs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lacks 5 things the scene needs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("draw 'sphere_90/ball': material 'chrome'"), std::string::npos) << "a view object, named as in the scene section: " << r.output;
   std::cout << "glint check with chrome's variant deleted:\n" << r.output;
 
   // The consumer API fails the same way.

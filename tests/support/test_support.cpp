@@ -1,5 +1,9 @@
 #include "test_support.hpp"
 
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <algorithm>
 #include <cstdio>
@@ -140,6 +144,31 @@ std::vector<Features> feature_sweep() {
         if (f.consistent(kDefaultMaxLights)) out.push_back(f);
       }
   return out;
+}
+
+std::string delete_variant(const std::filesystem::path& dir, const std::string& material) {
+  namespace fs = std::filesystem;
+  using json = nlohmann::json;
+  json m = json::parse(read_text(dir / "manifest.json"));
+  std::string key;
+  for (auto& mat : m["materials"])
+    if (mat["name"] == material && mat["variants"].size() == 1) {
+      key = mat["variants"][0];
+      mat["variants"] = json::array();
+    }
+  if (key.empty()) return key;
+  json variants = json::array();
+  for (auto& v : m["variants"]) {
+    if (v["key"] != key) {
+      variants.push_back(v);
+      continue;
+    }
+    for (auto& [target, stages] : v["targets"].items()) fs::remove(dir / stages["frag"]["file"].get<std::string>());
+  }
+  m["variants"] = variants;
+  fs::permissions(dir / "manifest.json", fs::perms::owner_write, fs::perm_options::add);
+  std::ofstream(dir / "manifest.json", std::ios::trunc) << m.dump(2);
+  return key;
 }
 
 }  // namespace glint::test

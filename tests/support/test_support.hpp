@@ -65,4 +65,9 @@ SampleBuild build_samples(const SceneFilter& filter = {}, const BuildOptions& op
 // precision rotating. ~100 consistent variants, every axis value covered.
 std::vector<Features> feature_sweep();
 
+// Deletes a material's only variant from the package in `dir` (its manifest
+// entries and its fragment modules), as a broken or stale package would
+// lack it. Returns the deleted key ("" when the material has not exactly one).
+std::string delete_variant(const std::filesystem::path& dir, const std::string& material);
+
 }  // namespace glint::test

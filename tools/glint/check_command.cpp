@@ -30,10 +30,10 @@ struct Tally {
 };
 
 // The problems of one draw, each a full line.
-std::vector<std::string> check_draw(const package::Package& pkg, const probes::SceneDraw& d, Tally& tally) {
+std::vector<std::string> check_draw(const package::Package& pkg, const probes::SceneDraw& d, const std::string& name,
+                                    Tally& tally) {
   std::vector<std::string> out;
   const Features& f = d.features;
-  const std::string name = d.instance ? d.instance->name : "?";
   const std::string material = d.material ? d.material->name : "?";
   const std::string key = key_hex(f.key());
   const std::string wanted =
@@ -104,16 +104,17 @@ int run_check(const CheckArgs& a) {
     fmt::print(stderr, "glint: error: {}\n", error);
     return kExitUserError;
   }
-  // The scene's instances, then each view's own objects (once per name).
-  std::vector<probes::SceneDraw> draws = rs->draws;
-  std::set<std::string> seen;
+  // The scene's instances, then each view's own objects, named VIEW/OBJECT
+  // as the package's scene section names them.
+  std::vector<std::pair<std::string, probes::SceneDraw>> draws;
+  for (const auto& d : rs->draws) draws.emplace_back(d.instance ? d.instance->name : "?", d);
   for (const auto& view : rs->scene.views)
     for (auto& d : probes::view_draws(*rs, view))
-      if (d.is_view_object && seen.insert(d.instance->name).second) draws.push_back(d);
+      if (d.is_view_object) draws.emplace_back(view.name + "/" + d.instance->name, d);
   Tally tally;
   size_t problems = 0;
-  for (const auto& d : draws)
-    for (const auto& line : check_draw(*pkg, d, tally)) {
+  for (const auto& [name, d] : draws)
+    for (const auto& line : check_draw(*pkg, d, name, tally)) {
       fmt::print(stderr, "glint: error: {}\n", line);
       ++problems;
     }
