@@ -9,11 +9,6 @@
 // and prints the medians and cold / warm, cold / fresh-OUT ratios.
 //
 //   bench_build [--runs N] [--cold-runs N] [--scene FILE] [-- EXTRA BUILD ARGS] GLINT
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <ctime>
@@ -23,36 +18,13 @@
 
 #include <fmt/format.h>
 
-extern char** environ;
+#include "process_run.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-double run_once(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_MONOTONIC, &t0);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) {
-    fmt::print(stderr, "bench_build: cannot run {}\n", argv[0]);
-    std::exit(2);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  clock_gettime(CLOCK_MONOTONIC, &t1);
-  posix_spawn_file_actions_destroy(&actions);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fmt::print(stderr, "bench_build: the build failed (status {})\n", status);
-    std::exit(2);
-  }
-  return double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
-}
+double run_once(const std::vector<std::string>& argv) { return glint::bench::run_process(argv).seconds; }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());

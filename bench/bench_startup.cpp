@@ -14,12 +14,6 @@
 //   warm compile glint compile materials/*.glint -o OUT --cache CACHE, with
 //                CACHE and OUT filled by an untimed run first (a no-op build)
 //   cold compile the same with CACHE emptied before every run (untimed)
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,7 +24,8 @@
 
 #include <fmt/format.h>
 
-extern char** environ;
+#include "process_run.hpp"
+
 
 namespace fs = std::filesystem;
 
@@ -42,32 +37,8 @@ struct Sample {
 };
 
 Sample run_once(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  timespec t0{}, t1{};
-  clock_gettime(CLOCK_MONOTONIC, &t0);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) {
-    fmt::print(stderr, "bench_startup: cannot run {}\n", argv[0]);
-    std::exit(2);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  clock_gettime(CLOCK_MONOTONIC, &t1);
-  posix_spawn_file_actions_destroy(&actions);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string cmd;
-    for (const auto& a : argv) cmd += a + " ";
-    fmt::print(stderr, "bench_startup: failed (status {}): {}\n", status, cmd);
-    std::exit(2);
-  }
-  return {double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec), usage.ru_maxrss};
+  const glint::bench::ProcessRun r = glint::bench::run_process(argv);
+  return {r.seconds, r.max_rss_kb};
 }
 
 double quantile(std::vector<double> v, double q) {

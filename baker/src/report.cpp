@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "glint/compiler/atomic_file.hpp"
+#include "glint/compiler/markup.hpp"
 
 namespace glint::bake {
 namespace {
@@ -55,18 +56,7 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  return out;
-}
+std::string xml_escape(const std::string& s) { return markup_escape(s); }
 
 // ---- SVG -------------------------------------------------------------------
 

@@ -185,7 +185,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--size", a->size, "Face size of level 0 (default 256)");
   c->add_option("--levels", a->levels, "Mip levels (default: the full chain, log2(size) + 1)");
   c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")
-      ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
+      ->check(CLI::IsMember(kBakeMethods));
   c->add_option("--quality", a->quality,
                 "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 1)");
   c->add_option("--samples", a->samples, "importance, vulkan: lobe samples per texel (default 256)");

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "glint/build/inputs.hpp"
 #include "glint/build/runner.hpp"
@@ -179,7 +180,7 @@ Runner add_build_command(CLI::App& app) {
   c->add_option("--max-probe-size", a->max_probe_size, "Cap every probe's face size (a power of two; tests)");
   c->add_option("--view-scale", a->view_scale, "Multiply every view's size (default 1)");
   c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
-      ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
+      ->check(CLI::IsMember(kBakeMethods));
   c->add_flag("--compare-full", a->compare_full,
               "Also build the whole material library and the full chains in the same run, and print the ratios");
   c->add_option("--library", a->library,

@@ -1,5 +1,7 @@
 #include "glint/build/report.hpp"
 
+#include "glint/compiler/markup.hpp"
+
 #include <fmt/format.h>
 
 namespace glint::build {
@@ -18,17 +20,7 @@ std::string num(const json& j) {
 
 }  // namespace
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  return out;
-}
+std::string html_escape(const std::string& s) { return markup_escape(s); }
 
 std::string report_html(const json& r) {
   const std::string scene = html_escape(r.value("scene", std::string()));
