@@ -37,6 +37,7 @@ target_link_libraries(test_package_api PRIVATE glint_package glint_runtime)
 # glint check and the scene section of a package (the bathroom scene).
 glint_test(test_check test_check.cpp)
 target_link_libraries(test_check PRIVATE glint_package glint_probes)
+glint_test(test_depfile test_depfile.cpp)
 glint_test(test_cubemap test_cubemap.cpp)
 target_link_libraries(test_cubemap PRIVATE glint_cubemap)
 glint_test(test_reference test_reference.cpp)
@@ -98,3 +99,5 @@ target_link_libraries(test_scene_renderer PRIVATE glint_runtime)
 
 glint_test(test_build test_build.cpp)
 target_link_libraries(test_build PRIVATE glint_scene_build glint_baker)
+add_subdirectory(browser)
+add_subdirectory(install)
