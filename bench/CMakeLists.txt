@@ -25,3 +25,8 @@ add_executable(bench_startup bench_startup.cpp)
 glint_target_defaults(bench_startup)
 target_link_libraries(bench_startup PRIVATE fmt::fmt)
 target_compile_definitions(bench_startup PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Layouts end to end: `build/bench/bench_layout --size 128 MAP.exr ...`.
+add_executable(bench_layout bench_layout.cpp)
+glint_target_defaults(bench_layout)
+target_link_libraries(bench_layout PRIVATE glint_baker glint_compiler fmt::fmt)

@@ -205,7 +205,7 @@ size_t gloss_band(double gloss) {
 }
 
 BandErrors judge_chain(const cube::Chain& chain, const std::vector<Lookup>& lookups,
-                       const std::vector<glm::dvec3>& truth) {
+                       const std::vector<glm::dvec3>& truth, const Layout& layout) {
   struct Accum {
     double d2 = 0, r2 = 0;
     std::vector<std::pair<double, double>> pairs;  // (|got − ref|, |ref|)
@@ -213,7 +213,7 @@ BandErrors judge_chain(const cube::Chain& chain, const std::vector<Lookup>& look
   std::array<Accum, kGlossBands> acc;
   for (size_t k = 0; k < lookups.size() && k < truth.size(); ++k) {
     const Lookup& l = lookups[k];
-    const glm::dvec3 got(cube::sample_trilinear(chain, gloss_level(l.gloss, chain.level_count()), l.direction));
+    const glm::dvec3 got(cube::sample_trilinear(chain, layout.level(l.gloss), l.direction));
     const glm::dvec3 d = got - truth[k];
     Accum& a = acc[gloss_band(l.gloss)];
     a.d2 += glm::dot(d, d);
@@ -244,10 +244,11 @@ EndToEnd judge_end_to_end(const cube::Chain& chain, const LatLong& source, const
   const std::vector<glm::dvec3> truth_p = exact_lookups(source, lookups.near_peak, o);
   const cube::Chain floor = exact_center_chain(source, chain.size(), chain.level_count(), o);
   EndToEnd e;
-  e.uniform = judge_chain(chain, lookups.uniform, truth_u);
-  e.near_peak = judge_chain(chain, lookups.near_peak, truth_p);
-  e.floor_uniform = judge_chain(floor, lookups.uniform, truth_u);
-  e.floor_near_peak = judge_chain(floor, lookups.near_peak, truth_p);
+  const Layout layout = chain_layout(o, chain.level_count());
+  e.uniform = judge_chain(chain, lookups.uniform, truth_u, layout);
+  e.near_peak = judge_chain(chain, lookups.near_peak, truth_p, layout);
+  e.floor_uniform = judge_chain(floor, lookups.uniform, truth_u, layout);
+  e.floor_near_peak = judge_chain(floor, lookups.near_peak, truth_p, layout);
   return e;
 }
 

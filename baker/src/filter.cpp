@@ -32,7 +32,13 @@ double default_quality(Method m) {
 int default_samples() { return 256; }
 
 Lobe level_lobe(int level, int levels, const FilterOptions& o) {
+  if (o.layout && size_t(level) < o.layout->exponents.size()) return Lobe{o.lobe, o.layout->exponents[size_t(level)]};
   return Lobe{o.lobe, level_exponent(level, levels, o.gloss_scale, o.gloss_bias)};
+}
+
+Layout chain_layout(const FilterOptions& o, int levels) {
+  if (o.layout && o.layout->levels() == levels) return *o.layout;
+  return linear_layout(levels, o.gloss_scale, o.gloss_bias);
 }
 
 std::vector<int> baked_levels(const FilterOptions& o, int levels) {

@@ -40,6 +40,8 @@ struct BakeArgs {
   std::string report_dir, update_doc;
   std::vector<std::string> report_maps;
   int report_small = 32, report_subset = 32;
+  std::string layout = "texel";
+  double texels = bake::kLayoutTexels;
   size_t end_to_end = 0;  // lookups per direction set; 0: not judged
   bool quiet = false;
 };
@@ -114,9 +116,15 @@ int run_bake(const BakeArgs& a) {
   if (a.input.empty()) return fail("an input map is required");
   if (a.output.empty()) return fail("-o OUT.ktx2 is required");
   const int max_levels = cube::max_levels(a.size);
-  const int levels = a.levels == 0 ? max_levels : a.levels;
-  if (levels < 1 || levels > max_levels)
-    return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", levels, max_levels, a.size));
+  if (a.levels < 0 || a.levels > max_levels)
+    return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", a.levels, max_levels, a.size));
+  if (!(a.texels >= 0.25 && a.texels <= 64)) return fail(fmt::format("--texels {} is outside 0.25..64", a.texels));
+  const bake::LobeKind lobe = a.lobe == "blinn" ? bake::LobeKind::blinn : bake::LobeKind::phong;
+  const bake::Layout layout =
+      *bake::parse_layout(a.layout) == bake::LayoutKind::linear
+          ? bake::linear_layout(a.levels == 0 ? max_levels : a.levels, a.gloss_scale, a.gloss_bias)
+          : bake::texel_layout(a.size, a.gloss_scale, a.gloss_bias, lobe, a.texels, a.levels);
+  const int levels = layout.levels();
   const bake::Method method = *bake::parse_method(a.method);
   if (method == bake::Method::exact && a.size > kExactMaxSize)
     return fail(fmt::format("--method exact is the brute-force reference, for faces up to {}²; use --method fast "
@@ -140,7 +148,8 @@ int run_bake(const BakeArgs& a) {
   o.method = method;
   o.quality = a.quality;
   o.samples = a.samples;
-  o.lobe = a.lobe == "blinn" ? bake::LobeKind::blinn : bake::LobeKind::phong;
+  o.lobe = lobe;
+  o.layout = layout;
   o.gloss_scale = a.gloss_scale;
   o.gloss_bias = a.gloss_bias;
   o.threads = a.threads;
@@ -157,7 +166,9 @@ int run_bake(const BakeArgs& a) {
                   {"glint.gloss_scale", fmt::format("{}", a.gloss_scale)},
                   {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
                   {"glint.lobe", a.lobe},
-                  {"glint.method", a.method}};
+                  {"glint.method", a.method},
+                  {"glint.layout", a.layout},
+                  {"glint.level_exponents", bake::format_exponents(layout.exponents)}};
   // Every output as one set (OutputSet): a failure part-way (a full disk)
   // leaves none of them.
   OutputSet outputs;
@@ -183,7 +194,13 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("input", a->input, "Lat-long EXR/HDR, a 4:3 or 3:4 cross, or a pattern with {face} (px nx py ny pz nz)");
   c->add_option("-o,--output", a->output, "Output .ktx2");
   c->add_option("--size", a->size, "Face size of level 0 (default 256)");
-  c->add_option("--levels", a->levels, "Mip levels (default: the full chain, log2(size) + 1)");
+  c->add_option("--levels", a->levels,
+                "Mip levels (linear: default log2(size) + 1; texel: at most this many, default down to gloss 0)");
+  c->add_option("--layout", a->layout,
+                "texel (default: every lobe spans --texels texels, exponents fall 4x per level) or linear "
+                "(gloss linear in the level, down to 1x1: the original layout, and cmft's)")
+      ->check(CLI::IsMember({"texel", "linear"}));
+  c->add_option("--texels", a->texels, "texel layout: texels per lobe width at a face centre (default 1)");
   c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")
       ->check(CLI::IsMember({"exact", "cone", "fast", "importance", "vulkan"}));
   c->add_option("--quality", a->quality,

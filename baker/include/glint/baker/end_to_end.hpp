@@ -38,8 +38,8 @@ LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, do
 
 // The exponent gloss g means (n = 2^(scale·g + bias)); +inf at g ≥ 1.
 double gloss_exponent(double gloss, const FilterOptions& o);
-// The fractional level the shader samples for gloss g in an L-level chain:
-// (1 − g)·(L − 1).
+// The fractional level the shader samples for gloss g in an L-level chain of
+// the linear layout: (1 − g)·(L − 1). Other layouts: Layout::level.
 double gloss_level(double gloss, int levels);
 
 // The exact convolution of the source at R with the normalised, solid-angle-
@@ -73,10 +73,10 @@ struct BandError {
 };
 using BandErrors = std::array<BandError, kGlossBands>;
 
-// The lookups of `chain` (gloss_level, sample_trilinear) against `truth`
+// The lookups of `chain` (layout.level, sample_trilinear) against `truth`
 // (truth[k] belongs to lookups[k]).
 BandErrors judge_chain(const cube::Chain& chain, const std::vector<Lookup>& lookups,
-                       const std::vector<glm::dvec3>& truth);
+                       const std::vector<glm::dvec3>& truth, const Layout& layout);
 
 // A chain and its layout's floor over both direction sets.
 struct EndToEnd {

@@ -50,6 +50,10 @@ struct FilterOptions {
   // Empty: all. A level outside the mask is not filtered but filled by a 2×2
   // box reduction of the level above (a placeholder no draw samples).
   std::vector<bool> level_mask;
+  // The exponent of each level (lobe.hpp). Unset: the linear layout of the
+  // chain's level count under gloss_scale/gloss_bias. Set: its level count
+  // must be the chain's.
+  std::optional<Layout> layout;
   bool filters(int level) const { return level_mask.empty() || (size_t(level) < level_mask.size() && level_mask[size_t(level)]); }
 };
 
@@ -65,6 +69,8 @@ int default_samples();
 
 // The lobe of level `level` of a `levels` chain under these options.
 Lobe level_lobe(int level, int levels, const FilterOptions& o);
+// o.layout, or the linear layout of `levels` levels.
+Layout chain_layout(const FilterOptions& o, int levels);
 
 struct FilterResult {
   cube::Chain chain;

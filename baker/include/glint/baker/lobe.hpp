@@ -6,6 +6,10 @@
 // Every filter normalises the lobe over the sphere, so only its shape matters.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace glint::bake {
 
 enum class LobeKind { phong, blinn };
@@ -35,5 +39,62 @@ struct Lobe {
 // g = 1 − level/(levels−1). Level 0 is the mirror (+inf), and so is an
 // exponent past double range.
 double level_exponent(int level, int levels, double scale, double bias);
+
+// Which exponent each level of a chain holds, and the shader's way back from
+// gloss to a fractional level (docs/method.md §7, docs/baking.md "Layouts").
+//   linear  level ℓ holds gloss g = 1 − ℓ/(L−1): the original layout, and
+//           cmft's; the 4², 2², 1² levels hold lobes narrower than a texel.
+//   texel   every lobe spans at least `texels` texels at a face centre (a
+//           texel there is ≈ 2/S_ℓ rad, a lobe ≈ n^-1/2 wide): level 1 is as
+//           sharp as that allows (n_1 = (S_1 / 2·texels)², at most gloss
+//           1 − 1/scale), exponents fall 4× per level (log2 n_ℓ = log2 n_1 −
+//           2(ℓ − 1), so texels per lobe stay constant as faces halve), and
+//           the chain stops at the first level at or below gloss 0 instead
+//           of at 1².
+// Both are read by the shader as
+//   level = clamp(1 + (g_1 − g)·(g > g_1 ? mirror_slope : slope), 0, L − 1)
+// with mirror_slope = 1/(1 − g_1): the inverse of the table, exact at every
+// level, linear in log2 n between levels 1..L−1, and a blend of the mirror
+// with level 1 above g_1 (the linear layout: both slopes L − 1).
+enum class LayoutKind { linear, texel };
+const char* layout_name(LayoutKind k);
+std::optional<LayoutKind> parse_layout(const std::string& name);
+
+struct Layout {
+  LayoutKind kind = LayoutKind::linear;
+  std::vector<double> exponents;  // per level; [0] = +inf (the mirror)
+  double mirror_slope = 0.0;      // levels per unit gloss above g_1
+  double gloss1 = 1.0;            // g_1: the gloss level 1 holds
+  double slope = 0.0;             // levels per unit gloss below g_1
+  int levels() const { return int(exponents.size()); }
+  // The fractional level the shader samples for gloss g (any real g).
+  double level(double gloss) const;
+  // The four numbers a shader needs: (mirror_slope, g_1, slope, L − 1).
+  struct Lod {
+    double mirror_slope, gloss1, slope, last;
+  };
+  Lod lod() const { return {mirror_slope, gloss1, slope, double(levels() - 1)}; }
+};
+
+// The default texels per lobe width of the texel layout.
+inline constexpr double kLayoutTexels = 1.0;
+
+// The linear layout of `levels` levels (level_exponent).
+Layout linear_layout(int levels, double scale, double bias);
+// The texel layout of an S² chain; `max_levels` > 0 caps the level count
+// (the chain then stops above gloss 0 and the shader clamps there).
+// `phong_equivalent` converts an exponent to the phong exponent of the same
+// width (blinn: n/4), so both lobes get the same texel rule.
+Layout texel_layout(int size, double scale, double bias, LobeKind lobe = LobeKind::phong,
+                    double texels = kLayoutTexels, int max_levels = 0, double step = 2.0);
+// KTX2's glint.level_exponents: the exponents, space-separated, "inf" for the
+// mirror, each exact to double precision; and back.
+std::string format_exponents(const std::vector<double>& exponents);
+bool parse_exponents(const std::string& text, std::vector<double>& exponents);
+// The layout with the given exponents (as a file records them): mirror at
+// level 0, level 1 at `exponents[1]`, a constant step in log2 n after it
+// (the texel layout), or the linear one. Empty with error set otherwise.
+std::optional<Layout> layout_from_exponents(const std::vector<double>& exponents, double scale, double bias,
+                                            std::string& error);
 
 }  // namespace glint::bake
