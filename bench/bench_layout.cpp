@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   for (const Layout& l : layouts) {
     fmt::print("layout {}: {} levels, {} texels, exponents", layout_name(l.kind), l.levels(), texel_count(l, size));
     for (double e : l.exponents) fmt::print(" {:.4g}", e);
-    fmt::print("; lod ({:.4g}, {:.4g}, {:.4g}, {})\n", l.mirror_slope, l.gloss1, l.slope, l.levels() - 1);
+    fmt::print("; lod ({:.4g}, {:.4g}, {:.4g}, {})\n", l.lod.mirror_slope, l.lod.gloss1, l.lod.slope, l.levels() - 1);
   }
   // worst[layout][band]: (floor, method) worst over maps of max(uniform, peaks)
   double worst_floor[2][kGlossBands] = {}, worst_method[2][kGlossBands] = {};

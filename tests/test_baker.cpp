@@ -146,13 +146,26 @@ TEST(BakeCli, RealMapToKtx2ReadBackByKtxParse) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
   ASSERT_EQ(check.exit_code, 0) << check.output;
-  EXPECT_NE(check.output.find("\"levelCount\":4"), std::string::npos) << check.output;
+  // The texel layout at 8²: 4² holds n = 4 (gloss 0.1), 2² n = 1, and the chain ends there.
+  EXPECT_NE(check.output.find("\"levelCount\":3"), std::string::npos) << check.output;
   EXPECT_NE(check.output.find("\"glint.gloss_scale\":\"10\""), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("\"glint.level_exponents\":\"inf 4 1\""), std::string::npos) << check.output;
   cube::Chain chain;
   std::map<std::string, std::string> kv;
   std::string error;
   EXPECT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
+  EXPECT_EQ(chain.level_count(), 3);
+  EXPECT_EQ(kv["glint.layout"], "texel");
+  ASSERT_TRUE(chain.lod.has_value());
+  EXPECT_NEAR(chain.gloss_lod().level(0.1), 1.0, 1e-9);
+  // --layout linear: the full chain, gloss linear in the level.
+  auto linear = run(fmt::format("{} bake {} -o {} --size 8 --layout linear -q", shell_quote(glint_exe()),
+                                shell_quote(map.string()), shell_quote(out.string())));
+  ASSERT_EQ(linear.exit_code, 0) << linear.output;
+  EXPECT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
   EXPECT_EQ(chain.level_count(), 4);
+  EXPECT_EQ(kv["glint.layout"], "linear");
+  EXPECT_NEAR(chain.gloss_lod().level(0.5), 1.5, 1e-9);
   auto too_many = run(fmt::format("{} bake {} -o {} --size 8 --levels 5", shell_quote(glint_exe()),
                                   shell_quote(map.string()), shell_quote((dir.path() / "x.ktx2").string())));
   EXPECT_EQ(too_many.exit_code, 1);
@@ -176,11 +189,12 @@ TEST(BakeCli, TheIssueInvocationBakesA256ChainWithProgress) {
   std::string error;
   ASSERT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
   EXPECT_EQ(chain.size(), 256);
-  EXPECT_EQ(chain.level_count(), 9);
+  EXPECT_EQ(chain.level_count(), 7) << "the texel layout: 128² (n = 1024) down to 4² (n = 1)";
   EXPECT_EQ(kv["glint.method"], "fast");
+  EXPECT_EQ(kv["glint.level_exponents"], "inf 1024 256 64 16 4 1");
   auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
   ASSERT_EQ(check.exit_code, 0) << check.output;
-  EXPECT_NE(check.output.find("\"levelCount\":9"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("\"levelCount\":7"), std::string::npos) << check.output;
 
   // --levels, --method, --threads and --quiet.
   const auto small = dir.path() / "small.ktx2";

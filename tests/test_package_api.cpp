@@ -198,11 +198,11 @@ TEST(PackageApi, PackMaterialBlockMatchesTheRuntimesFillBlock) {
       auto refl = p.read_reflection(*v, error);
       ASSERT_TRUE(refl) << error;
       package::Values values;
-      values.members["environment_levels"] = {7.0};
+      values.members["environment_lod"] = {6.0, 5.0 / 6.0, 6.0, 6.0};  // the linear layout of 7 levels
       auto packed = package::pack_material_block(p, *sel, *refl, values, error);
       ASSERT_TRUE(packed) << pm.name << " " << v->name << ": " << error;
       vk::FrameValues frame;
-      frame.environment_levels = 7;
+      frame.environment_lod = cube::GlossLod::linear(7);
       const json* block = material_block(*refl);
       ASSERT_TRUE(block);
       auto expected = vk::fill_block(*block, frame, vk::material_values(*m), error);
@@ -227,7 +227,7 @@ TEST(PackageApi, PackMaterialBlockTakesParametersAndRefusesUnknownOnes) {
   auto refl = p.read_reflection(*v, error);
   ASSERT_TRUE(refl);
   package::Values values;
-  values.members["environment_levels"] = {5.0};
+  values.members["environment_lod"] = {4.0, 0.75, 4.0, 4.0};
   auto a = package::pack_material_block(p, *sel, *refl, values, error);
   ASSERT_TRUE(a) << error;
   values.params[withp->params[0].name] = {withp->params[0].min + 0.5 * (withp->params[0].max - withp->params[0].min) + 0.01};

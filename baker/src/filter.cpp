@@ -88,6 +88,7 @@ FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOpt
   // Placeholders, coarsest last: each from the (filtered or placeholder) level above.
   for (int l = 1; l < levels && size_t(l) < r.chain.levels.size(); ++l)
     if (!o.filters(l)) r.chain.levels[size_t(l)] = box_reduce(r.chain.levels[size_t(l) - 1]);
+  if (o.layout) r.chain.lod = chain_layout(o, levels).lod;
   return r;
 }
 

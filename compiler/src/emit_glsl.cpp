@@ -355,16 +355,22 @@ std::string fragment_shader(const Features& f) {
     } else if (f.correction != CorrectionKind::none) {
       w.line("    R = correct_reflection(P, R);");
     }
-    if (f.distance_blur) {
-      // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
-      // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
-      w.line("    float level_max = max(material.environment_levels - 1.0, 0.0);");
-      w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
-      w.line("    float level = clamp((1.0 - g) * level_max, 0.0, level_max);");
-    } else if (f.reflection == ReflectionMode::blurred)
-      w.line("    float level = (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0);");
-    else
+    if (f.reflection == ReflectionMode::blurred) {
+      // docs/method.md §7: the inverse of the environment's level table,
+      // level = 1 + (g1 - g)·(g > g1 ? mirror slope : slope), clamped to the
+      // chain (environment_lod = (mirror slope, g1, slope, last level)).
+      if (f.distance_blur) {
+        // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
+        // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
+        w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
+      } else {
+        w.line("    float g = clamp(material.gloss, 0.0, 1.0);");
+      }
+      w.line("    vec4 lod = material.environment_lod;");
+      w.line("    float level = clamp(1.0 + (lod.y - g) * (g > lod.y ? lod.x : lod.z), 0.0, lod.w);");
+    } else {
       w.line("    float level = 0.0;  // mirror: gloss 1 samples level 0");
+    }
     w.line("    {}vec3 c_env = {};", cp, limit("textureLod(environment, R, level).rgb"));
     if (local)
       w.line("    {}vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));", cp);

@@ -1,6 +1,8 @@
 #include "glint/compiler/package.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstring>
 #include <map>
@@ -136,7 +138,7 @@ json texture_descriptor(Term t, const std::string& name, const SceneTextures& sh
 
 // Who supplies a block's values at draw time.
 const char* block_supplier(const std::string& block) {
-  if (block == "Material") return "material";  // the manifest's uniforms; environment_levels: the application
+  if (block == "Material") return "material";  // the manifest's uniforms; environment_lod: the application
   if (block == "Probe") return "probe";        // the draw's probe (probes[].block)
   return "application";                        // Transform, Lighting: per draw and frame
 }
@@ -198,10 +200,22 @@ json probe_json(const PackageProbe& p) {
   j["face_size"] = p.face_size;
   j["levels"] = p.levels;
   j["levels_baked"] = p.levels_baked;
+  // The shader's environment_lod: the file's, or the linear layout's.
+  std::vector<double> lod = p.lod;
+  if (lod.size() != 4) {
+    const double s = std::max(p.levels - 1, 0);
+    lod = {s, p.levels > 1 ? 1.0 - 1.0 / s : 1.0, s, s};
+  }
   j["gloss"] = json{{"scale", p.gloss_scale},
                     {"bias", p.gloss_bias},
-                    {"level", "(1 - gloss) * (levels - 1)"},
-                    {"exponent", "2^(scale * (1 - level / (levels - 1)) + bias)"}};
+                    {"exponent", "2^(scale * gloss + bias)"},
+                    {"level", "clamp(1 + (lod[1] - gloss) * (gloss > lod[1] ? lod[0] : lod[2]), 0, lod[3])"},
+                    {"lod", lod}};
+  if (!p.exponents.empty()) {
+    json e = json::array();
+    for (double x : p.exponents) e.push_back(std::isinf(x) ? json("inf") : json(x));
+    j["gloss"]["exponents"] = e;
+  }
   // vk_objects.cpp make_sampler for cubes; seamless is Vulkan's (and ES 3's) only behaviour.
   j["sampler"] = json{{"wrap", "clamp_to_edge"}, {"filter", "linear"}, {"mipmap", "linear"}, {"seamless", true}};
   // The Probe block's values, padded to the block table's types.

@@ -90,7 +90,7 @@ window.glintRunVariants = function (input) {
 
   // std140 blocks packed from the reflection's offsets. Values: the scene's
   // for Transform, Lighting and Probe; the manifest's uniform record for
-  // Material (constants, parameter defaults), environment_levels from the
+  // Material (constants, parameter defaults), environment_lod from the
   // bound environment.
   const components = { float: 1, int: 1, vec2: 2, vec3: 3, vec4: 4, mat4: 16 };
   function put(view, offset, type, values, name) {
@@ -111,7 +111,11 @@ window.glintRunVariants = function (input) {
           for (const f of m.members) put(view, m.offset + i * m.array_stride + f.offset, f.type, scene.lights[i][f.name], f.name);
       } else if (block.block === 'Probe') put(view, m.offset, m.type, arr(scene.probe[m.name]), m.name);
       else if (block.block === 'Material') {
-        if (m.name === 'environment_levels') put(view, m.offset, m.type, [scene.environment.levels.length], m.name);
+        if (m.name === 'environment_lod') {
+          // The linear layout of the scene's chain (cube.hpp GlossLod::linear).
+          const s = Math.max(scene.environment.levels.length - 1, 0);
+          put(view, m.offset, m.type, [s, s > 0 ? 1 - 1 / s : 1, s, s], m.name);
+        }
         else {
           const u = uniforms[m.name];
           if (!u) throw new Error(`Material.${m.name}: the manifest gives no value`);

@@ -168,7 +168,7 @@ int run_bake(const BakeArgs& a) {
                   {"glint.lobe", a.lobe},
                   {"glint.method", a.method},
                   {"glint.layout", a.layout},
-                  {"glint.level_exponents", bake::format_exponents(layout.exponents)}};
+                  {"glint.level_exponents", cube::format_exponents(layout.exponents)}};
   // Every output as one set (OutputSet): a failure part-way (a full disk)
   // leaves none of them.
   OutputSet outputs;

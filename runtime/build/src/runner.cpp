@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "glint/baker/cube_io.hpp"
+#include "glint/baker/lobe.hpp"
 #include "glint/build/inputs.hpp"
 #include "glint/build/report.hpp"
 #include "glint/compiler/atomic_file.hpp"
@@ -423,6 +424,12 @@ BuildOutcome run_build(const BuildRequest& rq) {
       pk.levels_baked = pp.baked;
       pk.gloss_scale = rq.settings.gloss_scale;
       pk.gloss_bias = rq.settings.gloss_bias;
+      {  // scene builds bake the linear layout (baking.md "Layouts"); the descriptor carries its table
+        const bake::Layout layout = bake::linear_layout(pp.levels, pk.gloss_scale, pk.gloss_bias);
+        const cube::GlossLod& l = layout.lod;
+        pk.exponents = layout.exponents;
+        pk.lod = {l.mirror_slope, l.gloss1, l.slope, l.last};
+      }
       const reference::ProbeValues v = probes::probe_values(*pp.probe);
       pk.center = v.center;
       pk.box_min = v.box_min;

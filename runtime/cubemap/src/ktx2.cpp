@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -238,6 +239,24 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
           }
           lv.faces[size_t(face)][t][ch] = v;
         }
+  }
+  // The layout (cube.hpp GlossLod): absent, the linear one.
+  if (auto it = kv.find("glint.level_exponents"); it != kv.end()) {
+    std::vector<double> e;
+    auto number = [&](const char* key, double fallback) {
+      auto k = kv.find(key);
+      return k == kv.end() ? fallback : std::strtod(k->second.c_str(), nullptr);
+    };
+    GlossLod lod;
+    std::string why;
+    if (!parse_exponents(it->second, e)) return error = "glint.level_exponents is not a list of numbers", false;
+    if (int(e.size()) != c.level_count())
+      return error = "glint.level_exponents lists " + std::to_string(e.size()) + " levels, the file has " +
+                     std::to_string(c.level_count()),
+             false;
+    if (!lod_from_exponents(e, number("glint.gloss_scale", 10.0), number("glint.gloss_bias", 1.0), lod, why))
+      return error = "glint.level_exponents: " + why, false;
+    c.lod = lod;
   }
   out = std::move(c);
   return true;

@@ -1,6 +1,6 @@
 // The Material block of a selected variant, from the manifest's uniform
 // record: constants, parameter defaults or the caller's values, member
-// overrides, and environment_levels from the bound environment.
+// overrides, and environment_lod from the bound environment.
 #include "glint/package/package.hpp"
 
 namespace glint::package {
@@ -49,13 +49,13 @@ std::optional<std::vector<unsigned char>> pack_material_block(const Package&, co
     std::vector<double> v;
     if (auto o = values.members.find(name); o != values.members.end()) {
       v = o->second;
-    } else if (name == "environment_levels") {
+    } else if (name == "environment_lod") {
       if (!s.environment) {
-        error = "material '" + m.name + "', member environment_levels: no environment is bound; give its level "
-                "count in Values::members";
+        error = "material '" + m.name + "', member environment_lod: no environment is bound; give its gloss table "
+                "(mirror slope, g1, slope, last level) in Values::members";
         return std::nullopt;
       }
-      v = {double(s.environment->levels)};
+      v = {s.environment->lod.begin(), s.environment->lod.end()};
     } else if (m.uniforms.contains(name)) {
       const json& u = m.uniforms[name];
       if (u.contains("param")) {

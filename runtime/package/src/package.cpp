@@ -132,6 +132,11 @@ EnvironmentDescriptor parse_probe(const json& j) {
   const json gloss = j.value("gloss", json::object());
   e.gloss_scale = number(gloss, "scale", 10.0);
   e.gloss_bias = number(gloss, "bias", 1.0);
+  const double s = std::max(e.levels - 1, 0);
+  e.lod = {s, e.levels > 1 ? 1.0 - 1.0 / s : 1.0, s, s};
+  if (const json lod = gloss.value("lod", json()); lod.is_array() && lod.size() == 4)
+    for (size_t i = 0; i < 4; ++i)
+      if (lod[i].is_number()) e.lod[i] = lod[i].get<double>();
   const json sampler = j.value("sampler", json::object());
   e.wrap = str(sampler, "wrap", e.wrap);
   e.filter = str(sampler, "filter", e.filter);

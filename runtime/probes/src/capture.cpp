@@ -128,6 +128,11 @@ std::map<std::string, std::string> capture_key_values(const scene::Probe& probe,
     for (int l : bake::baked_levels(o.filter, o.levels > 0 ? o.levels : cube::max_levels(size)))
       baked += (baked.empty() ? "" : " ") + std::to_string(l);
     kv["glint.levels_baked"] = baked;  // the others are 2×2 box placeholders
+    // Captures bake the linear layout (baking.md "Layouts"); the table says so explicitly.
+    const int levels = o.levels > 0 ? o.levels : cube::max_levels(size);
+    const bake::Layout layout = bake::chain_layout(o.filter, levels);
+    kv["glint.layout"] = bake::layout_name(layout.kind);
+    kv["glint.level_exponents"] = cube::format_exponents(layout.exponents);
   }
   return kv;
 }

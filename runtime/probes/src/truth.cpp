@@ -128,9 +128,8 @@ ImageRGBA render_floor(const std::vector<DrawItem>& draws, const SceneFrame& fra
     const glm::dvec3 R = reference::mirror_direction(reference::surface_frame(view.eye, px.position, px.normal, true));
     const glm::vec4 hit = truth.hit.pixels[i];
     const glm::dvec3 dir = hit.w == 1.0f ? glm::dvec3(hit) - item.probe.center : R;
-    const int levels = item.environment->level_count();
     const double lod = d.features.reflection == ReflectionMode::blurred
-                           ? (1.0 - std::clamp(d.values.gloss, 0.0, 1.0)) * std::max(levels - 1, 0)
+                           ? item.environment->gloss_lod().level(std::clamp(d.values.gloss, 0.0, 1.0))
                            : 0.0;
     const glm::dvec3 env = glm::dvec3(cube::sample_trilinear(*item.environment, lod, dir));
     out.pixels[i] = glm::vec4(glm::vec3(mix_reflection(d, view.eye, px, env)), 1.0f);

@@ -156,12 +156,11 @@ double hit_ratio(const Corrected& c, const glm::dvec3& C) {
   return c.at_infinity || len < 1e-6 ? 1.0 : c.t / len;
 }
 
-double distance_blur_level(double gloss, int levels, double ratio) {
+double distance_blur_level(double gloss, const cube::GlossLod& lod, double ratio) {
   // n = 2^(10 g + 1) and a lobe width ~ n^-1/2: a hit r times as far from P
   // as from C needs g' = g - 0.2 log2(r) for the same footprint.
-  const double level_max = std::max(levels - 1, 0);
   const double g = std::clamp(gloss, 0.0, 1.0) - 0.2 * std::log2(std::max(ratio, 1e-30));
-  return std::clamp((1.0 - g) * level_max, 0.0, level_max);
+  return lod.level(g);
 }
 
 SurfaceFrame surface_frame(const glm::dvec3& eye, const glm::dvec3& P, const glm::dvec3& normal, bool has_eye) {
@@ -228,12 +227,13 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   // §3: corrected lookup, from the draw's probe.
   const Corrected corrected = correct(f, P, R, scene.probe);
   if (f.correction != CorrectionKind::none) R = corrected.direction;
-  // §4 / §7: gloss g samples level (1 - g)(L - 1), trilinear; the distance
-  // blur corrects g by the hit's distances from P and from C.
-  const int levels = scene.environment->level_count();
+  // §4 / §7: gloss g samples the level the chain's table gives it (the
+  // linear layout: (1 - g)(L - 1)), trilinear; the distance blur corrects g
+  // by the hit's distances from P and from C.
+  const cube::GlossLod table = scene.environment->gloss_lod();
   const double gloss = std::clamp(m.gloss, 0.0, 1.0);
-  double lod = f.reflection == ReflectionMode::blurred ? (1.0 - gloss) * std::max(levels - 1, 0) : 0.0;
-  if (f.distance_blur) lod = distance_blur_level(gloss, levels, hit_ratio(corrected, scene.probe.center));
+  double lod = f.reflection == ReflectionMode::blurred ? table.level(gloss) : 0.0;
+  if (f.distance_blur) lod = distance_blur_level(gloss, table, hit_ratio(corrected, scene.probe.center));
   const glm::dvec3 env = limit(glm::dvec3(cube::sample_trilinear(*scene.environment, lod, R)));
   // §5: mix by reflectance; without local terms the local colour is 0.
   const double k = std::clamp(m.reflectance, 0.0, 1.0);

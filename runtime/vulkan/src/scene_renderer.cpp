@@ -119,6 +119,7 @@ struct ImageGpu {
   Image image;
   VkSampler sampler = VK_NULL_HANDLE;
   int levels = 1;
+  cube::GlossLod lod;  // cubes: the shader's environment_lod
 };
 
 enum class Source { texture, environment, probe_distance };
@@ -272,6 +273,7 @@ CubeHandle Renderer::upload(const cube::Chain& chain) {
   }
   ImageGpu g = impl_->make_image_gpu(slices, uint32_t(chain.size()), uint32_t(chain.size()),
                                      uint32_t(chain.level_count()), 6, true);
+  g.lod = chain.gloss_lod();
   const uint32_t id = impl_->next_id++;
   impl_->cubes.emplace(id, std::move(g));
   ++impl_->stats.cube_uploads;
@@ -528,7 +530,7 @@ Frame Renderer::render_frame(const FrameDesc& f) {
     r.values.eye = f.eye;
     r.values.lights = d.lights;
     const ImageGpu* env = find_image(im.cubes, d.environment.id);
-    r.values.environment_levels = env ? env->levels : 1;
+    r.values.environment_lod = env ? env->lod : cube::GlossLod::linear(1);
     r.values.probe = d.probe;
   }
   TargetGpu& target = im.target(f.width, f.height);

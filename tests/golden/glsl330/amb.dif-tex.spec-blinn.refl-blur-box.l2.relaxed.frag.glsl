@@ -31,7 +31,7 @@ layout(std140) uniform Material
     float specular_power;
     float reflectance;
     float gloss;
-    float environment_levels;
+    vec4 environment_lod;
 } material;
 
 uniform sampler2D diffuse_texture;
@@ -47,138 +47,148 @@ void main()
     vec3 _238 = lighting.eye.xyz - v_position;
     float _244 = dot(v_normal, v_normal);
     bool _245 = _244 > 1.0000000031710768509710513471353e-30;
-    vec3 _741;
+    vec3 _768;
     if (_245)
     {
-        _741 = normalize(v_normal);
+        _768 = normalize(v_normal);
     }
     else
     {
-        _741 = vec3(0.0, 1.0, 0.0);
+        _768 = vec3(0.0, 1.0, 0.0);
     }
-    float _468 = dot(_238, _238);
-    vec3 _742;
-    if (_468 > 1.0000000031710768509710513471353e-30)
+    float _490 = dot(_238, _238);
+    vec3 _769;
+    if (_490 > 1.0000000031710768509710513471353e-30)
     {
-        _742 = _238 * inversesqrt(_468);
+        _769 = _238 * inversesqrt(_490);
     }
     else
     {
-        _742 = _741;
+        _769 = _768;
     }
-    vec3 _743;
+    vec3 _770;
     if (_245)
     {
-        _743 = v_normal * inversesqrt(_244);
+        _770 = v_normal * inversesqrt(_244);
     }
     else
     {
-        _743 = _742;
+        _770 = _769;
     }
     vec4 _293 = texture(diffuse_texture, v_uv);
-    vec3 _514 = clamp((_293.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _520 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
-    vec3 _745;
-    _745 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
-    vec3 _604;
-    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    vec3 _536 = clamp((_293.xyz * material.diffuse_color) * material.diffuse_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _542 = clamp(material.specular_color * material.specular_intensity, vec3(0.0), vec3(65504.0));
+    vec3 _772;
+    _772 = clamp(clamp(material.ambient_color * material.ambient_intensity, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+    vec3 _626;
+    for (int _771 = 0; _771 < 2; _772 = _626, _771++)
     {
-        vec3 _327 = lighting.lights[_744].position.xyz - v_position;
-        float _528 = dot(_327, _327);
-        vec3 _751;
-        if (_528 > 1.0000000031710768509710513471353e-30)
+        vec3 _327 = lighting.lights[_771].position.xyz - v_position;
+        float _550 = dot(_327, _327);
+        vec3 _780;
+        if (_550 > 1.0000000031710768509710513471353e-30)
         {
-            _751 = _327 * inversesqrt(_528);
+            _780 = _327 * inversesqrt(_550);
         }
         else
         {
-            _751 = _743;
+            _780 = _770;
         }
-        float _341 = dot(_743, _751);
-        vec3 _352 = _751 + _742;
-        float _558 = dot(_352, _352);
-        vec3 _754;
-        if (_558 > 1.0000000031710768509710513471353e-30)
+        float _341 = dot(_770, _780);
+        vec3 _352 = _780 + _769;
+        float _580 = dot(_352, _352);
+        vec3 _783;
+        if (_580 > 1.0000000031710768509710513471353e-30)
         {
-            _754 = _352 * inversesqrt(_558);
+            _783 = _352 * inversesqrt(_580);
         }
         else
         {
-            _754 = _751;
+            _783 = _780;
         }
-        float _757;
+        float _786;
         if (_341 > 0.0)
         {
-            float _368 = max(dot(_743, _754), 0.0);
-            float _756;
+            float _368 = max(dot(_770, _783), 0.0);
+            float _785;
             do
             {
                 if (material.specular_power <= 0.0)
                 {
-                    _756 = 1.0;
+                    _785 = 1.0;
                     break;
                 }
-                float _755;
+                float _784;
                 if (_368 > 0.0)
                 {
-                    _755 = exp2(material.specular_power * log2(min(_368, 1.0)));
+                    _784 = exp2(material.specular_power * log2(min(_368, 1.0)));
                 }
                 else
                 {
-                    _755 = 0.0;
+                    _784 = 0.0;
                 }
-                _756 = _755;
+                _785 = _784;
                 break;
             } while(false);
-            _757 = _756;
+            _786 = _785;
         }
         else
         {
-            _757 = 0.0;
+            _786 = 0.0;
         }
-        _604 = clamp(clamp(_745 + clamp((_514 * lighting.lights[_744].diffuse.xyz) * max(_341, 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_520 * lighting.lights[_744].specular.xyz) * _757, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
+        _626 = clamp(clamp(_772 + clamp((_536 * lighting.lights[_771].diffuse.xyz) * max(_341, 0.0), vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0)) + clamp((_542 * lighting.lights[_771].specular.xyz) * _786, vec3(0.0), vec3(65504.0)), vec3(0.0), vec3(65504.0));
     }
-    vec3 _397 = -_742;
-    vec3 _407 = _397 - (_743 * (2.0 * dot(_743, _397)));
-    vec3 _622 = clamp(v_position, probe.box_min.xyz, probe.box_max.xyz);
-    vec3 _608 = _622;
-    vec3 _609 = _407;
-    vec3 _638 = probe.box_min.xyz;
-    vec3 _639 = probe.box_max.xyz;
-    float _747;
-    _747 = 3.0000000054977557577780399428115e+38;
-    float _766;
-    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    vec3 _397 = -_769;
+    vec3 _407 = _397 - (_770 * (2.0 * dot(_770, _397)));
+    vec3 _644 = clamp(v_position, probe.box_min.xyz, probe.box_max.xyz);
+    vec3 _630 = _644;
+    vec3 _631 = _407;
+    vec3 _660 = probe.box_min.xyz;
+    vec3 _661 = probe.box_max.xyz;
+    float _774;
+    _774 = 3.0000000054977557577780399428115e+38;
+    float _795;
+    for (int _773 = 0; _773 < 3; _774 = _795, _773++)
     {
-        if (_609[_746] > 0.0)
+        if (_631[_773] > 0.0)
         {
-            _766 = min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+            _795 = min(_774, (_661[_773] - _630[_773]) / _631[_773]);
         }
         else
         {
-            float _767;
-            if (_609[_746] < 0.0)
+            float _796;
+            if (_631[_773] < 0.0)
             {
-                _767 = min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+                _796 = min(_774, (_660[_773] - _630[_773]) / _631[_773]);
             }
             else
             {
-                _767 = _747;
+                _796 = _774;
             }
-            _766 = _767;
+            _795 = _796;
         }
     }
-    vec3 _634 = (_622 + (_407 * max(_747, 0.0))) - probe.center.xyz;
-    float _714 = max(max(abs(_634.x), abs(_634.y)), abs(_634.z));
-    vec3 _748;
-    if (_714 > 1.0000000031710768509710513471353e-30)
+    vec3 _656 = (_644 + (_407 * max(_774, 0.0))) - probe.center.xyz;
+    float _736 = max(max(abs(_656.x), abs(_656.y)), abs(_656.z));
+    vec3 _775;
+    if (_736 > 1.0000000031710768509710513471353e-30)
     {
-        _748 = _634 / vec3(_714);
+        _775 = _656 / vec3(_736);
     }
     else
     {
-        _748 = _407;
+        _775 = _407;
     }
-    out_color = vec4(clamp(mix(_745, clamp(textureLod(environment, _748, (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
+    float _417 = clamp(material.gloss, 0.0, 1.0);
+    float _776;
+    if (_417 > material.environment_lod.y)
+    {
+        _776 = material.environment_lod.x;
+    }
+    else
+    {
+        _776 = material.environment_lod.z;
+    }
+    out_color = vec4(clamp(mix(_772, clamp(textureLod(environment, _775, clamp((material.environment_lod.y - _417) * _776 + 1.0, 0.0, material.environment_lod.w)).xyz, vec3(0.0), vec3(65504.0)), vec3(clamp(material.reflectance, 0.0, 1.0))), vec3(0.0), vec3(65504.0)), 1.0);
 }
 

@@ -27,7 +27,7 @@ layout(set = 1, binding = 0, std140) uniform Material {
     float specular_power;
     float reflectance;
     float gloss;
-    float environment_levels;  // mip levels L of the environment
+    vec4 environment_lod;  // gloss -> level of the environment: (mirror slope, g1, slope, last level)
 } material;
 
 layout(set = 0, binding = 2, std140) uniform Probe {
@@ -106,7 +106,9 @@ void main() {
     vec3 I = -V;  // normalize(P - E)
     vec3 R = I - 2.0 * dot(N, I) * N;
     R = correct_reflection(P, R);
-    float level = (1.0 - clamp(material.gloss, 0.0, 1.0)) * max(material.environment_levels - 1.0, 0.0);
+    float g = clamp(material.gloss, 0.0, 1.0);
+    vec4 lod = material.environment_lod;
+    float level = clamp(1.0 + (lod.y - g) * (g > lod.y ? lod.x : lod.z), 0.0, lod.w);
     mediump vec3 c_env = clamp_half(textureLod(environment, R, level).rgb);
     mediump vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));
     out_color = vec4(clamp_half(c), 1.0);

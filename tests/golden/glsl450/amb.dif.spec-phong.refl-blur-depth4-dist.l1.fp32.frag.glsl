@@ -26,7 +26,7 @@ layout(set = 1, binding = 0, std140) uniform Material {
     float specular_power;
     float reflectance;
     float gloss;
-    float environment_levels;  // mip levels L of the environment
+    vec4 environment_lod;  // gloss -> level of the environment: (mirror slope, g1, slope, last level)
 } material;
 
 layout(set = 0, binding = 2, std140) uniform Probe {
@@ -160,9 +160,9 @@ void main() {
     vec3 R = I - 2.0 * dot(N, I) * N;
     float ratio;  // |X - P| / |X - C|
     R = correct_reflection(P, R, ratio);
-    float level_max = max(material.environment_levels - 1.0, 0.0);
     float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));
-    float level = clamp((1.0 - g) * level_max, 0.0, level_max);
+    vec4 lod = material.environment_lod;
+    float level = clamp(1.0 + (lod.y - g) * (g > lod.y ? lod.x : lod.z), 0.0, lod.w);
     vec3 c_env = textureLod(environment, R, level).rgb;
     vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));
     out_color = vec4(c, 1.0);

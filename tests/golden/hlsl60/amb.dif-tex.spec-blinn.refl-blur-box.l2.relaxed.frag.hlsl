@@ -29,7 +29,7 @@ cbuffer Material : register(b2, space0)
     float material_specular_power : packoffset(c3);
     float material_reflectance : packoffset(c3.y);
     float material_gloss : packoffset(c3.z);
-    float material_environment_levels : packoffset(c3.w);
+    float4 material_environment_lod : packoffset(c4);
 };
 
 Texture2D<float4> diffuse_texture : register(t2, space0);
@@ -59,139 +59,149 @@ void frag_main()
     float3 _238 = lighting_eye.xyz - v_position;
     float _244 = dot(v_normal, v_normal);
     bool _245 = _244 > 1.0000000031710768509710513471353e-30f;
-    float3 _741;
+    float3 _768;
     if (_245)
     {
-        _741 = normalize(v_normal);
+        _768 = normalize(v_normal);
     }
     else
     {
-        _741 = float3(0.0f, 1.0f, 0.0f);
+        _768 = float3(0.0f, 1.0f, 0.0f);
     }
-    float _468 = dot(_238, _238);
-    float3 _742;
-    if (_468 > 1.0000000031710768509710513471353e-30f)
+    float _490 = dot(_238, _238);
+    float3 _769;
+    if (_490 > 1.0000000031710768509710513471353e-30f)
     {
-        _742 = _238 * rsqrt(_468);
+        _769 = _238 * rsqrt(_490);
     }
     else
     {
-        _742 = _741;
+        _769 = _768;
     }
-    float3 _743;
+    float3 _770;
     if (_245)
     {
-        _743 = v_normal * rsqrt(_244);
+        _770 = v_normal * rsqrt(_244);
     }
     else
     {
-        _743 = _742;
+        _770 = _769;
     }
     float4 _293 = diffuse_texture.Sample(_diffuse_texture_sampler, v_uv);
-    float3 _514 = clamp((_293.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _520 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
-    float3 _745;
-    _745 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
-    float3 _604;
-    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    float3 _536 = clamp((_293.xyz * material_diffuse_color) * material_diffuse_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _542 = clamp(material_specular_color * material_specular_intensity, 0.0f.xxx, 65504.0f.xxx);
+    float3 _772;
+    _772 = clamp(clamp(material_ambient_color * material_ambient_intensity, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+    float3 _626;
+    for (int _771 = 0; _771 < 2; _772 = _626, _771++)
     {
-        float3 _327 = lighting_lights[_744].position.xyz - v_position;
-        float _528 = dot(_327, _327);
-        float3 _751;
-        if (_528 > 1.0000000031710768509710513471353e-30f)
+        float3 _327 = lighting_lights[_771].position.xyz - v_position;
+        float _550 = dot(_327, _327);
+        float3 _780;
+        if (_550 > 1.0000000031710768509710513471353e-30f)
         {
-            _751 = _327 * rsqrt(_528);
+            _780 = _327 * rsqrt(_550);
         }
         else
         {
-            _751 = _743;
+            _780 = _770;
         }
-        float _341 = dot(_743, _751);
-        float3 _352 = _751 + _742;
-        float _558 = dot(_352, _352);
-        float3 _754;
-        if (_558 > 1.0000000031710768509710513471353e-30f)
+        float _341 = dot(_770, _780);
+        float3 _352 = _780 + _769;
+        float _580 = dot(_352, _352);
+        float3 _783;
+        if (_580 > 1.0000000031710768509710513471353e-30f)
         {
-            _754 = _352 * rsqrt(_558);
+            _783 = _352 * rsqrt(_580);
         }
         else
         {
-            _754 = _751;
+            _783 = _780;
         }
-        float _757;
+        float _786;
         if (_341 > 0.0f)
         {
-            float _368 = max(dot(_743, _754), 0.0f);
-            float _756;
+            float _368 = max(dot(_770, _783), 0.0f);
+            float _785;
             do
             {
                 if (material_specular_power <= 0.0f)
                 {
-                    _756 = 1.0f;
+                    _785 = 1.0f;
                     break;
                 }
-                float _755;
+                float _784;
                 if (_368 > 0.0f)
                 {
-                    _755 = exp2(material_specular_power * log2(min(_368, 1.0f)));
+                    _784 = exp2(material_specular_power * log2(min(_368, 1.0f)));
                 }
                 else
                 {
-                    _755 = 0.0f;
+                    _784 = 0.0f;
                 }
-                _756 = _755;
+                _785 = _784;
                 break;
             } while(false);
-            _757 = _756;
+            _786 = _785;
         }
         else
         {
-            _757 = 0.0f;
+            _786 = 0.0f;
         }
-        _604 = clamp(clamp(_745 + clamp((_514 * lighting_lights[_744].diffuse.xyz) * max(_341, 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_520 * lighting_lights[_744].specular.xyz) * _757, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
+        _626 = clamp(clamp(_772 + clamp((_536 * lighting_lights[_771].diffuse.xyz) * max(_341, 0.0f), 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx) + clamp((_542 * lighting_lights[_771].specular.xyz) * _786, 0.0f.xxx, 65504.0f.xxx), 0.0f.xxx, 65504.0f.xxx);
     }
-    float3 _397 = -_742;
-    float3 _407 = _397 - (_743 * (2.0f * dot(_743, _397)));
-    float3 _622 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
-    float3 _608 = _622;
-    float3 _609 = _407;
-    float3 _638 = probe_box_min.xyz;
-    float3 _639 = probe_box_max.xyz;
-    float _747;
-    _747 = 3.0000000054977557577780399428115e+38f;
-    float _766;
-    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    float3 _397 = -_769;
+    float3 _407 = _397 - (_770 * (2.0f * dot(_770, _397)));
+    float3 _644 = clamp(v_position, probe_box_min.xyz, probe_box_max.xyz);
+    float3 _630 = _644;
+    float3 _631 = _407;
+    float3 _660 = probe_box_min.xyz;
+    float3 _661 = probe_box_max.xyz;
+    float _774;
+    _774 = 3.0000000054977557577780399428115e+38f;
+    float _795;
+    for (int _773 = 0; _773 < 3; _774 = _795, _773++)
     {
-        if (_609[_746] > 0.0f)
+        if (_631[_773] > 0.0f)
         {
-            _766 = min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+            _795 = min(_774, (_661[_773] - _630[_773]) / _631[_773]);
         }
         else
         {
-            float _767;
-            if (_609[_746] < 0.0f)
+            float _796;
+            if (_631[_773] < 0.0f)
             {
-                _767 = min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+                _796 = min(_774, (_660[_773] - _630[_773]) / _631[_773]);
             }
             else
             {
-                _767 = _747;
+                _796 = _774;
             }
-            _766 = _767;
+            _795 = _796;
         }
     }
-    float3 _634 = (_622 + (_407 * max(_747, 0.0f))) - probe_center.xyz;
-    float _714 = max(max(abs(_634.x), abs(_634.y)), abs(_634.z));
-    float3 _748;
-    if (_714 > 1.0000000031710768509710513471353e-30f)
+    float3 _656 = (_644 + (_407 * max(_774, 0.0f))) - probe_center.xyz;
+    float _736 = max(max(abs(_656.x), abs(_656.y)), abs(_656.z));
+    float3 _775;
+    if (_736 > 1.0000000031710768509710513471353e-30f)
     {
-        _748 = _634 / _714.xxx;
+        _775 = _656 / _736.xxx;
     }
     else
     {
-        _748 = _407;
+        _775 = _407;
     }
-    out_color = float4(clamp(lerp(_745, clamp(environment.SampleLevel(_environment_sampler, _748, (1.0f - clamp(material_gloss, 0.0f, 1.0f)) * max(material_environment_levels - 1.0f, 0.0f)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
+    float _417 = clamp(material_gloss, 0.0f, 1.0f);
+    float _776;
+    if (_417 > material_environment_lod.y)
+    {
+        _776 = material_environment_lod.x;
+    }
+    else
+    {
+        _776 = material_environment_lod.z;
+    }
+    out_color = float4(clamp(lerp(_772, clamp(environment.SampleLevel(_environment_sampler, _775, clamp(mad(material_environment_lod.y - _417, _776, 1.0f), 0.0f, material_environment_lod.w)).xyz, 0.0f.xxx, 65504.0f.xxx), clamp(material_reflectance, 0.0f, 1.0f).xxx), 0.0f.xxx, 65504.0f.xxx), 1.0f);
 }
 
 SPIRV_Cross_Output main(SPIRV_Cross_Input stage_input)

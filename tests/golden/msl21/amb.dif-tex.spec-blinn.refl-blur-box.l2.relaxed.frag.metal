@@ -34,7 +34,7 @@ struct Material
     float specular_power;
     float reflectance;
     float gloss;
-    float environment_levels;
+    float4 environment_lod;
 };
 
 struct main0_out
@@ -55,139 +55,149 @@ fragment main0_out main0(main0_in in [[stage_in]], constant Lighting& lighting [
     float3 _238 = lighting.eye.xyz - in.v_position;
     float _244 = dot(in.v_normal, in.v_normal);
     bool _245 = _244 > 1.0000000031710768509710513471353e-30;
-    float3 _741;
+    float3 _768;
     if (_245)
     {
-        _741 = fast::normalize(in.v_normal);
+        _768 = fast::normalize(in.v_normal);
     }
     else
     {
-        _741 = float3(0.0, 1.0, 0.0);
+        _768 = float3(0.0, 1.0, 0.0);
     }
-    float _468 = dot(_238, _238);
-    float3 _742;
-    if (_468 > 1.0000000031710768509710513471353e-30)
+    float _490 = dot(_238, _238);
+    float3 _769;
+    if (_490 > 1.0000000031710768509710513471353e-30)
     {
-        _742 = _238 * rsqrt(_468);
+        _769 = _238 * rsqrt(_490);
     }
     else
     {
-        _742 = _741;
+        _769 = _768;
     }
-    float3 _743;
+    float3 _770;
     if (_245)
     {
-        _743 = in.v_normal * rsqrt(_244);
+        _770 = in.v_normal * rsqrt(_244);
     }
     else
     {
-        _743 = _742;
+        _770 = _769;
     }
     float4 _293 = diffuse_texture.sample(diffuse_textureSmplr, in.v_uv);
-    float3 _514 = fast::clamp((_293.xyz * float3(material.diffuse_color)) * material.diffuse_intensity, float3(0.0), float3(65504.0));
-    float3 _520 = fast::clamp(float3(material.specular_color) * material.specular_intensity, float3(0.0), float3(65504.0));
-    float3 _745;
-    _745 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
-    float3 _604;
-    for (int _744 = 0; _744 < 2; _745 = _604, _744++)
+    float3 _536 = fast::clamp((_293.xyz * float3(material.diffuse_color)) * material.diffuse_intensity, float3(0.0), float3(65504.0));
+    float3 _542 = fast::clamp(float3(material.specular_color) * material.specular_intensity, float3(0.0), float3(65504.0));
+    float3 _772;
+    _772 = fast::clamp(fast::clamp(float3(material.ambient_color) * material.ambient_intensity, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
+    float3 _626;
+    for (int _771 = 0; _771 < 2; _772 = _626, _771++)
     {
-        float3 _327 = lighting.lights[_744].position.xyz - in.v_position;
-        float _528 = dot(_327, _327);
-        float3 _751;
-        if (_528 > 1.0000000031710768509710513471353e-30)
+        float3 _327 = lighting.lights[_771].position.xyz - in.v_position;
+        float _550 = dot(_327, _327);
+        float3 _780;
+        if (_550 > 1.0000000031710768509710513471353e-30)
         {
-            _751 = _327 * rsqrt(_528);
+            _780 = _327 * rsqrt(_550);
         }
         else
         {
-            _751 = _743;
+            _780 = _770;
         }
-        float _341 = dot(_743, _751);
-        float3 _352 = _751 + _742;
-        float _558 = dot(_352, _352);
-        float3 _754;
-        if (_558 > 1.0000000031710768509710513471353e-30)
+        float _341 = dot(_770, _780);
+        float3 _352 = _780 + _769;
+        float _580 = dot(_352, _352);
+        float3 _783;
+        if (_580 > 1.0000000031710768509710513471353e-30)
         {
-            _754 = _352 * rsqrt(_558);
+            _783 = _352 * rsqrt(_580);
         }
         else
         {
-            _754 = _751;
+            _783 = _780;
         }
-        float _757;
+        float _786;
         if (_341 > 0.0)
         {
-            float _368 = fast::max(dot(_743, _754), 0.0);
-            float _756;
+            float _368 = fast::max(dot(_770, _783), 0.0);
+            float _785;
             do
             {
                 if (material.specular_power <= 0.0)
                 {
-                    _756 = 1.0;
+                    _785 = 1.0;
                     break;
                 }
-                float _755;
+                float _784;
                 if (_368 > 0.0)
                 {
-                    _755 = exp2(material.specular_power * log2(fast::min(_368, 1.0)));
+                    _784 = exp2(material.specular_power * log2(fast::min(_368, 1.0)));
                 }
                 else
                 {
-                    _755 = 0.0;
+                    _784 = 0.0;
                 }
-                _756 = _755;
+                _785 = _784;
                 break;
             } while(false);
-            _757 = _756;
+            _786 = _785;
         }
         else
         {
-            _757 = 0.0;
+            _786 = 0.0;
         }
-        _604 = fast::clamp(fast::clamp(_745 + fast::clamp((_514 * lighting.lights[_744].diffuse.xyz) * fast::max(_341, 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0)) + fast::clamp((_520 * lighting.lights[_744].specular.xyz) * _757, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
+        _626 = fast::clamp(fast::clamp(_772 + fast::clamp((_536 * lighting.lights[_771].diffuse.xyz) * fast::max(_341, 0.0), float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0)) + fast::clamp((_542 * lighting.lights[_771].specular.xyz) * _786, float3(0.0), float3(65504.0)), float3(0.0), float3(65504.0));
     }
-    float3 _397 = -_742;
-    float3 _407 = _397 - (_743 * (2.0 * dot(_743, _397)));
-    float3 _622 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
-    float3 _608 = _622;
-    float3 _609 = _407;
-    float3 _638 = probe.box_min.xyz;
-    float3 _639 = probe.box_max.xyz;
-    float _747;
-    _747 = 3.0000000054977557577780399428115e+38;
-    float _766;
-    for (int _746 = 0; _746 < 3; _747 = _766, _746++)
+    float3 _397 = -_769;
+    float3 _407 = _397 - (_770 * (2.0 * dot(_770, _397)));
+    float3 _644 = fast::clamp(in.v_position, probe.box_min.xyz, probe.box_max.xyz);
+    float3 _630 = _644;
+    float3 _631 = _407;
+    float3 _660 = probe.box_min.xyz;
+    float3 _661 = probe.box_max.xyz;
+    float _774;
+    _774 = 3.0000000054977557577780399428115e+38;
+    float _795;
+    for (int _773 = 0; _773 < 3; _774 = _795, _773++)
     {
-        if (_609[_746] > 0.0)
+        if (_631[_773] > 0.0)
         {
-            _766 = fast::min(_747, (_639[_746] - _608[_746]) / _609[_746]);
+            _795 = fast::min(_774, (_661[_773] - _630[_773]) / _631[_773]);
         }
         else
         {
-            float _767;
-            if (_609[_746] < 0.0)
+            float _796;
+            if (_631[_773] < 0.0)
             {
-                _767 = fast::min(_747, (_638[_746] - _608[_746]) / _609[_746]);
+                _796 = fast::min(_774, (_660[_773] - _630[_773]) / _631[_773]);
             }
             else
             {
-                _767 = _747;
+                _796 = _774;
             }
-            _766 = _767;
+            _795 = _796;
         }
     }
-    float3 _634 = (_622 + (_407 * fast::max(_747, 0.0))) - probe.center.xyz;
-    float _714 = fast::max(fast::max(abs(_634.x), abs(_634.y)), abs(_634.z));
-    float3 _748;
-    if (_714 > 1.0000000031710768509710513471353e-30)
+    float3 _656 = (_644 + (_407 * fast::max(_774, 0.0))) - probe.center.xyz;
+    float _736 = fast::max(fast::max(abs(_656.x), abs(_656.y)), abs(_656.z));
+    float3 _775;
+    if (_736 > 1.0000000031710768509710513471353e-30)
     {
-        _748 = _634 / float3(_714);
+        _775 = _656 / float3(_736);
     }
     else
     {
-        _748 = _407;
+        _775 = _407;
     }
-    out.out_color = float4(fast::clamp(mix(_745, fast::clamp(environment.sample(environmentSmplr, _748, level((1.0 - fast::clamp(material.gloss, 0.0, 1.0)) * fast::max(material.environment_levels - 1.0, 0.0))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
+    float _417 = fast::clamp(material.gloss, 0.0, 1.0);
+    float _776;
+    if (_417 > material.environment_lod.y)
+    {
+        _776 = material.environment_lod.x;
+    }
+    else
+    {
+        _776 = material.environment_lod.z;
+    }
+    out.out_color = float4(fast::clamp(mix(_772, fast::clamp(environment.sample(environmentSmplr, _775, level(fast::clamp(fma(material.environment_lod.y - _417, _776, 1.0), 0.0, material.environment_lod.w))).xyz, float3(0.0), float3(65504.0)), float3(fast::clamp(material.reflectance, 0.0, 1.0))), float3(0.0), float3(65504.0)), 1.0);
     return out;
 }
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "glint/cubemap/cube.hpp"
+
 namespace glint::bake {
 
 enum class LobeKind { phong, blinn };
@@ -63,17 +65,10 @@ std::optional<LayoutKind> parse_layout(const std::string& name);
 struct Layout {
   LayoutKind kind = LayoutKind::linear;
   std::vector<double> exponents;  // per level; [0] = +inf (the mirror)
-  double mirror_slope = 0.0;      // levels per unit gloss above g_1
-  double gloss1 = 1.0;            // g_1: the gloss level 1 holds
-  double slope = 0.0;             // levels per unit gloss below g_1
+  cube::GlossLod lod;             // the shader's gloss → level
   int levels() const { return int(exponents.size()); }
   // The fractional level the shader samples for gloss g (any real g).
-  double level(double gloss) const;
-  // The four numbers a shader needs: (mirror_slope, g_1, slope, L − 1).
-  struct Lod {
-    double mirror_slope, gloss1, slope, last;
-  };
-  Lod lod() const { return {mirror_slope, gloss1, slope, double(levels() - 1)}; }
+  double level(double gloss) const { return lod.level(gloss); }
 };
 
 // The default texels per lobe width of the texel layout.
@@ -87,14 +82,6 @@ Layout linear_layout(int levels, double scale, double bias);
 // width (blinn: n/4), so both lobes get the same texel rule.
 Layout texel_layout(int size, double scale, double bias, LobeKind lobe = LobeKind::phong,
                     double texels = kLayoutTexels, int max_levels = 0, double step = 2.0);
-// KTX2's glint.level_exponents: the exponents, space-separated, "inf" for the
-// mirror, each exact to double precision; and back.
-std::string format_exponents(const std::vector<double>& exponents);
-bool parse_exponents(const std::string& text, std::vector<double>& exponents);
-// The layout with the given exponents (as a file records them): mirror at
-// level 0, level 1 at `exponents[1]`, a constant step in log2 n after it
-// (the texel layout), or the linear one. Empty with error set otherwise.
-std::optional<Layout> layout_from_exponents(const std::vector<double>& exponents, double scale, double bias,
-                                            std::string& error);
+// KTX2's glint.level_exponents: cube::format_exponents / parse_exponents.
 
 }  // namespace glint::bake

@@ -19,7 +19,7 @@ const char* block_instance(Block b);  // "material", "probe"
 enum class MemberId {
   // Material (set 1, binding 0)
   ambient_color, ambient_intensity, diffuse_color, diffuse_intensity, specular_color, specular_intensity,
-  specular_power, emissive_color, reflectance, gloss, environment_levels,
+  specular_power, emissive_color, reflectance, gloss, environment_lod,
   // Probe (set 0, binding 2)
   probe_center, probe_offset_distance, probe_radius, probe_box_min, probe_box_max,
 };

@@ -37,9 +37,13 @@ struct PackageProbe {
   std::string distance_hash;
   std::string format;            // "rgba16f" or "rgba32f"
   int face_size = 0;
-  int levels = 0;                // levels in the file; the shader's environment_levels
+  int levels = 0;                // levels in the file
   std::vector<int> levels_baked; // levels filtered for the gloss the scene uses; others are placeholders
-  double gloss_scale = 10.0, gloss_bias = 1.0;  // level ℓ's exponent: 2^(scale·(1 − ℓ/(levels − 1)) + bias)
+  double gloss_scale = 10.0, gloss_bias = 1.0;  // n = 2^(scale·g + bias)
+  // The file's level exponents ([0] = inf) and the shader's environment_lod
+  // (mirror slope, g1, slope, last level; cubemap/cube.hpp GlossLod). Empty:
+  // the linear layout of `levels` (level ℓ holds g = 1 − ℓ/(levels − 1)).
+  std::vector<double> exponents, lod;
   glm::dvec3 center{0.0}, box_min{0.0}, box_max{0.0};
   double radius = 0.0, offset_distance = 0.0;
 };

@@ -6,6 +6,7 @@
 // as a message; nothing here prints or throws. docs/binding-model.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -68,9 +69,12 @@ struct EnvironmentDescriptor {
   std::string distance_hash;
   std::string format;         // "rgba16f" or "rgba32f"
   int face_size = 0;
-  int levels = 0;             // the shader's environment_levels
+  int levels = 0;
   std::vector<int> levels_baked;
   double gloss_scale = 10.0, gloss_bias = 1.0;
+  // The shader's environment_lod (mirror slope, g1, slope, last level): the
+  // probe's gloss.lod, or the linear layout of `levels` when absent.
+  std::array<double, 4> lod = {0, 1, 0, 0};
   std::string wrap = "clamp_to_edge", filter = "linear", mipmap = "linear";
   bool seamless = true;
   // The Probe block's values: C, the proxy and offset(d)'s distance.
@@ -198,7 +202,7 @@ class BlockWriter {
 
 // The Material block of a selection: the material's constants, its
 // parameters (defaults, then `values.params`), member overrides, and
-// environment_levels from the selection's environment. Fails when the
+// environment_lod from the selection's environment. Fails when the
 // reflection declares a member the manifest gives no value for.
 std::optional<std::vector<unsigned char>> pack_material_block(const Package& package, const Selection& s,
                                                               const nlohmann::json& reflection, const Values& values,

@@ -103,9 +103,13 @@ Corrected correct(const Features& f, const glm::dvec3& P, const glm::dvec3& R, c
 
 // |X - P| / |X - C| of a hit (1 when |X - C| < 1e-6 or the hit is at
 // infinity), and the level the distance-aware blur picks for it:
-// g' = g - 0.2 log2(ratio), level = clamp((1 - g')(L - 1), 0, L - 1).
+// g' = g - 0.2 log2(ratio), level = lod.level(g') (cube.hpp GlossLod; the
+// linear layout: clamp((1 - g')(L - 1), 0, L - 1)).
 double hit_ratio(const Corrected& c, const glm::dvec3& C);
-double distance_blur_level(double gloss, int levels, double ratio);
+double distance_blur_level(double gloss, const cube::GlossLod& lod, double ratio);
+inline double distance_blur_level(double gloss, int levels, double ratio) {
+  return distance_blur_level(gloss, cube::GlossLod::linear(levels), ratio);
+}
 
 // x^n with pow(0, 0) = 1 and n <= 0 giving 1 (docs/shading.md).
 double lobe_power(double x, double n);

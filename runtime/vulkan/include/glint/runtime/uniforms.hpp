@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
 
+#include "glint/cubemap/cube.hpp"
 #include "glint/reference/shading.hpp"
 
 namespace glint::vk {
@@ -18,7 +19,7 @@ struct FrameValues {
   glm::mat4 view_proj{1.0f};
   glm::dvec3 eye{0.0};
   std::vector<reference::PointLight> lights;
-  int environment_levels = 1;
+  cube::GlossLod environment_lod = cube::GlossLod::linear(1);  // the bound environment's (cube.hpp)
   reference::ProbeValues probe;  // the Probe block (docs/binding-model.md)
 };
 

@@ -1,0 +1,136 @@
+// Chain layouts (baker/lobe.hpp Layout, cubemap/cube.hpp GlossLod): the
+// texel rule, the shader's inverse of the table, the KTX2 key that records
+// it, and the floor it buys against the linear layout on a small map.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "glint/baker/end_to_end.hpp"
+#include "glint/cubemap/ktx2.hpp"
+
+using namespace glint;
+using namespace glint::bake;
+
+namespace {
+double gloss_of(double n) { return (std::log2(n) - 1.0) / 10.0; }  // n = 2^(10g + 1)
+}  // namespace
+
+TEST(Layout, TexelLayoutKeepsEveryLobeAtLeastATexelWideAndStopsAtGlossZero) {
+  for (int size : {16, 32, 64, 128, 256, 512})
+    for (double texels : {1.0, 1.5, 2.0}) {
+      const Layout l = texel_layout(size, 10.0, 1.0, LobeKind::phong, texels);
+      ASSERT_GE(l.levels(), 2) << size;
+      EXPECT_TRUE(std::isinf(l.exponents[0]));
+      for (int i = 1; i < l.levels(); ++i) {
+        const double n = l.exponents[size_t(i)], face = cube::level_size(size, i);
+        // lobe width n^-1/2 against a face-centre texel 2/S_ℓ
+        EXPECT_GE(std::sqrt(1.0 / n) / (2.0 / face), texels - 1e-9) << size << " level " << i;
+        if (i > 1) EXPECT_NEAR(l.exponents[size_t(i - 1)] / n, 4.0, 1e-9) << "4x per level";
+      }
+      EXPECT_LE(gloss_of(l.exponents.back()), 1e-6) << size << ": the last level covers gloss 0";
+      if (l.levels() > 2) EXPECT_GT(gloss_of(l.exponents[size_t(l.levels() - 2)]), 0.0) << "no level past gloss 0";
+      EXPECT_LE(gloss_of(l.exponents[1]), 0.9 + 1e-12) << "level 1 below the mirror";
+    }
+  // 128² at one texel: level 1 as sharp as 64² allows (n = 32² = 1024), down to 2², fewer texels than linear's 1².
+  const Layout l = texel_layout(128, 10.0, 1.0);
+  EXPECT_EQ(l.levels(), 7);
+  EXPECT_DOUBLE_EQ(l.exponents[1], 1024.0);
+  EXPECT_DOUBLE_EQ(l.exponents[6], 1.0);
+  // --levels caps the chain; the shader then clamps there.
+  EXPECT_EQ(texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 4).levels(), 4);
+  // blinn's lobe is as wide as phong's n/4: four times the exponent.
+  EXPECT_DOUBLE_EQ(texel_layout(32, 10.0, 1.0, LobeKind::blinn).exponents[2], 4.0 * texel_layout(32, 10.0, 1.0).exponents[2]);
+}
+
+TEST(Layout, ShaderLevelInvertsTheTable) {
+  for (const Layout& l : {texel_layout(128, 10.0, 1.0), texel_layout(256, 10.0, 1.0), linear_layout(8, 10.0, 1.0),
+                          linear_layout(2, 10.0, 1.0)}) {
+    EXPECT_NEAR(l.level(1.0), 0.0, 1e-12) << "gloss 1 is the mirror";
+    for (int i = 1; i < l.levels(); ++i) EXPECT_NEAR(l.level(gloss_of(l.exponents[size_t(i)])), double(i), 1e-9);
+    // between levels: linear in log2 n, so monotone and continuous at g1
+    for (double g = 0.0; g < 1.0; g += 0.01) EXPECT_GE(l.level(g), l.level(g + 0.01) - 1e-12);
+    EXPECT_NEAR(l.level(l.lod.gloss1 + 1e-9), 1.0, 1e-6);
+    EXPECT_LE(l.level(-5.0), double(l.levels() - 1)) << "clamped to the chain";
+  }
+  const Layout lin = linear_layout(8, 10.0, 1.0);
+  for (double g : {0.0, 0.1, 0.5, 0.93}) EXPECT_NEAR(lin.level(g), (1.0 - g) * 7.0, 1e-12) << "the original rule";
+  EXPECT_DOUBLE_EQ(cube::GlossLod::linear(1).level(0.2), 0.0);
+}
+
+TEST(Layout, ExponentsRoundTripThroughTheFileAndGiveTheSameTable) {
+  for (const Layout& l : {texel_layout(128, 10.0, 1.0), linear_layout(8, 10.0, 1.0), texel_layout(32, 10.0, 1.0, LobeKind::blinn)}) {
+    std::vector<double> back;
+    ASSERT_TRUE(cube::parse_exponents(cube::format_exponents(l.exponents), back));
+    ASSERT_EQ(back.size(), l.exponents.size());
+    for (size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], l.exponents[i]) << "exact to the bit";
+    cube::GlossLod lod;
+    std::string error;
+    ASSERT_TRUE(cube::lod_from_exponents(back, 10.0, 1.0, lod, error)) << error;
+    EXPECT_NEAR(lod.mirror_slope, l.lod.mirror_slope, 1e-9);
+    EXPECT_NEAR(lod.gloss1, l.lod.gloss1, 1e-12);
+    EXPECT_NEAR(lod.slope, l.lod.slope, 1e-9);
+    EXPECT_EQ(lod.last, l.lod.last);
+
+    // KTX2: the key sets the decoded chain's table.
+    const cube::Chain chain = cube::make_chain(128, l.levels());
+    cube::Ktx2Options o;
+    o.key_values = {{"glint.level_exponents", cube::format_exponents(l.exponents)}, {"glint.gloss_scale", "10"},
+                    {"glint.gloss_bias", "1"}};
+    cube::Chain decoded;
+    std::map<std::string, std::string> kv;
+    ASSERT_TRUE(cube::decode_ktx2(cube::encode_ktx2(chain, o), decoded, kv, error)) << error;
+    ASSERT_TRUE(decoded.lod.has_value());
+    for (double g : {0.0, 0.3, 0.87, 0.95}) EXPECT_NEAR(decoded.gloss_lod().level(g), l.level(g), 1e-9);
+  }
+  // A file without the key: the linear layout of its level count.
+  cube::Chain decoded;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::decode_ktx2(cube::encode_ktx2(cube::make_chain(16, 5), {}), decoded, kv, error)) << error;
+  EXPECT_FALSE(decoded.lod.has_value());
+  EXPECT_DOUBLE_EQ(decoded.gloss_lod().level(0.5), 2.0);
+  // Tables a shader cannot invert, and keys that do not match the file, are refused.
+  cube::GlossLod lod;
+  EXPECT_FALSE(cube::lod_from_exponents({INFINITY, 100, 50, 10}, 10, 1, lod, error));
+  EXPECT_FALSE(cube::lod_from_exponents({100, 50}, 10, 1, lod, error));
+  EXPECT_FALSE(cube::lod_from_exponents({INFINITY, 4096}, 10, 1, lod, error)) << "level 1 past gloss 1";
+  cube::Ktx2Options bad;
+  bad.key_values = {{"glint.level_exponents", "inf 1024 256"}};
+  EXPECT_FALSE(cube::decode_ktx2(cube::encode_ktx2(cube::make_chain(16, 5), bad), decoded, kv, error));
+  EXPECT_NE(error.find("lists 3 levels"), std::string::npos) << error;
+  bad.key_values = {{"glint.level_exponents", "inf x 3 4 5"}};
+  EXPECT_FALSE(cube::decode_ktx2(cube::encode_ktx2(cube::make_chain(16, 5), bad), decoded, kv, error));
+}
+
+TEST(Layout, TexelLayoutLowersTheFloorWhereTheLinearOneIsWorst) {
+  // A small map with a bright, compact light on a dim sky: the case where
+  // sub-texel lobes on the 2² and 1² levels fail. The floor is the exact
+  // chain of each layout, sampled as the shader samples it.
+  LatLong map;
+  map.width = 64;
+  map.height = 32;
+  map.pixels.resize(size_t(64 * 32));
+  const glm::dvec3 light = glm::normalize(glm::dvec3(0.3, 0.5, -1.0));
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const glm::dvec3 d = cube::latlong_direction((x + 0.5) / 64, (y + 0.5) / 32);
+      const double spot = std::pow(std::max(0.0, glm::dot(d, light)), 400.0);
+      map.pixels[size_t(y * 64 + x)] = glm::vec3(0.2 + 0.1 * d.y) + glm::vec3(float(300.0 * spot));
+    }
+  const LookupSets sets = make_lookups(map, 600, 7);
+  FilterOptions o;
+  o.threads = 2;
+  double lowest[2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const Layout l = k == 0 ? linear_layout(cube::max_levels(32), 10.0, 1.0) : texel_layout(32, 10.0, 1.0);
+    o.layout = l;
+    const cube::Chain floor = exact_center_chain(map, 32, l.levels(), o);
+    const BandErrors e = judge_chain(floor, sets.near_peak, exact_lookups(map, sets.near_peak, o), l);
+    lowest[k] = e[0].rel_rmse;
+  }
+  fmt::print("floor at gloss [0, .25) near the light, 32²: linear {:.3f}, texel {:.3f}\n", lowest[0], lowest[1]);
+  EXPECT_LT(lowest[1], 0.5 * lowest[0]);
+}
