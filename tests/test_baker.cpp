@@ -368,7 +368,8 @@ TEST(BakeCli, CrossInputAndViewingOutputs) {
                            shell_quote((dir.path() / "preview").string())));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "cross/level0_cross.exr"));
-  EXPECT_TRUE(std::filesystem::exists(dir.path() / "faces/level3_nz.exr"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "faces/level2_nz.exr")) << "the texel layout ends at 2² for 8²";
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "faces/level3_nz.exr"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "preview/chain.png"));
   // The level-0 cross read back as an input gives the same level 0.
   const auto second = dir.path() / "b.ktx2";

@@ -60,7 +60,10 @@ json chain_json(const cube::Chain& c, const fs::path& dir, const std::string& na
     for (const auto& f : l.faces) all.insert(all.end(), glm::value_ptr(f[0]), glm::value_ptr(f[0]) + f.size() * 4);
   }
   write_floats(dir / (name + ".f32"), all.data(), all.size());
-  return {{"file", name + ".f32"}, {"levels", levels}};  // level by level, faces +X −X +Y −Y +Z −Z, rows first
+  const cube::GlossLod lod = c.gloss_lod();  // the shader's environment_lod
+  return {{"file", name + ".f32"},  // level by level, faces +X −X +Y −Y +Z −Z, rows first
+          {"levels", levels},
+          {"lod", {lod.mirror_slope, lod.gloss1, lod.slope, lod.last}}};
 }
 
 json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }

@@ -111,11 +111,7 @@ window.glintRunVariants = function (input) {
           for (const f of m.members) put(view, m.offset + i * m.array_stride + f.offset, f.type, scene.lights[i][f.name], f.name);
       } else if (block.block === 'Probe') put(view, m.offset, m.type, arr(scene.probe[m.name]), m.name);
       else if (block.block === 'Material') {
-        if (m.name === 'environment_lod') {
-          // The linear layout of the scene's chain (cube.hpp GlossLod::linear).
-          const s = Math.max(scene.environment.levels.length - 1, 0);
-          put(view, m.offset, m.type, [s, s > 0 ? 1 - 1 / s : 1, s, s], m.name);
-        }
+        if (m.name === 'environment_lod') put(view, m.offset, m.type, scene.environment.lod, m.name);
         else {
           const u = uniforms[m.name];
           if (!u) throw new Error(`Material.${m.name}: the manifest gives no value`);

@@ -184,6 +184,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
   if (b.size() < kHeaderEnd + size_t(level_count) * 24) return error = "truncated level index", false;
   const size_t dfd_at = get32(b, 48), kvd_at = get32(b, 56), kvd_len = get32(b, 60);
   if (dfd_at == 0 || dfd_at + 4 > b.size()) return error = "missing Data Format Descriptor", false;
+  std::map<std::string, std::string> own;  // this file's keys (kv may hold a caller's earlier ones)
   if (kvd_len && kvd_at + kvd_len <= b.size()) {
     size_t p = kvd_at;
     while (p + 4 <= kvd_at + kvd_len) {
@@ -195,6 +196,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
         std::string value = entry.substr(nul + 1);
         if (!value.empty() && value.back() == '\0') value.pop_back();
         kv[entry.substr(0, nul)] = value;
+        own[entry.substr(0, nul)] = value;
       }
       p += 4 + n;
       p = (p + 3) & ~size_t(3);
@@ -241,11 +243,11 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
         }
   }
   // The layout (cube.hpp GlossLod): absent, the linear one.
-  if (auto it = kv.find("glint.level_exponents"); it != kv.end()) {
+  if (auto it = own.find("glint.level_exponents"); it != own.end()) {
     std::vector<double> e;
     auto number = [&](const char* key, double fallback) {
-      auto k = kv.find(key);
-      return k == kv.end() ? fallback : std::strtod(k->second.c_str(), nullptr);
+      auto k = own.find(key);
+      return k == own.end() ? fallback : std::strtod(k->second.c_str(), nullptr);
     };
     GlossLod lod;
     std::string why;
