@@ -418,6 +418,37 @@ TEST(Render, Ktx2EnvironmentVerifies) {
   EXPECT_TRUE(c.passed()) << c.summary();
 }
 
+// A texel-layout chain (glint.level_exponents not linear in the level): the
+// shader's environment_lod and the reference pick the same levels, and a
+// reference that ignored the table would not match the frame.
+TEST(Render, TexelLayoutEnvironmentVerifies) {
+  Features f;
+  f.term = {true, true, false, false};
+  f.reflection = ReflectionMode::blurred;
+  f.lights = 1;
+  VariantArtifacts a = compile_features(f);
+  TestScene scene;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  // 32²: n = 64, 16, 4, 1 on 16² … 2² (gloss 0.5, 0.3, 0.1, −0.1).
+  cube::Ktx2Options o{cube::Ktx2Format::rgba32f, {{"glint.level_exponents", "inf 64 16 4 1"}}};
+  ASSERT_TRUE(cube::decode_ktx2(cube::encode_ktx2(cube::make_test_pattern(32, 5), o), scene.environment, kv, error))
+      << error;
+  ASSERT_TRUE(scene.environment.lod.has_value());
+  for (double gloss : {0.2, 0.45, 0.75}) {
+    scene.environment.lod = scene.environment.gloss_lod();
+    Draw d = scene.draw_for(a, nullptr);
+    d.material.reflectance = 0.8;
+    d.material.gloss = gloss;
+    const Frame frame = render(context(), d);
+    Comparison c = compare(frame, d, f, tolerance_for(f.precision));
+    EXPECT_TRUE(c.passed()) << "gloss " << gloss << ": " << c.summary();
+    scene.environment.lod.reset();  // the linear table of 5 levels: other levels
+    if (gloss < 0.3)  // (the pattern's levels 0-2 are close enough that other glosses pass either way)
+      EXPECT_FALSE(compare(frame, d, f, tolerance_for(f.precision)).passed()) << "gloss " << gloss;
+  }
+}
+
 // A variant without an eye (diffuse only) and a zero normal: N falls back to
 // +Y on both sides.
 TEST(Render, ZeroNormalWithoutEye) {

@@ -179,7 +179,8 @@ int run_bake(const BakeArgs& a) {
   if (!a.preview_dir.empty() && !bake::add_previews(a.preview_dir, chain, a.exposure, outputs, error)) return fail(error);
   if (!outputs.commit(error)) return fail(error);
   if (!a.quiet)
-    fmt::print("glint: {} -> {} ({}², {} levels, {}, {})\n", a.input, a.output, a.size, levels, a.method,
+    fmt::print("glint: {} -> {} ({}², {} levels, {} layout, {}, {})\n", a.input, a.output, a.size, levels, a.layout,
+               a.method,
                cube::format_name(k.format));
   if (a.end_to_end) return print_end_to_end(a, chain, o);
   return kExitOk;
