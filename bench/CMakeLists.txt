@@ -31,3 +31,8 @@ add_executable(bench_build bench_build.cpp)
 glint_target_defaults(bench_build)
 target_link_libraries(bench_build PRIVATE fmt::fmt)
 target_compile_definitions(bench_build PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Layouts end to end: `build/bench/bench_layout --size 128 MAP.exr ...`.
+add_executable(bench_layout bench_layout.cpp)
+glint_target_defaults(bench_layout)
+target_link_libraries(bench_layout PRIVATE glint_baker glint_compiler fmt::fmt)

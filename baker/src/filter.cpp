@@ -32,7 +32,13 @@ double default_quality(Method m) {
 int default_samples() { return 256; }
 
 Lobe level_lobe(int level, int levels, const FilterOptions& o) {
+  if (o.layout && size_t(level) < o.layout->exponents.size()) return Lobe{o.lobe, o.layout->exponents[size_t(level)]};
   return Lobe{o.lobe, level_exponent(level, levels, o.gloss_scale, o.gloss_bias)};
+}
+
+Layout chain_layout(const FilterOptions& o, int levels) {
+  if (o.layout && o.layout->levels() == levels) return *o.layout;
+  return linear_layout(levels, o.gloss_scale, o.gloss_bias);
 }
 
 std::vector<int> baked_levels(const FilterOptions& o, int levels) {
@@ -82,6 +88,7 @@ FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOpt
   // Placeholders, coarsest last: each from the (filtered or placeholder) level above.
   for (int l = 1; l < levels && size_t(l) < r.chain.levels.size(); ++l)
     if (!o.filters(l)) r.chain.levels[size_t(l)] = box_reduce(r.chain.levels[size_t(l) - 1]);
+  if (o.layout) r.chain.lod = chain_layout(o, levels).lod;
   return r;
 }
 

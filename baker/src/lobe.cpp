@@ -1,7 +1,11 @@
 #include "glint/baker/lobe.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <numbers>
+#include <algorithm>
 
 namespace glint::bake {
 
@@ -46,5 +50,56 @@ double level_exponent(int level, int levels, double scale, double bias) {
   const double g = 1.0 - double(level) / double(levels - 1);
   return std::exp2(scale * g + bias);  // overflows to +inf: the mirror
 }
+
+}  // namespace glint::bake
+
+namespace glint::bake {
+
+const char* layout_name(LayoutKind k) { return k == LayoutKind::linear ? "linear" : "texel"; }
+
+std::optional<LayoutKind> parse_layout(const std::string& name) {
+  if (name == "linear") return LayoutKind::linear;
+  if (name == "texel") return LayoutKind::texel;
+  return std::nullopt;
+}
+
+Layout linear_layout(int levels, double scale, double bias) {
+  Layout out;
+  out.kind = LayoutKind::linear;
+  levels = std::max(levels, 1);
+  for (int l = 0; l < levels; ++l) out.exponents.push_back(level_exponent(l, levels, scale, bias));
+  out.lod = cube::GlossLod::linear(levels);
+  return out;
+}
+
+Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double texels, int max_levels, double step) {
+  Layout out;
+  out.kind = LayoutKind::texel;
+  out.exponents.push_back(INFINITY);
+  const int s1 = size >> 1;
+  if (s1 < 1 || scale <= 0.0) return out;  // the mirror alone
+  // phong-equivalent width n_e^-1/2 ≥ texels · 2/S_1  →  n_e ≤ (S_1 / 2·texels)².
+  const double to_phong = lobe == LobeKind::blinn ? 0.25 : 1.0;
+  double log2_n1 = 2.0 * std::log2(double(s1) / (2.0 * texels)) - std::log2(to_phong);
+  log2_n1 = std::min(log2_n1, scale * (1.0 - 1.0 / scale) + bias);  // not past gloss 1 − 1/scale
+  const double g1 = (log2_n1 - bias) / scale;
+  out.lod.gloss1 = g1;
+  out.lod.mirror_slope = 1.0 / (1.0 - g1);
+  out.lod.slope = scale / step;  // log2 n falls `step` per level
+  for (int l = 1;; ++l) {
+    if (max_levels > 0 && out.levels() >= max_levels) break;
+    const double log2_n = log2_n1 - double(l - 1) * step, g = (log2_n - bias) / scale;
+    out.exponents.push_back(std::exp2(log2_n));  // exact powers of two where log2 n_1 is whole
+    if (g <= 1e-6 || (size >> (l + 1)) < 1) break;  // gloss 0 is covered, or the next face would be 0²
+  }
+  out.lod.last = double(out.levels() - 1);
+  if (out.levels() <= 2) out.lod.slope = out.lod.mirror_slope;
+  return out;
+}
+
+}  // namespace glint::bake
+
+
+namespace glint::bake {
 
 }  // namespace glint::bake

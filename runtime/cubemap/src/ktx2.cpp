@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -183,6 +184,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
   if (b.size() < kHeaderEnd + size_t(level_count) * 24) return error = "truncated level index", false;
   const size_t dfd_at = get32(b, 48), kvd_at = get32(b, 56), kvd_len = get32(b, 60);
   if (dfd_at == 0 || dfd_at + 4 > b.size()) return error = "missing Data Format Descriptor", false;
+  std::map<std::string, std::string> own;  // this file's keys (kv may hold a caller's earlier ones)
   if (kvd_len && kvd_at + kvd_len <= b.size()) {
     size_t p = kvd_at;
     while (p + 4 <= kvd_at + kvd_len) {
@@ -194,6 +196,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
         std::string value = entry.substr(nul + 1);
         if (!value.empty() && value.back() == '\0') value.pop_back();
         kv[entry.substr(0, nul)] = value;
+        own[entry.substr(0, nul)] = value;
       }
       p += 4 + n;
       p = (p + 3) & ~size_t(3);
@@ -238,6 +241,24 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
           }
           lv.faces[size_t(face)][t][ch] = v;
         }
+  }
+  // The layout (cube.hpp GlossLod): absent, the linear one.
+  if (auto it = own.find("glint.level_exponents"); it != own.end()) {
+    std::vector<double> e;
+    auto number = [&](const char* key, double fallback) {
+      auto k = own.find(key);
+      return k == own.end() ? fallback : std::strtod(k->second.c_str(), nullptr);
+    };
+    GlossLod lod;
+    std::string why;
+    if (!parse_exponents(it->second, e)) return error = "glint.level_exponents is not a list of numbers", false;
+    if (int(e.size()) != c.level_count())
+      return error = "glint.level_exponents lists " + std::to_string(e.size()) + " levels, the file has " +
+                     std::to_string(c.level_count()),
+             false;
+    if (!lod_from_exponents(e, number("glint.gloss_scale", 10.0), number("glint.gloss_bias", 1.0), lod, why))
+      return error = "glint.level_exponents: " + why, false;
+    c.lod = lod;
   }
   out = std::move(c);
   return true;
