@@ -150,7 +150,7 @@ struct VariantInfo {
 struct PackageSource {
   std::optional<package::Package> package;
   package::Selection selection;           // points into *package
-  package::Values values;                 // --param; environment_levels once bound
+  package::Values values;                 // --param; environment_lod once bound
   std::array<vk::ImageRGBA, 4> textures;  // shipped textures, decoded
 };
 
@@ -325,9 +325,10 @@ int run_render(const RenderArgs& a) {
   for (size_t t = 0; t < 4; ++t)
     d.textures[t] = src.textures[t].pixels.empty() ? &textures.textures[t] : &src.textures[t];
   if (src.package) {
-    // The Material block from the package's values alone, with the level
-    // count of the environment bound here.
-    src.values.members["environment_levels"] = {double(env.level_count())};
+    // The Material block from the package's values alone, with the gloss
+    // table of the environment bound here.
+    const cube::GlossLod lod = env.gloss_lod();
+    src.values.members["environment_lod"] = {lod.mirror_slope, lod.gloss1, lod.slope, lod.last};
     std::string error;
     auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
     if (!block) return fail(error);
