@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/compiler/thread_pool.hpp"
+#include "splitmix.hpp"
 
 namespace glint::bake {
 namespace {
@@ -16,26 +17,15 @@ constexpr double kPi = 3.14159265358979323846;
 // Where convolve_source cuts the lobe, relative to its peak.
 constexpr double kCutoff = 1e-7;
 
-// SplitMix64: a generator of our own, so the lookups are the same everywhere.
-struct Random {
-  uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
 
-glm::dvec3 uniform_direction(Random& r) {
+glm::dvec3 uniform_direction(SplitMix64& r) {
   const double z = 1.0 - 2.0 * r.uniform(), phi = 2.0 * kPi * r.uniform();
   const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
   return {s * std::cos(phi), s * std::sin(phi), z};
 }
 
 // A direction uniformly within `angle` radians of the unit vector `axis`.
-glm::dvec3 direction_in_cap(Random& r, const glm::dvec3& axis, double angle) {
+glm::dvec3 direction_in_cap(SplitMix64& r, const glm::dvec3& axis, double angle) {
   const double c = 1.0 - r.uniform() * (1.0 - std::cos(angle)), phi = 2.0 * kPi * r.uniform();
   const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
   const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -44,21 +34,6 @@ glm::dvec3 direction_in_cap(Random& r, const glm::dvec3& axis, double angle) {
 }
 
 double luminance(const glm::vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
-
-// Bilinear lat-long lookup (wrapping in u, clamped in v): the mirror's truth.
-glm::dvec3 source_bilinear(const LatLong& src, const glm::dvec3& dir) {
-  double u, v;
-  cube::latlong_uv(dir, u, v);
-  const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
-  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-  const double fx = x - x0, fy = y - y0;
-  auto at = [&](int xi, int yi) {
-    xi = ((xi % src.width) + src.width) % src.width;
-    yi = std::clamp(yi, 0, src.height - 1);
-    return glm::dvec3(src.pixels[size_t(yi) * size_t(src.width) + size_t(xi)]);
-  };
-  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
-}
 
 // k×k quadrature points per source texel, so a lobe narrower than a texel
 // is still integrated over the texel's area rather than point-sampled.
@@ -93,14 +68,14 @@ glm::dvec3 convolve_rows(const LatLong& src, const glm::dvec3& dir, const Lobe& 
         weight += w;
       }
     }
-  return weight > 0.0 ? sum / weight : source_bilinear(src, dir);
+  return weight > 0.0 ? sum / weight : sample_latlong(src, dir);
 }
 
 }  // namespace
 
 LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, double peak_degrees,
                         size_t peak_texels) {
-  Random r{seed};
+  SplitMix64 r{seed};
   LookupSets s;
   for (size_t i = 0; i < per_set; ++i) {
     Lookup l;
@@ -137,7 +112,7 @@ double gloss_level(double gloss, int levels) {
 }
 
 glm::dvec3 convolve_source(const LatLong& src, const glm::dvec3& direction, const Lobe& lobe) {
-  if (lobe.is_mirror()) return source_bilinear(src, direction);
+  if (lobe.is_mirror()) return sample_latlong(src, direction);
   const glm::dvec3 dir = glm::normalize(direction);
   const double cut = lobe.cutoff_cos(kCutoff);
   if (cut <= -1.0) return convolve_source_brute(src, dir, lobe);
@@ -168,7 +143,7 @@ glm::dvec3 convolve_source(const LatLong& src, const glm::dvec3& direction, cons
 }
 
 glm::dvec3 convolve_source_brute(const LatLong& src, const glm::dvec3& direction, const Lobe& lobe) {
-  if (lobe.is_mirror()) return source_bilinear(src, direction);
+  if (lobe.is_mirror()) return sample_latlong(src, direction);
   const int row = src.width * subdivisions(src, lobe);
   return convolve_rows(src, glm::normalize(direction), lobe, 0, src.height - 1,
                        [&](double) { return std::pair<int, int>(0, row); });

@@ -1,5 +1,7 @@
 #include "glint/baker/metrics.hpp"
 
+#include "splitmix.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,19 +58,6 @@ void check_faces(const cube::Level& lv, const char* what) {
 
 glm::dvec3 rgb(const glm::vec4& v) { return glm::dvec3(v.x, v.y, v.z); }
 
-// splitmix64: a fixed, documented generator, unlike the std distributions,
-// whose output differs between standard libraries.
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  // The modulo bias is below n / 2^64: irrelevant for choosing texels.
-  size_t below(size_t n) { return size_t(next() % uint64_t(n)); }
-};
 
 }  // namespace
 

@@ -54,9 +54,6 @@ bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong&
   return read_rgb_image(path, rule, out, error) && check_latlong(out, path, error);
 }
 
-namespace {
-
-// Bilinear lat-long lookup: u wraps around, v clamps at the poles.
 glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
   double u, v;
   cube::latlong_uv(dir, u, v);
@@ -71,6 +68,9 @@ glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
   return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) + (1 - fx) * fy * at(x0, y0 + 1) +
          fx * fy * at(x0 + 1, y0 + 1);
 }
+
+
+namespace {
 
 // Fills a level by averaging samples² lookups over each texel's footprint,
 // each weighted by its solid angle on the face plane.

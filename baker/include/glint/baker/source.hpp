@@ -39,6 +39,10 @@ bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong&
 // The same check for an image already read (`path` names it in the error).
 bool check_latlong(const RgbImage& image, const std::filesystem::path& path, std::string& error);
 
+// Bilinear lookup of a lat-long map at a direction: u wraps around, v clamps
+// at the poles (the mirror's value of the source).
+glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir);
+
 // Level 0 of a cube with `size`² faces: each texel averages samples² bilinear
 // lat-long lookups spread over its footprint, weighted by solid angle.
 // samples = 0 picks enough to cover the source's own texels (at least 4), so
