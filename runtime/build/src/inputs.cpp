@@ -54,7 +54,7 @@ std::optional<InputKey> input_key(const fs::path& scene_file, const std::string&
     for (const auto& m : materials) files.insert(fs::path(m));
   }
   Hasher h;
-  h.add("glint-build-inputs-v1").add(version()).add(options);
+  h.add("glint-build-inputs-v2").add(version());
   // The compiler's own fingerprint (tools and sources), through the key of a
   // fixed variant: a rebuilt compiler changes every build's key.
   h.add(variant_cache_key(Variant{0, "fingerprint", Features{}}, CompileOptions{}));
@@ -64,7 +64,10 @@ std::optional<InputKey> input_key(const fs::path& scene_file, const std::string&
     h.add(f.string()).add(bytes ? "present" : "missing").add(bytes ? *bytes : std::string());
     out.files.push_back(f);
   }
-  out.key = h.hex();
+  out.content = h.hex();
+  // The options on top, so stages that do not depend on them can key on
+  // `content` without reading the inputs a second time.
+  out.key = Hasher{}.add(out.content).add(options).hex();
   out.materials.assign(materials.begin(), materials.end());
   return out;
 }

@@ -88,7 +88,7 @@ BuildPlan plan_build(const probes::ResolvedScene& rs, const PlanSettings& settin
     pp.probe = &probe;
     for (size_t i : it->second) {
       const DrawPlan& d = plan.draws[i];
-      pp.users.push_back(d.view.empty() ? d.name : d.view + "/" + d.name);
+      pp.users.push_back(d.label());
       pp.mirror = pp.mirror || d.gloss.mirror;
       // Distance-aware blur can sharpen to gloss 1 (docs/shading.md).
       pp.sharpest_gloss = std::max(pp.sharpest_gloss, d.gloss.mirror || d.gloss.all_levels ? 1.0 : d.gloss.max);

@@ -164,7 +164,6 @@ BuildOutcome run_build(const BuildRequest& rq) {
     if (auto t = read_json(target / "timings.json")) out.timings = *t;
     return out;
   }
-  const std::optional<InputKey> scene_key = input_key(rq.scene, "");
 
   try {
     // 2. The scene's materials first, so their errors read file:line:col:
@@ -187,7 +186,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       if (out.errors.empty()) out.errors.push_back(rq.scene.string() + ": cannot load the scene");
       return out;
     }
-    if (!key || !scene_key) {
+    if (!key) {
       run.fail(rq.scene.string() + ": cannot read the scene file");
       return out;
     }
@@ -261,7 +260,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       co.filter.level_mask = pp.mask;
       const std::string stage_key = Hasher{}
                                         .add("glint-build-capture-v3")
-                                        .add(scene_key->key)
+                                        .add(key->content)
                                         .add(pp.name)
                                         .add(fmt::format("{} {} {}", pp.face_size, pp.levels, mask_text(pp.baked)))
                                         .add(rq.method)
@@ -350,7 +349,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       const ViewPlan& vp = plan.views[vi];
       const std::vector<probes::SceneDraw> draws = probes::view_draws(*rs, *vp.view);
       Hasher h;
-      h.add("glint-build-view-v2").add(scene_key->key).add(vp.name).add(fmt::format("{}x{}", vp.width, vp.height));
+      h.add("glint-build-view-v2").add(key->content).add(vp.name).add(fmt::format("{}x{}", vp.width, vp.height));
       for (const auto& d : draws) {
         h.add(spirv_of(variants.at(d.features)));
         if (d.reflective() && d.probe) h.add(content_hash(probe_by_name.at(d.probe->name)->env_bytes));
@@ -445,7 +444,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
         files.emplace_back(fmt::format("report/probes/{}/level{}.png", pp.name, l), p.previews[size_t(l)]);
     }
     for (const auto& d : plan.draws)
-      ps.draws.push_back({d.view.empty() ? d.name : d.view + "/" + d.name, d.material, d.key, d.features.lights,
+      ps.draws.push_back({d.label(), d.material, d.key, d.features.lights,
                           precision_name(d.features.precision), d.probe});
     for (const auto& v : view_out) {
       files.emplace_back(fmt::format("views/{}.exr", v.plan->name), v.exr);
@@ -593,7 +592,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
     }
     json draws_j = json::array();
     for (const auto& d : plan.draws)
-      draws_j.push_back(json{{"name", d.view.empty() ? d.name : d.view + "/" + d.name},
+      draws_j.push_back(json{{"name", d.label()},
                              {"material", d.material},
                              {"key", key_hex(d.key)},
                              {"variant", d.features.name()},

@@ -14,7 +14,8 @@
 namespace glint::build {
 
 struct InputKey {
-  std::string key;                            // 32 hex digits
+  std::string content;                        // the inputs alone (files, glint's version and compiler): 32 hex digits
+  std::string key;                            // content and the build's options: 32 hex digits
   std::vector<std::filesystem::path> files;   // every file it covers, sorted
   std::vector<std::string> materials;         // the .glint files the scene names (imports not included)
 };

@@ -39,6 +39,9 @@ struct DrawPlan {
   std::string probe;          // "" when not reflective
   GlossUse gloss;
   std::vector<int> levels;    // the probe levels it samples
+  // How the package, the report and `glint check` name it: NAME, or
+  // VIEW/NAME for a view's own object.
+  std::string label() const { return view.empty() ? name : view + "/" + name; }
 };
 
 struct ProbePlan {
