@@ -205,9 +205,8 @@ int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, Pa
   // Shipped textures (scene packages) replace the procedural ones.
   for (const auto& t : pm->textures) {
     if (t.file.empty()) continue;
-    static const char* kTerms[] = {"ambient", "diffuse", "specular", "emissive"};
     for (size_t i = 0; i < 4; ++i)
-      if (t.term == kTerms[i]) {
+      if (t.term == term_name(Term(i))) {
         std::string problem;
         if (!pkg->read_file(t.file, t.hash, problem)) return fail(problem);
         if (!scene::decode_texture_file(fs::path(a.package) / t.file, t.color_space != "linear", src.textures[i], problem))
@@ -276,11 +275,13 @@ int run_render(const RenderArgs& a) {
     const auto& e = src.selection.environment;
     if (!src.package || !e || e->file.empty())
       return fail("--env package: needs --package and a reflective material whose probe the package ships");
+    // Decoded from the bytes whose hash was checked, not read a second time.
     std::string error;
-    if (!src.package->read_file(e->file, e->file_hash, error)) return fail(error);
+    const auto bytes = src.package->read_file(e->file, e->file_hash, error);
+    if (!bytes) return fail(error);
     std::map<std::string, std::string> kv;
     const fs::path file = fs::path(a.package) / e->file;
-    if (!cube::read_ktx2(file, env, kv, error)) return fail(error);
+    if (!cube::decode_ktx2(*bytes, env, kv, error)) return fail(file.string() + ": " + error);
     env_source = file.string();
   } else if (fs::path(a.env).extension() == ".ktx2") {
     std::map<std::string, std::string> kv;
@@ -311,9 +312,10 @@ int run_render(const RenderArgs& a) {
       // The probe's own inverse-distance cube, as the package ships it.
       std::string error;
       std::map<std::string, std::string> kv;
-      if (!src.package->read_file(e->distance_file, e->distance_hash, error) ||
-          !cube::read_ktx2(fs::path(a.package) / e->distance_file, probe_distance, kv, error))
-        return fail(error);
+      const auto bytes = src.package->read_file(e->distance_file, e->distance_hash, error);
+      if (!bytes) return fail(error);
+      if (!cube::decode_ktx2(*bytes, probe_distance, kv, error))
+        return fail((fs::path(a.package) / e->distance_file).string() + ": " + error);
     } else {
       probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
     }
