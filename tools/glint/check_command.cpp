@@ -6,6 +6,7 @@
 // probe's files (hash-checked). One error line per missing thing.
 #include <filesystem>
 #include <memory>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -27,7 +28,19 @@ struct CheckArgs {
 
 struct Tally {
   std::set<std::string> materials, variants, textures, probes;
+  // Each file and each variant's modules are read and hash-checked once,
+  // however many draws share them; the problems are reported per draw.
+  std::map<std::string, std::string> file_problems;                // file → "" or why it fails
+  std::map<std::string, std::vector<std::string>> module_problems;  // variant key → why its modules fail
 };
+
+// "" when the package's file `relative` holds bytes of hash `hash`.
+const std::string& file_problem(const package::Package& pkg, const std::string& relative, const std::string& hash,
+                                Tally& tally) {
+  auto [it, fresh] = tally.file_problems.try_emplace(relative);
+  if (fresh && !pkg.read_file(relative, hash, it->second) && it->second.empty()) it->second = "cannot be read";
+  return it->second;
+}
 
 // The problems of one draw, each a full line.
 std::vector<std::string> check_draw(const package::Package& pkg, const probes::SceneDraw& d, const std::string& name,
@@ -56,10 +69,14 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
   }
   tally.materials.insert(material);
   tally.variants.insert(key);
-  for (const std::string& target : pkg.targets())
-    for (const char* stage : {"vert", "frag"})
-      if (!pkg.read_module(*s->variant, target, stage, error)) out.push_back(fmt::format("{}: {}", who, error));
-  if (!pkg.read_reflection(*s->variant, error)) out.push_back(fmt::format("{}: reflection: {}", who, error));
+  auto [modules, fresh] = tally.module_problems.try_emplace(key);
+  if (fresh) {
+    for (const std::string& target : pkg.targets())
+      for (const char* stage : {"vert", "frag"})
+        if (!pkg.read_module(*s->variant, target, stage, error)) modules->second.push_back(error);
+    if (!pkg.read_reflection(*s->variant, error)) modules->second.push_back("reflection: " + error);
+  }
+  for (const std::string& problem : modules->second) out.push_back(fmt::format("{}: {}", who, problem));
   // Textures of the terms the variant samples.
   for (Term t : kAllTerms) {
     if (!f.is_textured(t)) continue;
@@ -70,8 +87,8 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
       out.push_back(fmt::format("{}: the manifest names no {} texture", who, term_name(t)));
     } else if (td->file.empty()) {
       out.push_back(fmt::format("{}: texture '{}' ({}) is not shipped (file null)", who, td->name, term_name(t)));
-    } else if (!pkg.read_file(td->file, td->hash, error)) {
-      out.push_back(fmt::format("{}: texture '{}': {}", who, td->name, error));
+    } else if (const std::string& problem = file_problem(pkg, td->file, td->hash, tally); !problem.empty()) {
+      out.push_back(fmt::format("{}: texture '{}': {}", who, td->name, problem));
     } else {
       tally.textures.insert(td->file);
     }
@@ -83,12 +100,14 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
     if (!env) {
       out.push_back(fmt::format("{}: the package has no probe '{}'", who, probe));
     } else {
-      if (env->file.empty() || !pkg.read_file(env->file, env->file_hash, error))
-        out.push_back(fmt::format("{}: probe '{}': {}", who, probe, env->file.empty() ? "no file" : error));
-      if (f.correction == CorrectionKind::depth &&
-          (env->distance_file.empty() || !pkg.read_file(env->distance_file, env->distance_hash, error)))
-        out.push_back(fmt::format("{}: probe '{}' distance cube: {}", who, probe,
-                                  env->distance_file.empty() ? "not in the package" : error));
+      const std::string problem = env->file.empty() ? "no file" : file_problem(pkg, env->file, env->file_hash, tally);
+      if (!problem.empty()) out.push_back(fmt::format("{}: probe '{}': {}", who, probe, problem));
+      if (f.correction == CorrectionKind::depth) {
+        const std::string distance = env->distance_file.empty()
+                                         ? "not in the package"
+                                         : file_problem(pkg, env->distance_file, env->distance_hash, tally);
+        if (!distance.empty()) out.push_back(fmt::format("{}: probe '{}' distance cube: {}", who, probe, distance));
+      }
       tally.probes.insert(probe);
     }
   }
