@@ -28,10 +28,14 @@ TEST(Layout, TexelLayoutKeepsEveryLobeAtLeastATexelWideAndStopsAtGlossZero) {
         const double n = l.exponents[size_t(i)], face = cube::level_size(size, i);
         // lobe width n^-1/2 against a face-centre texel 2/S_ℓ
         EXPECT_GE(std::sqrt(1.0 / n) / (2.0 / face), texels - 1e-9) << size << " level " << i;
-        if (i > 1) EXPECT_NEAR(l.exponents[size_t(i - 1)] / n, 4.0, 1e-9) << "4x per level";
+        if (i > 1) {
+          EXPECT_NEAR(l.exponents[size_t(i - 1)] / n, 4.0, 1e-9) << "4x per level";
+        }
       }
       EXPECT_LE(gloss_of(l.exponents.back()), 1e-6) << size << ": the last level covers gloss 0";
-      if (l.levels() > 2) EXPECT_GT(gloss_of(l.exponents[size_t(l.levels() - 2)]), 0.0) << "no level past gloss 0";
+      if (l.levels() > 2) {
+        EXPECT_GT(gloss_of(l.exponents[size_t(l.levels() - 2)]), 0.0) << "no level past gloss 0";
+      }
       EXPECT_LE(gloss_of(l.exponents[1]), 0.9 + 1e-12) << "level 1 below the mirror";
     }
   // 128² at one texel: level 1 as sharp as 64² allows (n = 32² = 1024), down to 2², fewer texels than linear's 1².
@@ -118,7 +122,7 @@ TEST(Layout, TexelLayoutLowersTheFloorWhereTheLinearOneIsWorst) {
     for (int x = 0; x < 64; ++x) {
       const glm::dvec3 d = cube::latlong_direction((x + 0.5) / 64, (y + 0.5) / 32);
       const double spot = std::pow(std::max(0.0, glm::dot(d, light)), 400.0);
-      map.pixels[size_t(y * 64 + x)] = glm::vec3(0.2 + 0.1 * d.y) + glm::vec3(float(300.0 * spot));
+      map.pixels[size_t(y * 64 + x)] = glm::vec3(float(0.2 + 0.1 * d.y)) + glm::vec3(float(300.0 * spot));
     }
   const LookupSets sets = make_lookups(map, 600, 7);
   FilterOptions o;

@@ -444,8 +444,9 @@ TEST(Render, TexelLayoutEnvironmentVerifies) {
     Comparison c = compare(frame, d, f, tolerance_for(f.precision));
     EXPECT_TRUE(c.passed()) << "gloss " << gloss << ": " << c.summary();
     scene.environment.lod.reset();  // the linear table of 5 levels: other levels
-    if (gloss < 0.3)  // (the pattern's levels 0-2 are close enough that other glosses pass either way)
+    if (gloss < 0.3) {  // (the pattern's levels 0-2 are close enough that other glosses pass either way)
       EXPECT_FALSE(compare(frame, d, f, tolerance_for(f.precision)).passed()) << "gloss " << gloss;
+    }
   }
 }
 

@@ -63,7 +63,7 @@ json chain_json(const cube::Chain& c, const fs::path& dir, const std::string& na
   const cube::GlossLod lod = c.gloss_lod();  // the shader's environment_lod
   return {{"file", name + ".f32"},  // level by level, faces +X −X +Y −Y +Z −Z, rows first
           {"levels", levels},
-          {"lod", {lod.mirror_slope, lod.gloss1, lod.slope, lod.last}}};
+          {"lod", lod.components()}};
 }
 
 json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }

@@ -329,8 +329,7 @@ int run_render(const RenderArgs& a) {
   if (src.package) {
     // The Material block from the package's values alone, with the gloss
     // table of the environment bound here.
-    const cube::GlossLod lod = env.gloss_lod();
-    src.values.members["environment_lod"] = {lod.mirror_slope, lod.gloss1, lod.slope, lod.last};
+    src.values.members["environment_lod"] = env.gloss_lod().components();
     std::string error;
     auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
     if (!block) return fail(error);

@@ -429,9 +429,8 @@ BuildOutcome run_build(const BuildRequest& rq) {
       pk.gloss_bias = rq.settings.gloss_bias;
       {  // scene builds bake the linear layout (baking.md "Layouts"); the descriptor carries its table
         const bake::Layout layout = bake::linear_layout(pp.levels, pk.gloss_scale, pk.gloss_bias);
-        const cube::GlossLod& l = layout.lod;
         pk.exponents = layout.exponents;
-        pk.lod = {l.mirror_slope, l.gloss1, l.slope, l.last};
+        pk.lod = layout.lod.components();
       }
       const reference::ProbeValues v = probes::probe_values(*pp.probe);
       pk.center = v.center;

@@ -83,11 +83,7 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
         case MemberId::specular_power: set(full, {m.power}); break;
         case MemberId::reflectance: set(full, {m.reflectance}); break;
         case MemberId::gloss: set(full, {m.gloss}); break;
-        case MemberId::environment_lod: {
-          const cube::GlossLod& l = frame.environment_lod;
-          set(full, {l.mirror_slope, l.gloss1, l.slope, l.last});
-          break;
-        }
+        case MemberId::environment_lod: set(full, frame.environment_lod.components()); break;
         case MemberId::probe_center: set(full, v3(p.center)); break;
         case MemberId::probe_offset_distance: set(full, {p.offset_distance}); break;
         case MemberId::probe_radius: set(full, {p.radius}); break;

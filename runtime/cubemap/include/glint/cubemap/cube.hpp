@@ -71,6 +71,8 @@ struct Level {
 struct GlossLod {
   double mirror_slope = 0.0, gloss1 = 1.0, slope = 0.0, last = 0.0;
   double level(double gloss) const;
+  // The four numbers as `environment_lod` holds them, x y z w.
+  std::vector<double> components() const { return {mirror_slope, gloss1, slope, last}; }
   static GlossLod linear(int levels);
 };
 
