@@ -2,7 +2,7 @@
 #   bin/glint                               the command line (glint::glint)
 #   lib/libglint_compiler.a                 glint::compiler
 #   lib/libglint_package.a                  glint::package, the consumer library
-#   lib/glint/libglint_oiio.so              the image module glint dlopens
+#   lib/glint/libglint_{oiio,exr}.so        the image modules glint dlopens
 #   include/glint/{compiler,package}/       public headers
 #   lib/cmake/glint/                        glintConfig.cmake, version, targets,
 #                                           glint_add_materials (GlintMaterials.cmake)
@@ -16,10 +16,10 @@ set(GLINT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint CACHE STRING
     "Where the glint CMake package goes, relative to the prefix")
 set(GLINT_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/glint)
 
-# The command line. Its image module goes to lib/glint/, where an installed
-# glint looks for it relative to its own path (runtime/image).
+# The command line. Its image modules go to lib/glint/, where an installed
+# glint looks for them relative to its own path (runtime/image).
 install(TARGETS glint EXPORT glintToolTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS glint_oiio LIBRARY DESTINATION ${GLINT_INSTALL_MODULEDIR})
+install(TARGETS glint_oiio glint_exr LIBRARY DESTINATION ${GLINT_INSTALL_MODULEDIR})
 install(EXPORT glintToolTargets NAMESPACE glint:: DESTINATION ${GLINT_INSTALL_CMAKEDIR})
 
 # The compiler library and its headers.

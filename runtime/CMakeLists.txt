@@ -30,23 +30,31 @@ glint_target_defaults(glint_image)
 target_include_directories(glint_image PUBLIC image/include)
 target_link_libraries(glint_image PRIVATE glint_compiler fmt::fmt ${CMAKE_DL_LIBS})
 
-# libglint_oiio.so: the only target linked against OpenImageIO. It goes beside
-# the glint executable, where glint_image looks first; the build path is the
-# fallback for tests and benches in other build folders.
+# The codec modules: libglint_oiio.so, the only target linked against
+# OpenImageIO, and libglint_exr.so, OpenEXR alone (EXR reads and writes
+# without OpenImageIO's start-up). They go beside the glint executable, where
+# glint_image looks first; the build paths are the fallback for tests and
+# benches in other build folders.
+find_package(OpenEXR REQUIRED CONFIG)
 add_library(glint_oiio MODULE image/src/oiio_module.cpp)
-glint_target_defaults(glint_oiio)
-set_target_properties(glint_oiio PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools/glint
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+add_library(glint_exr MODULE image/src/exr_module.cpp)
+foreach(_module glint_oiio glint_exr)
+  glint_target_defaults(${_module})
+  set_target_properties(${_module} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools/glint
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endforeach()
 target_link_libraries(glint_oiio PRIVATE PkgConfig::OIIO)
-target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>")
-# An installed glint finds the module relative to its own path: bin/glint →
-# lib/glint/libglint_oiio.so (GNUInstallDirs; cmake/GlintInstall.cmake).
-file(RELATIVE_PATH _glint_module_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/glint/libglint_oiio.so)
-target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_FROM_BINDIR="${_glint_module_from_bin}")
-# Whatever links glint_image gets a module to load.
-add_dependencies(glint_image glint_oiio)
+target_link_libraries(glint_exr PRIVATE OpenEXR::OpenEXR)
+target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>"
+                                               GLINT_EXR_MODULE_BUILD_PATH="$<TARGET_FILE:glint_exr>")
+# An installed glint finds the modules relative to its own path: bin/glint →
+# lib/glint/ (GNUInstallDirs; cmake/GlintInstall.cmake).
+file(RELATIVE_PATH _glint_module_dir_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/glint)
+target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_DIR_FROM_BINDIR="${_glint_module_dir_from_bin}")
+# Whatever links glint_image gets the modules to load.
+add_dependencies(glint_image glint_oiio glint_exr)
 
 # glint_runtime: headless Vulkan context, meshes and the offscreen renderer.
 find_package(Vulkan REQUIRED)

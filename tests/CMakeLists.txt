@@ -72,7 +72,8 @@ target_link_libraries(test_startup PRIVATE glint_image)
 glint_test(test_image_file test_image_file.cpp)
 # Output files: the write discipline, full disks (a tmpfs), sweeps, AOV sets.
 glint_test(test_outputs test_outputs.cpp)
-target_link_libraries(test_image_file PRIVATE glint_image)
+target_link_libraries(test_image_file PRIVATE glint_image fmt::fmt ${CMAKE_DL_LIBS})
+target_compile_definitions(test_image_file PRIVATE GLINT_TEST_OIIO_MODULE="$<TARGET_FILE:glint_oiio>")
 
 # Golden outputs have their own main: `test_golden --update` rewrites them.
 add_executable(test_golden test_golden.cpp)

@@ -296,10 +296,11 @@ TEST_F(BathroomBuild, NeedsAHundredTimesFewerVariantsThanItsMaterialsSpace) {
 TEST_F(BathroomBuild, ASecondBuildDoesNoWorkAndTouchesNothing) {
   ASSERT_EQ(cold_->exit_code, 0) << cold_->output;
   const auto before = snapshot(out());
-  // Neither a Vulkan device nor the image module is touched: a device that
-  // does not exist and a module that cannot load do not matter.
-  const test::CommandResult warm = test::run("GLINT_IMAGE_MODULE=/nonexistent/libglint_oiio.so " + test::glint_exe() +
-                                             " build " + test::shell_quote(scene_file()) + " -o " +
+  // Neither a Vulkan device nor an image module is touched: a device that
+  // does not exist and modules that cannot load do not matter.
+  const test::CommandResult warm = test::run(
+      "GLINT_IMAGE_MODULE=/nonexistent/libglint_oiio.so GLINT_EXR_MODULE=/nonexistent/libglint_exr.so " +
+      test::glint_exe() + " build " + test::shell_quote(scene_file()) + " -o " +
                                              test::shell_quote(out().string()) + kSmall + " --device 99");
   ASSERT_EQ(warm.exit_code, 0) << warm.output;
   EXPECT_NE(warm.output.find("up to date: 0 variants compiled, 0 probes captured, 0 levels baked, 0 views rendered"),

@@ -1,8 +1,10 @@
 // glint's image interface (glint/image/image_file.hpp) on its own: round
-// trips through the dlopen'ed module, the header-before-pixels reader, the
+// trips through the dlopen'ed modules, the OpenEXR module against
+// OpenImageIO's, the header-before-pixels reader, the
 // sRGB preview encoding, and the write discipline on a full disk.
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
 #include <sys/resource.h>
 
 #include <sys/mount.h>
@@ -11,6 +13,9 @@
 #include <random>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "../runtime/image/src/module_abi.h"
 #include "glint/image/image_file.hpp"
 #include "support/test_support.hpp"
 
@@ -185,4 +190,81 @@ TEST(ImageFile, MinimumFileSizesPerFormat) {
   EXPECT_TRUE(img::check_budget("a.hdr", {64, 32, 3, "hdr"}, std::nullopt, error)) << error;
   EXPECT_FALSE(img::check_budget("a.png", {0, 32, 3, "png"}, std::nullopt, error));
   EXPECT_NE(error.find("header claims 0x32"), std::string::npos) << error;
+}
+
+namespace {
+
+// OpenImageIO's module, opened directly: the reference the OpenEXR module
+// must agree with (glint_image routes every EXR to the OpenEXR module).
+const glint_image_module* oiio_table() {
+  static const glint_image_module* t = [] {
+    void* h = dlopen(GLINT_TEST_OIIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+    auto entry = h ? reinterpret_cast<glint_image_entry_fn>(dlsym(h, GLINT_IMAGE_ENTRY_POINT)) : nullptr;
+    return entry ? entry() : nullptr;
+  }();
+  return t;
+}
+
+std::vector<float> read_with_oiio(const fs::path& path, int& channels) {
+  const glint_image_module* m = oiio_table();
+  glint_image_header h{};
+  char message[512] = "";
+  glint_image_reader* r = m->open(path.c_str(), &h, message, sizeof message);
+  EXPECT_NE(r, nullptr) << message;
+  if (!r) return {};
+  channels = h.channels;
+  std::vector<float> px(size_t(h.width) * size_t(h.height) * size_t(h.channels));
+  EXPECT_TRUE(m->read(r, h.channels, px.data(), message, sizeof message)) << message;
+  m->close(r);
+  return px;
+}
+
+void append_bytes(void* context, const void* bytes, size_t size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(bytes), size);
+}
+
+}  // namespace
+
+TEST(ImageFile, TheOpenExrModuleReadsWhatOpenImageIOReads) {
+  // Files OpenImageIO wrote (1, 3 and 4 channels) and a real half-float map:
+  // the same size, channel count and order, and bit-identical floats.
+  ASSERT_NE(oiio_table(), nullptr) << dlerror();
+  TempDir dir;
+  std::vector<fs::path> files;
+  for (int channels : {1, 3, 4}) {
+    std::vector<float> px(size_t(5) * 3 * size_t(channels));
+    for (size_t i = 0; i < px.size(); ++i) px[i] = float(i) * 0.37f - 2.0f;
+    std::string bytes;
+    char message[512] = "";
+    ASSERT_TRUE(oiio_table()->encode(GLINT_IMAGE_EXR_F32, 5, 3, channels, px.data(), append_bytes, &bytes, message,
+                                     sizeof message))
+        << message;
+    files.push_back(dir.write(fmt::format("oiio{}.exr", channels), bytes));
+  }
+  if (const fs::path map = source_dir() / ".cache/assets/decoded/studio.exr"; fs::exists(map)) files.push_back(map);
+  for (const fs::path& f : files) {
+    int channels = 0;
+    const std::vector<float> want = read_with_oiio(f, channels);
+    img::FloatImage got;
+    std::string error;
+    ASSERT_TRUE(img::read_image(f, channels, got, error)) << error;
+    EXPECT_EQ(got.channels, channels) << f;
+    EXPECT_EQ(got.pixels, want) << f;
+  }
+}
+
+TEST(ImageFile, OpenImageIOReadsWhatTheOpenExrModuleWrites) {
+  // Outputs keep their channel names and values for every other tool.
+  ASSERT_NE(oiio_table(), nullptr) << dlerror();
+  TempDir dir;
+  for (int channels : {1, 3, 4}) {
+    std::vector<float> px(size_t(4) * 2 * size_t(channels));
+    for (size_t i = 0; i < px.size(); ++i) px[i] = float(i) * 1.5f - 3.0f;
+    const fs::path p = dir.path() / fmt::format("exr{}.exr", channels);
+    std::string error;
+    ASSERT_TRUE(img::write_exr(p, 4, 2, channels, px, error)) << error;
+    int read_channels = 0;
+    EXPECT_EQ(read_with_oiio(p, read_channels), px);
+    EXPECT_EQ(read_channels, channels);
+  }
 }

@@ -1,6 +1,7 @@
 // Start-up: a glint process that reads or writes no image never loads the
-// image module or OpenImageIO (docs/architecture.md, "Image files"), and a
-// command that needs images and cannot load the module says so plainly.
+// image modules or OpenImageIO (docs/architecture.md, "Image files"); a bake
+// of an EXR loads OpenEXR alone; and a command that needs a module and
+// cannot load it says so plainly.
 //
 // The dynamic loader itself is the witness: LD_DEBUG=files makes it log
 // every object it maps, at start-up and through dlopen, to stderr. A control
@@ -77,23 +78,54 @@ TEST(Startup, CompileLoadsNoImageLibrary) {
   expect_no_image_library(r);
 }
 
-TEST(Startup, BakeLoadsTheModuleOnFirstUse) {
-  // The control: the same witness does see the module when an image is read.
+TEST(Startup, BakingAnExrLoadsTheExrModuleAndNotOpenImageIO) {
+  // OpenEXR alone reads the map and nothing writes PNG: OpenImageIO's ~260
+  // libraries (~0.3 s, ~130 MB) stay out of the process.
   TempDir dir;
   const fs::path env = write_latlong(dir);
   auto r = run_glint("LD_DEBUG=files", fmt::format("bake {} -o {} --size 4 --levels 1", shell_quote(env.string()),
                                                    shell_quote((dir.path() / "out.ktx2").string())));
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("libglint_exr.so"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("libOpenEXR"), std::string::npos) << r.output;
+  expect_no_image_library(r);
+}
+
+TEST(Startup, APngPreviewLoadsTheOpenImageIOModuleOnFirstUse) {
+  // The control: the same witness does see OpenImageIO when a PNG is written.
+  TempDir dir;
+  const fs::path env = write_latlong(dir);
+  auto r = run_glint("LD_DEBUG=files", fmt::format("bake {} -o {} --size 4 --levels 1 --preview {}",
+                                                   shell_quote(env.string()),
+                                                   shell_quote((dir.path() / "out.ktx2").string()),
+                                                   shell_quote((dir.path() / "preview").string())));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("libglint_oiio.so"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("libOpenImageIO.so"), std::string::npos) << r.output;
 }
 
-TEST(Startup, BakeWithoutTheModuleFailsClearly) {
-  TempDir dir;
-  const fs::path env = write_latlong(dir), out = dir.path() / "out.ktx2";
-  const std::string missing = (dir.path() / "nowhere" / "libglint_oiio.so").string();
-  auto r = run_glint("GLINT_IMAGE_MODULE=" + shell_quote(missing),
-                     fmt::format("bake {} -o {} --size 4 --levels 1", shell_quote(env.string()), shell_quote(out.string())));
+// Each module, missing, not a module, or a library without the entry point,
+// fails the command that needs it with a message naming the module.
+struct ModuleCase {
+  const char* variable;  // the environment variable that places it
+  const char* file;      // its file name
+  const char* extra;     // bake arguments that make the command need it
+};
+class StartupModule : public ::testing::TestWithParam<ModuleCase> {
+ protected:
+  CommandResult bake_with(const std::string& module_path, const fs::path& out) {
+    const fs::path env = write_latlong(dir_);
+    return run_glint(std::string(GetParam().variable) + "=" + shell_quote(module_path),
+                     fmt::format("bake {} -o {} --size 4 --levels 1{}", shell_quote(env.string()),
+                                 shell_quote(out.string()), GetParam().extra));
+  }
+  TempDir dir_;
+};
+
+TEST_P(StartupModule, MissingFailsClearly) {
+  const fs::path out = dir_.path() / "out.ktx2";
+  const std::string missing = (dir_.path() / "nowhere" / GetParam().file).string();
+  auto r = bake_with(missing, out);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("glint: error: cannot load the image module " + missing +
                           ": cannot open shared object file: No such file or directory"),
@@ -102,27 +134,25 @@ TEST(Startup, BakeWithoutTheModuleFailsClearly) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(Startup, ANonModuleIsRefusedClearly) {
-  TempDir dir;
-  const fs::path env = write_latlong(dir);
-  const fs::path bogus = dir.write("libglint_oiio.so", "not an ELF file, long enough to be read as a header........\n");
-  auto r = run_glint("GLINT_IMAGE_MODULE=" + shell_quote(bogus.string()),
-                     fmt::format("bake {} -o {} --size 4 --levels 1", shell_quote(env.string()),
-                                 shell_quote((dir.path() / "out.ktx2").string())));
+TEST_P(StartupModule, ANonModuleIsRefusedClearly) {
+  const fs::path bogus = dir_.write(GetParam().file, "not an ELF file, long enough to be read as a header........\n");
+  auto r = bake_with(bogus.string(), dir_.path() / "out.ktx2");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("glint: error: cannot load the image module " + bogus.string() + ": "), std::string::npos)
       << r.output;
 }
 
-TEST(Startup, ALibraryWithoutTheEntryPointIsRefused) {
+TEST_P(StartupModule, ALibraryWithoutTheEntryPointIsRefused) {
   // Any shared object that is not glint's module: libm has no entry point.
-  TempDir dir;
-  const fs::path env = write_latlong(dir);
-  auto r = run_glint("GLINT_IMAGE_MODULE=libm.so.6", fmt::format("bake {} -o {} --size 4 --levels 1",
-                                                                 shell_quote(env.string()),
-                                                                 shell_quote((dir.path() / "out.ktx2").string())));
+  auto r = bake_with("libm.so.6", dir_.path() / "out.ktx2");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("glint: error: cannot load the image module libm.so.6: it has no glint_image_module_v1"),
             std::string::npos)
       << r.output;
 }
+
+INSTANTIATE_TEST_SUITE_P(Modules, StartupModule,
+                         ::testing::Values(ModuleCase{"GLINT_EXR_MODULE", "libglint_exr.so", ""},
+                                           ModuleCase{"GLINT_IMAGE_MODULE", "libglint_oiio.so",
+                                                      " --preview preview"}),
+                         [](const auto& info) { return std::string(info.param.variable); });

@@ -23,7 +23,7 @@ packages=(
   build-essential cmake pkg-config git
   glslang-dev glslang-tools spirv-tools libspirv-cross-c-shared-dev spirv-cross spirv-headers
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-  libglm-dev libopenimageio-dev openimageio-tools
+  libglm-dev libopenimageio-dev openimageio-tools libopenexr-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libtinygltf-dev libdraco-dev libxxhash-dev
   libgtest-dev libbenchmark-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev

@@ -26,6 +26,7 @@ set(expected
   ${LIBDIR}/libglint_compiler.a
   ${LIBDIR}/libglint_package.a
   ${LIBDIR}/glint/libglint_oiio.so
+  ${LIBDIR}/glint/libglint_exr.so
   ${LIBDIR}/cmake/glint/glintConfig.cmake
   ${LIBDIR}/cmake/glint/glintConfigVersion.cmake
   ${LIBDIR}/cmake/glint/glintCompilerTargets.cmake
@@ -77,3 +78,15 @@ if(NOT loaded STREQUAL "file=${prefix}/${LIBDIR}/glint/libglint_oiio.so [0];  ge
   message(FATAL_ERROR "the installed glint loaded '${loaded}', not the module in ${prefix}/${LIBDIR}/glint")
 endif()
 message(STATUS "installed glint rendered a PNG with ${prefix}/${LIBDIR}/glint/libglint_oiio.so")
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env LD_DEBUG=files
+                "${prefix}/bin/glint" render --material "${SOURCE_DIR}/materials/walls.glint:painted_plaster"
+                --size 8x8 -o "${WORK}/installed-render.exr"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "installed glint render to EXR failed (${rc}): ${err}")
+endif()
+string(REGEX MATCH "file=[^ ]*libglint_exr.so \\[0\\];  generating link map" loaded "${err}")
+if(NOT loaded STREQUAL "file=${prefix}/${LIBDIR}/glint/libglint_exr.so [0];  generating link map")
+  message(FATAL_ERROR "the installed glint loaded '${loaded}', not the EXR module in ${prefix}/${LIBDIR}/glint")
+endif()
+message(STATUS "installed glint rendered an EXR with ${prefix}/${LIBDIR}/glint/libglint_exr.so")

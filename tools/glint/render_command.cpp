@@ -103,7 +103,7 @@ int setup_view(const RenderArgs& a, vk::Draw& d) {
   if (const auto ext = fs::path(a.output).extension(); ext != ".exr" && ext != ".png")
     return fail(fmt::format("{}: unsupported image type '{}': use .exr or .png", a.output, ext.string()));
   // A render always writes an image: without the image module, say so before drawing.
-  if (std::string error; !image::load_module(error)) return fail(error);
+  if (std::string error; !image::load_module_for(a.output, error)) return fail(error);
   d.width = w;
   d.height = h;
   if (std::string why; !parse_vec3(a.eye, d.camera.eye, &why)) return fail(fmt::format("--eye: {}", why));

@@ -26,7 +26,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kModuleName = "libglint_oiio.so";
+// The two codec modules, each found the same way (image_file.hpp).
+struct ModuleSpec {
+  const char* name;         // the file name
+  const char* environment;  // the variable that, when set, is the only place looked
+  const char* build_path;   // where the build put it, or null
+};
+
+constexpr ModuleSpec kOiio{"libglint_oiio.so", "GLINT_IMAGE_MODULE",
+#ifdef GLINT_IMAGE_MODULE_BUILD_PATH
+                           GLINT_IMAGE_MODULE_BUILD_PATH
+#else
+                           nullptr
+#endif
+};
+constexpr ModuleSpec kExr{"libglint_exr.so", "GLINT_EXR_MODULE",
+#ifdef GLINT_EXR_MODULE_BUILD_PATH
+                          GLINT_EXR_MODULE_BUILD_PATH
+#else
+                          nullptr
+#endif
+};
 
 struct Module {
   const glint_image_module* table = nullptr;
@@ -57,23 +77,22 @@ bool try_load(const std::string& path, Module& m) {
   return true;
 }
 
-Module load() {
+Module load(const ModuleSpec& spec) {
   Module m;
-  if (const char* env = std::getenv("GLINT_IMAGE_MODULE"); env && *env) {
+  if (const char* env = std::getenv(spec.environment); env && *env) {
     try_load(env, m);
     return m;
   }
   std::vector<std::string> candidates;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back((exe.parent_path() / kModuleName).string());
-#ifdef GLINT_IMAGE_MODULE_FROM_BINDIR
-  // An installed glint: PREFIX/bin/glint → PREFIX/lib/glint/libglint_oiio.so.
-  if (!ec) candidates.push_back((exe.parent_path() / GLINT_IMAGE_MODULE_FROM_BINDIR).lexically_normal().string());
+  if (!ec) candidates.push_back((exe.parent_path() / spec.name).string());
+#ifdef GLINT_IMAGE_MODULE_DIR_FROM_BINDIR
+  // An installed glint: PREFIX/bin/glint → PREFIX/lib/glint/<module>.
+  if (!ec)
+    candidates.push_back((exe.parent_path() / GLINT_IMAGE_MODULE_DIR_FROM_BINDIR / spec.name).lexically_normal().string());
 #endif
-#ifdef GLINT_IMAGE_MODULE_BUILD_PATH
-  candidates.push_back(GLINT_IMAGE_MODULE_BUILD_PATH);
-#endif
+  if (spec.build_path) candidates.push_back(spec.build_path);
   // The first candidate that exists decides; when none exists, the error
   // names the first (the place an install puts it).
   std::string first_error;
@@ -88,15 +107,31 @@ Module load() {
     try_load(c, m);
     return m;
   }
-  m.error = first_error.empty() ? std::string("cannot load the image module: no place to look for ") + kModuleName
+  m.error = first_error.empty() ? fmt::format("cannot load the image module: no place to look for {}", spec.name)
                                 : first_error;
   return m;
 }
 
-const glint_image_module* module(std::string& error) {
-  static const Module m = load();
+// OpenImageIO: every format but OpenEXR.
+const glint_image_module* oiio_module(std::string& error) {
+  static const Module m = load(kOiio);
   if (!m.table) error = m.error;
   return m.table;
+}
+
+// OpenEXR: the maps glint bakes and the float images it writes.
+const glint_image_module* exr_module(std::string& error) {
+  static const Module m = load(kExr);
+  if (!m.table) error = m.error;
+  return m.table;
+}
+
+// By content, not by name: a file that starts with OpenEXR's magic number.
+bool has_exr_magic(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[4];
+  return in && in.read(reinterpret_cast<char*>(magic), 4) && magic[0] == 0x76 && magic[1] == 0x2f &&
+         magic[2] == 0x31 && magic[3] == 0x01;
 }
 
 void append(void* context, const void* bytes, size_t size) {
@@ -105,7 +140,7 @@ void append(void* context, const void* bytes, size_t size) {
 
 bool encode(const fs::path& path, int32_t encoding, int width, int height, int channels, const void* pixels,
             std::string& bytes, std::string& error) {
-  const glint_image_module* m = module(error);
+  const glint_image_module* m = encoding == GLINT_IMAGE_EXR_F32 ? exr_module(error) : oiio_module(error);
   if (!m) return false;
   bytes.clear();
   char message[1024] = "";
@@ -126,10 +161,7 @@ bool check_size(const fs::path& path, int width, int height, int channels, size_
 }  // namespace
 
 ImageReader::~ImageReader() {
-  if (reader_) {
-    std::string ignore;
-    module(ignore)->close(static_cast<glint_image_reader*>(reader_));
-  }
+  if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
 }
 
 namespace {
@@ -183,9 +215,11 @@ bool exr_header_fits(const fs::path& path, std::string& problem) {
 }  // namespace
 
 bool ImageReader::open(const fs::path& path, std::string& error) {
-  const glint_image_module* m = module(error);
+  if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
+  reader_ = nullptr;
+  const glint_image_module* m = has_exr_magic(path) ? exr_module(error) : oiio_module(error);
   if (!m) return false;
-  if (reader_) m->close(static_cast<glint_image_reader*>(reader_)), reader_ = nullptr;
+  module_ = m;
   path_ = path;
   if (std::string problem; !exr_header_fits(path, problem))
     return error = fmt::format("{}: cannot read image: {}", path.string(), problem), false;
@@ -259,9 +293,8 @@ bool ImageReader::read(int channels, std::vector<float>& pixels, std::string& er
            false;
   }
   char message[1024] = "";
-  std::string ignore;
-  if (!module(ignore)->read(static_cast<glint_image_reader*>(reader_), channels, pixels.data(), message,
-                            sizeof message))
+  if (!static_cast<const glint_image_module*>(module_)->read(static_cast<glint_image_reader*>(reader_), channels,
+                                                             pixels.data(), message, sizeof message))
     return error = fmt::format("{}: {}", path_.string(), message), false;
   return true;
 }
@@ -313,6 +346,8 @@ bool write_png_srgb(const fs::path& path, int width, int height, std::span<const
   return encode_png_srgb(path, width, height, rgba, bytes, error) && write_file_atomic(path, bytes, error);
 }
 
-bool load_module(std::string& error) { return module(error) != nullptr; }
+bool load_module_for(const fs::path& output, std::string& error) {
+  return (output.extension() == ".exr" ? exr_module(error) : oiio_module(error)) != nullptr;
+}
 
 }  // namespace glint::image

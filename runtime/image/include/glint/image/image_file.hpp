@@ -2,13 +2,17 @@
 // reads or writes an image (render and verify outputs, the baker's inputs,
 // previews and EXR views, any future texture loading).
 //
-// The codecs live in a separately loaded module, libglint_oiio.so, the only
-// code linked against OpenImageIO. It is dlopen'ed on the first call that
-// needs it, so a process that reads or writes no image never loads
-// OpenImageIO (docs/architecture.md, "Image files"). The module is looked for
-//   1. at $GLINT_IMAGE_MODULE, when set (the only place then);
+// The codecs live in two separately loaded modules: libglint_exr.so (OpenEXR
+// files, read by content, and every EXR written; linked against OpenEXR) and
+// libglint_oiio.so (every other format; the only code linked against
+// OpenImageIO). Each is dlopen'ed on the first call that needs it, so a
+// process that reads or writes no image loads neither, and one that bakes an
+// EXR never loads OpenImageIO (docs/architecture.md, "Image files"). A
+// module is looked for
+//   1. at $GLINT_EXR_MODULE / $GLINT_IMAGE_MODULE, when set (the only place then);
 //   2. beside the running executable (/proc/self/exe's directory);
-//   3. where the build put it (a configure-time path).
+//   3. in ../lib/glint from there (an installed glint);
+//   4. where the build put it (a configure-time path).
 // When none loads, every call fails with
 //   "cannot load the image module <path>: <dlerror>".
 //
@@ -72,7 +76,8 @@ class ImageReader {
   bool read(int channels, std::vector<float>& pixels, std::string& error);
 
  private:
-  void* reader_ = nullptr;  // glint_image_reader*
+  void* reader_ = nullptr;        // glint_image_reader*
+  const void* module_ = nullptr;  // the glint_image_module that opened it
   std::filesystem::path path_;
   ImageInfo info_;
 };
@@ -103,9 +108,11 @@ bool encode_png_srgb(const std::filesystem::path& path, int width, int height, s
 // Linear → sRGB transfer function (IEC 61966-2-1); non-finite → 0, clamped.
 double linear_to_srgb(double v);
 
-// Loads the module now (it is loaded on first use anyway): false, with the
-// "cannot load the image module" error, when it cannot be. A command that
-// will write images after long work calls this first, to fail early.
-bool load_module(std::string& error);
+// Loads the module that writes `output` (by its extension: .exr the OpenEXR
+// module, anything else OpenImageIO's) now, though it is loaded on first use
+// anyway: false, with the "cannot load the image module" error, when it
+// cannot be. A command that writes images after long work calls this first,
+// to fail early.
+bool load_module_for(const std::filesystem::path& output, std::string& error);
 
 }  // namespace glint::image
