@@ -1,6 +1,9 @@
 #include "glint/baker/filter.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 
 namespace glint::bake {
 
@@ -82,7 +85,23 @@ FilterResult filter_masked(const cube::Level& level0, int levels, const FilterOp
 
 }  // namespace
 
+const cube::Level& filter_source(const cube::Level& level0, const FilterOptions& o) {
+  return o.detail ? *o.detail : level0;
+}
+
+double finest_useful_texel(const Layout& layout, LobeKind lobe) {
+  double sharpest = 0.0;
+  for (double n : layout.exponents)
+    if (std::isfinite(n)) sharpest = std::max(sharpest, Lobe{lobe, n}.phong_equivalent());
+  return sharpest > 0.0 ? 0.5 / std::sqrt(sharpest) : 0.0;
+}
+
 FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOptions& o) {
+  if (o.detail) {
+    const int d = o.detail->size, n0 = level0.size;
+    if (n0 < 1 || d < n0 || d % n0 != 0 || ((d / n0) & (d / n0 - 1)) != 0)
+      return {{}, fmt::format("the detail cube's {}² faces are not level 0's {}² times a power of two", d, n0)};
+  }
   FilterResult r = filter_masked(level0, levels, o);
   if (!r.error.empty()) return r;
   // Placeholders, coarsest last: each from the (filtered or placeholder) level above.

@@ -14,12 +14,13 @@ namespace glint::bake {
 cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptions& o) {
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::cone);
   const double eps = std::pow(10.0, -quality);
-  const int n0 = level0.size;
+  const cube::Level& src = filter_source(level0, o);
+  const int n0 = src.size;
   return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int, int n, int f, int i, int j) {
     const glm::dvec3 r = glm::normalize(cube::texel_direction(f, n, i, j));
     const cube::FaceCoord nearest = cube::face_coord(r);
     auto nearest_texel = [&] {
-      return glm::dvec3(level0.at(nearest.face, std::min(n0 - 1, int(nearest.s * n0)),
+      return glm::dvec3(src.at(nearest.face, std::min(n0 - 1, int(nearest.s * n0)),
                                   std::min(n0 - 1, int(nearest.t * n0))));
     };
     if (lobe.is_mirror()) return nearest_texel();
@@ -30,7 +31,7 @@ cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptio
       const FaceFrame& fr = face_frames()[size_t(face)];
       const double tc = (2.0 * row + 1.0) / n0 - 1.0;
       const double a = glm::dot(r, fr.ma) + tc * glm::dot(r, fr.tv), b = glm::dot(r, fr.su), q = 1.0 + tc * tc;
-      const glm::vec4* values = &level0.faces[size_t(face)][size_t(row) * size_t(n0)];
+      const glm::vec4* values = &src.faces[size_t(face)][size_t(row) * size_t(n0)];
       for (int col = i0; col <= i1; ++col) {
         const double sc = (2.0 * col + 1.0) / n0 - 1.0;
         const double inv = 1.0 / std::sqrt(q + sc * sc);

@@ -348,16 +348,17 @@ double level_cost(int n0, int n, const Lobe& lobe, const LevelPlan& plan) {
 // cheaper of a finer pyramid or a denser footprint (each up to 4×), while
 // each costs at most as much as level 1: coarse levels have wide texels
 // next to sharp lobes, and there accuracy is cheap. The plan depends only on
-// sizes and exponents, never on threads.
-std::vector<LevelPlan> level_plans(int n0, int levels, const FilterOptions& o, double quality) {
+// sizes and exponents, never on threads. n0 is the pyramid base's face, and
+// chain level ℓ has the face of its level ℓ + shift.
+std::vector<LevelPlan> level_plans(int n0, int shift, int levels, const FilterOptions& o, double quality) {
   const LevelPlan base{quality, 2.0 * quality};
   std::vector<LevelPlan> plans(size_t(levels), base);
   if (levels < 2) return plans;
-  const double budget = level_cost(n0, cube::level_size(n0, 1), level_lobe(1, levels, o), base);
+  const double budget = level_cost(n0, cube::level_size(n0, 1 + shift), level_lobe(1, levels, o), base);
   for (int l = 2; l < levels; ++l) {
     const Lobe lobe = level_lobe(l, levels, o);
     if (lobe.is_mirror()) continue;
-    const int n = cube::level_size(n0, l);
+    const int n = cube::level_size(n0, l + shift);
     LevelPlan& p = plans[size_t(l)];
     for (;;) {
       LevelPlan finer = p, denser = p;
@@ -378,8 +379,13 @@ std::vector<LevelPlan> level_plans(int n0, int levels, const FilterOptions& o, d
 
 cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptions& o) {
   const double quality = o.quality > 0 ? o.quality : default_quality(Method::fast);
-  const std::vector<LevelPlan> plans = level_plans(level0.size, levels, o, quality);
-  const int n0 = level0.size;
+  // The pyramid starts at the detail cube when there is one: level ℓ of the
+  // chain is pyramid level ℓ + shift.
+  const cube::Level& base = filter_source(level0, o);
+  const int n0 = base.size;
+  int shift = 0;
+  while ((level0.size << shift) < n0) ++shift;
+  const std::vector<LevelPlan> plans = level_plans(n0, shift, levels, o, quality);
   // The pyramid level each output level reads (the mirror: its own, whose
   // texels are the footprint averages of level 0), built once up front.
   std::vector<int> source(size_t(levels), 0);
@@ -387,12 +393,12 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   for (int l = 1; l < levels; ++l) {
     if (!o.filters(l)) continue;
     const Lobe lobe = level_lobe(l, levels, o);
-    source[size_t(l)] = lobe.is_mirror() ? l
+    source[size_t(l)] = lobe.is_mirror() ? l + shift
                                          : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
                                                              plans[size_t(l)].pyramid);
     wanted[size_t(source[size_t(l)])] = true;
   }
-  const std::vector<CentroidLevel> pyramid = build_pyramid(level0, wanted, o.threads);
+  const std::vector<CentroidLevel> pyramid = build_pyramid(base, wanted, o.threads);
   return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int l, int n, int f, int i, int j) -> glm::dvec3 {
     const CentroidLevel& src = pyramid[size_t(source[size_t(l)])];
     if (lobe.is_mirror()) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "glint/compiler/thread_pool.hpp"
 #include "glint/image/image_file.hpp"
 
 namespace glint::bake {
@@ -73,45 +74,58 @@ glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
 namespace {
 
 // Fills a level by averaging samples² lookups over each texel's footprint,
-// each weighted by its solid angle on the face plane.
+// each weighted by its solid angle on the face plane (|d|^-3 for an
+// unnormalised face-plane direction d). Rows are independent, so they run
+// on `threads` workers with the same result for any count.
 template <class Lookup>
-cube::Level integrate_footprints(int size, int samples, const Lookup& lookup) {
+cube::Level integrate_footprints(int size, int samples, int threads, const Lookup& lookup) {
   cube::Level lv;
   lv.size = size;
   for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(0.0f));
-  for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < size; ++j)
-      for (int i = 0; i < size; ++i) {
-        glm::dvec3 sum(0.0);
-        double wsum = 0.0;
-        for (int sj = 0; sj < samples; ++sj)
-          for (int si = 0; si < samples; ++si) {
-            const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / samples) / size, (j + (sj + 0.5) / samples) / size);
-            const double w = 1.0 / std::pow(glm::dot(d, d), 1.5);
-            sum += w * lookup(d);
-            wsum += w;
-          }
-        lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
-      }
+  parallel_for(size_t(6) * size_t(size), threads, [&](size_t row) {
+    const int f = int(row / size_t(size)), j = int(row % size_t(size));
+    for (int i = 0; i < size; ++i) {
+      glm::dvec3 sum(0.0);
+      double wsum = 0.0;
+      for (int sj = 0; sj < samples; ++sj)
+        for (int si = 0; si < samples; ++si) {
+          const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / samples) / size, (j + (sj + 0.5) / samples) / size);
+          const double l2 = glm::dot(d, d);
+          const double w = 1.0 / (l2 * std::sqrt(l2));
+          sum += w * lookup(d);
+          wsum += w;
+        }
+      lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
+    }
+  });
   return lv;
 }
 
 // Enough samples per output texel that each source texel is visited:
 // `ratio` is output texel width over source texel width at the face centre.
-int footprint_samples(double ratio) { return std::clamp(int(std::ceil(2.0 * ratio)), 4, 64); }
+// At least 2×2: where source texels are wider than the output's, the
+// bilinear source is smooth across a footprint and more samples change
+// level 0 by well under fp16's resolution.
+int footprint_samples(double ratio) { return std::clamp(int(std::ceil(2.0 * ratio)), 2, 64); }
 
 }  // namespace
 
-cube::Level latlong_to_cube(const LatLong& src, int size, int samples) {
-  // A face centre texel spans 2/size radians; a lat-long texel 2π/width.
-  if (samples <= 0) samples = footprint_samples((2.0 / size) / (2.0 * M_PI / src.width));
-  return integrate_footprints(size, samples, [&](const glm::dvec3& d) { return sample_latlong(src, d); });
+int detail_size(int size, double texel, int max_face) {
+  int face = std::max(size, 1);
+  while (texel > 0.0 && 2.0 / face > texel && face * 2 <= max_face) face *= 2;
+  return face;
 }
 
-cube::Level resample_cube(const cube::Level& src, int size, int samples) {
+cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threads) {
+  // A face centre texel spans 2/size radians; a lat-long texel 2π/width.
+  if (samples <= 0) samples = footprint_samples((2.0 / size) / (2.0 * M_PI / src.width));
+  return integrate_footprints(size, samples, threads, [&](const glm::dvec3& d) { return sample_latlong(src, d); });
+}
+
+cube::Level resample_cube(const cube::Level& src, int size, int samples, int threads) {
   if (src.size == size) return src;
   if (samples <= 0) samples = footprint_samples(double(src.size) / size);
-  return integrate_footprints(size, samples,
+  return integrate_footprints(size, samples, threads,
                               [&](const glm::dvec3& d) { return glm::dvec3(cube::sample_bilinear(src, d)); });
 }
 

@@ -138,7 +138,11 @@ int run_bake(const BakeArgs& a) {
   size_t negatives = 0;
   std::string error;
   const auto rule = a.negative == "error" ? bake::NegativeRule::error : bake::NegativeRule::clamp;
-  if (!bake::load_environment(a.input, rule, a.size, level0, negatives, error)) return fail(error);
+  // Sharp lobes read the source's own detail when it is finer than level 0.
+  std::shared_ptr<const cube::Level> detail;
+  if (!bake::load_environment(a.input, rule, a.size, level0, negatives, error, a.threads, &detail,
+                              bake::finest_useful_texel(layout, lobe)))
+    return fail(error);
   if (negatives && !a.quiet)
     fmt::print(stderr, "glint: warning: {}: {} texels with negative values clamped to 0 (--negative=error refuses them)\n",
                a.input, negatives);
@@ -150,6 +154,7 @@ int run_bake(const BakeArgs& a) {
   o.samples = a.samples;
   o.lobe = lobe;
   o.layout = layout;
+  o.detail = detail;
   o.gloss_scale = a.gloss_scale;
   o.gloss_bias = a.gloss_bias;
   o.threads = a.threads;

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <memory>
 #include <string>
 
 #include "glint/baker/source.hpp"
@@ -92,8 +93,13 @@ namespace glint::bake {
 // Any supported environment as cube level 0 with `size`² faces: a pattern
 // with {face} reads six face files; an image of 4:3 or 3:4 square cells is a
 // cross; anything else is a lat-long map. Conversion integrates over each
-// output texel's footprint (latlong_to_cube / resample_cube).
+// output texel's footprint (latlong_to_cube / resample_cube) on `threads`
+// workers. With `detail`, it also receives the environment at the finer
+// face detail_size(size, max(source texel, useful_texel)) when that is
+// finer than level 0 (FilterOptions::detail), and stays null otherwise: the
+// source's own detail for the sharp lobes.
 bool load_environment(const std::string& input, NegativeRule rule, int size, cube::Level& level0, size_t& negatives,
-                      std::string& error);
+                      std::string& error, int threads = 1, std::shared_ptr<const cube::Level>* detail = nullptr,
+                      double useful_texel = 0.0);
 
 }  // namespace glint::bake

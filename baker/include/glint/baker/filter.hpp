@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,14 @@ struct FilterOptions {
   // chain's level count under gloss_scale/gloss_bias. Set: its level count
   // must be the chain's.
   std::optional<Layout> layout;
+  // A finer cube of the same environment, or null. Its face is level 0's
+  // times a power of two (detail_size picks it). `fast` and `cone` read it
+  // instead of level 0 for the blurred levels, so narrow lobes see the
+  // source's own detail when the source is finer than level 0; level 0
+  // itself stays the input. `exact` (the reference for level 0's own
+  // convolution, and too slow for more texels), `importance` and `vulkan`
+  // (whose samples only turn finer detail into noise) read level 0.
+  std::shared_ptr<const cube::Level> detail;
   bool filters(int level) const { return level_mask.empty() || (size_t(level) < level_mask.size() && level_mask[size_t(level)]); }
 };
 
@@ -80,7 +89,19 @@ struct FilterResult {
   std::vector<std::string> validation_messages = {};
 };
 
-// Builds levels 1..levels-1 from level 0 with o.method.
+// What fast and cone read for the blurred levels: *o.detail when set, else
+// level0.
+const cube::Level& filter_source(const cube::Level& level0, const FilterOptions& o);
+
+// The finest texel worth reading for the blurred levels of `layout`: half
+// the sharpest blurred lobe's width (1/sqrt(phong_equivalent)), since no
+// method samples finer than that at its default quality; 0 when every level
+// is the mirror.
+double finest_useful_texel(const Layout& layout, LobeKind lobe);
+
+// Builds levels 1..levels-1 from level 0 with o.method (reading
+// filter_source). Error when o.detail's face is not level 0's times a power
+// of two.
 FilterResult filter_chain(const cube::Level& level0, int levels, const FilterOptions& o);
 
 // The individual methods (filter_chain dispatches to them).

@@ -45,12 +45,18 @@ glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir);
 
 // Level 0 of a cube with `size`² faces: each texel averages samples² bilinear
 // lat-long lookups spread over its footprint, weighted by solid angle.
-// samples = 0 picks enough to cover the source's own texels (at least 4), so
-// downsampling a large map never aliases.
-cube::Level latlong_to_cube(const LatLong& src, int size, int samples = 0);
+// samples = 0 picks enough to cover the source's own texels (at least 2), so
+// downsampling a large map never aliases. Rows run on `threads` workers (0:
+// the core count); the result does not depend on the count.
+cube::Level latlong_to_cube(const LatLong& src, int size, int samples = 0, int threads = 1);
+
+// The face size of the detail cube under a level 0 of `size`²: size·2^k for
+// the least k ≥ 0 whose face-centre texel (2/face rad) is no wider than
+// `texel` radians, capped at `max_face`. `size` itself means no detail.
+int detail_size(int size, double texel, int max_face = 1024);
 
 // Resamples a cube level to another face size the same way (seamless
 // bilinear lookups over each output footprint); the identity when sizes match.
-cube::Level resample_cube(const cube::Level& src, int size, int samples = 0);
+cube::Level resample_cube(const cube::Level& src, int size, int samples = 0, int threads = 1);
 
 }  // namespace glint::bake
