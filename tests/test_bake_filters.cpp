@@ -125,13 +125,18 @@ TEST(Filters, FastHotTexelConservesEnergy) {
 }
 
 TEST(Filters, FastMatchesExactOnASharpEnvironment) {
+  // Texel by texel at quality 1. The default, 0.5, is chosen end to end,
+  // where the layout's floor dominates (test_bake_end_to_end); here it is
+  // about 1.2 % at level 2.
   const cube::Level lv = sharp_level(16);
   const cube::Chain exact = filter_exact(lv, 5, {});
   for (LobeKind lobe : {LobeKind::phong, LobeKind::blinn}) {
     FilterOptions eo;
     eo.lobe = lobe;
     const cube::Chain ref = lobe == LobeKind::phong ? exact : filter_exact(lv, 5, eo);
-    const cube::Chain fast = filter_chain(lv, 5, with(Method::fast, lobe)).chain;
+    FilterOptions q1 = with(Method::fast, lobe);
+    q1.quality = 1.0;
+    const cube::Chain fast = filter_chain(lv, 5, q1).chain;
     for (int l = 1; l < 5; ++l) {
       const ErrorStats e = compare_level(fast.levels[size_t(l)], ref.levels[size_t(l)]);
       fmt::print("fast {} level {}: rel RMSE {:.3f} %, max rel {:.2f} %\n", lobe_name(lobe), l, 100 * e.rel_rmse,

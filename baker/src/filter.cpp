@@ -27,7 +27,7 @@ std::optional<Method> parse_method(const std::string& name) {
 double default_quality(Method m) {
   switch (m) {
     case Method::cone: return 4.0;  // cut at 1e-4 of the peak
-    case Method::fast: return 1.0;  // pyramid texels no wider than the lobe
+    case Method::fast: return 0.5;  // pyramid texels up to twice the lobe's width
     default: return 0.0;
   }
 }
