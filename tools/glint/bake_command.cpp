@@ -210,7 +210,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")
       ->check(CLI::IsMember(kBakeMethods));
   c->add_option("--quality", a->quality,
-                "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 1)");
+                "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 0.5)");
   c->add_option("--samples", a->samples, "importance, vulkan: lobe samples per texel (default 256)");
   c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
       ->check(CLI::IsMember({"phong", "blinn"}));
