@@ -52,19 +52,29 @@ TEST(LightReach, DistanceToTheBoundingBoxAgainstTheRange) {
 TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {
   using build::GlossUse;
   using build::sampled_levels;
-  // L = 9: level = (1 − g)·8.
-  EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, 9), (std::vector<int>{0, 1}));        // 0.8
-  EXPECT_EQ(sampled_levels(GlossUse{0.85, 0.85}, 9), (std::vector<int>{0, 1, 2}));   // 1.2
-  EXPECT_EQ(sampled_levels(GlossUse{0.75, 0.75}, 9), (std::vector<int>{0, 2}));      // exactly 2
-  EXPECT_EQ(sampled_levels(GlossUse{0.5, 1.0}, 9), (std::vector<int>{0, 1, 2, 3, 4}));  // 0..4
-  EXPECT_EQ(sampled_levels(GlossUse{0.0, 0.1}, 9), (std::vector<int>{0, 7, 8}));     // 7.2..8
+  // The linear layout, L = 9: level = (1 − g)·8.
+  const cube::GlossLod lin = cube::GlossLod::linear(9);
+  EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, lin, 9), (std::vector<int>{0, 1}));        // 0.8
+  EXPECT_EQ(sampled_levels(GlossUse{0.85, 0.85}, lin, 9), (std::vector<int>{0, 1, 2}));   // 1.2
+  EXPECT_EQ(sampled_levels(GlossUse{0.75, 0.75}, lin, 9), (std::vector<int>{0, 2}));      // exactly 2
+  EXPECT_EQ(sampled_levels(GlossUse{0.5, 1.0}, lin, 9), (std::vector<int>{0, 1, 2, 3, 4}));  // 0..4
+  EXPECT_EQ(sampled_levels(GlossUse{0.0, 0.1}, lin, 9), (std::vector<int>{0, 7, 8}));     // 7.2..8
   GlossUse mirror;
   mirror.mirror = true;
-  EXPECT_EQ(sampled_levels(mirror, 9), (std::vector<int>{0}));
+  EXPECT_EQ(sampled_levels(mirror, lin, 9), (std::vector<int>{0}));
   GlossUse all{0.6, 0.6};
   all.all_levels = true;
-  EXPECT_EQ(sampled_levels(all, 5), (std::vector<int>{0, 1, 2, 3, 4}));
-  EXPECT_EQ(sampled_levels(GlossUse{0.3, 0.3}, 1), (std::vector<int>{0}));
+  EXPECT_EQ(sampled_levels(all, cube::GlossLod::linear(5), 5), (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(sampled_levels(GlossUse{0.3, 0.3}, cube::GlossLod::linear(1), 1), (std::vector<int>{0}));
+  // What scene builds bake, the texel layout: at 128², 7 levels of gloss
+  // 0.9, 0.7, 0.5, 0.3, 0.1, −0.1 (level = 1 + (0.9 − g)·5, or (1 − g)·10 above 0.9).
+  const bake::Layout texel = build::probe_layout(128, build::PlanSettings{});
+  ASSERT_EQ(texel.levels(), 7);
+  EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, texel.lod, 7), (std::vector<int>{0, 1}));     // exactly 1
+  EXPECT_EQ(sampled_levels(GlossUse{0.95, 0.95}, texel.lod, 7), (std::vector<int>{0, 1}));   // 0.5
+  EXPECT_EQ(sampled_levels(GlossUse{0.8, 0.8}, texel.lod, 7), (std::vector<int>{0, 1, 2}));  // 1.5
+  EXPECT_EQ(sampled_levels(GlossUse{0.5, 0.5}, texel.lod, 7), (std::vector<int>{0, 3}));     // exactly 3
+  EXPECT_EQ(sampled_levels(GlossUse{0.0, 0.1}, texel.lod, 7), (std::vector<int>{0, 5, 6}));  // 5..5.5
 }
 
 TEST(LevelMath, FaceSizeFromTheSharpestLobe) {

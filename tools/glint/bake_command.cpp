@@ -120,10 +120,7 @@ int run_bake(const BakeArgs& a) {
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", a.levels, max_levels, a.size));
   if (!(a.texels >= 0.25 && a.texels <= 64)) return fail(fmt::format("--texels {} is outside 0.25..64", a.texels));
   const bake::LobeKind lobe = a.lobe == "blinn" ? bake::LobeKind::blinn : bake::LobeKind::phong;
-  const bake::Layout layout =
-      *bake::parse_layout(a.layout) == bake::LayoutKind::linear
-          ? bake::linear_layout(a.levels == 0 ? max_levels : a.levels, a.gloss_scale, a.gloss_bias)
-          : bake::texel_layout(a.size, a.gloss_scale, a.gloss_bias, lobe, a.texels, a.levels);
+  const bake::Layout layout = choose_layout(a.layout, a.size, a.levels, a.gloss_scale, a.gloss_bias, lobe, a.texels);
   const int levels = layout.levels();
   const bake::Method method = *bake::parse_method(a.method);
   if (method == bake::Method::exact && a.size > kExactMaxSize)
@@ -202,9 +199,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--size", a->size, "Face size of level 0 (default 256)");
   c->add_option("--levels", a->levels,
                 "Mip levels (linear: default log2(size) + 1; texel: at most this many, default down to gloss 0)");
-  c->add_option("--layout", a->layout,
-                "texel (default: every lobe spans --texels texels, exponents fall 4x per level) or linear "
-                "(gloss linear in the level, down to 1x1: the original layout, and cmft's)")
+  c->add_option("--layout", a->layout, kLayoutHelp)
       ->check(CLI::IsMember({"texel", "linear"}));
   c->add_option("--texels", a->texels, "texel layout: texels per lobe width at a face centre (default 1)");
   c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")

@@ -26,6 +26,7 @@ struct CaptureArgs {
   int size = 0, levels = 0, bounces = 0, threads = 0;
   std::string format = "auto";
   std::string method = "fast";
+  std::string layout = "texel";
   std::string device;
   bool quiet = false;
 };
@@ -57,6 +58,8 @@ int run_capture(const CaptureArgs& a) {
   const int size = a.size ? a.size : probe->face_size;
   if (o.levels < 0 || o.levels > cube::max_levels(size))
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", o.levels, cube::max_levels(size), size));
+  o.filter.layout = choose_layout(a.layout, size, a.levels, o.filter.gloss_scale, o.filter.gloss_bias, o.filter.lobe);
+  o.levels = o.filter.layout->levels();
   Progress progress("capture", a.quiet);
   o.progress = [&](const std::string& stage, size_t done, size_t total) { progress.update(done, total, stage); };
 
@@ -102,7 +105,9 @@ Runner add_capture_command(CLI::App& app) {
   c->add_option("-o,--output", a->output, "Output .ktx2")->required();
   c->add_option("--distance", a->distance, "Also write the inverse distance 1/|X - C| per texel (.ktx2, RGBA32F)");
   c->add_option("--size", a->size, "Face size of level 0 (default: the probe's)");
-  c->add_option("--levels", a->levels, "Mip levels (default: the full chain)");
+  c->add_option("--levels", a->levels,
+                "Mip levels (linear: default log2(size) + 1; texel: at most this many, default down to gloss 0)");
+  c->add_option("--layout", a->layout, kLayoutHelp)->check(CLI::IsMember({"texel", "linear"}));
   c->add_option("--bounces", a->bounces,
                 "0 (default): reflective surfaces show their local colour; N: they show the previous bounce's capture");
   c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")

@@ -27,15 +27,19 @@ GlossUse gloss_use(const Material& m, const Features& f) {
   return g;
 }
 
-std::vector<int> sampled_levels(const GlossUse& g, int levels) {
+bake::Layout probe_layout(int face_size, const PlanSettings& settings) {
+  return bake::texel_layout(face_size, settings.gloss_scale, settings.gloss_bias);
+}
+
+std::vector<int> sampled_levels(const GlossUse& g, const cube::GlossLod& lod, int levels) {
   std::vector<int> out{0};
   if (levels <= 1 || g.mirror) return out;
   if (g.all_levels) {
     for (int l = 1; l < levels; ++l) out.push_back(l);
     return out;
   }
-  const double top = double(levels - 1);
-  const double lo = (1.0 - g.max) * top, hi = (1.0 - g.min) * top;
+  // The level falls as gloss rises.
+  const double lo = lod.level(g.max), hi = lod.level(g.min);
   const int first = std::clamp(int(std::floor(lo)), 0, levels - 1);
   const int last = std::clamp(int(std::ceil(hi)), 0, levels - 1);
   for (int l = std::max(1, first); l <= last; ++l) out.push_back(l);
@@ -98,12 +102,13 @@ BuildPlan plan_build(const probes::ResolvedScene& rs, const PlanSettings& settin
     if (settings.max_probe_size > 0) cap = std::min(cap, settings.max_probe_size);
     pp.face_size = face_size_for(pp.sharpest_gloss, pp.mirror, settings.probe_quality, cap, settings.gloss_scale,
                                  settings.gloss_bias);
-    pp.levels = cube::max_levels(pp.face_size);
+    pp.layout = probe_layout(pp.face_size, settings);
+    pp.levels = pp.layout.levels();
     pp.mask.assign(size_t(pp.levels), false);
     pp.mask[0] = true;
     for (size_t i : it->second) {
       DrawPlan& d = plan.draws[i];
-      d.levels = sampled_levels(d.gloss, pp.levels);
+      d.levels = sampled_levels(d.gloss, pp.layout.lod, pp.levels);
       for (int l : d.levels) pp.mask[size_t(l)] = true;
     }
     for (int l = 0; l < pp.levels; ++l)

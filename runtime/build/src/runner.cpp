@@ -258,6 +258,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
       co.levels = pp.levels;
       co.filter = base_filter;
       co.filter.level_mask = pp.mask;
+      co.filter.layout = pp.layout;
       const std::string stage_key = Hasher{}
                                         .add("glint-build-capture-v3")
                                         .add(key->content)
@@ -323,6 +324,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
         probes::CaptureOptions full;
         full.face_size = po_.full_face_size;
         full.filter = base_filter;
+        full.filter.layout = probe_layout(po_.full_face_size, rq.settings);
         full.progress = [&](const std::string& stage, size_t done, size_t total) {
           run.progress(stage + " " + pp.name + " (full chain)", done, total);
         };
@@ -427,11 +429,8 @@ BuildOutcome run_build(const BuildRequest& rq) {
       pk.levels_baked = pp.baked;
       pk.gloss_scale = rq.settings.gloss_scale;
       pk.gloss_bias = rq.settings.gloss_bias;
-      {  // scene builds bake the linear layout (baking.md "Layouts"); the descriptor carries its table
-        const bake::Layout layout = bake::linear_layout(pp.levels, pk.gloss_scale, pk.gloss_bias);
-        pk.exponents = layout.exponents;
-        pk.lod = layout.lod.components();
-      }
+      pk.exponents = pp.layout.exponents;  // the texel layout (probe_layout); the descriptor carries its table
+      pk.lod = pp.layout.lod.components();
       const reference::ProbeValues v = probes::probe_values(*pp.probe);
       pk.center = v.center;
       pk.box_min = v.box_min;
@@ -553,12 +552,13 @@ BuildOutcome run_build(const BuildRequest& rq) {
     for (const auto& p : probe_out) {
       const ProbePlan& pp = *p.plan;
       const uint64_t tb = chain_texels(pp.face_size, pp.levels, &pp.mask);
-      const uint64_t tf = chain_texels(p.full_face_size, cube::max_levels(p.full_face_size), nullptr);
+      const int full_levels = probe_layout(p.full_face_size, rq.settings).levels();
+      const uint64_t tf = chain_texels(p.full_face_size, full_levels, nullptr);
       texels_baked += tb;
       texels_full += tf;
       levels_baked += pp.baked.size();
       levels_total += size_t(pp.levels);
-      levels_full += size_t(cube::max_levels(p.full_face_size));
+      levels_full += size_t(full_levels);
       json previews = json::array();
       for (int l = 0; l < pp.levels; ++l) previews.push_back(fmt::format("report/probes/{}/level{}.png", pp.name, l));
       probes_j.push_back(json{{"name", pp.name},

@@ -31,10 +31,15 @@ std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces) {
   return out;
 }
 
+int chain_levels(const CaptureOptions& o, int face_size) {
+  if (o.levels > 0) return o.levels;
+  return o.filter.layout ? o.filter.layout->levels() : cube::max_levels(face_size);
+}
+
 Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const VariantSet& variants,
                       const scene::Probe& probe, const CaptureOptions& o) {
   const int size = o.face_size > 0 ? o.face_size : probe.face_size;
-  const int levels = o.levels > 0 ? o.levels : cube::max_levels(size);
+  const int levels = chain_levels(o, size);
   if (levels > cube::max_levels(size))
     throw std::runtime_error(fmt::format("{} levels exceed the {} a {}² chain has", levels, cube::max_levels(size), size));
   const reference::ProbeValues probe_v = probe_values(probe);
@@ -125,11 +130,10 @@ std::map<std::string, std::string> capture_key_values(const scene::Probe& probe,
     kv["glint.method"] = bake::method_name(o.filter.method);
     const int size = o.face_size > 0 ? o.face_size : probe.face_size;
     std::string baked;
-    for (int l : bake::baked_levels(o.filter, o.levels > 0 ? o.levels : cube::max_levels(size)))
+    for (int l : bake::baked_levels(o.filter, chain_levels(o, size)))
       baked += (baked.empty() ? "" : " ") + std::to_string(l);
     kv["glint.levels_baked"] = baked;  // the others are 2×2 box placeholders
-    // Captures bake the linear layout (baking.md "Layouts"); the table says so explicitly.
-    const int levels = o.levels > 0 ? o.levels : cube::max_levels(size);
+    const int levels = chain_levels(o, size);
     const bake::Layout layout = bake::chain_layout(o.filter, levels);
     kv["glint.layout"] = bake::layout_name(layout.kind);
     kv["glint.level_exponents"] = cube::format_exponents(layout.exponents);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/baker/lobe.hpp"
 #include "glint/compiler/features.hpp"
 #include "glint/probes/scene_setup.hpp"
 
@@ -48,6 +49,7 @@ struct ProbePlan {
   std::string name;
   const scene::Probe* probe = nullptr;
   int face_size = 0, levels = 0;
+  bake::Layout layout;             // the chain's exponents and gloss → level (probe_layout)
   double sharpest_gloss = 0.0;     // the largest gloss served (a mirror counts as 1)
   bool mirror = false;             // some draw reflects it as a mirror
   std::vector<bool> mask;          // per level: filtered (level 0 always)
@@ -74,10 +76,15 @@ struct BuildPlan {
 // range of the parameter that drives it.
 GlossUse gloss_use(const Material& m, const Features& f);
 
-// The fractional levels (1 − g)·(L − 1) a gloss interval reaches, and the
+// The layout a scene build bakes a probe of `face_size`² in: glint bake's
+// default, the texel layout (docs/baking.md "Layouts"), under the settings'
+// gloss mapping.
+bake::Layout probe_layout(int face_size, const PlanSettings& settings);
+
+// The fractional levels lod.level(g) a gloss interval reaches, and the
 // levels trilinear filtering reads for them: floor..ceil of the range, plus
-// level 0; a mirror: level 0; all_levels: 0..L−1. Sorted, unique.
-std::vector<int> sampled_levels(const GlossUse& g, int levels);
+// level 0; a mirror: level 0; all_levels: 0..levels−1. Sorted, unique.
+std::vector<int> sampled_levels(const GlossUse& g, const cube::GlossLod& lod, int levels);
 
 // The face size a probe needs: the sharpest lobe it serves (gloss g,
 // n = 2^(scale·g + bias), width ~ n^−1/2 radians) spread over `quality`

@@ -16,7 +16,7 @@ namespace glint::probes {
 
 struct CaptureOptions {
   int face_size = 0;   // 0: the probe's
-  int levels = 0;      // 0: the full chain down to 1×1
+  int levels = 0;      // 0: filter.layout's level count when set, else the linear chain down to 1×1
   int bounces = 0;     // 0: reflective surfaces show their local colour
   bake::FilterOptions filter;
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
@@ -28,6 +28,9 @@ struct Capture {
   double capture_seconds = 0.0;  // GPU face renders
   double bake_seconds = 0.0;
 };
+
+// The level count a capture of `face_size`² faces bakes under `options`.
+int chain_levels(const CaptureOptions& options, int face_size);
 
 // The variants a capture of this scene draws with (to build beforehand).
 std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces);
