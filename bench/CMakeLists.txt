@@ -36,3 +36,11 @@ target_compile_definitions(bench_build PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURC
 add_executable(bench_layout bench_layout.cpp)
 glint_target_defaults(bench_layout)
 target_link_libraries(bench_layout PRIVATE glint_baker glint_compiler fmt::fmt)
+
+# Against cmft, whole processes and end to end: `build/bench/bench_cmft --cmft CMFT MAP.exr ...`
+# (docs/performance.md, "Against cmft"; cmft is built outside the repository).
+add_executable(bench_cmft bench_cmft.cpp)
+glint_target_defaults(bench_cmft)
+target_link_libraries(bench_cmft PRIVATE glint_baker glint_cubemap fmt::fmt)
+target_compile_definitions(bench_cmft PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:glint>")
+add_dependencies(bench_cmft glint)

@@ -2,6 +2,10 @@
 // /dev/null: the whole-process timing the start-up and scene-build benchmarks
 // take, with the child's peak RSS. A command that cannot start or exits
 // non-zero ends the benchmark (exit 2), naming the command.
+// The peak RSS is never below the caller's own peak at the spawn: the child
+// starts on the caller's memory (vfork), and Linux keeps that mark across
+// exec. Spawn from a process that is still small (bench_cmft decodes its
+// maps only after the timed runs).
 #pragma once
 
 #include <fcntl.h>
@@ -23,7 +27,7 @@ namespace glint::bench {
 
 struct ProcessRun {
   double seconds = 0.0;  // wall time from spawn to exit
-  long max_rss_kb = 0;   // the child's peak resident set
+  long max_rss_kb = 0;   // the child's peak resident set (see above)
 };
 
 inline ProcessRun run_process(const std::vector<std::string>& argv) {
