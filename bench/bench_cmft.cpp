@@ -86,17 +86,20 @@ std::vector<std::string> command(const Args& a, Tool t, const fs::path& map, con
   }
 }
 
-// RMS of |a(dir) − b(±dir)| over a's level-0 texel centres, relative to
-// RMS |a|: how close b's level 0 is to a's with and without b mirrored in z.
-double level0_difference(const cube::Level& a, const cube::Level& b, bool mirror_z) {
+// RMS of |a(dir) − b(±dir)| over the texel centres of a's level `level`,
+// relative to RMS |a|: how close b is to a there with and without b mirrored
+// in z (b sampled bilinearly in the same level).
+double level_difference(const cube::Chain& a, const cube::Chain& b, int level, bool mirror_z) {
+  const cube::Level& la = a.levels[size_t(level)];
+  const cube::Level& lb = b.levels[size_t(level)];
   double d2 = 0, r2 = 0;
   for (int f = 0; f < 6; ++f)
-    for (int j = 0; j < a.size; ++j)
-      for (int i = 0; i < a.size; ++i) {
-        glm::dvec3 dir = cube::texel_direction(f, a.size, i, j);
-        const glm::dvec3 ref = glm::dvec3(glm::vec3(a.at(f, i, j)));
+    for (int j = 0; j < la.size; ++j)
+      for (int i = 0; i < la.size; ++i) {
+        glm::dvec3 dir = cube::texel_direction(f, la.size, i, j);
+        const glm::dvec3 ref = glm::dvec3(glm::vec3(la.at(f, i, j)));
         if (mirror_z) dir.z = -dir.z;
-        const glm::dvec3 got = glm::dvec3(cube::sample_bilinear(b, dir));
+        const glm::dvec3 got = glm::dvec3(cube::sample_bilinear(lb, dir));
         d2 += glm::dot(got - ref, got - ref);
         r2 += glm::dot(ref, ref);
       }
@@ -125,6 +128,21 @@ bool read_glint(const fs::path& path, cube::Chain& chain, Layout& layout, std::s
 struct Judged {
   BandErrors uniform, near_peak, floor_uniform, floor_near_peak;
 };
+
+// Per set and gloss band, each tool's rel RMSE and its layout's floor.
+void print_errors(const Judged* j) {
+  fmt::print("    {:<12} {:>17} {:>17} {:>17}\n", "band", kToolNames[0], kToolNames[1], kToolNames[2]);
+  for (const bool u : {true, false}) {
+    fmt::print("    {}:\n", u ? "uniform" : "near-peak");
+    for (size_t b = 0; b < kGlossBands; ++b) {
+      fmt::print("    [{:.2f},{:.2f})  ", kGlossBandEdges[b], kGlossBandEdges[b + 1]);
+      for (int t = 0; t < kTools; ++t)
+        fmt::print(" {:7.4f} ({:7.4f})", (u ? j[t].uniform : j[t].near_peak)[b].rel_rmse,
+                   (u ? j[t].floor_uniform : j[t].floor_near_peak)[b].rel_rmse);
+      fmt::print("\n");
+    }
+  }
+}
 
 }  // namespace
 
@@ -218,6 +236,7 @@ int main(int argc, char** argv) {
     summaries.push_back(s);
   }
 
+  std::vector<std::array<Judged, kTools>> judged;
   for (const std::string& map : a.maps) {
     LatLong src;
     std::string error;
@@ -243,10 +262,15 @@ int main(int argc, char** argv) {
                  chains[glint_linear].level_count(), chains[cmft].level_count());
       return 1;
     }
-    fmt::print("  mirror check, cmft level 0 against glint level 0 (rel RMS difference): looked up at (x, y, -z) "
-               "{:.4f}, at (x, y, z) {:.4f}\n",
-               level0_difference(chains[glint_linear].levels[0], chains[cmft].levels[0], true),
-               level0_difference(chains[glint_linear].levels[0], chains[cmft].levels[0], false));
+    // Level 0 is half a texel off (cmft converts at texel corners); a middle
+    // level's lobes are many texels wide, so there only the mapping shows.
+    const int mid = a.levels / 2;
+    fmt::print("  mirror check, cmft against glint linear (rel RMS difference), cmft looked up at (x, y, -z) | "
+               "(x, y, z): level 0 {:.4f} | {:.4f}, level {} {:.4f} | {:.4f}\n",
+               level_difference(chains[glint_linear], chains[cmft], 0, true),
+               level_difference(chains[glint_linear], chains[cmft], 0, false), mid,
+               level_difference(chains[glint_linear], chains[cmft], mid, true),
+               level_difference(chains[glint_linear], chains[cmft], mid, false));
 
     FilterOptions o;
     o.threads = a.threads;
@@ -272,19 +296,8 @@ int main(int argc, char** argv) {
 
     fmt::print("  end-to-end rel RMSE, result (floor of its layout); glint texel has {} levels\n",
                layouts[glint_texel].levels());
-    fmt::print("    {:<12} {:>17} {:>17} {:>17}\n", "band", kToolNames[0], kToolNames[1], kToolNames[2]);
-    for (const char* set : {"uniform", "near-peak"}) {
-      fmt::print("    {}:\n", set);
-      for (size_t b = 0; b < kGlossBands; ++b) {
-        fmt::print("    [{:.2f},{:.2f})  ", kGlossBandEdges[b], kGlossBandEdges[b + 1]);
-        for (int t = 0; t < kTools; ++t) {
-          const bool u = set[0] == 'u';
-          fmt::print(" {:7.4f} ({:7.4f})", (u ? j[t].uniform : j[t].near_peak)[b].rel_rmse,
-                     (u ? j[t].floor_uniform : j[t].floor_near_peak)[b].rel_rmse);
-        }
-        fmt::print("\n");
-      }
-    }
+    print_errors(j);
+    judged.push_back({j[0], j[1], j[2]});
   }
 
   fmt::print("\nsummary, {}², {} levels, {} threads: median wall s and cmft/glint ratios (same run)\n", a.size,
@@ -304,5 +317,19 @@ int main(int argc, char** argv) {
   fmt::print("  {:<28} {:>8} {:>8} {:>8}   {:10.2f}x {:11.2f}x   {:9.2f}x {:10.2f}x\n", "geometric mean", "", "", "",
              std::exp(log_ratio[0] / n), std::exp(log_ratio[1] / n), std::exp(log_ratio[2] / n),
              std::exp(log_ratio[3] / n));
+
+  // Each band's rel RMSE averaged over the maps (a map with a sun weighs as
+  // much as one without).
+  Judged mean[kTools];
+  for (const auto& m : judged)
+    for (int t = 0; t < kTools; ++t)
+      for (size_t b = 0; b < kGlossBands; ++b) {
+        mean[t].uniform[b].rel_rmse += m[t].uniform[b].rel_rmse / n;
+        mean[t].near_peak[b].rel_rmse += m[t].near_peak[b].rel_rmse / n;
+        mean[t].floor_uniform[b].rel_rmse += m[t].floor_uniform[b].rel_rmse / n;
+        mean[t].floor_near_peak[b].rel_rmse += m[t].floor_near_peak[b].rel_rmse / n;
+      }
+  fmt::print("\nend-to-end rel RMSE, the mean over the {} maps, result (floor of its layout)\n", judged.size());
+  print_errors(mean);
   return 0;
 }
