@@ -284,6 +284,15 @@ int main(int argc, char** argv) {
       const cube::Chain floor = exact_center_chain(src, a.size, layouts[t].levels(), fo);
       j[t].floor_uniform = judge_chain(floor, sets.uniform, truth_u, layouts[t]);
       j[t].floor_near_peak = judge_chain(floor, sets.near_peak, truth_p, layouts[t]);
+      if (t != glint_linear) continue;
+      // Texel by texel against the exact chain of the linear layout: which
+      // levels hold the lobe they should (cmft's texel centres map onto the
+      // exact chain's under the mirror, so these are texel differences).
+      for (int u : {glint_linear, cmft}) {
+        fmt::print("  {:<12} per level, rel RMS difference of its texels from the exact chain's:", kToolNames[u]);
+        for (int l = 0; l < a.levels; ++l) fmt::print(" {:.4f}", level_difference(floor, chains[u], l, u == cmft));
+        fmt::print("\n");
+      }
     }
     j[cmft].floor_uniform = j[glint_linear].floor_uniform;  // the same layout: the same floor
     j[cmft].floor_near_peak = j[glint_linear].floor_near_peak;
