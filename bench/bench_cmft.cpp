@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
              a.size, a.levels, a.threads, a.repeat, a.lookups);
   for (Tool t : {glint_texel, glint_linear, cmft}) {
     std::string c;
-    for (const auto& w : command(a, t, "MAP.exr", "MAP.ktx", "OUT.ktx")) c += (c.empty() ? "" : " ") + w;
+    for (const auto& w : command(a, t, "MAP.exr", "MAP.ktx", t == cmft ? "OUT.ktx" : "OUT.ktx2"))
+      c += (c.empty() ? "" : " ") + w;
     fmt::print("  {:<12} {}\n", kToolNames[t], c);
   }
 
