@@ -68,9 +68,8 @@ TEST(Detail, ADetailCubeOfTheWrongSizeIsRefused) {
 TEST(Detail, SharpLevelsOfASmallChainSeeTheSourcesDetail) {
   // A 16² linear chain (5 levels) of a 512×256 map: without the detail its
   // sharp levels blur level 0's 16² footprint averages. Texel by texel
-  // against the convolution of the source itself (centre values for cone,
-  // footprint averages, 4×4 centre values per texel, for fast), fast's and
-  // cone's sharp levels come much closer with it. Level 0 (the
+  // against the convolution of the source itself at the texel centres,
+  // fast's and cone's sharp levels come much closer with it. Level 0 (the
   // mirror) is the same either way. (End to end this layout's floor at 16²
   // hides the gain: its lookups cannot represent such lobes at all.)
   // importance reads level 0 either way: its 256 samples per texel turn
@@ -86,13 +85,6 @@ TEST(Detail, SharpLevelsOfASmallChainSeeTheSourcesDetail) {
   o.threads = 2;
   o.layout = layout;
   const cube::Chain centres = exact_center_chain(map, size, levels, o);
-  cube::Chain fine_centres = exact_center_chain(map, 4 * size, levels + 2, [&] {
-    FilterOptions f = o;  // the same exponents on a 4× finer grid
-    Layout l = layout;
-    l.exponents.insert(l.exponents.end(), 2, l.exponents.back());
-    f.layout = l;
-    return f;
-  }());
   for (Method m : {Method::fast, Method::cone}) {
     o.method = m;
     o.detail.reset();
@@ -102,9 +94,7 @@ TEST(Detail, SharpLevelsOfASmallChainSeeTheSourcesDetail) {
     ASSERT_TRUE(plain.error.empty() && fine.error.empty()) << plain.error << fine.error;
     EXPECT_EQ(plain.chain.levels[0].faces, fine.chain.levels[0].faces);
     for (int l = 1; l <= 2; ++l) {
-      const cube::Level truth = m == Method::cone  // centre values
-                                    ? centres.levels[size_t(l)]
-                                    : box_reduce(box_reduce(fine_centres.levels[size_t(l)]));
+      const cube::Level& truth = centres.levels[size_t(l)];
       ASSERT_EQ(truth.size, cube::level_size(size, l));
       const double before = compare_level(plain.chain.levels[size_t(l)], truth).rel_rmse;
       const double after = compare_level(fine.chain.levels[size_t(l)], truth).rel_rmse;

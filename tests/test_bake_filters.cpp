@@ -113,27 +113,43 @@ TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {
 }
 
 TEST(Filters, FastHotTexelConservesEnergy) {
+  // fast takes centre values, so energy holds where a lobe spans its texels:
+  // the texel layout (at 16²: 8², 4², 2² with n = 16, 4, 1). Sampling the
+  // 2² level's lobe, 1 rad wide, at its 24 texel centres is a quadrature
+  // within 3 % (the exact centre values, cone with its cut-off at 1e-10,
+  // hold 99.6–102.4 %), and fast's coarse pyramid at its default quality
+  // adds up to 2.5 % to that.
   cube::Level lv = constant_level(16, glm::vec3(0.0f));
   lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
   const double e0 = cube::level_energy(lv, 0);
-  cube::Chain c = filter_chain(lv, 5, with(Method::fast)).chain;
-  for (int l = 1; l < 5; ++l) {
-    const double e = cube::level_energy(c.levels[size_t(l)], 0);
-    fmt::print("fast level {}: energy ratio {:.4f}\n", l, e / e0);
-    EXPECT_NEAR(e / e0, 1.0, 0.02) << "level " << l;
+  FilterOptions o = with(Method::fast);
+  o.layout = texel_layout(16, o.gloss_scale, o.gloss_bias);
+  ASSERT_EQ(o.layout->levels(), 4);
+  const cube::Chain c = filter_chain(lv, 4, o).chain;
+  FilterOptions ro = o;
+  ro.method = Method::cone;
+  ro.quality = 10.0;
+  const cube::Chain ref = filter_chain(lv, 4, ro).chain;
+  for (int l = 1; l < 4; ++l) {
+    const double e = cube::level_energy(c.levels[size_t(l)], 0), er = cube::level_energy(ref.levels[size_t(l)], 0);
+    fmt::print("fast level {}: energy ratio {:.4f} (centre values {:.4f})\n", l, e / e0, er / e0);
+    EXPECT_NEAR(e / e0, 1.0, 0.04) << "level " << l;
+    EXPECT_NEAR(er / e0, 1.0, 0.03) << "level " << l;
+    EXPECT_NEAR(e / er, 1.0, 0.025) << "level " << l;
   }
 }
 
-TEST(Filters, FastMatchesExactOnASharpEnvironment) {
-  // Texel by texel at quality 1. The default, 0.5, is chosen end to end,
-  // where the layout's floor dominates (test_bake_end_to_end); here it is
-  // about 1.2 % at level 2.
+TEST(Filters, FastMatchesTheExactCentreValuesOnASharpEnvironment) {
+  // fast's texels are the convolution at their centres (what the layout's
+  // floor holds); the reference is cone with its cut-off at 1e-10, i.e.
+  // every texel of level 0 that matters. Texel by texel at quality 1. The
+  // default, 0.5, is chosen end to end, where the layout's floor dominates
+  // (test_bake_end_to_end).
   const cube::Level lv = sharp_level(16);
-  const cube::Chain exact = filter_exact(lv, 5, {});
   for (LobeKind lobe : {LobeKind::phong, LobeKind::blinn}) {
-    FilterOptions eo;
-    eo.lobe = lobe;
-    const cube::Chain ref = lobe == LobeKind::phong ? exact : filter_exact(lv, 5, eo);
+    FilterOptions eo = with(Method::cone, lobe);
+    eo.quality = 10.0;
+    const cube::Chain ref = filter_chain(lv, 5, eo).chain;
     FilterOptions q1 = with(Method::fast, lobe);
     q1.quality = 1.0;
     const cube::Chain fast = filter_chain(lv, 5, q1).chain;

@@ -11,12 +11,15 @@
 // usable. The normaliser uses each texel's solid angle at its geometric
 // centroid, so a constant environment stays constant exactly.
 //
-// Second-order corrections keep the error down at that coarseness: a coarse
-// texel whose energy spreads s² (angle², about its centroid) is the lobe
-// box-averaged over that spread, i.e. the lobe broadened to variance σ² + s²
-// with its mass kept; and an output footprint integrated with k×k
-// sub-directions of spacing d is, per sub-direction, the lobe broadened by
-// d²/12.
+// A second-order correction keeps the error down at that coarseness: a
+// coarse texel whose energy spreads s² (angle², about its centroid) is the
+// lobe box-averaged over that spread, i.e. the lobe broadened to variance
+// σ² + s² with its mass kept.
+//
+// Each output texel is the convolution at its centre, as the layout's floor
+// is (end_to_end.hpp): judged as the shader samples a chain, centre values
+// beat footprint averages, which blur a small level's texels a second time
+// before its bilinear lookups blur them again (docs/baking.md, "Methods").
 #include <cmath>
 #include <cstring>
 
@@ -326,32 +329,29 @@ int pyramid_level_for(int n0, double sigma, double quality) {
 // the tails matter well below cone's default 1e-4.
 constexpr double kFastCutoff = 1e-5;
 
-// How finely one level samples: its pyramid texels are at most σ/pyramid
-// wide, and its footprint sub-directions at most σ/footprint apart.
+// How finely one level samples: its pyramid texels are at most σ/pyramid wide.
 struct LevelPlan {
-  double pyramid = 1.0, footprint = 2.0;
+  double pyramid = 1.0;
 };
 
-// Relative work of one level: sub-directions × taps per sub-direction.
+// Relative work of one level: texels × taps per texel.
 double level_cost(int n0, int n, const Lobe& lobe, const LevelPlan& plan) {
   const double sigma = 1.0 / std::sqrt(lobe.phong_equivalent());
   const int m = cube::level_size(n0, pyramid_level_for(n0, sigma, plan.pyramid));
-  const int ks = footprint_subdivisions(lobe, n, plan.footprint);
   const double theta = std::acos(std::max(-1.0, lobe.cutoff_cos(kFastCutoff)));
   const double cap = std::min(4.0 * M_PI, 2.0 * M_PI * (1.0 - std::cos(theta)));
   const double taps = cap / (4.0 * M_PI) * 6.0 * m * m;
-  return 6.0 * double(n * ks) * double(n * ks) * std::max(1.0, taps);
+  return 6.0 * double(n) * double(n) * std::max(1.0, taps);
 }
 
-// Per-level plans: `quality` sets the base (pyramid σ/quality, footprint
-// σ/(2·quality)). Levels with few texels are then refined, greedily by the
-// cheaper of a finer pyramid or a denser footprint (each up to 4×), while
-// each costs at most as much as level 1: coarse levels have wide texels
+// Per-level plans: `quality` sets the base (pyramid σ/quality). Levels with
+// few texels are then refined by a finer pyramid (up to 4×) while each costs
+// at most as much as level 1: coarse levels have wide texels
 // next to sharp lobes, and there accuracy is cheap. The plan depends only on
 // sizes and exponents, never on threads. n0 is the pyramid base's face, and
 // chain level ℓ has the face of its level ℓ + shift.
 std::vector<LevelPlan> level_plans(int n0, int shift, int levels, const FilterOptions& o, double quality) {
-  const LevelPlan base{quality, 2.0 * quality};
+  const LevelPlan base{quality};
   std::vector<LevelPlan> plans(size_t(levels), base);
   if (levels < 2) return plans;
   const double budget = level_cost(n0, cube::level_size(n0, 1 + shift), level_lobe(1, levels, o), base);
@@ -360,17 +360,9 @@ std::vector<LevelPlan> level_plans(int n0, int shift, int levels, const FilterOp
     if (lobe.is_mirror()) continue;
     const int n = cube::level_size(n0, l + shift);
     LevelPlan& p = plans[size_t(l)];
-    for (;;) {
-      LevelPlan finer = p, denser = p;
-      finer.pyramid *= 2.0;
-      denser.footprint *= 2.0;
-      const bool can_finer = finer.pyramid <= 4.0 * base.pyramid, can_denser = denser.footprint <= 4.0 * base.footprint;
-      const double c_finer = can_finer ? level_cost(n0, n, lobe, finer) : INFINITY;
-      const double c_denser = can_denser ? level_cost(n0, n, lobe, denser) : INFINITY;
-      const double best = std::min(c_finer, c_denser);
-      if (!(best <= budget)) break;
-      p = c_finer <= c_denser ? finer : denser;
-    }
+    for (LevelPlan finer{2.0 * p.pyramid}; finer.pyramid <= 4.0 * base.pyramid && level_cost(n0, n, lobe, finer) <= budget;
+         finer.pyramid *= 2.0)
+      p = finer;
   }
   return plans;
 }
@@ -405,39 +397,19 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
       return src.total_energy(k) / double(src.omega[k]);
     }
-    const LevelPlan& plan = plans[size_t(l)];
     const double var = 1.0 / lobe.phong_equivalent();
     const int m = src.n;
-    // Sub-directions a fraction of the lobe's width apart integrate the output
-    // texel's footprint (only wide texels of small levels need them).
-    const int ks = footprint_subdivisions(lobe, n, plan.footprint);
     const bool phong = lobe.kind == LobeKind::phong;
     // The cut-off of the widest lobe any tap uses (spreads only widen it).
     const double c0 = lobe.cutoff_cos(kFastCutoff);
-    glm::dvec3 texel(0.0);
-    double texel_w = 0.0;
-    for (int sj = 0; sj < ks; ++sj)
-      for (int si = 0; si < ks; ++si) {
-        const glm::dvec3 raw = cube::direction(f, (i + (si + 0.5) / ks) / n, (j + (sj + 0.5) / ks) / n);
-        const glm::vec3 r(glm::normalize(raw));
-        const double w = 1.0 / std::pow(glm::dot(raw, raw), 1.5);  // solid angle on the face plane
-        // Angular sub-spacing here: 2/(n·ks) on the plane, times |d|^-3/2.
-        const double d = 2.0 / (n * ks) * std::sqrt(std::sqrt(w));
-        const float base_var = float(var + d * d / 12.0);
-        const TapSums sums = cap_taps_any(phong, src, r, c0, base_var);
-        const glm::dvec3 sum = sums.energy;
-        const double wsum = sums.weight;
-        if (wsum > 0.0) {
-          texel += w * sum / wsum;
-        } else {  // a lobe narrower than its nearest texel: that texel
-          const cube::FaceCoord c = cube::face_coord(raw);
-          const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
-                           size_t(std::min(m - 1, int(c.s * m)));
-          texel += w * src.total_energy(k) / double(src.omega[k]);
-        }
-        texel_w += w;
-      }
-    return texel / texel_w;
+    const glm::dvec3 raw = cube::texel_direction(f, n, i, j);
+    const TapSums sums = cap_taps_any(phong, src, glm::vec3(glm::normalize(raw)), c0, float(var));
+    if (sums.weight > 0.0) return sums.energy / sums.weight;
+    // A lobe narrower than its nearest texel: that texel.
+    const cube::FaceCoord c = cube::face_coord(raw);
+    const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
+                     size_t(std::min(m - 1, int(c.s * m)));
+    return src.total_energy(k) / double(src.omega[k]);
   });
 }
 
