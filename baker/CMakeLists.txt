@@ -1,6 +1,7 @@
 # glint_baker: environment maps → gloss-blurred cube mip chains (docs/method.md §4).
 add_library(glint_baker STATIC
   src/source.cpp
+  src/synthetic.cpp
   src/cube_io.cpp
   src/lobe.cpp
   src/pyramid.cpp

@@ -5,6 +5,8 @@
 //
 //   build/bench/bench_layout [--size 128] [--lookups 4000] [--method fast] [--texels 1]
 //                            [--threads 2] [--linear-levels 0] [--step 2] map.exr ...
+// A map is a lat-long file or a built-in name (synthetic:sun-centre,
+// synthetic:sun-edge, synthetic:sun-corner; baker/synthetic.hpp).
 // Prints one block per map and, at the end, the worst map per layout and band.
 #include <algorithm>
 #include <chrono>

@@ -394,7 +394,7 @@ TEST(BakeCli, ReportWritesCsvPlotAndMarkdown) {
   TempDir dir;
   const auto map = source_dir() / ".cache/assets/decoded/venice.exr";
   const auto doc = dir.write("doc.md", "# Doc\n<!-- bake-report:begin -->\nold\n<!-- bake-report:end -->\ntail\n");
-  auto r = run(fmt::format("{} bake --report {} --report-map {} --size 8 --report-small 4 --report-subset 8 "
+  auto r = run(fmt::format("{} bake --report {} --report-map {} --size 8 --report-small 4 --end-to-end 100 "
                            "--update-doc {}",
                            shell_quote(glint_exe()), shell_quote((dir.path() / "report").string()),
                            shell_quote(map.string()), shell_quote(doc.string())));

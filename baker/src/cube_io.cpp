@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "glint/baker/synthetic.hpp"
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/runtime/image_io.hpp"
 
@@ -275,7 +276,11 @@ bool load_environment(const std::string& input, NegativeRule rule, int size, cub
   } else {
     // One read; the image's aspect tells a cross from a lat-long map.
     RgbImage image;
-    if (!read_rgb_image(input, rule, image, error)) return false;
+    if (is_synthetic(input)) {
+      if (!synthetic_latlong(input, image, error)) return false;
+    } else if (!read_rgb_image(input, rule, image, error)) {
+      return false;
+    }
     negatives = image.negatives_clamped;
     if (!cross_layout_of(image.width, image.height)) {
       if (!check_latlong(image, input, error)) return false;

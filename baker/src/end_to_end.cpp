@@ -213,18 +213,40 @@ BandErrors judge_chain(const cube::Chain& chain, const std::vector<Lookup>& look
   return out;
 }
 
+LookupTruth lookup_truth(const LatLong& source, LookupSets lookups, const FilterOptions& o) {
+  LookupTruth t;
+  t.uniform = exact_lookups(source, lookups.uniform, o);
+  t.near_peak = exact_lookups(source, lookups.near_peak, o);
+  t.lookups = std::move(lookups);
+  return t;
+}
+
+LayoutFloor layout_floor(const LatLong& source, const LookupTruth& truth, int size, const FilterOptions& o) {
+  LayoutFloor f;
+  f.layout = chain_layout(o, o.layout ? o.layout->levels() : cube::max_levels(size));
+  FilterOptions fo = o;
+  fo.layout = f.layout;
+  f.chain = exact_center_chain(source, size, f.layout.levels(), fo);
+  f.uniform = judge_chain(f.chain, truth.lookups.uniform, truth.uniform, f.layout);
+  f.near_peak = judge_chain(f.chain, truth.lookups.near_peak, truth.near_peak, f.layout);
+  return f;
+}
+
+EndToEnd judge_against(const cube::Chain& chain, const LookupTruth& truth, const LayoutFloor& floor) {
+  EndToEnd e;
+  e.uniform = judge_chain(chain, truth.lookups.uniform, truth.uniform, floor.layout);
+  e.near_peak = judge_chain(chain, truth.lookups.near_peak, truth.near_peak, floor.layout);
+  e.floor_uniform = floor.uniform;
+  e.floor_near_peak = floor.near_peak;
+  return e;
+}
+
 EndToEnd judge_end_to_end(const cube::Chain& chain, const LatLong& source, const LookupSets& lookups,
                           const FilterOptions& o) {
-  const std::vector<glm::dvec3> truth_u = exact_lookups(source, lookups.uniform, o);
-  const std::vector<glm::dvec3> truth_p = exact_lookups(source, lookups.near_peak, o);
-  const cube::Chain floor = exact_center_chain(source, chain.size(), chain.level_count(), o);
-  EndToEnd e;
-  const Layout layout = chain_layout(o, chain.level_count());
-  e.uniform = judge_chain(chain, lookups.uniform, truth_u, layout);
-  e.near_peak = judge_chain(chain, lookups.near_peak, truth_p, layout);
-  e.floor_uniform = judge_chain(floor, lookups.uniform, truth_u, layout);
-  e.floor_near_peak = judge_chain(floor, lookups.near_peak, truth_p, layout);
-  return e;
+  FilterOptions fo = o;
+  fo.layout = chain_layout(o, chain.level_count());
+  const LookupTruth truth = lookup_truth(source, lookups, fo);
+  return judge_against(chain, truth, layout_floor(source, truth, chain.size(), fo));
 }
 
 }  // namespace glint::bake

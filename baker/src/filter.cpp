@@ -19,7 +19,7 @@ const char* method_name(Method m) {
 }
 
 std::optional<Method> parse_method(const std::string& name) {
-  for (Method m : {Method::exact, Method::cone, Method::fast, Method::importance, Method::vulkan})
+  for (Method m : kMethods)
     if (name == method_name(m)) return m;
   return std::nullopt;
 }

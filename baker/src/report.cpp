@@ -17,7 +17,16 @@
 namespace glint::bake {
 namespace {
 
-bool finite_run(const ReportRun& r) { return std::isfinite(r.seconds) && std::isfinite(r.overall.rel_rmse); }
+// The larger of two, a NaN winning.
+double worse(double a, double b) { return std::isnan(a) || a > b ? a : b; }
+
+double worst_of(const std::array<double, kGlossBands>& bands) {
+  double w = 0.0;
+  for (double b : bands) w = worse(w, b);
+  return w;
+}
+
+bool finite_run(const ReportRun& r) { return std::isfinite(r.seconds) && std::isfinite(headline_error(r)); }
 
 // Runs of one map and face size: the unit the front, the panels and the
 // tables are taken over, in order of first appearance.
@@ -58,6 +67,9 @@ std::string csv_field(const std::string& s) {
 
 std::string xml_escape(const std::string& s) { return markup_escape(s); }
 
+// The layout whose markers are filled (the default one).
+const std::string kTexel = layout_name(LayoutKind::texel);
+
 // ---- SVG -------------------------------------------------------------------
 
 // Okabe–Ito: distinguishable with the common colour-vision deficiencies.
@@ -86,10 +98,13 @@ std::string polygon_points(double cx, double cy, double r, int corners, double p
 }
 
 // One marker element; `inner` (a <title>) goes inside it.
-std::string marker(int style, double cx, double cy, double r, const std::string& cls, const std::string& inner) {
+// Filled for the texel layout, hollow (white, outlined in the colour) for others.
+std::string marker(int style, double cx, double cy, double r, const std::string& cls, const std::string& inner,
+                   bool filled = true) {
   const char* colour = kColours[size_t(style) % std::size(kColours)];
-  const std::string attrs = fmt::format(R"(class="{}" fill="{}" fill-opacity="0.85" stroke="#222" stroke-width="0.8")",
-                                        cls, colour);
+  const std::string attrs =
+      filled ? fmt::format(R"(class="{}" fill="{}" fill-opacity="0.85" stroke="#222" stroke-width="0.8")", cls, colour)
+             : fmt::format(R"(class="{}" fill="#fff" fill-opacity="0.85" stroke="{}" stroke-width="1.6")", cls, colour);
   const std::string body = inner.empty() ? "/>" : ">" + inner;
   auto close = [&](const char* tag) { return inner.empty() ? std::string() : fmt::format("</{}>", tag); };
   switch (style % kShapes) {
@@ -128,7 +143,7 @@ Decades decades(double lo, double hi) {
 
 constexpr double kPanelW = 520, kPanelH = 380;
 constexpr double kLeft = 72, kRight = 24, kTop = 34, kBottom = 70;
-constexpr double kHeader = 74;
+constexpr double kHeader = 92;
 
 // `front`: pareto_front(runs); `on_front`: the same as flags per run.
 void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Group& g,
@@ -142,9 +157,20 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
   double tmin = HUGE_VAL, tmax = -HUGE_VAL, emin = 0.01, emax = 0.01;
   bool zero_error = false, zero_time = false;
   size_t unplotted = 0;
+  // Each layout's floor, from its first run (every run of a layout shares it).
+  std::vector<std::pair<std::string, double>> floors;
+  for (size_t k : g.runs) {
+    const double f = floor_error(runs[k]);
+    if (std::none_of(floors.begin(), floors.end(), [&](const auto& p) { return p.first == runs[k].layout; }) &&
+        std::isfinite(f) && f > 0) {
+      floors.emplace_back(runs[k].layout, f);
+      emin = std::min(emin, f);
+      emax = std::max(emax, f);
+    }
+  }
   for (size_t k : g.runs) {
     const ReportRun& r = runs[k];
-    if (!finite_run(r) || r.overall.rel_rmse < 0) {
+    if (!finite_run(r) || headline_error(r) < 0) {
       ++unplotted;
       continue;
     }
@@ -154,9 +180,9 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
     } else {
       zero_time = true;
     }
-    if (r.overall.rel_rmse > 0) {
-      emin = std::min(emin, r.overall.rel_rmse);
-      emax = std::max(emax, r.overall.rel_rmse);
+    if (headline_error(r) > 0) {
+      emin = std::min(emin, headline_error(r));
+      emax = std::max(emax, headline_error(r));
     } else {
       zero_error = true;
     }
@@ -225,7 +251,7 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
                  px + pw / 2, py + ph + 36);
   fmt::format_to(o,
                  R"svg(<text x="{0:.2f}" y="{1:.2f}" text-anchor="middle" transform="rotate(-90 {0:.2f} {1:.2f})">)svg"
-                 "overall relative RMSE</text>\n",
+                 "worst band relative RMSE</text>\n",
                  ox + 18, py + ph / 2);
 
   // The 1 % guide.
@@ -239,6 +265,19 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
                     "\n",
                  px + pw - 4, y1 - 4);
 
+  // The floors: what each layout loses whatever the baker does.
+  for (size_t n = 0; n < floors.size(); ++n) {
+    const double y = Y(floors[n].second);
+    fmt::format_to(o,
+                   R"(<line class="floor" x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#b00" )"
+                   R"(stroke-width="1.2" stroke-dasharray="{3}"/>)"
+                   "\n",
+                   px, px + pw, y, n == 0 ? "none" : "2 3");
+    fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" fill="#b00" font-size="11">floor ({})</text>)"
+                      "\n",
+                   px + 4 + 90 * double(n), y - 4, xml_escape(floors[n].first));
+  }
+
   // The front as the boundary of what it attains: flat to the next point's
   // time, then down to its error.
   std::vector<size_t> on;
@@ -247,8 +286,8 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
   if (!on.empty()) {
     std::string pts;
     for (size_t n = 0; n < on.size(); ++n) {
-      const double x = X(runs[on[n]].seconds), y = Y(runs[on[n]].overall.rel_rmse);
-      if (n > 0) pts += fmt::format(" {:.2f},{:.2f}", x, Y(runs[on[n - 1]].overall.rel_rmse));
+      const double x = X(runs[on[n]].seconds), y = Y(headline_error(runs[on[n]]));
+      if (n > 0) pts += fmt::format(" {:.2f},{:.2f}", x, Y(headline_error(runs[on[n - 1]])));
       pts += fmt::format("{}{:.2f},{:.2f}", n ? " " : "", x, y);
     }
     fmt::format_to(o, R"(<polyline class="pareto-front" points="{}" fill="none" stroke="#000" stroke-width="1.5"/>)"
@@ -258,21 +297,22 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
 
   for (size_t k : g.runs) {
     const ReportRun& r = runs[k];
-    if (!finite_run(r) || r.overall.rel_rmse < 0) continue;
-    const double x = X(r.seconds), y = Y(r.overall.rel_rmse);
+    if (!finite_run(r) || headline_error(r) < 0) continue;
+    const double x = X(r.seconds), y = Y(headline_error(r));
     if (on_front[k])
       fmt::format_to(o, R"(<circle class="front-ring" cx="{:.2f}" cy="{:.2f}" r="9" fill="none" stroke="#000" )"
                         R"(stroke-width="1.5"/>)"
                         "\n",
                      x, y);
-    const std::string tip = fmt::format("<title>{} {}: {:.3g} s, relative RMSE {:.3g} %{}</title>", xml_escape(r.method),
-                                        xml_escape(r.quality), r.seconds, 100 * r.overall.rel_rmse,
-                                        on_front[k] ? " (Pareto front)" : "");
-    out += marker(style_of(r.method, methods), x, y, 5, "marker", tip) + "\n";
+    const std::string tip =
+        fmt::format("<title>{} {}, {} layout: {:.3g} s, worst band {:.3g} % (floor {:.3g} %){}</title>",
+                    xml_escape(r.method), xml_escape(r.quality), xml_escape(r.layout), r.seconds,
+                    100 * headline_error(r), 100 * floor_error(r), on_front[k] ? " (Pareto front)" : "");
+    out += marker(style_of(r.method, methods), x, y, 5, "marker", tip, r.layout == kTexel) + "\n";
   }
 
   std::vector<std::string> notes;
-  if (zero_error) notes.push_back("on the bottom edge: error 0 (the reference itself)");
+  if (zero_error) notes.push_back("on the bottom edge: error 0");
   if (zero_time) notes.push_back("on the left edge: time 0");
   if (unplotted) notes.push_back(fmt::format("{} run(s) without a finite error not drawn", unplotted));
   for (size_t n = 0; n < notes.size(); ++n)
@@ -312,6 +352,20 @@ void add_unique(std::vector<std::string>& v, const std::string& s) {
 
 }  // namespace
 
+std::array<double, kGlossBands> band_worst(const BandErrors& uniform, const BandErrors& near_peak) {
+  std::array<double, kGlossBands> out{};
+  for (size_t b = 0; b < kGlossBands; ++b) out[b] = worse(uniform[b].rel_rmse, near_peak[b].rel_rmse);
+  return out;
+}
+
+double headline_error(const ReportRun& r) {
+  return worst_of(band_worst(r.end_to_end.uniform, r.end_to_end.near_peak));
+}
+
+double floor_error(const ReportRun& r) {
+  return worst_of(band_worst(r.end_to_end.floor_uniform, r.end_to_end.floor_near_peak));
+}
+
 std::string quality_label(Method m, double quality, int samples) {
   switch (m) {
     case Method::cone:
@@ -332,7 +386,7 @@ std::vector<size_t> pareto_front(const std::vector<ReportRun>& runs) {
     for (size_t j = 0; j < runs.size() && !dominated; ++j) {
       const ReportRun& q = runs[j];
       if (j == i || q.map != r.map || q.size != r.size || !finite_run(q)) continue;
-      const double qt = q.seconds, rt = r.seconds, qe = q.overall.rel_rmse, re = r.overall.rel_rmse;
+      const double qt = q.seconds, rt = r.seconds, qe = headline_error(q), re = headline_error(r);
       dominated = qt <= rt && qe <= re && (qt < rt || qe < re);
     }
     if (!dominated) front.push_back(i);
@@ -345,17 +399,29 @@ std::vector<size_t> pareto_front(const std::vector<ReportRun>& runs) {
 
 std::string report_csv(const std::vector<ReportRun>& runs) {
   const std::vector<bool> front = front_flags(runs);
-  std::string out = "map,size,method,quality,threads,seconds,level,rel_rmse,max_rel,texels,reference,pareto\n";
+  std::string out =
+      "map,size,layout,levels,method,quality,threads,seconds,set,item,rel_rmse,p99,count,floor_rel_rmse,floor_p99,"
+      "pareto\n";
   auto o = std::back_inserter(out);
   for (size_t k = 0; k < runs.size(); ++k) {
     const ReportRun& r = runs[k];
-    auto row = [&](const std::string& level, const ErrorStats& s) {
-      fmt::format_to(o, "{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.map), r.size, csv_field(r.method),
-                     csv_field(r.quality), r.threads, g6(r.seconds), level, g6(s.rel_rmse), g6(s.max_rel), s.texels,
-                     csv_field(r.reference), front[k] ? 1 : 0);
+    auto row = [&](const char* set, const std::string& item, double rel, double p99, size_t count,
+                   const std::string& floor_rel, const std::string& floor_p99) {
+      fmt::format_to(o, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_field(r.map), r.size,
+                     csv_field(r.layout), r.levels, csv_field(r.method), csv_field(r.quality), r.threads,
+                     g6(r.seconds), set, csv_field(item), g6(rel), p99 < 0 ? "" : g6(p99), count, floor_rel,
+                     floor_p99, front[k] ? 1 : 0);
     };
-    for (size_t l = 0; l < r.per_level.size(); ++l) row(std::to_string(l), r.per_level[l]);
-    row("overall", r.overall);
+    row("headline", "worst band", headline_error(r), -1, 0, g6(floor_error(r)), "");
+    auto bands = [&](const char* set, const BandErrors& got, const BandErrors& floor) {
+      for (size_t b = 0; b < kGlossBands; ++b)
+        row(set, fmt::format("[{:g},{:g})", kGlossBandEdges[b], kGlossBandEdges[b + 1]), got[b].rel_rmse,
+            got[b].p99, got[b].lookups, g6(floor[b].rel_rmse), g6(floor[b].p99));
+    };
+    bands("uniform", r.end_to_end.uniform, r.end_to_end.floor_uniform);
+    bands("near_peak", r.end_to_end.near_peak, r.end_to_end.floor_near_peak);
+    for (size_t l = 0; l < r.per_level.size(); ++l)
+      row("texel", std::to_string(l), r.per_level[l].rel_rmse, r.per_level[l].max_rel, r.per_level[l].texels, "", "");
   }
   return out;
 }
@@ -414,6 +480,22 @@ std::string report_svg(const std::vector<ReportRun>& runs, const std::string& ti
                  R"(<text x="{:.2f}" y="{:.2f}">1 % error</text>)"
                  "\n",
                  lx, ly - 4, lx + 20, ly - 4, lx + 26, ly);
+  // Second line: the layouts' fills and the floors.
+  const double ly2 = ly + 20;
+  out += marker(0, 22, ly2 - 4, 5, "legend-marker", "", true) + "\n";
+  fmt::format_to(o, R"(<text x="32" y="{:.2f}">texel layout</text>)"
+                    "\n",
+                 ly2);
+  out += marker(0, 142, ly2 - 4, 5, "legend-marker", "", false) + "\n";
+  fmt::format_to(o, R"(<text x="152" y="{:.2f}">linear layout</text>)"
+                    "\n",
+                 ly2);
+  fmt::format_to(o,
+                 R"(<line x1="262" y1="{0:.2f}" x2="282" y2="{0:.2f}" stroke="#b00" stroke-width="1.2"/>)"
+                 "\n"
+                 R"(<text x="288" y="{1:.2f}">floor of a layout: its exact chain, judged the same way</text>)"
+                 "\n",
+                 ly2 - 4, ly2);
   out += "</g>\n";
 
   if (groups.empty())
@@ -435,46 +517,103 @@ std::string report_markdown(const std::vector<ReportRun>& runs, const std::strin
   out += "## Error against run time\n\n";
   fmt::format_to(o, "![Error against run time of every bake method]({})\n\n", svg_relative_path);
   out +=
-      "Error is measured against the exact method (or exact values of a texel subset) over RGB: relative RMSE "
-      "is `sqrt(Σ|got − ref|²) / sqrt(Σ|ref|²)` per level, and the overall figure the root mean square of the "
-      "levels' values, each level (a gloss a material can pick) weighing the same. Max rel is the largest "
-      "`|got − ref| / (|ref| + 10⁻³·rms|ref|)`: the floor keeps black texels beside bright ones meaningful. "
-      "Times are the filter alone. ✓ marks the Pareto front (no other run of the same map and size is both "
-      "faster and more accurate).\n";
-  for (const Group& g : groups_of(runs)) {
-    std::vector<std::string> levels, refs, threads;
-    for (size_t k : g.runs) {
-      add_unique(levels, std::to_string(runs[k].levels));
-      add_unique(refs, runs[k].reference);
-      add_unique(threads, std::to_string(runs[k].threads));
+      "Each run is judged end to end (\"End-to-end error\" above): the chain's trilinear lookups at the level its "
+      "layout gives a gloss, against the exact convolution of the source map, per gloss band and over two "
+      "direction sets (uniform, and near the map's brightest texels). A band's figure is the worse set's rel RMSE "
+      "`sqrt(Σ|got − ref|²)/sqrt(Σ|ref|²)`; the headline (the plot's y axis) is the worst band. The floor is the "
+      "same figure for the exact chain of the run's layout: what the layout loses whatever the baker does. Times "
+      "are the filter alone. ✓ marks the Pareto front (no other run of the same map and size, either layout, is "
+      "both faster and more accurate).\n";
+  std::vector<std::string> band_heads;
+  for (size_t b = 0; b < kGlossBands; ++b)
+    band_heads.push_back(fmt::format("[{:g}, {:g})", kGlossBandEdges[b], kGlossBandEdges[b + 1]));
+  std::string band_cols, band_align;
+  for (const std::string& h : band_heads) band_cols += " " + h + " |", band_align += " ---: |";
+
+  // The worst map per method, layout and quality, for each size.
+  std::vector<int> sizes;
+  for (const ReportRun& r : runs)
+    if (std::find(sizes.begin(), sizes.end(), r.size) == sizes.end()) sizes.push_back(r.size);
+  for (const int size : sizes) {
+    struct Row {
+      std::string method, layout, quality;
+      std::vector<size_t> runs;
+    };
+    std::vector<Row> rows;
+    std::vector<std::string> maps;
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const ReportRun& r = runs[k];
+      if (r.size != size) continue;
+      add_unique(maps, r.map);
+      auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& w) {
+        return w.method == r.method && w.layout == r.layout && w.quality == r.quality;
+      });
+      if (it == rows.end()) it = rows.insert(rows.end(), Row{r.method, r.layout, r.quality, {}});
+      it->runs.push_back(k);
     }
-    fmt::format_to(o, "\n### {}, {}² faces, {} levels\n\n", md_cell(g.map), g.size, joined(levels));
-    const ReportRun* base = nullptr;
-    for (size_t k : g.runs)
-      if (runs[k].method == method_name(Method::cone) && runs[k].quality == baseline) {
-        base = &runs[k];
-        break;
+    fmt::format_to(o, "\n### Worst map, {}² faces\n\nOver {}. Each cell is the worst map's figure and names it.\n\n",
+                   size, md_cell(joined(maps)));
+    fmt::format_to(o, "| method | layout | quality | slowest s | worst band |{} floor |\n| --- | --- | --- | ---: | ---: |{} ---: |\n",
+                   band_cols, band_align);
+    // The worst value over a row's runs, and its map; a NaN wins.
+    auto worst_cell = [&](const Row& w, auto&& value) {
+      std::optional<double> v;
+      std::string map;
+      for (size_t k : w.runs) {
+        const double x = value(runs[k]);
+        if (!v || (!std::isnan(*v) && (std::isnan(x) || x > *v))) v = x, map = runs[k].map;
       }
+      return v ? fmt::format("{} {}", percent(*v), md_cell(map)) : std::string("–");
+    };
+    for (const Row& w : rows) {
+      double slowest = 0;
+      for (size_t k : w.runs) slowest = std::max(slowest, runs[k].seconds);
+      fmt::format_to(o, "| {} | {} | {} | {:.3g} | {} |", md_cell(w.method), md_cell(w.layout), md_cell(w.quality),
+                     slowest, worst_cell(w, [](const ReportRun& r) { return headline_error(r); }));
+      for (size_t b = 0; b < kGlossBands; ++b)
+        fmt::format_to(o, " {} |", worst_cell(w, [b](const ReportRun& r) {
+                         return band_worst(r.end_to_end.uniform, r.end_to_end.near_peak)[b];
+                       }));
+      fmt::format_to(o, " {} |\n", worst_cell(w, [](const ReportRun& r) { return floor_error(r); }));
+    }
+  }
+
+  // Every run, per map and size.
+  for (const Group& g : groups_of(runs)) {
+    std::vector<std::string> levels, threads, lookups;
+    for (size_t k : g.runs) {
+      add_unique(levels, fmt::format("{} {}", runs[k].layout, runs[k].levels));
+      add_unique(threads, std::to_string(runs[k].threads));
+      size_t n = 0;
+      for (const BandError& b : runs[k].end_to_end.uniform) n += b.lookups;
+      add_unique(lookups, std::to_string(n));
+    }
+    fmt::format_to(o, "\n### {}, {}² faces (levels: {})\n\n", md_cell(g.map), g.size, joined(levels));
     fmt::format_to(o,
-                   "| method | quality | seconds | speed-up vs cone {} | overall rel RMSE | worst level rel RMSE "
-                   "| max rel | Pareto |\n"
-                   "| --- | --- | ---: | ---: | ---: | ---: | ---: | :---: |\n",
-                   baseline);
+                   "| method | layout | quality | seconds | speed-up vs cone {} | worst band | floor |{} Pareto |\n"
+                   "| --- | --- | --- | ---: | ---: | ---: | ---: |{} :---: |\n",
+                   baseline, band_cols, band_align);
     for (size_t k : g.runs) {
       const ReportRun& r = runs[k];
+      const ReportRun* base = nullptr;
+      for (size_t q : g.runs)
+        if (runs[q].method == method_name(Method::cone) && runs[q].quality == baseline && runs[q].layout == r.layout) {
+          base = &runs[q];
+          break;
+        }
       std::string speedup = "–";
       if (base && r.seconds > 0 && base->seconds > 0) speedup = fmt::format("{:.3g}×", base->seconds / r.seconds);
-      // Over compared levels only; a NaN wins, so a broken level shows.
-      std::optional<double> worst;
-      for (const ErrorStats& s : r.per_level)
-        if (s.texels > 0 && (!worst || std::isnan(s.rel_rmse) || s.rel_rmse > *worst) &&
-            !(worst && std::isnan(*worst)))
-          worst = s.rel_rmse;
-      fmt::format_to(o, "| {} | {} | {:.3g} | {} | {} | {} | {} | {} |\n", md_cell(r.method), md_cell(r.quality),
-                     r.seconds, speedup, percent(r.overall.rel_rmse), worst ? percent(*worst) : "–",
-                     percent(r.overall.max_rel), front[k] ? "✓" : "");
+      fmt::format_to(o, "| {} | {} | {} | {:.3g} | {} | {} | {} |", md_cell(r.method), md_cell(r.layout),
+                     md_cell(r.quality), r.seconds, speedup, percent(headline_error(r)), percent(floor_error(r)));
+      const auto got = band_worst(r.end_to_end.uniform, r.end_to_end.near_peak);
+      const auto floor = band_worst(r.end_to_end.floor_uniform, r.end_to_end.floor_near_peak);
+      for (size_t b = 0; b < kGlossBands; ++b) fmt::format_to(o, " {} / {} |", percent(got[b]), percent(floor[b]));
+      fmt::format_to(o, " {} |\n", front[k] ? "✓" : "");
     }
-    fmt::format_to(o, "\nReference: {}. Threads: {}.\n", joined(refs), joined(threads));
+    fmt::format_to(o,
+                   "\nBands: run / floor. Lookups per set: {}. Threads: {}. The per-level texel error against the "
+                   "floor's chain is in the CSV (set `texel`).\n",
+                   joined(lookups), joined(threads));
   }
   if (runs.empty()) out += "\nNo runs.\n";
   fmt::format_to(o, "\n### Reproduce\n\n```sh\n{}\n```\n", reproduce_command);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "glint/baker/synthetic.hpp"
 #include "glint/compiler/thread_pool.hpp"
 #include "glint/image/image_file.hpp"
 
@@ -52,6 +53,7 @@ bool check_latlong(const RgbImage& image, const std::filesystem::path& path, std
 }
 
 bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong& out, std::string& error) {
+  if (is_synthetic(path.string())) return synthetic_latlong(path.string(), out, error);
   return read_rgb_image(path, rule, out, error) && check_latlong(out, path, error);
 }
 

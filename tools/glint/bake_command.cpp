@@ -25,6 +25,7 @@ namespace {
 struct BakeArgs {
   std::string input, output;
   int size = 256;
+  bool size_given = false;  // --report defaults to kReportSize instead
   int levels = 0;  // 0: the full chain
   std::string method = "fast";
   double quality = 0;
@@ -39,7 +40,7 @@ struct BakeArgs {
   std::string device;
   std::string report_dir, update_doc;
   std::vector<std::string> report_maps;
-  int report_small = 32, report_subset = 32;
+  int report_small = 0;
   std::string layout = "texel";
   double texels = bake::kLayoutTexels;
   size_t end_to_end = 0;  // lookups per direction set; 0: not judged
@@ -49,6 +50,10 @@ struct BakeArgs {
 // exact integrates every output texel over every source texel: the
 // reference, affordable only for small faces.
 constexpr int kExactMaxSize = 64;
+// --report's face size and lookups per direction set unless given: what
+// stays affordable for every method on both layouts and several maps.
+constexpr int kReportSize = 128;
+constexpr size_t kReportLookups = 2000;
 
 int fail(const std::string& m) { return fmt::print(stderr, "glint: error: {}\n", m), kExitUserError; }
 
@@ -80,9 +85,9 @@ int run_report(const BakeArgs& a) {
   for (const auto& m : a.report_maps) so.maps.emplace_back(m);
   if (so.maps.empty() && !a.input.empty()) so.maps.emplace_back(a.input);
   if (so.maps.empty()) return fail("--report needs a map: give INPUT or --report-map");
-  so.small_size = a.report_small;
-  so.size = a.size;
-  so.subset_per_level = a.report_subset;
+  so.sizes = {a.size_given ? a.size : kReportSize};
+  if (a.report_small > 0) so.sizes.insert(so.sizes.begin(), a.report_small);
+  so.lookups = a.end_to_end ? a.end_to_end : kReportLookups;
   so.threads = a.threads > 0 ? a.threads : default_thread_count();  // the report states it
   Progress progress("report", a.quiet);
   so.progress = [&](const std::string& what, size_t done, size_t total) { progress.update(done, total, what); };
@@ -92,7 +97,9 @@ int run_report(const BakeArgs& a) {
   progress.finish();
   std::string command = "glint bake --report " + a.report_dir;
   for (const auto& m : so.maps) command += " --report-map " + m.string();
-  command += fmt::format(" --size {} --report-small {} --report-subset {}", so.size, so.small_size, so.subset_per_level);
+  command += fmt::format(" --size {}", so.sizes.back());
+  if (a.report_small > 0) command += fmt::format(" --report-small {}", a.report_small);
+  command += fmt::format(" --end-to-end {}", so.lookups);
   if (a.threads) command += fmt::format(" --threads {}", a.threads);
   if (!bake::write_report(a.report_dir, runs, command, error)) return fail(error);
   if (!a.update_doc.empty()) {
@@ -196,7 +203,7 @@ Runner add_bake_command(CLI::App& app) {
       "bake", "Bake an environment map (lat-long, cross, or six faces via {face}) into a gloss-blurred cube mip chain");
   c->add_option("input", a->input, "Lat-long EXR/HDR, a 4:3 or 3:4 cross, or a pattern with {face} (px nx py ny pz nz)");
   c->add_option("-o,--output", a->output, "Output .ktx2");
-  c->add_option("--size", a->size, "Face size of level 0 (default 256)");
+  CLI::Option* size = c->add_option("--size", a->size, "Face size of level 0 (default 256; --report: 128)");
   c->add_option("--levels", a->levels,
                 "Mip levels (linear: default log2(size) + 1; texel: at most this many, default down to gloss 0)");
   c->add_option("--layout", a->layout, kLayoutHelp)
@@ -221,16 +228,20 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--exposure", a->exposure, "Preview exposure in stops (default 0)");
   c->add_option("--device", a->device, "vulkan: device index or name substring");
   c->add_option("--report", a->report_dir, "Run every method at several qualities; write CSV, SVG and markdown to DIR");
-  c->add_option("--report-map", a->report_maps, "Maps for --report (default: INPUT)");
-  c->add_option("--report-small", a->report_small, "--report: the size with a full exact reference (default 32)");
-  c->add_option("--report-subset", a->report_subset, "--report: exact texels per level at --size (default 32)");
+  c->add_option("--report-map", a->report_maps,
+                "Lat-long maps for --report (default: INPUT); synthetic:sun-centre, sun-edge, sun-corner are built in");
+  c->add_option("--report-small", a->report_small,
+                "--report: also this smaller face size, where exact runs too (default: none)");
   c->add_option("--update-doc", a->update_doc, "--report: also replace the marked section of this markdown file");
   c->add_option("--end-to-end", a->end_to_end,
                 "Judge the chain as a shader sees it: N lookups per direction set against the convolved source, "
-                "beside the floor of the layout")
+                "beside the floor of the layout (--report: lookups per set, default 2000)")
       ->check(CLI::Range(size_t(1), size_t(1) << 20));
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
-  return [a] { return run_bake(*a); };
+  return [a, size] {
+    a->size_given = size->count() > 0;
+    return run_bake(*a);
+  };
 }
 
 }  // namespace glint::cli

@@ -86,4 +86,25 @@ struct EndToEnd {
 EndToEnd judge_end_to_end(const cube::Chain& chain, const LatLong& source, const LookupSets& lookups,
                           const FilterOptions& o);
 
+// judge_end_to_end in parts, for callers that judge many chains of one map
+// (the bake report): the truth depends only on the source and the lookups,
+// the floor only on the source, the face size and the layout, so each is
+// computed once and reused for every chain.
+struct LookupTruth {
+  LookupSets lookups;
+  std::vector<glm::dvec3> uniform, near_peak;  // exact_lookups of each set
+};
+LookupTruth lookup_truth(const LatLong& source, LookupSets lookups, const FilterOptions& o);
+
+struct LayoutFloor {
+  Layout layout;
+  cube::Chain chain;  // exact_center_chain of the layout's level count
+  BandErrors uniform, near_peak;
+};
+// o.layout, or the linear layout of max_levels(size), names the layout.
+LayoutFloor layout_floor(const LatLong& source, const LookupTruth& truth, int size, const FilterOptions& o);
+
+// `chain` (of the floor's size and layout) against the truth, with the floor beside it.
+EndToEnd judge_against(const cube::Chain& chain, const LookupTruth& truth, const LayoutFloor& floor);
+
 }  // namespace glint::bake

@@ -28,6 +28,9 @@
 namespace glint::bake {
 
 enum class Method { exact, cone, fast, importance, vulkan };
+// Every method, in the order reports list them: parse_method and the bake
+// report's sweep iterate over this, so a new method is listed here once.
+inline constexpr Method kMethods[] = {Method::exact, Method::cone, Method::fast, Method::importance, Method::vulkan};
 const char* method_name(Method m);
 std::optional<Method> parse_method(const std::string& name);
 
