@@ -1,6 +1,7 @@
 // `glint bake`: an environment map (lat-long, cross or six faces) → cube
 // level 0 → gloss-blurred mip chain → KTX2, with optional EXR/PNG views; and
 // `glint bake --report DIR`, the error-against-run-time sweep.
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -87,6 +88,7 @@ int run_report(const BakeArgs& a) {
   if (so.maps.empty()) return fail("--report needs a map: give INPUT or --report-map");
   so.sizes = {a.size_given ? a.size : kReportSize};
   if (a.report_small > 0) so.sizes.insert(so.sizes.begin(), a.report_small);
+  so.exact_max_size = std::clamp(a.report_small, so.exact_max_size, kExactMaxSize);
   so.lookups = a.end_to_end ? a.end_to_end : kReportLookups;
   so.threads = a.threads > 0 ? a.threads : default_thread_count();  // the report states it
   Progress progress("report", a.quiet);
@@ -231,7 +233,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--report-map", a->report_maps,
                 "Lat-long maps for --report (default: INPUT); synthetic:sun-centre, sun-edge, sun-corner are built in");
   c->add_option("--report-small", a->report_small,
-                "--report: also this smaller face size, where exact runs too (default: none)");
+                "--report: also this smaller face size, where exact runs too (up to 64; default: none)");
   c->add_option("--update-doc", a->update_doc, "--report: also replace the marked section of this markdown file");
   c->add_option("--end-to-end", a->end_to_end,
                 "Judge the chain as a shader sees it: N lookups per direction set against the convolved source, "
