@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/baker/cube_io.hpp"
+#include "glint/baker/synthetic.hpp"
 #include "glint/runtime/image_io.hpp"
 #include "support/test_support.hpp"
 
@@ -462,4 +463,34 @@ TEST(CubeIo, EmptyChainIsAnError) {
   std::string error;
   EXPECT_FALSE(write_previews(dir.path(), cube::Chain{}, 0.0, error));
   EXPECT_NE(error.find("no levels"), std::string::npos) << error;
+}
+
+// A built-in map goes wherever a path does: load_environment makes level 0 of it.
+TEST(Synthetic, LoadEnvironmentPutsTheSunInItsCubeTexelAndKeepsItsEnergy) {
+  const double radius = 0.5 * kSunDiameterDegrees * M_PI / 180.0;
+  const double disc = 2.0 * M_PI * (1.0 - std::cos(radius));
+  double worst_energy = 0;
+  for (const std::string& name : synthetic_names()) {
+    cube::Level level0;
+    size_t negatives = 0;
+    std::string error;
+    ASSERT_TRUE(load_environment(name, NegativeRule::clamp, 16, level0, negatives, error)) << error;
+    const glm::dvec3 sun = *synthetic_sun_direction(name);
+    double energy = 0, brightest = -1, angle = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 16; ++i) {
+          const glm::dvec3 d = cube::texel_direction(f, 16, i, j);
+          const double excess = level0.at(f, i, j).x - synthetic_sky(d).x;
+          energy += excess * cube::texel_solid_angle(16, i, j);
+          if (level0.at(f, i, j).x > brightest)
+            brightest = level0.at(f, i, j).x, angle = std::acos(std::min(1.0, glm::dot(glm::normalize(d), sun)));
+        }
+    const double rel = std::abs(energy / (kSunRadiance * disc) - 1.0);
+    worst_energy = std::max(worst_energy, rel);
+    // A 16² texel is at most 2·atan(1/8) ≈ 14° across: its centre lies within 10° of the sun.
+    EXPECT_LT(angle * 180.0 / M_PI, 10.0) << name;
+    EXPECT_LT(rel, 0.02) << name;  // measured 1.2 %: bilinear footprint sampling of a 3-texel disc
+  }
+  std::printf("worst level-0 sun energy error at 16²: %.3g\n", worst_energy);
 }
