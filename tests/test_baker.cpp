@@ -102,6 +102,38 @@ TEST(Baker, ConversionFollowsTheLatLongConvention) {
   EXPECT_LT(worst, 0.02);
 }
 
+TEST(Baker, ConversionIsTheSolidAngleWeightedFootprintMeanOfLatLongLookups) {
+  // latlong_to_cube shares trigonometry between faces (quarter turns, the
+  // y flip); it must equal the direct sum: per texel, k×k lookups at the
+  // footprint's sub-texel centres, each weighted by |d|^-3, on every face.
+  LatLong src{64, 32, std::vector<glm::vec3>(64 * 32), 0, 0};
+  for (size_t i = 0; i < src.pixels.size(); ++i)
+    src.pixels[i] = glm::vec3(float(i % 7), float(i % 13) * 0.5f, float((i * 2654435761u) % 101) * 0.01f);
+  for (int size : {1, 3, 8}) {  // odd: a sample at each pole
+    const int k = 3;
+    const cube::Level lv = latlong_to_cube(src, size, k, 2);
+    double worst = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+          glm::dvec3 sum(0.0);
+          double wsum = 0;
+          for (int sj = 0; sj < k; ++sj)
+            for (int si = 0; si < k; ++si) {
+              const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / k) / size, (j + (sj + 0.5) / k) / size);
+              const double w = std::pow(glm::dot(d, d), -1.5);
+              sum += w * sample_latlong(src, d);
+              wsum += w;
+            }
+          const glm::dvec3 want = sum / wsum, got = glm::dvec3(lv.at(f, i, j));
+          const double e = glm::length(got - want) / std::max(glm::length(want), 1e-9);
+          worst = std::max(worst, e);
+        }
+    fmt::print("{}²: worst relative difference from the direct sum {:.2e}\n", size, worst);
+    EXPECT_LT(worst, 1e-6) << size;
+  }
+}
+
 TEST(Baker, RealMapsNegativeTexelsAreClampedAndCounted) {
   const auto path = glint::test::source_dir() / ".cache/assets/decoded/studio.exr";
   ASSERT_TRUE(std::filesystem::exists(path)) << "run tools/bootstrap.sh: it fetches and decodes the npm fixtures";

@@ -57,9 +57,10 @@ bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong&
   return read_rgb_image(path, rule, out, error) && check_latlong(out, path, error);
 }
 
-glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
-  double u, v;
-  cube::latlong_uv(dir, u, v);
+namespace {
+
+// The bilinear lookup at lat-long coordinates (u wraps, v clamps).
+glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
   const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const double fx = x - x0, fy = y - y0;
@@ -70,6 +71,14 @@ glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
   };
   return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) + (1 - fx) * fy * at(x0, y0 + 1) +
          fx * fy * at(x0 + 1, y0 + 1);
+}
+
+}  // namespace
+
+glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
+  double u, v;
+  cube::latlong_uv(dir, u, v);
+  return sample_latlong_uv(src, u, v);
 }
 
 
@@ -121,7 +130,58 @@ int detail_size(int size, double texel, int max_face) {
 cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threads) {
   // A face centre texel spans 2/size radians; a lat-long texel 2π/width.
   if (samples <= 0) samples = footprint_samples((2.0 / size) / (2.0 * M_PI / src.width));
-  return integrate_footprints(size, samples, threads, [&](const glm::dvec3& d) { return sample_latlong(src, d); });
+  // The lat-long coordinates of every sample, from two faces' worth of
+  // trigonometry (most of the conversion's cost): the side faces are +X
+  // turned about y by quarter turns, so they share its v and shift its u by
+  // +X 0, +Z 1/4, −X 1/2, −Z 3/4; −Y at (s, t) is +Y at (s, 1 − t) with
+  // v → 1 − v. The same samples and weights as integrate_footprints.
+  const int m = size * samples;
+  const size_t grid = size_t(m) * size_t(m);
+  std::vector<double> side_u(grid), side_v(grid), top_u(grid), top_v(grid), weight(grid);
+  parallel_for(size_t(m), threads, [&](size_t b) {
+    for (size_t a = 0; a < size_t(m); ++a) {
+      const double s = (double(a) + 0.5) / m, t = (double(b) + 0.5) / m;
+      const size_t k = b * size_t(m) + a;
+      cube::latlong_uv(cube::direction(cube::pos_x, s, t), side_u[k], side_v[k]);
+      cube::latlong_uv(cube::direction(cube::pos_y, s, t), top_u[k], top_v[k]);
+      const glm::dvec3 d = cube::direction(cube::pos_x, s, t);
+      const double l2 = glm::dot(d, d);
+      weight[k] = 1.0 / (l2 * std::sqrt(l2));
+    }
+  });
+  cube::Level lv;
+  lv.size = size;
+  for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(0.0f));
+  parallel_for(size_t(6) * size_t(size), threads, [&](size_t row) {
+    const int f = int(row / size_t(size)), j = int(row % size_t(size));
+    const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
+    for (int i = 0; i < size; ++i) {
+      glm::dvec3 sum(0.0);
+      double wsum = 0.0;
+      for (int sj = 0; sj < samples; ++sj)
+        for (int si = 0; si < samples; ++si) {
+          const size_t a = size_t(i * samples + si), b = size_t(j * samples + sj);
+          const size_t k = b * size_t(m) + a;
+          double u, v;
+          if (f == cube::pos_y) {
+            u = top_u[k], v = top_v[k];
+          } else if (f == cube::neg_y && !(2 * a + 1 == size_t(m) && 2 * b + 1 == size_t(m))) {
+            const size_t mirrored = (size_t(m) - 1 - b) * size_t(m) + a;
+            u = top_u[mirrored], v = 1.0 - top_v[mirrored];
+          } else if (f == cube::neg_y) {
+            // The pole itself, where u is undefined and signed zeros pick it:
+            // latlong_uv's own choice, so every sample is the direct lookup.
+            cube::latlong_uv(cube::direction(f, (double(a) + 0.5) / m, (double(b) + 0.5) / m), u, v);
+          } else {
+            u = side_u[k] + shift, v = side_v[k];
+          }
+          sum += weight[k] * sample_latlong_uv(src, u, v);
+          wsum += weight[k];
+        }
+      lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
+    }
+  });
+  return lv;
 }
 
 cube::Level resample_cube(const cube::Level& src, int size, int samples, int threads) {
