@@ -9,6 +9,7 @@ add_library(glint_baker STATIC
   src/filter_cone.cpp
   src/filter_fast.cpp
   src/filter_importance.cpp
+  src/filter_fit.cpp
   src/filter_vulkan.cpp
   src/report_sweep.cpp
   src/metrics.cpp

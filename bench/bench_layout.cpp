@@ -3,8 +3,9 @@
 // chains) and of a method baked in each, with texel memory and bake time,
 // measured in one run.
 //
-//   build/bench/bench_layout [--size 128] [--lookups 4000] [--method fast] [--texels 1]
-//                            [--threads 2] [--linear-levels 0] [--step 2] map.exr ...
+//   build/bench/bench_layout [--size 128] [--lookups 4000] [--method fast|fit|...] [--texels 1]
+//                            [--threads 2] [--linear-levels 0] [--step 2] [--quality 0]
+//                            [--layout both|linear|texel] map.exr ...
 // Prints one block per map and, at the end, the worst map per layout and band.
 #include <algorithm>
 #include <chrono>
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   int size = 128, threads = 2, linear_levels = 0;
   size_t lookups = 4000;
   double texels = kLayoutTexels, step = 2.0;
-  std::string method = "fast";
+  std::string method = "fast", only = "both";
+  double quality = 0.0;
   std::vector<std::string> maps;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return std::string(i + 1 < argc ? argv[++i] : ""); };
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--step")) step = std::atof(next().c_str());
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(next().c_str());
     else if (!std::strcmp(argv[i], "--linear-levels")) linear_levels = std::atoi(next().c_str());
+    else if (!std::strcmp(argv[i], "--quality")) quality = std::atof(next().c_str());
+    else if (!std::strcmp(argv[i], "--layout")) only = next();
     else maps.emplace_back(argv[i]);
   }
   const Layout layouts[2] = {linear_layout(linear_levels ? linear_levels : cube::max_levels(size), 10.0, 1.0),
@@ -57,6 +61,10 @@ int main(int argc, char** argv) {
   // worst[layout][band]: (floor, method) worst over maps of max(uniform, peaks)
   double worst_floor[2][kGlossBands] = {}, worst_method[2][kGlossBands] = {};
   std::string worst_floor_map[2][kGlossBands];
+  // The map where the method is furthest above (or least below) the floor,
+  // per set: max over maps and sets of method / floor.
+  double worst_ratio[2][kGlossBands] = {};
+  std::string worst_ratio_map[2][kGlossBands];
   for (const auto& path : maps) {
     LatLong src;
     std::string error;
@@ -67,10 +75,14 @@ int main(int argc, char** argv) {
     const LookupSets sets = make_lookups(src, lookups, 1);
     fmt::print("\n{} ({}x{}), {}², {} lookups per set, {}:\n", path, src.width, src.height, size, lookups, method);
     for (int k = 0; k < 2; ++k) {
+      if (only != "both" && only != layout_name(layouts[k].kind)) continue;
       FilterOptions o;
       o.method = *parse_method(method);
+      o.quality = quality;
       o.threads = threads;
       o.layout = layouts[k];
+      // fit: sharp lobes' targets from the source map itself, as in glint bake.
+      o.source_convolution = [&src](const glm::dvec3& d, const Lobe& lobe) { return convolve_source(src, d, lobe); };
       const auto t0 = std::chrono::steady_clock::now();
       const cube::Level level0 = latlong_to_cube(src, size);
       const FilterResult r = filter_chain(level0, layouts[k].levels(), o);
@@ -84,6 +96,9 @@ int main(int argc, char** argv) {
         const double f = worst(e.floor_uniform[b], e.floor_near_peak[b]);
         if (f > worst_floor[k][b]) worst_floor[k][b] = f, worst_floor_map[k][b] = path;
         worst_method[k][b] = std::max(worst_method[k][b], worst(e.uniform[b], e.near_peak[b]));
+        const double ratio = std::max(e.uniform[b].rel_rmse / std::max(e.floor_uniform[b].rel_rmse, 1e-12),
+                                      e.near_peak[b].rel_rmse / std::max(e.floor_near_peak[b].rel_rmse, 1e-12));
+        if (ratio > worst_ratio[k][b]) worst_ratio[k][b] = ratio, worst_ratio_map[k][b] = path;
       }
     }
   }
@@ -94,5 +109,9 @@ int main(int argc, char** argv) {
                kGlossBandEdges[b + 1], worst_floor[0][b], worst_floor_map[0][b], worst_floor[1][b],
                worst_floor_map[1][b], worst_floor[0][b] / std::max(worst_floor[1][b], 1e-12), worst_method[0][b],
                worst_method[1][b]);
+  fmt::print("\nworst over maps and sets of {} / floor (below 1: under the floor on every map):\n", method);
+  for (size_t b = 0; b < kGlossBands; ++b)
+    fmt::print("  [{:.2f},{:.2f})  linear {:6.3f} ({})   texel {:6.3f} ({})\n", kGlossBandEdges[b], kGlossBandEdges[b + 1],
+               worst_ratio[0][b], worst_ratio_map[0][b], worst_ratio[1][b], worst_ratio_map[1][b]);
   return 0;
 }

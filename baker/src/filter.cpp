@@ -11,12 +11,13 @@ const char* method_name(Method m) {
     case Method::fast: return "fast";
     case Method::importance: return "importance";
     case Method::vulkan: return "vulkan";
+    case Method::fit: return "fit";
   }
   return "?";
 }
 
 std::optional<Method> parse_method(const std::string& name) {
-  for (Method m : {Method::exact, Method::cone, Method::fast, Method::importance, Method::vulkan})
+  for (Method m : {Method::exact, Method::cone, Method::fast, Method::importance, Method::vulkan, Method::fit})
     if (name == method_name(m)) return m;
   return std::nullopt;
 }
@@ -25,6 +26,7 @@ double default_quality(Method m) {
   switch (m) {
     case Method::cone: return 4.0;  // cut at 1e-4 of the peak
     case Method::fast: return 1.0;  // pyramid texels no wider than the lobe
+    case Method::fit: return 4.0;   // lods ℓ, ℓ + 1/4, ℓ + 1/2, ℓ + 3/4 (kFitDefaultSteps)
     default: return 0.0;
   }
 }
@@ -76,6 +78,7 @@ FilterResult filter_masked(const cube::Level& level0, int levels, const FilterOp
     case Method::fast: return {filter_fast(level0, levels, o), {}};
     case Method::importance: return {filter_importance(level0, levels, o), {}};
     case Method::vulkan: return filter_vulkan(level0, levels, o);
+    case Method::fit: return {filter_fit(level0, levels, o), {}};
   }
   return {{}, "unknown method"};
 }

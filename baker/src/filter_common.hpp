@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -22,6 +23,17 @@ inline int footprint_subdivisions(const Lobe& lobe, int n, double per_width) {
   if (lobe.is_mirror()) return 1;
   return std::clamp(int(std::ceil(per_width * std::sqrt(lobe.phong_equivalent()) / n)), 1, 24);
 }
+
+// `fast`'s convolution at single directions (no footprint): the cut-off
+// cone over its centroid pyramid, each lobe reading the level whose texels
+// are at most 1/quality of its width (filter_fast.cpp). About the same cost
+// per query whatever the lobe; the fit's targets for wide lobes.
+struct PointQuery {
+  glm::dvec3 direction{0.0, 0.0, -1.0};
+  Lobe lobe;
+};
+std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::vector<PointQuery>& queries,
+                                          double quality, int threads);
 
 // Runs value(lobe, level, n, f, i, j) for every texel (f, i, j) of the n²
 // faces of levels 1..levels-1 on o.threads workers. Each texel is computed independently, so the chain is

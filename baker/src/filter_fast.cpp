@@ -435,4 +435,41 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   });
 }
 
+std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::vector<PointQuery>& queries,
+                                          double quality, int threads) {
+  const int n0 = level0.size;
+  std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
+  auto source_of = [&](const Lobe& lobe) {
+    return pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()), quality);
+  };
+  for (const PointQuery& q : queries)
+    if (!q.lobe.is_mirror()) wanted[size_t(source_of(q.lobe))] = true;
+  const std::vector<CentroidLevel> pyramid = build_pyramid(level0, wanted, threads);
+  std::vector<glm::dvec3> out(queries.size());
+  constexpr size_t kBlock = 256;
+  parallel_for((queries.size() + kBlock - 1) / kBlock, threads, [&](size_t b) {
+    for (size_t k = b * kBlock; k < std::min(queries.size(), (b + 1) * kBlock); ++k) {
+      const PointQuery& q = queries[k];
+      const glm::dvec3 r = glm::normalize(q.direction);
+      if (q.lobe.is_mirror()) {
+        out[k] = glm::dvec3(cube::sample_bilinear(level0, r));
+        continue;
+      }
+      const CentroidLevel& src = pyramid[size_t(source_of(q.lobe))];
+      const TapSums sums = cap_taps_any(q.lobe.kind == LobeKind::phong, src, glm::vec3(r),
+                                        q.lobe.cutoff_cos(kFastCutoff), float(1.0 / q.lobe.phong_equivalent()));
+      if (sums.weight > 0.0) {
+        out[k] = sums.energy / sums.weight;
+      } else {  // a lobe narrower than its nearest texel: that texel
+        const int m = src.n;
+        const cube::FaceCoord c = cube::face_coord(r);
+        const size_t t = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
+                         size_t(std::min(m - 1, int(c.s * m)));
+        out[k] = src.total_energy(t) / double(src.omega[t]);
+      }
+    }
+  });
+  return out;
+}
+
 }  // namespace glint::bake

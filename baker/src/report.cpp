@@ -315,6 +315,7 @@ void add_unique(std::vector<std::string>& v, const std::string& s) {
 std::string quality_label(Method m, double quality, int samples) {
   switch (m) {
     case Method::cone:
+    case Method::fit:
     case Method::fast: return fmt::format("q={:g}", quality > 0 ? quality : default_quality(m));
     case Method::importance:
     case Method::vulkan: return fmt::format("N={}", samples > 0 ? samples : default_samples());

@@ -155,6 +155,17 @@ int run_bake(const BakeArgs& a) {
   o.threads = a.threads;
   o.device = a.device;
   o.progress = [&](size_t done, size_t total) { progress.update(done, total, "texels"); };
+  // fit: a lat-long input is the source its sharp targets convolve (level 0
+  // has moved every light to a texel centre); crosses and faces use level 0.
+  bake::LatLong source;
+  if (method == bake::Method::fit && !bake::is_face_pattern(a.input)) {
+    std::string ignored;
+    if (bake::read_rgb_image(a.input, rule, source, ignored) && !bake::cross_layout_of(source.width, source.height) &&
+        bake::check_latlong(source, a.input, ignored))
+      o.source_convolution = [&source](const glm::dvec3& d, const bake::Lobe& l) {
+        return bake::convolve_source(source, d, l);
+      };
+  }
   bake::FilterResult filtered = bake::filter_chain(level0, levels, o);
   progress.finish();
   if (!filtered.error.empty()) return fail(filtered.error);
@@ -202,10 +213,10 @@ Runner add_bake_command(CLI::App& app) {
                 "(gloss linear in the level, down to 1x1: the original layout, and cmft's)")
       ->check(CLI::IsMember({"texel", "linear"}));
   c->add_option("--texels", a->texels, "texel layout: texels per lobe width at a face centre (default 1)");
-  c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, or exact (the reference, ≤ 64²)")
+  c->add_option("--method", a->method, "fast (default), cone, importance, vulkan, fit (texels fitted to the lookups), or exact (the reference, ≤ 64²)")
       ->check(CLI::IsMember(kBakeMethods));
   c->add_option("--quality", a->quality,
-                "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 1)");
+                "cone: cut the lobe at 10^-Q (default 4); fast: pyramid texels ≤ lobe width / Q (default 1); fit: lod steps per level fitted (default 4)");
   c->add_option("--samples", a->samples, "importance, vulkan: lobe samples per texel (default 256)");
   c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
       ->check(CLI::IsMember({"phong", "blinn"}));

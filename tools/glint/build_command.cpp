@@ -179,7 +179,7 @@ Runner add_build_command(CLI::App& app) {
                 "Probe texels per width of the sharpest lobe it serves (default 2; docs/scene.md)");
   c->add_option("--max-probe-size", a->max_probe_size, "Cap every probe's face size (a power of two; tests)");
   c->add_option("--view-scale", a->view_scale, "Multiply every view's size (default 1)");
-  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
+  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, fit, exact")
       ->check(CLI::IsMember(kBakeMethods));
   c->add_flag("--compare-full", a->compare_full,
               "Also build the whole material library and the full chains in the same run, and print the ratios");

@@ -105,7 +105,7 @@ Runner add_capture_command(CLI::App& app) {
   c->add_option("--levels", a->levels, "Mip levels (default: the full chain)");
   c->add_option("--bounces", a->bounces,
                 "0 (default): reflective surfaces show their local colour; N: they show the previous bounce's capture");
-  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, exact")
+  c->add_option("--method", a->method, "Baker method: fast (default), cone, importance, vulkan, fit, exact")
       ->check(CLI::IsMember(kBakeMethods));
   c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--preview", a->preview, "Also write sRGB PNG previews of every level to DIR");

@@ -36,7 +36,7 @@ std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validat
 cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain& chain, const std::string& what,
                                     bool quiet);
 // The baker's methods, as --method accepts them (bake, capture, build).
-inline const std::vector<std::string> kBakeMethods = {"exact", "cone", "fast", "importance", "vulkan"};
+inline const std::vector<std::string> kBakeMethods = {"exact", "cone", "fast", "importance", "vulkan", "fit"};
 
 inline constexpr const char* kCubeFormatHelp =
     "auto (default: rgba16f unless a value is past fp16's 65504, then rgba32f), rgba16f or rgba32f";

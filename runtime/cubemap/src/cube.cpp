@@ -88,16 +88,17 @@ Chain make_chain(int size, int levels) {
   return c;
 }
 
-// Texel (i, j) of `face`, following the extended plane onto the neighbour
-// face when (i, j) lies outside across one edge. Beyond a corner no texel
-// exists; like common seamless filtering (and llvmpipe) it is the average of
-// the three texels that meet there.
-static glm::dvec4 fetch(const Level& lv, int face, int i, int j) {
-  const int n = lv.size;
+// Texel (i, j) of `face` with weight w, following the extended plane onto
+// the neighbour face when (i, j) lies outside across one edge; beyond a
+// corner, the three texels that meet there with w/3 each.
+static void add_tap(int n, int face, int i, int j, double w, BilinearTaps& out) {
   const bool out_i = i < 0 || i >= n, out_j = j < 0 || j >= n;
   if (out_i && out_j) {
     const int ci = std::clamp(i, 0, n - 1), cj = std::clamp(j, 0, n - 1);
-    return (fetch(lv, face, ci, cj) + fetch(lv, face, i, cj) + fetch(lv, face, ci, j)) / 3.0;
+    add_tap(n, face, ci, cj, w / 3.0, out);
+    add_tap(n, face, i, cj, w / 3.0, out);
+    add_tap(n, face, ci, j, w / 3.0, out);
+    return;
   }
   if (out_i || out_j) {
     FaceCoord fc = face_coord(texel_direction(face, n, i, j));
@@ -105,27 +106,44 @@ static glm::dvec4 fetch(const Level& lv, int face, int i, int j) {
     i = std::clamp(int(std::floor(fc.s * n)), 0, n - 1);
     j = std::clamp(int(std::floor(fc.t * n)), 0, n - 1);
   }
-  return glm::dvec4(lv.at(face, i, j));
+  out.taps[size_t(out.count++)] = {face, i, j, w};
+}
+
+BilinearTaps bilinear_taps(int size, const glm::dvec3& dir) {
+  FaceCoord fc = face_coord(dir);
+  const double x = fc.s * size - 0.5, y = fc.t * size - 0.5;
+  const int i0 = int(std::floor(x)), j0 = int(std::floor(y));
+  const double fx = x - i0, fy = y - j0;
+  BilinearTaps t;
+  add_tap(size, fc.face, i0, j0, (1 - fx) * (1 - fy), t);
+  add_tap(size, fc.face, i0 + 1, j0, fx * (1 - fy), t);
+  add_tap(size, fc.face, i0, j0 + 1, (1 - fx) * fy, t);
+  add_tap(size, fc.face, i0 + 1, j0 + 1, fx * fy, t);
+  return t;
 }
 
 glm::dvec4 sample_bilinear(const Level& lv, const glm::dvec3& dir) {
-  FaceCoord fc = face_coord(dir);
-  const double x = fc.s * lv.size - 0.5, y = fc.t * lv.size - 0.5;
-  const int i0 = int(std::floor(x)), j0 = int(std::floor(y));
-  const double fx = x - i0, fy = y - j0;
-  return (1 - fx) * (1 - fy) * fetch(lv, fc.face, i0, j0) + fx * (1 - fy) * fetch(lv, fc.face, i0 + 1, j0) +
-         (1 - fx) * fy * fetch(lv, fc.face, i0, j0 + 1) + fx * fy * fetch(lv, fc.face, i0 + 1, j0 + 1);
+  const BilinearTaps t = bilinear_taps(lv.size, dir);
+  glm::dvec4 sum(0.0);
+  for (int k = 0; k < t.count; ++k) {
+    const Tap& tap = t.taps[size_t(k)];
+    sum += tap.weight * glm::dvec4(lv.at(tap.face, tap.i, tap.j));
+  }
+  return sum;
+}
+
+LevelBlend trilinear_levels(int levels, double lod) {
+  const int last = std::max(levels - 1, 0);
+  lod = std::clamp(std::isfinite(lod) ? lod : 0.0, 0.0, double(last));
+  const int l0 = int(std::floor(lod));
+  return {l0, std::min(l0 + 1, last), lod - l0};
 }
 
 glm::dvec4 sample_trilinear(const Chain& chain, double lod, const glm::dvec3& dir) {
-  const int last = chain.level_count() - 1;
-  lod = std::clamp(std::isfinite(lod) ? lod : 0.0, 0.0, double(last));
-  const int l0 = int(std::floor(lod));
-  const int l1 = std::min(l0 + 1, last);
-  const double f = lod - l0;
-  glm::dvec4 a = sample_bilinear(chain.levels[size_t(l0)], dir);
-  if (f == 0.0 || l1 == l0) return a;
-  return (1 - f) * a + f * sample_bilinear(chain.levels[size_t(l1)], dir);
+  const LevelBlend b = trilinear_levels(chain.level_count(), lod);
+  glm::dvec4 a = sample_bilinear(chain.levels[size_t(b.l0)], dir);
+  if (b.f == 0.0 || b.l1 == b.l0) return a;
+  return (1 - b.f) * a + b.f * sample_bilinear(chain.levels[size_t(b.l1)], dir);
 }
 
 glm::dvec4 test_pattern_texel(int face, int level, int level_count, double s, double t, int size) {
@@ -209,6 +227,11 @@ namespace glint::cube {
 double GlossLod::level(double gloss) const {
   const double l = 1.0 + (gloss1 - gloss) * (gloss > gloss1 ? mirror_slope : slope);
   return std::clamp(l, 0.0, std::max(last, 0.0));
+}
+
+double GlossLod::gloss(double level) const {
+  if (level <= 1.0) return mirror_slope > 0.0 ? gloss1 + (1.0 - level) / mirror_slope : 1.0;
+  return slope > 0.0 ? gloss1 - (level - 1.0) / slope : gloss1;
 }
 
 GlossLod GlossLod::linear(int levels) {

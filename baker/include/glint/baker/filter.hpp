@@ -11,6 +11,9 @@
 //   importance  `samples` lobe-distributed directions per texel read with
 //               mip-filtered trilinear lookups (GPU Gems 3, ch. 20).
 //   vulkan      importance sampling in a Vulkan compute shader.
+//   fit         texels solved for (least squares, CGLS) so that the shader's
+//               trilinear lookups, blends included, match the convolution
+//               (fit.hpp).
 #pragma once
 
 #include <cstddef>
@@ -26,7 +29,7 @@
 
 namespace glint::bake {
 
-enum class Method { exact, cone, fast, importance, vulkan };
+enum class Method { exact, cone, fast, importance, vulkan, fit };
 const char* method_name(Method m);
 std::optional<Method> parse_method(const std::string& name);
 
@@ -39,12 +42,19 @@ struct FilterOptions {
   // fast: pyramid texels are at most 1/quality of the lobe's width
   // (1/sqrt(phong_equivalent)) on level 1, finer where that is cheap; its
   // lobes are cut at 1e-5.
+  // fit: lod steps per level the blends are fitted at (1: each level alone).
   // 0 picks the method's default (see default_quality).
   double quality = 0.0;
   int samples = 0;   // importance / vulkan: lobe samples per texel (0: default)
   int threads = 0;   // 0: core count; results do not depend on it
   std::string device;  // vulkan: as --device
   bool validation = false;  // vulkan: run under the Khronos validation layer (tests)
+  // fit: the convolution of the original environment at a direction, where
+  // the caller has it (the lat-long source: end_to_end.hpp convolve_source).
+  // The fit's targets and start for lobes narrower than kFitSourceTexels
+  // level-0 texels then come from it instead of from level 0, whose texels
+  // have moved every light to a texel centre. Unset: level 0 throughout.
+  std::function<glm::dvec3(const glm::dvec3& direction, const Lobe& lobe)> source_convolution;
   std::function<void(size_t done, size_t total)> progress;  // called from worker threads, serialised
   // Which levels are filtered (index = level; level 0 is always the input).
   // Empty: all. A level outside the mask is not filtered but filled by a 2×2
@@ -88,6 +98,7 @@ cube::Chain filter_exact(const cube::Level& level0, int levels, const FilterOpti
 cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptions& o);
 cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptions& o);
 cube::Chain filter_importance(const cube::Level& level0, int levels, const FilterOptions& o);
+cube::Chain filter_fit(const cube::Level& level0, int levels, const FilterOptions& o);
 // Vulkan compute; error set when no device or the shader fails.
 FilterResult filter_vulkan(const cube::Level& level0, int levels, const FilterOptions& o);
 

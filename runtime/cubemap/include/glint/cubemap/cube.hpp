@@ -71,6 +71,9 @@ struct Level {
 struct GlossLod {
   double mirror_slope = 0.0, gloss1 = 1.0, slope = 0.0, last = 0.0;
   double level(double gloss) const;
+  // The inverse on [0, last]: the gloss the shader maps to `level` (1 at
+  // level 0, the mirror).
+  double gloss(double level) const;
   // The four numbers as `environment_lod` holds them, x y z w.
   std::vector<double> components() const { return {mirror_slope, gloss1, slope, last}; }
   static GlossLod linear(int levels);
@@ -106,13 +109,37 @@ Level constant_level(int size, const glm::vec3& rgb);
 // with a normalised lobe keeps it.
 double level_energy(const Level& level, int channel);
 
-// Seamless bilinear lookup in one level: texels beyond a face edge are taken
-// from the neighbouring face, found by re-selecting the face of the extended
-// plane's direction (at a corner this picks one of the two neighbours).
+// One texel a lookup reads, and its weight.
+struct Tap {
+  int face = 0, i = 0, j = 0;
+  double weight = 0.0;
+};
+// The texels a seamless bilinear lookup into an S² level reads: the four
+// around dir, a texel beyond a face edge taken from the neighbouring face
+// (found by re-selecting the face of the extended plane's direction), and a
+// texel beyond a corner, where none exists, as the mean of the three that
+// meet there (like common seamless filtering, and llvmpipe). So 4 to 12
+// taps; the weights sum to 1. sample_bilinear is Σ weight·texel over them,
+// and the baker's fitted levels (filter_fit.cpp) invert exactly this.
+struct BilinearTaps {
+  std::array<Tap, 12> taps{};
+  int count = 0;
+};
+BilinearTaps bilinear_taps(int size, const glm::dvec3& dir);
+
+// Seamless bilinear lookup in one level (bilinear_taps).
 glm::dvec4 sample_bilinear(const Level& level, const glm::dvec3& dir);
 
-// Trilinear: bilinear in the two levels around `lod` (clamped to the chain),
-// linearly blended, as a linear-mipmap sampler does.
+// The two levels a trilinear lookup at `lod` blends, as a linear-mipmap
+// sampler does: lod clamped to [0, levels − 1] (a non-finite lod is 0),
+// value = (1 − f)·level l0 + f·level l1.
+struct LevelBlend {
+  int l0 = 0, l1 = 0;
+  double f = 0.0;
+};
+LevelBlend trilinear_levels(int levels, double lod);
+
+// Trilinear: bilinear in the two levels around `lod` (trilinear_levels).
 glm::dvec4 sample_trilinear(const Chain& chain, double lod, const glm::dvec3& dir);
 
 // Procedural test environment: each face has its own colour, grid lines every
