@@ -76,9 +76,8 @@ std::vector<FitSample> fit_samples(const cube::Level& level0, int levels, const 
   const double lod_max = layout.level(0.0);
   const int n0 = level0.size;
   // From lod 1: the blends of the mirror with level 1 are not fitted. Level 0
-  // stays the input, and bending level 1 towards those blends costs more at
-  // lods ≥ 1 than it gains there (sky.exr at 128²: [.9, 1) 1.28× the floor
-  // with them, 1.03× without).
+  // stays the input, and fitting level 1 to those blends too did not move
+  // the [.9, 1) band on sky.exr at 128² while costing a third of the samples.
   for (int k = int(steps); k / steps <= lod_max + 1e-12; ++k) {
     const double lod = k / steps;
     // The gloss interval this lod stands for (uniform gloss, as materials and
