@@ -9,6 +9,7 @@
 #include <cmath>
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "glint/baker/baker.hpp"
 #include "glint/baker/end_to_end.hpp"
 #include "glint/baker/fit.hpp"
+#include "glint/cubemap/ktx2.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;
@@ -298,4 +300,22 @@ TEST(Fit, EndToEndBelowTheFloorOnARealMap) {
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
   expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 4}, 1.2);
+}
+
+TEST(Fit, GlintBakeTakesTheMethodAndRecordsIt) {
+  using namespace glint::test;
+  const auto path = source_dir() / ".cache/assets/decoded/studio.exr";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "run tools/bootstrap.sh";
+  TempDir dir;
+  const auto out = dir.path() / "fit.ktx2";
+  const CommandResult r = run(fmt::format("{} bake {} -o {} --size 16 --method fit --threads 2 --quiet",
+                                          shell_quote(glint_exe()), shell_quote(path.string()),
+                                          shell_quote(out.string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  cube::Chain chain;
+  std::map<std::string, std::string> kv;
+  std::string error;
+  ASSERT_TRUE(cube::decode_ktx2(read_text(out), chain, kv, error)) << error;
+  EXPECT_EQ(kv["glint.method"], "fit");
+  EXPECT_EQ(chain.level_count(), texel_layout(16, 10.0, 1.0).levels());
 }
