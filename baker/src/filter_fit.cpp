@@ -2,6 +2,7 @@
 // reproduce the convolution (glint/baker/fit.hpp, docs/baking.md "fit").
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <glm/geometric.hpp>
 
@@ -261,7 +262,7 @@ FitSolution solve_fit(const FitSystem& s, std::vector<glm::dvec3> x0, const FitS
   FitSolution out;
   out.x = std::move(x0);
   std::vector<glm::dvec3>& x = out.x;
-  std::vector<glm::dvec3> free(s.unknowns, glm::dvec3(1.0));  // 0 where held at 0
+  std::vector<glm::dvec3> movable(s.unknowns, glm::dvec3(1.0));  // 0 where held at 0
   std::vector<glm::dvec3> r, g, p, q;
   residual(s, x, r, so.threads);
   out.start_residual = total(dot3(r, r));
@@ -269,7 +270,7 @@ FitSolution solve_fit(const FitSystem& s, std::vector<glm::dvec3> x0, const FitS
   for (int pass = 0; pass < passes; ++pass) {
     if (pass > 0) residual(s, x, r, so.threads);
     multiply_transposed(s, r, g, so.threads);
-    for (size_t c = 0; c < g.size(); ++c) g[c] *= free[c];
+    for (size_t c = 0; c < g.size(); ++c) g[c] *= movable[c];
     p = g;
     glm::dvec3 gamma = dot3(g, g);
     const glm::dvec3 stop = gamma * (so.tolerance * so.tolerance);
@@ -286,7 +287,7 @@ FitSolution solve_fit(const FitSystem& s, std::vector<glm::dvec3> x0, const FitS
       for (size_t k = 0; k < x.size(); ++k) x[k] += alpha * p[k];
       for (size_t k = 0; k < r.size(); ++k) r[k] -= alpha * q[k];
       multiply_transposed(s, r, g, so.threads);
-      for (size_t c = 0; c < g.size(); ++c) g[c] *= free[c];
+      for (size_t c = 0; c < g.size(); ++c) g[c] *= movable[c];
       const glm::dvec3 gamma_next = dot3(g, g);
       glm::dvec3 beta(0.0);
       for (int c = 0; c < 3; ++c)
@@ -305,7 +306,7 @@ FitSolution solve_fit(const FitSystem& s, std::vector<glm::dvec3> x0, const FitS
       for (int c = 0; c < 3; ++c)
         if (x[k][c] < 0.0) {
           x[k][c] = 0.0;
-          free[k][c] = 0.0;
+          movable[k][c] = 0.0;
           ++held;
         }
     out.clamped += held;
