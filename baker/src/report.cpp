@@ -369,6 +369,7 @@ double floor_error(const ReportRun& r) {
 std::string quality_label(Method m, double quality, int samples) {
   switch (m) {
     case Method::cone:
+    case Method::fit:
     case Method::fast: return fmt::format("q={:g}", quality > 0 ? quality : default_quality(m));
     case Method::importance:
     case Method::vulkan: return fmt::format("N={}", samples > 0 ? samples : default_samples());

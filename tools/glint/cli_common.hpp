@@ -45,7 +45,7 @@ inline constexpr const char* kLayoutHelp =
     "(gloss linear in the level, down to 1x1: the original layout, and cmft's)";
 
 // The baker's methods, as --method accepts them (bake, capture, build).
-inline const std::vector<std::string> kBakeMethods = {"exact", "cone", "fast", "importance", "vulkan"};
+inline const std::vector<std::string> kBakeMethods = {"exact", "cone", "fast", "importance", "vulkan", "fit"};
 
 inline constexpr const char* kCubeFormatHelp =
     "auto (default: rgba16f unless a value is past fp16's 65504, then rgba32f), rgba16f or rgba32f";
