@@ -328,18 +328,28 @@ int main(int argc, char** argv) {
              std::exp(log_ratio[0] / n), std::exp(log_ratio[1] / n), std::exp(log_ratio[2] / n),
              std::exp(log_ratio[3] / n));
 
-  // Each band's rel RMSE averaged over the maps (a map with a sun weighs as
-  // much as one without).
-  Judged mean[kTools];
-  for (const auto& m : judged)
-    for (int t = 0; t < kTools; ++t)
-      for (size_t b = 0; b < kGlossBands; ++b) {
-        mean[t].uniform[b].rel_rmse += m[t].uniform[b].rel_rmse / n;
-        mean[t].near_peak[b].rel_rmse += m[t].near_peak[b].rel_rmse / n;
-        mean[t].floor_uniform[b].rel_rmse += m[t].floor_uniform[b].rel_rmse / n;
-        mean[t].floor_near_peak[b].rel_rmse += m[t].floor_near_peak[b].rel_rmse / n;
-      }
-  fmt::print("\nend-to-end rel RMSE, the mean over the {} maps, result (floor of its layout)\n", judged.size());
-  print_errors(mean);
+  // Each band's rel RMSE on the worst map for that tool and band (the issue
+  // asks for the worst map, not the mean), and per map whether glint's
+  // default is no worse than cmft in every band.
+  Judged worst[kTools];
+  auto take_max = [](BandErrors& into, const BandErrors& e) {
+    for (size_t b = 0; b < kGlossBands; ++b) into[b].rel_rmse = std::max(into[b].rel_rmse, e[b].rel_rmse);
+  };
+  for (size_t m = 0; m < judged.size(); ++m) {
+    int worse = 0;
+    for (int t = 0; t < kTools; ++t) {
+      take_max(worst[t].uniform, judged[m][t].uniform);
+      take_max(worst[t].near_peak, judged[m][t].near_peak);
+      take_max(worst[t].floor_uniform, judged[m][t].floor_uniform);
+      take_max(worst[t].floor_near_peak, judged[m][t].floor_near_peak);
+    }
+    for (size_t b = 0; b < kGlossBands; ++b)
+      worse += int(judged[m][glint_texel].uniform[b].rel_rmse > judged[m][cmft].uniform[b].rel_rmse) +
+               int(judged[m][glint_texel].near_peak[b].rel_rmse > judged[m][cmft].near_peak[b].rel_rmse);
+    fmt::print("{}: glint texel worse than cmft in {} of {} band×set cells\n", fs::path(summaries[m].map).filename().string(),
+               worse, 2 * kGlossBands);
+  }
+  fmt::print("\nend-to-end rel RMSE, the worst of the {} maps per band, result (floor of its layout)\n", judged.size());
+  print_errors(worst);
   return 0;
 }

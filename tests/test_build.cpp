@@ -11,11 +11,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "glint/baker/filter.hpp"
 #include "glint/build/plan.hpp"
 #include "glint/build/report.hpp"
 #include "glint/cubemap/ktx2.hpp"
+#include "glint/compiler/version.hpp"
 #include "glint/probes/capture.hpp"
 #include "support/test_support.hpp"
 
@@ -47,6 +49,18 @@ TEST(LightReach, DistanceToTheBoundingBoxAgainstTheRange) {
   const std::vector<size_t> all = probes::reaching_lights(lights, box, 16);
   EXPECT_EQ(all, (std::vector<size_t>{2, 1, 3}));  // nearest to the box's centre first
   EXPECT_EQ(probes::reaching_lights(lights, box, 2), (std::vector<size_t>{2, 1}));  // the policy's cap
+}
+
+TEST(InputKey, HoldsTheRunningBuildsIdentity) {
+  // A scene build's key includes the GNU build ID of the running glint, so
+  // an upgraded or rebuilt glint rebuilds instead of serving stale bytes.
+  // The witness: readelf's view of this test executable.
+  const std::string& id = build_identity();
+  ASSERT_FALSE(id.empty());
+  EXPECT_EQ(id.find_first_not_of("0123456789abcdef"), std::string::npos) << id;
+  const test::CommandResult r = test::run("readelf -n /proc/" + std::to_string(getpid()) + "/exe");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Build ID: " + id), std::string::npos) << id << "\n" << r.output;
 }
 
 TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {

@@ -66,27 +66,20 @@ execute_process(COMMAND "${prefix}/bin/glint" --version OUTPUT_VARIABLE out RESU
 if(NOT rc EQUAL 0 OR NOT out MATCHES "^glint [0-9]")
   message(FATAL_ERROR "installed glint --version: ${rc} ${out}")
 endif()
-execute_process(COMMAND "${CMAKE_COMMAND}" -E env LD_DEBUG=files
-                "${prefix}/bin/glint" render --material "${SOURCE_DIR}/materials/walls.glint:painted_plaster"
-                --size 8x8 -o "${WORK}/installed-render.png"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "installed glint render failed (${rc}): ${err}")
-endif()
-string(REGEX MATCH "file=[^ ]*libglint_oiio.so \\[0\\];  generating link map" loaded "${err}")
-if(NOT loaded STREQUAL "file=${prefix}/${LIBDIR}/glint/libglint_oiio.so [0];  generating link map")
-  message(FATAL_ERROR "the installed glint loaded '${loaded}', not the module in ${prefix}/${LIBDIR}/glint")
-endif()
-message(STATUS "installed glint rendered a PNG with ${prefix}/${LIBDIR}/glint/libglint_oiio.so")
-execute_process(COMMAND "${CMAKE_COMMAND}" -E env LD_DEBUG=files
-                "${prefix}/bin/glint" render --material "${SOURCE_DIR}/materials/walls.glint:painted_plaster"
-                --size 8x8 -o "${WORK}/installed-render.exr"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "installed glint render to EXR failed (${rc}): ${err}")
-endif()
-string(REGEX MATCH "file=[^ ]*libglint_exr.so \\[0\\];  generating link map" loaded "${err}")
-if(NOT loaded STREQUAL "file=${prefix}/${LIBDIR}/glint/libglint_exr.so [0];  generating link map")
-  message(FATAL_ERROR "the installed glint loaded '${loaded}', not the EXR module in ${prefix}/${LIBDIR}/glint")
-endif()
-message(STATUS "installed glint rendered an EXR with ${prefix}/${LIBDIR}/glint/libglint_exr.so")
+# A render to OUTPUT loads MODULE from the prefix's lib/glint, not the build tree's.
+function(expect_render_loads output module)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env LD_DEBUG=files
+                  "${prefix}/bin/glint" render --material "${SOURCE_DIR}/materials/walls.glint:painted_plaster"
+                  --size 8x8 -o "${WORK}/${output}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "installed glint render to ${output} failed (${rc}): ${err}")
+  endif()
+  string(REGEX MATCH "file=[^ ]*${module} \\[0\\];  generating link map" loaded "${err}")
+  if(NOT loaded STREQUAL "file=${prefix}/${LIBDIR}/glint/${module} [0];  generating link map")
+    message(FATAL_ERROR "the installed glint loaded '${loaded}', not ${module} in ${prefix}/${LIBDIR}/glint")
+  endif()
+  message(STATUS "installed glint rendered ${output} with ${prefix}/${LIBDIR}/glint/${module}")
+endfunction()
+expect_render_loads(installed-render.png libglint_oiio.so)
+expect_render_loads(installed-render.exr libglint_exr.so)

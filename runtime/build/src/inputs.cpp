@@ -54,7 +54,10 @@ std::optional<InputKey> input_key(const fs::path& scene_file, const std::string&
     for (const auto& m : materials) files.insert(fs::path(m));
   }
   Hasher h;
-  h.add("glint-build-inputs-v2").add(version());
+  // The running glint itself: a rebuilt baker or renderer gives other bytes
+  // from the same inputs, so neither "up to date" nor the stage cache may
+  // reuse what another build of glint produced.
+  h.add("glint-build-inputs-v3").add(version()).add(build_identity());
   // The compiler's own fingerprint (tools and sources), through the key of a
   // fixed variant: a rebuilt compiler changes every build's key.
   h.add(variant_cache_key(Variant{0, "fingerprint", Features{}}, CompileOptions{}));
