@@ -29,10 +29,11 @@ endfunction()
 
 glint_fuzzer(fuzz_frontend SOURCES fuzz_frontend.cpp LIBS glint_compiler)
 glint_fuzzer(fuzz_ktx2 SOURCES fuzz_ktx2.cpp LIBS glint_cubemap)
-# The baker's two reading files, not glint_baker: its filters and reports
-# would double the sanitizer build for code no harness reaches.
+# The baker's reading files (and the synthetic maps they accept), not
+# glint_baker: its filters and reports would double the sanitizer build for
+# code no harness reaches.
 glint_fuzzer(fuzz_image SOURCES fuzz_image.cpp ${PROJECT_SOURCE_DIR}/baker/src/source.cpp
-             ${PROJECT_SOURCE_DIR}/baker/src/cube_io.cpp LIBS glint_runtime glint_image glint_cubemap glint_compiler fmt::fmt)
+             ${PROJECT_SOURCE_DIR}/baker/src/synthetic.cpp ${PROJECT_SOURCE_DIR}/baker/src/cube_io.cpp LIBS glint_runtime glint_image glint_cubemap glint_compiler fmt::fmt)
 target_include_directories(fuzz_image PRIVATE ${PROJECT_SOURCE_DIR}/baker/include)
 glint_fuzzer(fuzz_gltf SOURCES fuzz_gltf.cpp LIBS glint_runtime)
 glint_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp LIBS glint_scene)
