@@ -10,6 +10,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "console.hpp"
+#include "layout_option.hpp"
 #include "glint/baker/baker.hpp"
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker/end_to_end.hpp"

@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "console.hpp"
+#include "layout_option.hpp"
 #include "glint/baker/cube_io.hpp"
 #include "glint/compiler/atomic_file.hpp"
 #include "glint/compiler/cache.hpp"

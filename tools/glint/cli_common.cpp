@@ -69,13 +69,6 @@ std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validat
   return ctx;
 }
 
-bake::Layout choose_layout(const std::string& name, int size, int levels, double gloss_scale, double gloss_bias,
-                           bake::LobeKind lobe, double texels) {
-  if (bake::parse_layout(name) == bake::LayoutKind::linear)
-    return bake::linear_layout(levels == 0 ? cube::max_levels(size) : levels, gloss_scale, gloss_bias);
-  return bake::texel_layout(size, gloss_scale, gloss_bias, lobe, texels, levels);
-}
-
 cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain& chain, const std::string& what,
                                     bool quiet) {
   if (option == "rgba32f") return cube::Ktx2Format::rgba32f;

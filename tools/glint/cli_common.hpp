@@ -10,7 +10,6 @@
 
 #include <glm/vec3.hpp>
 
-#include "glint/baker/lobe.hpp"
 #include "glint/compiler/sema.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/runtime/context.hpp"
@@ -36,14 +35,6 @@ std::unique_ptr<vk::Context> open_vulkan(const std::string& device, bool validat
 // value (unless quiet). `what` names the output in the message.
 cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain& chain, const std::string& what,
                                     bool quiet);
-// The chain layout --layout names (docs/baking.md "Layouts"): "linear", `levels`
-// levels (0: down to 1²), or "texel", at most `levels` (0: down to gloss 0).
-bake::Layout choose_layout(const std::string& name, int size, int levels, double gloss_scale, double gloss_bias,
-                           bake::LobeKind lobe, double texels = bake::kLayoutTexels);
-inline constexpr const char* kLayoutHelp =
-    "texel (default: every lobe spans --texels texels, exponents fall 4x per level) or linear "
-    "(gloss linear in the level, down to 1x1: the original layout, and cmft's)";
-
 // The baker's methods, as --method accepts them (bake, capture, build).
 inline const std::vector<std::string> kBakeMethods = {"exact", "cone", "fast", "importance", "vulkan", "fit"};
 

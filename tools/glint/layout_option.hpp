@@ -1,0 +1,20 @@
+// The --layout option of the commands that bake a chain (bake, capture):
+// which exponent each level holds (docs/baking.md "Layouts").
+#pragma once
+
+#include <string>
+
+#include "glint/baker/lobe.hpp"
+
+namespace glint::cli {
+
+// "linear": `levels` levels (0: down to 1²); "texel" (anything else): at
+// most `levels` (0: down to gloss 0).
+bake::Layout choose_layout(const std::string& name, int size, int levels, double gloss_scale, double gloss_bias,
+                           bake::LobeKind lobe, double texels = bake::kLayoutTexels);
+
+inline constexpr const char* kLayoutHelp =
+    "texel (default: every lobe spans --texels texels, exponents fall 4x per level) or linear "
+    "(gloss linear in the level, down to 1x1: the original layout, and cmft's)";
+
+}  // namespace glint::cli
