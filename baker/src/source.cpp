@@ -86,8 +86,10 @@ namespace {
 
 // Fills a level by averaging samples² lookups over each texel's footprint,
 // each weighted by its solid angle on the face plane (|d|^-3 for an
-// unnormalised face-plane direction d). Rows are independent, so they run
-// on `threads` workers with the same result for any count.
+// unnormalised face-plane direction d). lookup(face, a, b, d) gets the
+// sample's column and row a, b on the face's (size·samples)² sample grid
+// besides d. Rows are independent, so they run on `threads` workers with
+// the same result for any count.
 template <class Lookup>
 cube::Level integrate_footprints(int size, int samples, int threads, const Lookup& lookup) {
   cube::Level lv;
@@ -103,7 +105,7 @@ cube::Level integrate_footprints(int size, int samples, int threads, const Looku
           const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / samples) / size, (j + (sj + 0.5) / samples) / size);
           const double l2 = glm::dot(d, d);
           const double w = 1.0 / (l2 * std::sqrt(l2));
-          sum += w * lookup(d);
+          sum += w * lookup(f, size_t(i * samples + si), size_t(j * samples + sj), d);
           wsum += w;
         }
       lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
@@ -134,61 +136,42 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   // trigonometry (most of the conversion's cost): the side faces are +X
   // turned about y by quarter turns, so they share its v and shift its u by
   // +X 0, +Z 1/4, −X 1/2, −Z 3/4; −Y at (s, t) is +Y at (s, 1 − t) with
-  // v → 1 − v. The same samples and weights as integrate_footprints.
-  const int m = size * samples;
-  const size_t grid = size_t(m) * size_t(m);
-  std::vector<double> side_u(grid), side_v(grid), top_u(grid), top_v(grid), weight(grid);
-  parallel_for(size_t(m), threads, [&](size_t b) {
-    for (size_t a = 0; a < size_t(m); ++a) {
-      const double s = (double(a) + 0.5) / m, t = (double(b) + 0.5) / m;
-      const size_t k = b * size_t(m) + a;
+  // v → 1 − v.
+  const size_t m = size_t(size) * size_t(samples);
+  std::vector<double> side_u(m * m), side_v(m * m), top_u(m * m), top_v(m * m);
+  parallel_for(m, threads, [&](size_t b) {
+    for (size_t a = 0; a < m; ++a) {
+      const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
+      const size_t k = b * m + a;
       cube::latlong_uv(cube::direction(cube::pos_x, s, t), side_u[k], side_v[k]);
       cube::latlong_uv(cube::direction(cube::pos_y, s, t), top_u[k], top_v[k]);
-      const glm::dvec3 d = cube::direction(cube::pos_x, s, t);
-      const double l2 = glm::dot(d, d);
-      weight[k] = 1.0 / (l2 * std::sqrt(l2));
     }
   });
-  cube::Level lv;
-  lv.size = size;
-  for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(0.0f));
-  parallel_for(size_t(6) * size_t(size), threads, [&](size_t row) {
-    const int f = int(row / size_t(size)), j = int(row % size_t(size));
-    const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
-    for (int i = 0; i < size; ++i) {
-      glm::dvec3 sum(0.0);
-      double wsum = 0.0;
-      for (int sj = 0; sj < samples; ++sj)
-        for (int si = 0; si < samples; ++si) {
-          const size_t a = size_t(i * samples + si), b = size_t(j * samples + sj);
-          const size_t k = b * size_t(m) + a;
-          double u, v;
-          if (f == cube::pos_y) {
-            u = top_u[k], v = top_v[k];
-          } else if (f == cube::neg_y && !(2 * a + 1 == size_t(m) && 2 * b + 1 == size_t(m))) {
-            const size_t mirrored = (size_t(m) - 1 - b) * size_t(m) + a;
-            u = top_u[mirrored], v = 1.0 - top_v[mirrored];
-          } else if (f == cube::neg_y) {
-            // The pole itself, where u is undefined and signed zeros pick it:
-            // latlong_uv's own choice, so every sample is the direct lookup.
-            cube::latlong_uv(cube::direction(f, (double(a) + 0.5) / m, (double(b) + 0.5) / m), u, v);
-          } else {
-            u = side_u[k] + shift, v = side_v[k];
-          }
-          sum += weight[k] * sample_latlong_uv(src, u, v);
-          wsum += weight[k];
-        }
-      lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
+  return integrate_footprints(size, samples, threads, [&](int f, size_t a, size_t b, const glm::dvec3& d) {
+    double u, v;
+    if (f == cube::pos_y) {
+      u = top_u[b * m + a], v = top_v[b * m + a];
+    } else if (f == cube::neg_y && !(2 * a + 1 == m && 2 * b + 1 == m)) {
+      const size_t mirrored = (m - 1 - b) * m + a;
+      u = top_u[mirrored], v = 1.0 - top_v[mirrored];
+    } else if (f == cube::neg_y) {
+      // The pole itself, where u is undefined and signed zeros pick it:
+      // latlong_uv's own choice, so every sample is the direct lookup.
+      cube::latlong_uv(d, u, v);
+    } else {
+      const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
+      u = side_u[b * m + a] + shift, v = side_v[b * m + a];
     }
+    return sample_latlong_uv(src, u, v);
   });
-  return lv;
 }
 
 cube::Level resample_cube(const cube::Level& src, int size, int samples, int threads) {
   if (src.size == size) return src;
   if (samples <= 0) samples = footprint_samples(double(src.size) / size);
-  return integrate_footprints(size, samples, threads,
-                              [&](const glm::dvec3& d) { return glm::dvec3(cube::sample_bilinear(src, d)); });
+  return integrate_footprints(size, samples, threads, [&](int, size_t, size_t, const glm::dvec3& d) {
+    return glm::dvec3(cube::sample_bilinear(src, d));
+  });
 }
 
 }  // namespace glint::bake
