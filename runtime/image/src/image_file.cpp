@@ -126,12 +126,16 @@ const glint_image_module* exr_module(std::string& error) {
   return m.table;
 }
 
+// OpenEXR's magic number, 76 2f 31 01, at the start of `bytes` (4 or more).
+bool is_exr_magic(const unsigned char* bytes) {
+  return bytes[0] == 0x76 && bytes[1] == 0x2f && bytes[2] == 0x31 && bytes[3] == 0x01;
+}
+
 // By content, not by name: a file that starts with OpenEXR's magic number.
 bool has_exr_magic(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   unsigned char magic[4];
-  return in && in.read(reinterpret_cast<char*>(magic), 4) && magic[0] == 0x76 && magic[1] == 0x2f &&
-         magic[2] == 0x31 && magic[3] == 0x01;
+  return in && in.read(reinterpret_cast<char*>(magic), 4) && is_exr_magic(magic);
 }
 
 void append(void* context, const void* bytes, size_t size) {
@@ -176,7 +180,7 @@ bool exr_header_fits(const fs::path& path, std::string& problem) {
   const auto file_size = fs::file_size(path, ec);
   unsigned char magic[8];
   if (!in || ec || !in.read(reinterpret_cast<char*>(magic), 8)) return true;
-  if (magic[0] != 0x76 || magic[1] != 0x2f || magic[2] != 0x31 || magic[3] != 0x01) return true;
+  if (!is_exr_magic(magic)) return true;
   const bool multipart = (magic[5] & 0x10) != 0;  // version field bit 12
   auto read_name = [&](std::string& name) {
     name.clear();
