@@ -265,9 +265,10 @@ namespace glint::bake {
 
 bool load_environment(const std::string& input, NegativeRule rule, int size, cube::Level& level0, size_t& negatives,
                       std::string& error, int threads, std::shared_ptr<const cube::Level>* detail,
-                      double useful_texel) {
+                      double useful_texel, LatLong* latlong) {
   negatives = 0;
   if (detail) detail->reset();
+  if (latlong) *latlong = LatLong{};
   // The detail face for a source whose texels are `source_texel` wide.
   auto detail_face = [&](double source_texel) { return detail_size(size, std::max(source_texel, useful_texel)); };
   cube::Level native;
@@ -288,6 +289,7 @@ bool load_environment(const std::string& input, NegativeRule rule, int size, cub
       // A lat-long texel: 2π/width across, π/height down.
       const int d = detail_face(std::min(2.0 * M_PI / image.width, M_PI / image.height));
       if (detail && d > size) *detail = std::make_shared<const cube::Level>(latlong_to_cube(image, d, 0, threads));
+      if (latlong) *latlong = std::move(image);
       return true;
     }
     if (!level_from_rgb_cross(image, input, native, error)) return false;

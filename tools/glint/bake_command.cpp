@@ -145,10 +145,12 @@ int run_bake(const BakeArgs& a) {
   size_t negatives = 0;
   std::string error;
   const auto rule = a.negative == "error" ? bake::NegativeRule::error : bake::NegativeRule::clamp;
-  // Sharp lobes read the source's own detail when it is finer than level 0.
+  // Sharp lobes read the source's own detail when it is finer than level 0,
+  // and fit's sharp targets convolve a lat-long source itself.
   std::shared_ptr<const cube::Level> detail;
+  bake::LatLong source;
   if (!bake::load_environment(a.input, rule, a.size, level0, negatives, error, a.threads, &detail,
-                              bake::finest_useful_texel(layout, lobe)))
+                              bake::finest_useful_texel(layout, lobe), method == bake::Method::fit ? &source : nullptr))
     return fail(error);
   if (negatives && !a.quiet)
     fmt::print(stderr, "glint: warning: {}: {} texels with negative values clamped to 0 (--negative=error refuses them)\n",
@@ -169,15 +171,10 @@ int run_bake(const BakeArgs& a) {
   o.progress = [&](size_t done, size_t total) { progress.update(done, total, "texels"); };
   // fit: a lat-long input is the source its sharp targets convolve (level 0
   // has moved every light to a texel centre); crosses and faces use level 0.
-  bake::LatLong source;
-  if (method == bake::Method::fit && !bake::is_face_pattern(a.input)) {
-    std::string ignored;
-    if (bake::read_rgb_image(a.input, rule, source, ignored) && !bake::cross_layout_of(source.width, source.height) &&
-        bake::check_latlong(source, a.input, ignored))
-      o.source_convolution = [&source](const glm::dvec3& d, const bake::Lobe& l) {
-        return bake::convolve_source(source, d, l);
-      };
-  }
+  if (source.width > 0)
+    o.source_convolution = [&source](const glm::dvec3& d, const bake::Lobe& l) {
+      return bake::convolve_source(source, d, l);
+    };
   bake::FilterResult filtered = bake::filter_chain(level0, levels, o);
   progress.finish();
   if (!filtered.error.empty()) return fail(filtered.error);

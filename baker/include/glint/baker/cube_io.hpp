@@ -97,9 +97,11 @@ namespace glint::bake {
 // workers. With `detail`, it also receives the environment at the finer
 // face detail_size(size, max(source texel, useful_texel)) when that is
 // finer than level 0 (FilterOptions::detail), and stays null otherwise: the
-// source's own detail for the sharp lobes.
+// source's own detail for the sharp lobes. With `latlong`, a lat-long input
+// (a synthetic one included) is also handed back as read, and anything else
+// leaves it empty (width 0).
 bool load_environment(const std::string& input, NegativeRule rule, int size, cube::Level& level0, size_t& negatives,
                       std::string& error, int threads = 1, std::shared_ptr<const cube::Level>* detail = nullptr,
-                      double useful_texel = 0.0);
+                      double useful_texel = 0.0, LatLong* latlong = nullptr);
 
 }  // namespace glint::bake
