@@ -329,6 +329,22 @@ int pyramid_level_for(int n0, double sigma, double quality) {
 // the tails matter well below cone's default 1e-4.
 constexpr double kFastCutoff = 1e-5;
 
+// The convolution with a (non-mirror) lobe at direction `d` (any length)
+// over one pyramid level: the cut-off cone's taps, or, for a lobe narrower
+// than its nearest texel, that texel. What filter_fast gives a texel centre
+// and fast_point_values a query.
+glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
+  // The cut-off of the widest lobe any tap uses (spreads only widen it).
+  const TapSums sums = cap_taps_any(lobe.kind == LobeKind::phong, src, glm::vec3(glm::normalize(d)),
+                                    lobe.cutoff_cos(kFastCutoff), float(1.0 / lobe.phong_equivalent()));
+  if (sums.weight > 0.0) return sums.energy / sums.weight;
+  const int m = src.n;
+  const cube::FaceCoord c = cube::face_coord(d);
+  const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
+                   size_t(std::min(m - 1, int(c.s * m)));
+  return src.total_energy(k) / double(src.omega[k]);
+}
+
 // How finely one level samples: its pyramid texels are at most σ/pyramid wide.
 struct LevelPlan {
   double pyramid = 1.0;
@@ -397,19 +413,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
       return src.total_energy(k) / double(src.omega[k]);
     }
-    const double var = 1.0 / lobe.phong_equivalent();
-    const int m = src.n;
-    const bool phong = lobe.kind == LobeKind::phong;
-    // The cut-off of the widest lobe any tap uses (spreads only widen it).
-    const double c0 = lobe.cutoff_cos(kFastCutoff);
-    const glm::dvec3 raw = cube::texel_direction(f, n, i, j);
-    const TapSums sums = cap_taps_any(phong, src, glm::vec3(glm::normalize(raw)), c0, float(var));
-    if (sums.weight > 0.0) return sums.energy / sums.weight;
-    // A lobe narrower than its nearest texel: that texel.
-    const cube::FaceCoord c = cube::face_coord(raw);
-    const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
-                     size_t(std::min(m - 1, int(c.s * m)));
-    return src.total_energy(k) / double(src.omega[k]);
+    return convolve_at(src, lobe, cube::texel_direction(f, n, i, j));
   });
 }
 
@@ -433,18 +437,7 @@ std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::
         out[k] = glm::dvec3(cube::sample_bilinear(level0, r));
         continue;
       }
-      const CentroidLevel& src = pyramid[size_t(source_of(q.lobe))];
-      const TapSums sums = cap_taps_any(q.lobe.kind == LobeKind::phong, src, glm::vec3(r),
-                                        q.lobe.cutoff_cos(kFastCutoff), float(1.0 / q.lobe.phong_equivalent()));
-      if (sums.weight > 0.0) {
-        out[k] = sums.energy / sums.weight;
-      } else {  // a lobe narrower than its nearest texel: that texel
-        const int m = src.n;
-        const cube::FaceCoord c = cube::face_coord(r);
-        const size_t t = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
-                         size_t(std::min(m - 1, int(c.s * m)));
-        out[k] = src.total_energy(t) / double(src.omega[t]);
-      }
+      out[k] = convolve_at(pyramid[size_t(source_of(q.lobe))], q.lobe, q.direction);
     }
   });
   return out;
