@@ -269,8 +269,6 @@ bool load_environment(const std::string& input, NegativeRule rule, int size, cub
   negatives = 0;
   if (detail) detail->reset();
   if (latlong) *latlong = LatLong{};
-  // The detail face for a source whose texels are `source_texel` wide.
-  auto detail_face = [&](double source_texel) { return detail_size(size, std::max(source_texel, useful_texel)); };
   cube::Level native;
   if (is_face_pattern(input)) {
     if (!load_faces(input, rule, native, negatives, error)) return false;
@@ -286,16 +284,15 @@ bool load_environment(const std::string& input, NegativeRule rule, int size, cub
     if (!cross_layout_of(image.width, image.height)) {
       if (!check_latlong(image, input, error)) return false;
       level0 = latlong_to_cube(image, size, 0, threads);
-      // A lat-long texel: 2π/width across, π/height down.
-      const int d = detail_face(std::min(2.0 * M_PI / image.width, M_PI / image.height));
-      if (detail && d > size) *detail = std::make_shared<const cube::Level>(latlong_to_cube(image, d, 0, threads));
+      if (detail) *detail = latlong_detail(image, size, useful_texel, threads);
       if (latlong) *latlong = std::move(image);
       return true;
     }
     if (!level_from_rgb_cross(image, input, native, error)) return false;
   }
   level0 = resample_cube(native, size, 0, threads);
-  if (const int d = detail_face(2.0 / native.size); detail && d > size)
+  // A face of N² texels: 2/N at its centre.
+  if (const int d = detail_size(size, std::max(2.0 / native.size, useful_texel)); detail && d > size)
     *detail = std::make_shared<const cube::Level>(resample_cube(native, d, 0, threads));
   return true;
 }

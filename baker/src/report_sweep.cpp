@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "glint/baker/cube_io.hpp"
 #include "glint/baker/report.hpp"
 #include "glint/baker/source.hpp"
 
@@ -63,18 +62,16 @@ bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string
     step(fmt::format("{}: exact lookups", name));
     const LookupTruth truth = lookup_truth(source, make_lookups(source, so.lookups, 1), base);
     for (const int size : so.sizes) {
+      // Level 0 as `glint bake` makes it, from the map read once above.
+      const cube::Level level0 = latlong_to_cube(source, size, 0, so.threads);
       for (const LayoutKind kind : kLayouts) {
         FilterOptions lo = base;
         lo.layout = kind == LayoutKind::texel ? texel_layout(size, base.gloss_scale, base.gloss_bias, base.lobe)
                                               : linear_layout(cube::max_levels(size), base.gloss_scale, base.gloss_bias);
         const int levels = lo.layout->levels();
-        // Level 0 and the detail cube as `glint bake` makes them for this
-        // layout (the detail depends on its sharpest lobe).
-        cube::Level level0;
-        size_t negatives = 0;
-        if (!load_environment(map.string(), NegativeRule::clamp, size, level0, negatives, error, so.threads, &lo.detail,
-                              finest_useful_texel(*lo.layout, lo.lobe)))
-          return false;
+        // The detail cube as `glint bake` makes it for this layout (it
+        // depends on the layout's sharpest lobe).
+        lo.detail = latlong_detail(source, size, finest_useful_texel(*lo.layout, lo.lobe), so.threads);
         step(fmt::format("{} {}² {}: floor", name, size, layout_name(kind)));
         const LayoutFloor floor = layout_floor(source, truth, size, lo);
         for (const SweepSetting& s : settings) {

@@ -166,6 +166,13 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   });
 }
 
+std::shared_ptr<const cube::Level> latlong_detail(const LatLong& src, int size, double useful_texel, int threads) {
+  // A lat-long texel: 2π/width across, π/height down.
+  const int d = detail_size(size, std::max(std::min(2.0 * M_PI / src.width, M_PI / src.height), useful_texel));
+  if (d <= size) return nullptr;
+  return std::make_shared<const cube::Level>(latlong_to_cube(src, d, 0, threads));
+}
+
 cube::Level resample_cube(const cube::Level& src, int size, int samples, int threads) {
   if (src.size == size) return src;
   if (samples <= 0) samples = footprint_samples(double(src.size) / size);

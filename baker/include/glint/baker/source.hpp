@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,12 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples = 0, int t
 // the least k ≥ 0 whose face-centre texel (2/face rad) is no wider than
 // `texel` radians, capped at `max_face`. `size` itself means no detail.
 int detail_size(int size, double texel, int max_face = 1024);
+
+// The detail cube of a lat-long map under a level 0 of `size`²
+// (FilterOptions::detail): the map converted at detail_size(size, max(its
+// texel, useful_texel)), its texel being min(2π/width, π/height); null when
+// that is no finer than level 0.
+std::shared_ptr<const cube::Level> latlong_detail(const LatLong& src, int size, double useful_texel, int threads = 1);
 
 // Resamples a cube level to another face size the same way (seamless
 // bilinear lookups over each output footprint); the identity when sizes match.
