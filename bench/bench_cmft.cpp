@@ -125,9 +125,8 @@ bool read_glint(const fs::path& path, cube::Chain& chain, Layout& layout, std::s
   return true;
 }
 
-struct Judged {
-  BandErrors uniform, near_peak, floor_uniform, floor_near_peak;
-};
+// Each tool's chain and its layout's floor, per set and band.
+using Judged = EndToEnd;
 
 // Per set and gloss band, each tool's rel RMSE and its layout's floor.
 void print_errors(const Judged* j) {
@@ -275,34 +274,29 @@ int main(int argc, char** argv) {
 
     FilterOptions o;
     o.threads = a.threads;
-    const LookupSets sets = make_lookups(src, a.lookups, 1);
-    const std::vector<glm::dvec3> truth_u = exact_lookups(src, sets.uniform, o);
-    const std::vector<glm::dvec3> truth_p = exact_lookups(src, sets.near_peak, o);
+    const LookupTruth truth = lookup_truth(src, make_lookups(src, a.lookups, 1), o);
     Judged j[kTools];
     for (int t : {glint_texel, glint_linear}) {
       FilterOptions fo = o;
       fo.layout = layouts[t];
-      const cube::Chain floor = exact_center_chain(src, a.size, layouts[t].levels(), fo);
-      j[t].floor_uniform = judge_chain(floor, sets.uniform, truth_u, layouts[t]);
-      j[t].floor_near_peak = judge_chain(floor, sets.near_peak, truth_p, layouts[t]);
+      const LayoutFloor floor = layout_floor(src, truth, a.size, fo);
+      j[t] = judge_against(chains[t], truth, floor);
       if (t != glint_linear) continue;
+      // cmft has the linear layout, so the same floor; its cube is ours
+      // mirrored in z, so its lookups are too.
+      j[cmft] = j[t];
+      j[cmft].uniform = judge_chain(chains[cmft], mirrored_z(truth.lookups.uniform), truth.uniform, linear);
+      j[cmft].near_peak = judge_chain(chains[cmft], mirrored_z(truth.lookups.near_peak), truth.near_peak, linear);
       // Texel by texel against the exact chain of the linear layout: which
       // levels hold the lobe they should (cmft's texel centres map onto the
       // exact chain's under the mirror, so these are texel differences).
       for (int u : {glint_linear, cmft}) {
         fmt::print("  {:<12} per level, rel RMS difference of its texels from the exact chain's:", kToolNames[u]);
-        for (int l = 0; l < a.levels; ++l) fmt::print(" {:.4f}", level_difference(floor, chains[u], l, u == cmft));
+        for (int l = 0; l < a.levels; ++l)
+          fmt::print(" {:.4f}", level_difference(floor.chain, chains[u], l, u == cmft));
         fmt::print("\n");
       }
     }
-    j[cmft].floor_uniform = j[glint_linear].floor_uniform;  // the same layout: the same floor
-    j[cmft].floor_near_peak = j[glint_linear].floor_near_peak;
-    for (int t : {glint_texel, glint_linear}) {
-      j[t].uniform = judge_chain(chains[t], sets.uniform, truth_u, layouts[t]);
-      j[t].near_peak = judge_chain(chains[t], sets.near_peak, truth_p, layouts[t]);
-    }
-    j[cmft].uniform = judge_chain(chains[cmft], mirrored_z(sets.uniform), truth_u, linear);
-    j[cmft].near_peak = judge_chain(chains[cmft], mirrored_z(sets.near_peak), truth_p, linear);
 
     fmt::print("  end-to-end rel RMSE, result (floor of its layout); glint texel has {} levels\n",
                layouts[glint_texel].levels());
