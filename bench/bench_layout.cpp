@@ -74,14 +74,16 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "{}\n", error);
       return 1;
     }
-    const LookupSets sets = make_lookups(src, lookups, 1);
+    FilterOptions base;
+    base.threads = threads;
+    // The exact lookups once per map, for both layouts.
+    const LookupTruth truth = lookup_truth(src, make_lookups(src, lookups, 1), base);
     fmt::print("\n{} ({}x{}), {}², {} lookups per set, {}:\n", path, src.width, src.height, size, lookups, method);
     for (int k = 0; k < 2; ++k) {
       if (only != "both" && only != layout_name(layouts[k].kind)) continue;
-      FilterOptions o;
+      FilterOptions o = base;
       o.method = *parse_method(method);
       o.quality = quality;
-      o.threads = threads;
       o.layout = layouts[k];
       // fit: sharp lobes' targets from the source map itself, as in glint bake.
       o.source_convolution = [&src](const glm::dvec3& d, const Lobe& lobe) { return convolve_source(src, d, lobe); };
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
       const cube::Level level0 = latlong_to_cube(src, size);
       const FilterResult r = filter_chain(level0, layouts[k].levels(), o);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const EndToEnd e = judge_end_to_end(r.chain, src, sets, o);
+      const EndToEnd e = judge_against(r.chain, truth, layout_floor(src, truth, size, o));
       fmt::print("  {:<7} bake {:.3f} s   band: uniform floor | peaks floor (rel RMSE)\n", layout_name(layouts[k].kind), secs);
       for (size_t b = 0; b < kGlossBands; ++b) {
         fmt::print("    [{:.2f},{:.2f})  {:7.4f} {:7.4f} | {:7.4f} {:7.4f}\n", kGlossBandEdges[b], kGlossBandEdges[b + 1],
