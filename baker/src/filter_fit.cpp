@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "filter_common.hpp"
+#include "glint/baker/end_to_end.hpp"
 #include "glint/baker/fit.hpp"
 #include "glint/compiler/thread_pool.hpp"
 
@@ -26,7 +27,7 @@ void parallel_blocks(size_t n, int threads, const std::function<void(size_t, siz
 double lod_exponent(const Layout& layout, double lod, const FilterOptions& o) {
   const double whole = std::round(lod);
   if (std::abs(lod - whole) < 1e-12 && whole >= 0 && whole < layout.levels()) return layout.exponents[size_t(whole)];
-  return std::exp2(o.gloss_scale * layout.lod.gloss(lod) + o.gloss_bias);
+  return gloss_exponent(layout.lod.gloss(lod), o);
 }
 
 // Componentwise sums in index order (deterministic whatever the threads).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -22,13 +23,18 @@ struct Sun {
   glm::dvec3 direction;
 };
 
-const Sun* find_sun(const std::string& name) {
-  static const Sun suns[] = {
+// Every synthetic map: names (after kSyntheticPrefix) and sun directions.
+const std::vector<Sun>& suns() {
+  static const std::vector<Sun> all = {
       {"sun-centre", {0.0, 0.0, -1.0}},
       {"sun-edge", glm::normalize(glm::dvec3(1.0, 1.0, 0.0))},
       {"sun-corner", glm::normalize(glm::dvec3(1.0, 1.0, 1.0))},
   };
-  for (const Sun& s : suns)
+  return all;
+}
+
+const Sun* find_sun(const std::string& name) {
+  for (const Sun& s : suns())
     if (name == std::string(kSyntheticPrefix) + s.name) return &s;
   return nullptr;
 }
@@ -36,8 +42,9 @@ const Sun* find_sun(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> synthetic_names() {
-  return {std::string(kSyntheticPrefix) + "sun-centre", std::string(kSyntheticPrefix) + "sun-edge",
-          std::string(kSyntheticPrefix) + "sun-corner"};
+  std::vector<std::string> names;
+  for (const Sun& s : suns()) names.push_back(std::string(kSyntheticPrefix) + s.name);
+  return names;
 }
 
 bool is_synthetic(const std::string& path) { return path.rfind(kSyntheticPrefix, 0) == 0; }
