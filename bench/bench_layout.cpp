@@ -4,7 +4,7 @@
 // measured in one run.
 //
 //   build/bench/bench_layout [--size 128] [--lookups 4000] [--method fast|fit|...] [--texels 1]
-//                            [--threads 2] [--linear-levels 0] [--step 2] [--quality 0]
+//                            [--threads 2] [--linear-levels 0] [--min-face 2] [--quality 0]
 //                            [--layout both|linear|texel] map.exr ...
 // A map is a lat-long file or a built-in name (synthetic:sun-centre,
 // synthetic:sun-edge, synthetic:sun-corner; baker/synthetic.hpp).
@@ -36,7 +36,8 @@ double worst(const BandError& a, const BandError& b) { return std::max(a.rel_rms
 int main(int argc, char** argv) {
   int size = 128, threads = 2, linear_levels = 0;
   size_t lookups = 4000;
-  double texels = kLayoutTexels, step = 2.0;
+  double texels = kLayoutTexels;
+  int min_face = kLayoutMinFace;
   std::string method = "fast", only = "both";
   double quality = 0.0;
   std::vector<std::string> maps;
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--lookups")) lookups = size_t(std::atol(next().c_str()));
     else if (!std::strcmp(argv[i], "--method")) method = next();
     else if (!std::strcmp(argv[i], "--texels")) texels = std::atof(next().c_str());
-    else if (!std::strcmp(argv[i], "--step")) step = std::atof(next().c_str());
+    else if (!std::strcmp(argv[i], "--min-face")) min_face = std::atoi(next().c_str());
     else if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(next().c_str());
     else if (!std::strcmp(argv[i], "--linear-levels")) linear_levels = std::atoi(next().c_str());
     else if (!std::strcmp(argv[i], "--quality")) quality = std::atof(next().c_str());
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
     else maps.emplace_back(argv[i]);
   }
   const Layout layouts[2] = {linear_layout(linear_levels ? linear_levels : cube::max_levels(size), 10.0, 1.0),
-                             texel_layout(size, 10.0, 1.0, LobeKind::phong, texels, 0, step)};
+                             texel_layout(size, 10.0, 1.0, LobeKind::phong, texels, 0, min_face)};
   for (const Layout& l : layouts) {
     fmt::print("layout {}: {} levels, {} texels, exponents", layout_name(l.kind), l.levels(), texel_count(l, size));
     for (double e : l.exponents) fmt::print(" {:.4g}", e);

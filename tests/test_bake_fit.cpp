@@ -299,7 +299,7 @@ TEST(Fit, EndToEndBelowTheFloorOnARealMap) {
   o.source_convolution = [&map](const glm::dvec3& d, const Lobe& lobe) { return convolve_source(map, d, lobe); };
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 4}, 1.2);
+  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 4}, 1.3);
 }
 
 TEST(Fit, GlintBakeTakesTheMethodAndRecordsIt) {

@@ -18,35 +18,53 @@ namespace {
 double gloss_of(double n) { return (std::log2(n) - 1.0) / 10.0; }  // n = 2^(10g + 1)
 }  // namespace
 
-TEST(Layout, TexelLayoutKeepsEveryLobeAtLeastATexelWideAndStopsAtGlossZero) {
-  for (int size : {16, 32, 64, 128, 256, 512})
+TEST(Layout, TexelLayoutStartsAsSharpAsTexelsAllowAndEndsAtGlossZeroOnTwoSquared) {
+  for (int size : {4, 16, 32, 64, 128, 256, 512, 1024})
     for (double texels : {1.0, 1.5, 2.0}) {
       const Layout l = texel_layout(size, 10.0, 1.0, LobeKind::phong, texels);
       ASSERT_GE(l.levels(), 2) << size;
       EXPECT_TRUE(std::isinf(l.exponents[0]));
-      for (int i = 1; i < l.levels(); ++i) {
-        const double n = l.exponents[size_t(i)], face = cube::level_size(size, i);
-        // lobe width n^-1/2 against a face-centre texel 2/S_ℓ
-        EXPECT_GE(std::sqrt(1.0 / n) / (2.0 / face), texels - 1e-9) << size << " level " << i;
-        if (i > 1) {
-          EXPECT_NEAR(l.exponents[size_t(i - 1)] / n, 4.0, 1e-9) << "4x per level";
-        }
-      }
-      EXPECT_LE(gloss_of(l.exponents.back()), 1e-6) << size << ": the last level covers gloss 0";
-      if (l.levels() > 2) {
-        EXPECT_GT(gloss_of(l.exponents[size_t(l.levels() - 2)]), 0.0) << "no level past gloss 0";
-      }
+      // Level 1: its lobe (width n^-1/2) spans at least `texels` face-centre texels (2/S_1).
+      const double s1 = cube::level_size(size, 1);
+      EXPECT_GE(std::sqrt(1.0 / l.exponents[1]) / (2.0 / s1), texels - 1e-9) << size;
       EXPECT_LE(gloss_of(l.exponents[1]), 0.9 + 1e-12) << "level 1 below the mirror";
+      if (l.levels() > 2) {
+        // The last level is the 2² face and holds gloss 0 exactly.
+        EXPECT_EQ(cube::level_size(size, l.levels() - 1), 2) << size;
+        EXPECT_DOUBLE_EQ(l.exponents.back(), 2.0) << size;
+        // Equal steps in log2 n between them, each under 4× (a 4× step is what
+        // the texel-per-lobe rule alone would give, and it blends worst).
+        const double step = std::log2(l.exponents[1] / l.exponents[2]);
+        EXPECT_GT(step, 0.0);
+        EXPECT_LT(step, 2.0) << size << " texels " << texels;
+        for (int i = 2; i < l.levels(); ++i)
+          EXPECT_NEAR(std::log2(l.exponents[size_t(i - 1)] / l.exponents[size_t(i)]), step, 1e-9) << size << " " << i;
+      }
     }
-  // 128² at one texel: level 1 as sharp as 64² allows (n = 32² = 1024), down to 2², fewer texels than linear's 1².
+  // 128² at one texel: level 1 as sharp as 64² allows (n = 32² = 1024), then
+  // 1.8 octaves per level down to 2² at gloss 0.
   const Layout l = texel_layout(128, 10.0, 1.0);
   EXPECT_EQ(l.levels(), 7);
   EXPECT_DOUBLE_EQ(l.exponents[1], 1024.0);
-  EXPECT_DOUBLE_EQ(l.exponents[6], 1.0);
+  EXPECT_NEAR(std::log2(l.exponents[2]), 8.2, 1e-12);
+  EXPECT_DOUBLE_EQ(l.exponents[6], 2.0);
+  // 256²: level 1 at the gloss cap (n = 1024), 1.5 octaves per level, 8 levels.
+  const Layout l256 = texel_layout(256, 10.0, 1.0);
+  EXPECT_EQ(l256.levels(), 8);
+  EXPECT_NEAR(std::log2(l256.exponents[2]), 8.5, 1e-12);
+  EXPECT_NEAR(l256.lod.slope, 10.0 / 1.5, 1e-12);
+  // A 2² chain is the mirror and one level; a 1² chain is the mirror alone.
+  EXPECT_EQ(texel_layout(2, 10.0, 1.0).levels(), 2);
+  EXPECT_EQ(texel_layout(1, 10.0, 1.0).levels(), 1);
   // --levels caps the chain; the shader then clamps there.
   EXPECT_EQ(texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 4).levels(), 4);
-  // blinn's lobe is as wide as phong's n/4: four times the exponent.
-  EXPECT_DOUBLE_EQ(texel_layout(32, 10.0, 1.0, LobeKind::blinn).exponents[2], 4.0 * texel_layout(32, 10.0, 1.0).exponents[2]);
+  EXPECT_DOUBLE_EQ(texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 4).exponents[2], l.exponents[2]);
+  // A larger minimum face: fewer levels, the last still at gloss 0.
+  const Layout m4 = texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 0, 4);
+  EXPECT_EQ(m4.levels(), 6);
+  EXPECT_DOUBLE_EQ(m4.exponents.back(), 2.0);
+  // blinn's lobe is as wide as phong's n/4: level 1 holds four times the exponent.
+  EXPECT_DOUBLE_EQ(texel_layout(32, 10.0, 1.0, LobeKind::blinn).exponents[1], 4.0 * texel_layout(32, 10.0, 1.0).exponents[1]);
 }
 
 TEST(Layout, ShaderLevelInvertsTheTable) {

@@ -178,10 +178,10 @@ TEST(BakeCli, RealMapToKtx2ReadBackByKtxParse) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
   ASSERT_EQ(check.exit_code, 0) << check.output;
-  // The texel layout at 8²: 4² holds n = 4 (gloss 0.1), 2² n = 1, and the chain ends there.
+  // The texel layout at 8²: 4² holds n = 4 (gloss 0.1), and the chain ends at 2² with n = 2 (gloss 0).
   EXPECT_NE(check.output.find("\"levelCount\":3"), std::string::npos) << check.output;
   EXPECT_NE(check.output.find("\"glint.gloss_scale\":\"10\""), std::string::npos) << check.output;
-  EXPECT_NE(check.output.find("\"glint.level_exponents\":\"inf 4 1\""), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("\"glint.level_exponents\":\"inf 4 2\""), std::string::npos) << check.output;
   cube::Chain chain;
   std::map<std::string, std::string> kv;
   std::string error;
@@ -221,12 +221,18 @@ TEST(BakeCli, TheIssueInvocationBakesA256ChainWithProgress) {
   std::string error;
   ASSERT_TRUE(cube::read_ktx2(out, chain, kv, error)) << error;
   EXPECT_EQ(chain.size(), 256);
-  EXPECT_EQ(chain.level_count(), 7) << "the texel layout: 128² (n = 1024) down to 4² (n = 1)";
+  // The texel layout: 128² (n = 1024, gloss 0.9) down to 2² (n = 2, gloss 0) in
+  // equal steps of 1.5 in log2 n.
+  EXPECT_EQ(chain.level_count(), 8);
   EXPECT_EQ(kv["glint.method"], "fast");
-  EXPECT_EQ(kv["glint.level_exponents"], "inf 1024 256 64 16 4 1");
+  std::vector<double> exponents;
+  ASSERT_TRUE(cube::parse_exponents(kv["glint.level_exponents"], exponents)) << kv["glint.level_exponents"];
+  ASSERT_EQ(exponents.size(), 8u);
+  EXPECT_TRUE(std::isinf(exponents[0]));
+  for (size_t l = 1; l < 8; ++l) EXPECT_NEAR(std::log2(exponents[l]), 10.0 - 1.5 * double(l - 1), 1e-12) << l;
   auto check = run("node " + shell_quote((source_dir() / "tests/ktx_read.mjs").string()) + " " + shell_quote(out.string()));
   ASSERT_EQ(check.exit_code, 0) << check.output;
-  EXPECT_NE(check.output.find("\"levelCount\":7"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("\"levelCount\":8"), std::string::npos) << check.output;
 
   // --levels, --method, --threads and --quiet.
   const auto small = dir.path() / "small.ktx2";

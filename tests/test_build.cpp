@@ -81,14 +81,14 @@ TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {
   EXPECT_EQ(sampled_levels(all, cube::GlossLod::linear(5), 5), (std::vector<int>{0, 1, 2, 3, 4}));
   EXPECT_EQ(sampled_levels(GlossUse{0.3, 0.3}, cube::GlossLod::linear(1), 1), (std::vector<int>{0}));
   // What scene builds bake, the texel layout: at 128², 7 levels of gloss
-  // 0.9, 0.7, 0.5, 0.3, 0.1, −0.1 (level = 1 + (0.9 − g)·5, or (1 − g)·10 above 0.9).
+  // 0.9, 0.72, 0.54, 0.36, 0.18, 0 (level = 1 + (0.9 − g)·10/1.8, or (1 − g)·10 above 0.9).
   const bake::Layout texel = build::probe_layout(128, build::PlanSettings{});
   ASSERT_EQ(texel.levels(), 7);
   EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, texel.lod, 7), (std::vector<int>{0, 1}));     // exactly 1
   EXPECT_EQ(sampled_levels(GlossUse{0.95, 0.95}, texel.lod, 7), (std::vector<int>{0, 1}));   // 0.5
   EXPECT_EQ(sampled_levels(GlossUse{0.8, 0.8}, texel.lod, 7), (std::vector<int>{0, 1, 2}));  // 1.5
-  EXPECT_EQ(sampled_levels(GlossUse{0.5, 0.5}, texel.lod, 7), (std::vector<int>{0, 3}));     // exactly 3
-  EXPECT_EQ(sampled_levels(GlossUse{0.0, 0.1}, texel.lod, 7), (std::vector<int>{0, 5, 6}));  // 5..5.5
+  EXPECT_EQ(sampled_levels(GlossUse{0.5, 0.5}, texel.lod, 7), (std::vector<int>{0, 3, 4}));  // 3.22
+  EXPECT_EQ(sampled_levels(GlossUse{0.0, 0.1}, texel.lod, 7), (std::vector<int>{0, 5, 6}));  // 5.44..6
 }
 
 TEST(LevelMath, FaceSizeFromTheSharpestLobe) {

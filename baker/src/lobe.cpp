@@ -72,7 +72,7 @@ Layout linear_layout(int levels, double scale, double bias) {
   return out;
 }
 
-Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double texels, int max_levels, double step) {
+Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double texels, int max_levels, int min_face) {
   Layout out;
   out.kind = LayoutKind::texel;
   out.exponents.push_back(INFINITY);
@@ -83,14 +83,20 @@ Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double t
   double log2_n1 = 2.0 * std::log2(double(s1) / (2.0 * texels)) - std::log2(to_phong);
   log2_n1 = std::min(log2_n1, scale * (1.0 - 1.0 / scale) + bias);  // not past gloss 1 − 1/scale
   const double g1 = (log2_n1 - bias) / scale;
+  // Blurred levels 1 .. B on faces S/2 .. min_face (at least one level, never
+  // a face below 1²); the last holds gloss 0 unless level 1 is already there.
+  int blurred = 1;
+  while (blurred < 30 && (size >> (blurred + 1)) >= std::max(min_face, 1)) ++blurred;
+  const double step = blurred > 1 && g1 > 0.0 ? (log2_n1 - bias) / double(blurred - 1) : 0.0;
+  if (step <= 0.0) blurred = 1;
   out.lod.gloss1 = g1;
   out.lod.mirror_slope = 1.0 / (1.0 - g1);
-  out.lod.slope = scale / step;  // log2 n falls `step` per level
-  for (int l = 1;; ++l) {
+  out.lod.slope = step > 0.0 ? scale / step : out.lod.mirror_slope;  // log2 n falls `step` per level
+  for (int l = 1; l <= blurred; ++l) {
     if (max_levels > 0 && out.levels() >= max_levels) break;
-    const double log2_n = log2_n1 - double(l - 1) * step, g = (log2_n - bias) / scale;
-    out.exponents.push_back(std::exp2(log2_n));  // exact powers of two where log2 n_1 is whole
-    if (g <= 1e-6 || (size >> (l + 1)) < 1) break;  // gloss 0 is covered, or the next face would be 0²
+    // The last level lands on gloss 0 exactly (n = 2^bias), not by rounding.
+    const double log2_n = l == blurred && blurred > 1 ? bias : log2_n1 - double(l - 1) * step;
+    out.exponents.push_back(std::exp2(log2_n));
   }
   out.lod.last = double(out.levels() - 1);
   if (out.levels() <= 2) out.lod.slope = out.lod.mirror_slope;

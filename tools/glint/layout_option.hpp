@@ -14,7 +14,8 @@ bake::Layout choose_layout(const std::string& name, int size, int levels, double
                            bake::LobeKind lobe, double texels = bake::kLayoutTexels);
 
 inline constexpr const char* kLayoutHelp =
-    "texel (default: every lobe spans --texels texels, exponents fall 4x per level) or linear "
+    "texel (default: level 1 as sharp as --texels texels per lobe allow, exponents falling in equal steps to gloss 0 "
+    "on the 2x2 level) or linear "
     "(gloss linear in the level, down to 1x1: the original layout, and cmft's)";
 
 }  // namespace glint::cli

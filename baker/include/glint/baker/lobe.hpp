@@ -46,13 +46,16 @@ double level_exponent(int level, int levels, double scale, double bias);
 // gloss to a fractional level (docs/method.md §7, docs/baking.md "Layouts").
 //   linear  level ℓ holds gloss g = 1 − ℓ/(L−1): the original layout, and
 //           cmft's; the 4², 2², 1² levels hold lobes narrower than a texel.
-//   texel   every lobe spans at least `texels` texels at a face centre (a
-//           texel there is ≈ 2/S_ℓ rad, a lobe ≈ n^-1/2 wide): level 1 is as
-//           sharp as that allows (n_1 = (S_1 / 2·texels)², at most gloss
-//           1 − 1/scale), exponents fall 4× per level (log2 n_ℓ = log2 n_1 −
-//           2(ℓ − 1), so texels per lobe stay constant as faces halve), and
-//           the chain stops at the first level at or below gloss 0 instead
-//           of at 1².
+//   texel   level 1 is as sharp as its texels allow: its lobe spans at least
+//           `texels` texels at a face centre (a texel there is ≈ 2/S_1 rad,
+//           a lobe ≈ n^-1/2 wide, so n_1 = (S_1 / 2·texels)², at most gloss
+//           1 − 1/scale). The chain stops at `min_face`² (2²) instead of 1²,
+//           and its last level holds gloss 0; between them log2 n falls in
+//           equal steps. The steps come out at 1.3–1.8 octaves for 128²–512²
+//           faces, so neighbouring levels differ 2.4–3.5× in exponent: lobes
+//           shrink a little faster than texels down the chain (the 2² level's
+//           n = 2 lobe spans 0.7 texels), and blending two levels costs less
+//           than a 4× step would (docs/baking.md "Layouts").
 // Both are read by the shader as
 //   level = clamp(1 + (g_1 − g)·(g > g_1 ? mirror_slope : slope), 0, L − 1)
 // with mirror_slope = 1/(1 − g_1): the inverse of the table, exact at every
@@ -71,8 +74,10 @@ struct Layout {
   double level(double gloss) const { return lod.level(gloss); }
 };
 
-// The default texels per lobe width of the texel layout.
+// The default texels per lobe width at level 1 of the texel layout, and the
+// face its chain stops at.
 inline constexpr double kLayoutTexels = 1.0;
+inline constexpr int kLayoutMinFace = 2;
 
 // The linear layout of `levels` levels (level_exponent).
 Layout linear_layout(int levels, double scale, double bias);
@@ -81,7 +86,7 @@ Layout linear_layout(int levels, double scale, double bias);
 // `phong_equivalent` converts an exponent to the phong exponent of the same
 // width (blinn: n/4), so both lobes get the same texel rule.
 Layout texel_layout(int size, double scale, double bias, LobeKind lobe = LobeKind::phong,
-                    double texels = kLayoutTexels, int max_levels = 0, double step = 2.0);
+                    double texels = kLayoutTexels, int max_levels = 0, int min_face = kLayoutMinFace);
 // KTX2's glint.level_exponents: cube::format_exponents / parse_exponents.
 
 }  // namespace glint::bake
