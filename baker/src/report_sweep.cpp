@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "glint/baker/end_to_end.hpp"
 #include "glint/baker/report.hpp"
 #include "glint/baker/source.hpp"
 
@@ -82,6 +83,10 @@ bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string
           o.method = s.method;
           o.quality = s.quality;
           o.samples = s.samples;
+          // As `glint bake` does for a lat-long input: fit's sharp targets
+          // convolve the map itself.
+          if (s.method == Method::fit)
+            o.source_convolution = [&source](const glm::dvec3& d, const Lobe& l) { return convolve_source(source, d, l); };
           const auto t0 = std::chrono::steady_clock::now();
           FilterResult r = filter_chain(level0, levels, o);
           const double seconds = seconds_since(t0);
