@@ -1,5 +1,5 @@
 # glint_cubemap: cube-map conventions and sampling (docs/method.md §4, §7).
-add_library(glint_cubemap STATIC cubemap/src/cube.cpp cubemap/src/ktx2.cpp)
+add_library(glint_cubemap STATIC cubemap/src/cube.cpp cubemap/src/half_float.cpp cubemap/src/ktx2.cpp)
 glint_target_defaults(glint_cubemap)
 target_include_directories(glint_cubemap PUBLIC cubemap/include)
 target_link_libraries(glint_cubemap PRIVATE glint_compiler)  # write_file_atomic

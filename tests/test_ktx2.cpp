@@ -2,11 +2,17 @@
 // (ktx-parse, run by node) on glint's files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+
+#include "glint/cubemap/half_float.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "support/test_support.hpp"
 
@@ -32,6 +38,48 @@ TEST(Ktx2, Rgba32fRoundTripIsExact) {
   for (int l = 0; l < 5; ++l)
     for (int f = 0; f < 6; ++f) EXPECT_EQ(back.levels[size_t(l)].faces[size_t(f)], c.levels[size_t(l)].faces[size_t(f)]);
   EXPECT_EQ(kv.at("glint.gloss_scale"), "10");
+}
+
+TEST(HalfFloat, NearestHalfTiesToEvenOnEveryStrideOfFloatsAndBothPathsAgree) {
+  // Every 4099th bit pattern (finite ones), plus the edges: the half chosen
+  // must be the nearest of its neighbours (glm decodes halves exactly), ties
+  // going to the even significand, and the F16C path must give the same bits
+  // as the scalar one.
+  std::vector<float> in;
+  for (uint64_t bits = 0; bits < (uint64_t(1) << 32); bits += 4099) {
+    float f;
+    const uint32_t b = uint32_t(bits);
+    std::memcpy(&f, &b, 4);
+    if (std::isfinite(f)) in.push_back(f);
+  }
+  for (float f : {0.0f, -0.0f, 65504.0f, -65504.0f, 65519.0f, 65520.0f, 1e30f, -1e30f, 6.1035156e-05f, 5.9604645e-08f,
+                  2.9802322e-08f, 8.940697e-08f, 1.0f + 1.0f / 2048.0f, 1.0f + 3.0f / 2048.0f, 0.33333334f})
+    in.push_back(f);
+  std::vector<uint16_t> fast(in.size());
+  pack_halves(in.data(), in.size(), fast.data());
+  size_t ties = 0;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const uint16_t h = half_from_float(in[i]);
+    ASSERT_EQ(fast[i], h) << in[i];
+    const double x = std::clamp(double(in[i]), -65504.0, 65504.0), got = glm::unpackHalf1x16(h);
+    ASSERT_TRUE(std::isfinite(got)) << in[i];
+    for (int step : {-1, 1}) {
+      const uint16_t n = uint16_t(h + step);
+      const double other = glm::unpackHalf1x16(n);
+      if ((n & 0x7c00) == 0x7c00 || ((h & 0x7fff) == 0 && step < 0)) continue;  // past the finite halves, or -0
+      const double d_got = std::abs(got - x), d_other = std::abs(other - x);
+      ASSERT_LE(d_got, d_other) << in[i] << " -> " << got << " but " << other << " is nearer";
+      if (d_got == d_other) {
+        ++ties;
+        ASSERT_EQ(h & 1, 0) << in[i] << ": a tie goes to the even significand";
+      }
+    }
+  }
+  EXPECT_GT(ties, 0u) << "the sweep holds ties";
+  EXPECT_EQ(half_from_float(1e30f), 0x7bff) << "clamped to 65504, not infinite";
+  EXPECT_EQ(half_from_float(-0.0f), 0x8000);
+  EXPECT_EQ(half_from_float(5.9604645e-08f), 0x0001) << "the smallest subnormal";
+  EXPECT_EQ(half_from_float(2.9802322e-08f), 0x0000) << "half of it ties to even: zero";
 }
 
 TEST(Ktx2, Rgba16fRoundTripWithinHalfPrecisionAndClamps) {

@@ -1,6 +1,7 @@
 #include "glint/cubemap/ktx2.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "glint/compiler/atomic_file.hpp"
+#include "glint/cubemap/half_float.hpp"
 
 namespace glint::cube {
 namespace {
@@ -118,24 +120,31 @@ std::string encode_ktx2(const Chain& chain, const Ktx2Options& o) {
   set32(f, index_at + 4, uint32_t(dfd_len));
   set32(f, index_at + 8, kvd_len ? uint32_t(kvd_at) : 0);
   set32(f, index_at + 12, uint32_t(kvd_len));
-  // Level data, smallest level first, each aligned to the texel size.
+  // Level data, smallest level first, each aligned to the texel size. The
+  // whole file is sized first and each face written in one pass: texels
+  // are little-endian in the file, as on every host glint runs on.
+  static_assert(std::endian::native == std::endian::little, "KTX2 texels are written as the host stores them");
+  static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "a face is a packed float array");
+  size_t total = f.size();
+  for (const Level& lv : chain.levels) total += texel - 1 + 6 * size_t(lv.size) * size_t(lv.size) * texel;
+  f.reserve(total);
+  std::vector<uint16_t> halves;
   for (int l = int(levels) - 1; l >= 0; --l) {
     pad_to(f, texel);
     const size_t start = f.size();
     const Level& lv = chain.levels[size_t(l)];
-    for (int face = 0; face < 6; ++face)
-      for (const glm::vec4& t : lv.faces[size_t(face)])
-        for (int c = 0; c < 4; ++c) {
-          if (half) {
-            const uint16_t h = glm::packHalf1x16(std::clamp(t[c], -kHalfMax, kHalfMax));
-            f.push_back(char(h & 0xff));
-            f.push_back(char(h >> 8));
-          } else {
-            uint32_t bits;
-            std::memcpy(&bits, &t[c], 4);
-            put32(f, bits);
-          }
-        }
+    for (int face = 0; face < 6; ++face) {
+      const std::vector<glm::vec4>& texels = lv.faces[size_t(face)];
+      const float* values = reinterpret_cast<const float*>(texels.data());
+      const size_t count = texels.size() * 4;
+      if (half) {
+        halves.resize(count);
+        pack_halves(values, count, halves.data());
+        f.append(reinterpret_cast<const char*>(halves.data()), count * 2);
+      } else {
+        f.append(reinterpret_cast<const char*>(values), count * 4);
+      }
+    }
     const size_t len = f.size() - start;
     set64(f, levels_at + size_t(l) * 24 + 0, start);
     set64(f, levels_at + size_t(l) * 24 + 8, len);
