@@ -105,12 +105,18 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     const auto it = std::find(grids.begin(), grids.end(), g);
     return it == grids.end() ? nullptr : &sums[size_t(it - grids.begin())];
   };
+  // Every face has the same texel solid angles: one table, not six faces'
+  // worth of atan2.
+  std::vector<double> solid_angle(size_t(n0) * size_t(n0));
+  parallel_for(size_t(n0), threads, [&](size_t j) {
+    for (int i = 0; i < n0; ++i) solid_angle[j * size_t(n0) + size_t(i)] = cube::texel_solid_angle(n0, i, int(j));
+  });
   // Faces map onto the same face at every level: one worker per face.
   parallel_for(6, threads, [&](size_t face) {
     const int f = int(face);
     for (int j = 0; j < n0; ++j)
       for (int i = 0; i < n0; ++i) {
-        const double w = cube::texel_solid_angle(n0, i, j);
+        const double w = solid_angle[size_t(j) * size_t(n0) + size_t(i)];
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
         const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
@@ -192,7 +198,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
             for (int b = b0; b < b1; ++b)
               for (int a = a0; a < a1; ++a)
                 push(glm::normalize(cube::texel_direction(f, n0, a, b)),
-                     cube::texel_solid_angle(n0, a, b) * glm::dvec3(level0.at(f, a, b)), 0.0);
+                     solid_angle[size_t(b) * size_t(n0) + size_t(a)] * glm::dvec3(level0.at(f, a, b)), 0.0);
             while (lv.sub_er.size() % 4) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);  // whole lane groups
           } else {
             for (size_t c : sub) {
