@@ -64,13 +64,14 @@ glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
   const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const double fx = x - x0, fy = y - y0;
-  auto at = [&](int i, int j) {
-    i = ((i % src.width) + src.width) % src.width;
-    j = std::clamp(j, 0, src.height - 1);
-    return glm::dvec3(src.pixels[size_t(j) * size_t(src.width) + size_t(i)]);
-  };
-  return (1 - fx) * (1 - fy) * at(x0, y0) + fx * (1 - fy) * at(x0 + 1, y0) + (1 - fx) * fy * at(x0, y0 + 1) +
-         fx * fy * at(x0 + 1, y0 + 1);
+  // u wraps: one remainder for both columns (x0 may lie a width or more out).
+  int i0 = x0 % src.width;
+  if (i0 < 0) i0 += src.width;
+  const int i1 = i0 + 1 == src.width ? 0 : i0 + 1;
+  const int j0 = std::clamp(y0, 0, src.height - 1), j1 = std::clamp(y0 + 1, 0, src.height - 1);
+  auto at = [&](int i, int j) { return glm::dvec3(src.pixels[size_t(j) * size_t(src.width) + size_t(i)]); };
+  return (1 - fx) * (1 - fy) * at(i0, j0) + fx * (1 - fy) * at(i1, j0) + (1 - fx) * fy * at(i0, j1) +
+         fx * fy * at(i1, j1);
 }
 
 }  // namespace
@@ -137,13 +138,16 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   // turned about y by quarter turns, so they share its v and shift its u by
   // +X 0, +Z 1/4, −X 1/2, −Z 3/4; −Y at (s, t) is +Y at (s, 1 − t) with
   // v → 1 − v.
+  // On +X, u depends on the column alone (x = 1 and z = 1 − 2s), so it is
+  // one row's worth of atan2.
   const size_t m = size_t(size) * size_t(samples);
-  std::vector<double> side_u(m * m), side_v(m * m), top_u(m * m), top_v(m * m);
+  std::vector<double> side_u(m), side_v(m * m), top_u(m * m), top_v(m * m);
+  for (size_t a = 0; a < m; ++a) side_u[a] = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
   parallel_for(m, threads, [&](size_t b) {
     for (size_t a = 0; a < m; ++a) {
       const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
       const size_t k = b * m + a;
-      cube::latlong_uv(cube::direction(cube::pos_x, s, t), side_u[k], side_v[k]);
+      side_v[k] = cube::latlong_v(cube::direction(cube::pos_x, s, t));
       cube::latlong_uv(cube::direction(cube::pos_y, s, t), top_u[k], top_v[k]);
     }
   });
@@ -160,7 +164,7 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
       cube::latlong_uv(d, u, v);
     } else {
       const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
-      u = side_u[b * m + a] + shift, v = side_v[b * m + a];
+      u = side_u[a] + shift, v = side_v[b * m + a];
     }
     return sample_latlong_uv(src, u, v);
   });

@@ -61,14 +61,20 @@ glm::dvec3 latlong_direction(double u, double v) {
   return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};
 }
 
-void latlong_uv(const glm::dvec3& d, double& u, double& v) {
+double latlong_v(const glm::dvec3& d) {
   const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-  if (len == 0.0) {
-    u = v = 0.5;
-    return;
-  }
-  v = std::acos(std::clamp(d.y / len, -1.0, 1.0)) / M_PI;
-  u = std::atan2(d.x, -d.z) / (2.0 * M_PI) + 0.5;
+  if (len == 0.0) return 0.5;
+  return std::acos(std::clamp(d.y / len, -1.0, 1.0)) / M_PI;
+}
+
+double latlong_u(const glm::dvec3& d) {
+  if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) == 0.0) return 0.5;  // as latlong_v decides it
+  return std::atan2(d.x, -d.z) / (2.0 * M_PI) + 0.5;
+}
+
+void latlong_uv(const glm::dvec3& d, double& u, double& v) {
+  u = latlong_u(d);
+  v = latlong_v(d);
 }
 
 int max_levels(int size) {

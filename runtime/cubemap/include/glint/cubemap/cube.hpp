@@ -44,6 +44,10 @@ double texel_solid_angle(int size, int i, int j);
 // v = 0 is the top row (+Y), the centre looks at -Z, u = 0.75 at +X.
 glm::dvec3 latlong_direction(double u, double v);
 void latlong_uv(const glm::dvec3& dir, double& u, double& v);
+// Its two halves, bit-identical to latlong_uv's: u depends on x and z only,
+// so a converter may reuse it along a cube face's columns.
+double latlong_u(const glm::dvec3& dir);
+double latlong_v(const glm::dvec3& dir);
 
 // Face size of mip level `level` of a chain whose level 0 has `size`.
 inline int level_size(int size, int level) { return std::max(1, size >> level); }
