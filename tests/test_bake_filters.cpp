@@ -114,10 +114,10 @@ TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {
 
 TEST(Filters, FastHotTexelConservesEnergy) {
   // fast takes centre values, so energy holds where a lobe spans its texels:
-  // the texel layout (at 16²: 8², 4², 2² with n = 16, 4, 1). Sampling the
-  // 2² level's lobe, 1 rad wide, at its 24 texel centres is a quadrature
+  // the texel layout (at 16²: 8², 4², 2² with n = 16, 5.7, 2). Sampling the
+  // 2² level's lobe, 0.7 rad wide, at its 24 texel centres is a quadrature
   // within 3 % (the exact centre values, cone with its cut-off at 1e-10,
-  // hold 99.6–102.4 %), and fast's coarse pyramid at its default quality
+  // hold 99.1–100.2 %), and fast's coarse pyramid at its default quality
   // adds up to 2.5 % to that.
   cube::Level lv = constant_level(16, glm::vec3(0.0f));
   lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
