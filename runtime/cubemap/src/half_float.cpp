@@ -6,6 +6,7 @@
 #include "glint/cubemap/ktx2.hpp"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
 #include <immintrin.h>
 #define GLINT_HALF_F16C 1
 #endif
@@ -58,7 +59,12 @@ __attribute__((target("avx,f16c"))) void pack_f16c(const float* in, size_t count
 
 void pack_halves(const float* in, size_t count, uint16_t* out) {
 #ifdef GLINT_HALF_F16C
-  static const bool f16c = __builtin_cpu_supports("f16c") && __builtin_cpu_supports("avx");
+  // AVX usable (the OS saves ymm state) and F16C in CPUID leaf 1; clang 14
+  // knows no "f16c" for __builtin_cpu_supports, so that bit is read directly.
+  static const bool f16c = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __builtin_cpu_supports("avx") && __get_cpuid(1, &a, &b, &c, &d) && (c & bit_F16C) != 0;
+  }();
   if (f16c) return pack_f16c(in, count, out);
 #endif
   pack_scalar(in, count, out);
