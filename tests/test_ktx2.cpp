@@ -4,13 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
 #include <cstring>
 
+#include <fmt/format.h>
 #include <glm/gtc/packing.hpp>
+#include <nlohmann/json.hpp>
 
 #include "glint/cubemap/half_float.hpp"
 #include "glint/cubemap/ktx2.hpp"

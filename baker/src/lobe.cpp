@@ -91,7 +91,6 @@ Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double t
   if (step <= 0.0) blurred = 1;
   out.lod.gloss1 = g1;
   out.lod.mirror_slope = 1.0 / (1.0 - g1);
-  out.lod.slope = step > 0.0 ? scale / step : out.lod.mirror_slope;  // log2 n falls `step` per level
   for (int l = 1; l <= blurred; ++l) {
     if (max_levels > 0 && out.levels() >= max_levels) break;
     // The last level lands on gloss 0 exactly (n = 2^bias), not by rounding.
@@ -99,7 +98,9 @@ Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double t
     out.exponents.push_back(std::exp2(log2_n));
   }
   out.lod.last = double(out.levels() - 1);
-  if (out.levels() <= 2) out.lod.slope = out.lod.mirror_slope;
+  // log2 n falls `step` per level below level 1; a chain of one blurred
+  // level has one segment (and there step may be 0).
+  out.lod.slope = out.levels() > 2 ? scale / step : out.lod.mirror_slope;
   return out;
 }
 

@@ -61,20 +61,28 @@ glm::dvec3 latlong_direction(double u, double v) {
   return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};
 }
 
-double latlong_v(const glm::dvec3& d) {
-  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-  if (len == 0.0) return 0.5;
-  return std::acos(std::clamp(d.y / len, -1.0, 1.0)) / M_PI;
-}
+namespace {
+// The zero vector maps to (0.5, 0.5); the length decides it for both halves.
+double length_of(const glm::dvec3& d) { return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z); }
+double u_of(const glm::dvec3& d) { return std::atan2(d.x, -d.z) / (2.0 * M_PI) + 0.5; }
+double v_of(const glm::dvec3& d, double len) { return std::acos(std::clamp(d.y / len, -1.0, 1.0)) / M_PI; }
+}  // namespace
 
-double latlong_u(const glm::dvec3& d) {
-  if (std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z) == 0.0) return 0.5;  // as latlong_v decides it
-  return std::atan2(d.x, -d.z) / (2.0 * M_PI) + 0.5;
+double latlong_u(const glm::dvec3& d) { return length_of(d) == 0.0 ? 0.5 : u_of(d); }
+
+double latlong_v(const glm::dvec3& d) {
+  const double len = length_of(d);
+  return len == 0.0 ? 0.5 : v_of(d, len);
 }
 
 void latlong_uv(const glm::dvec3& d, double& u, double& v) {
-  u = latlong_u(d);
-  v = latlong_v(d);
+  const double len = length_of(d);
+  if (len == 0.0) {
+    u = v = 0.5;
+    return;
+  }
+  u = u_of(d);
+  v = v_of(d, len);
 }
 
 int max_levels(int size) {

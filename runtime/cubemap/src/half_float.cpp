@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstring>
 
-#include "glint/cubemap/ktx2.hpp"
-
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <cpuid.h>
 #include <immintrin.h>

@@ -12,7 +12,6 @@
 #include <glm/gtc/packing.hpp>
 
 #include "glint/compiler/atomic_file.hpp"
-#include "glint/cubemap/half_float.hpp"
 
 namespace glint::cube {
 namespace {

@@ -10,6 +10,9 @@
 
 namespace glint::cube {
 
+// fp16's largest finite value: RGBA16F output clamps every channel to ±this.
+inline constexpr float kHalfMax = 65504.0f;
+
 // The half nearest to f (ties to even), f clamped to ±65504; f finite.
 uint16_t half_from_float(float f);
 

@@ -9,14 +9,12 @@
 #include <string>
 
 #include "glint/cubemap/cube.hpp"
+#include "glint/cubemap/half_float.hpp"
 
 namespace glint::cube {
 
 enum class Ktx2Format { rgba16f, rgba32f };
 const char* format_name(Ktx2Format f);  // "rgba16f", "rgba32f"
-
-// fp16's largest finite value: RGBA16F output clamps every channel to ±this.
-inline constexpr float kHalfMax = 65504.0f;
 
 // How much of a chain lies beyond fp16's range: what RGBA16F would clip.
 struct RangeCheck {
