@@ -67,12 +67,55 @@ TEST(Cap, RowSpansHoldEveryTexelInsideTheCone) {
   }
 }
 
+TEST(Cap, FootprintSpansHoldEveryTexelThatMeetsTheCone) {
+  // Taps at centroids may sit anywhere in their texel: every texel with a
+  // point of its footprint (a 5×5 grid including the corners) inside the cap
+  // must be visited.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  std::vector<glm::dvec3> dirs = {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0.3, -1, 0.01}};
+  for (int k = 0; k < 30; ++k) dirs.push_back({g(rng), g(rng), g(rng)});
+  for (int n : {1, 4, 32}) {
+    for (glm::dvec3 r : dirs) {
+      r = glm::normalize(r);
+      for (double c0 : {0.9999, 0.999, 0.99, 0.9, 0.3}) {
+        std::vector<char> visited(size_t(6 * n * n), 0);
+        for_each_cap_row(
+            n, r, c0,
+            [&](int f, int j, int i0, int i1) {
+              for (int i = i0; i <= i1; ++i) visited[size_t((f * n + j) * n + i)] = 1;
+            },
+            CapTexels::footprints);
+        for (int f = 0; f < 6; ++f)
+          for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+              bool meets = false;
+              for (int b = 0; b <= 4 && !meets; ++b)
+                for (int a = 0; a <= 4 && !meets; ++a)
+                  meets = glm::dot(r, glm::normalize(cube::direction(f, (i + a / 4.0) / n, (j + b / 4.0) / n))) >= c0;
+              if (meets) {
+                ASSERT_TRUE(visited[size_t((f * n + j) * n + i)])
+                    << "n " << n << " c0 " << c0 << " face " << f << " texel " << i << "," << j;
+              }
+            }
+      }
+    }
+  }
+}
+
 TEST(Cap, NarrowCapsVisitFewTexels) {
-  int visited = 0;
-  for_each_cap_row(256, glm::dvec3(0, 0, 1), std::cos(0.05), [&](int, int, int i0, int i1) { visited += i1 - i0 + 1; });
-  // The cap holds ~π(0.05·128)² ≈ 129 texels; margins add a ring.
-  EXPECT_GT(visited, 100);
-  EXPECT_LT(visited, 260);
+  int centres = 0, footprints = 0;
+  const glm::dvec3 r(0, 0, 1);
+  const double c0 = std::cos(0.05);
+  for_each_cap_row(256, r, c0, [&](int, int, int i0, int i1) { centres += i1 - i0 + 1; });
+  for_each_cap_row(256, r, c0, [&](int, int, int i0, int i1) { footprints += i1 - i0 + 1; }, CapTexels::footprints);
+  // The cap holds ~π(0.05·128)² ≈ 129 texel centres; the spans are tight, so
+  // centres visit no more than those, and footprints add one ring (the cap
+  // widened by a texel's half-diagonal: π(6.4 + 0.71)² ≈ 159).
+  EXPECT_GT(centres, 110);
+  EXPECT_LT(centres, 140);
+  EXPECT_GE(footprints, centres);
+  EXPECT_LT(footprints, 175);
 }
 
 TEST(FastMath, LogAndExpAreAccurate) {
@@ -108,7 +151,11 @@ TEST(Filters, WhiteFurnaceStaysConstantAtEveryLevel) {
         for (const auto& face : lv.faces)
           for (const auto& t : face) worst = std::max(worst, std::abs(t.z - 1e4) / 1e4);
       fmt::print("{} {}: furnace worst relative error {:.1e}\n", method_name(m), lobe_name(lobe), worst);
-      EXPECT_LT(worst, 1e-5) << method_name(m) << " " << lobe_name(lobe);
+      // cone sums the energy and the normaliser with the same weights.
+      // fast reads each level's normaliser from one octant of +X, where the
+      // taps' float weights round differently (~1e-7 in a dot product moves
+      // a sharp lobe's weight ~1e-6): 1.5e-5 here, 1/60 of an fp16 step.
+      EXPECT_LT(worst, m == Method::cone ? 1e-6 : 5e-5) << method_name(m) << " " << lobe_name(lobe);
     }
 }
 

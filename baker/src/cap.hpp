@@ -62,25 +62,45 @@ inline Span cap_span(double a, double b, double c0, double q) {
   return b > 0.0 ? Span{x2, INFINITY} : Span{-INFINITY, x1};
 }
 
-// Index range [first, last] of an n-texel axis whose centres may fall in
-// span (one texel of margin for rounding); first > last when none.
+// Index range [first, last] of an n-texel axis whose centres fall in span,
+// with a thousandth of a texel of slack for the roots' rounding; first > last
+// when none.
 inline void span_indices(const Span& s, int n, int& first, int& last) {
   if (s.empty()) {
     first = 1, last = 0;
     return;
   }
   const double lo = std::max(s.lo, -2.0), hi = std::min(s.hi, 2.0);
-  first = std::max(0, int(std::floor((lo + 1.0) * 0.5 * n - 0.5)) - 1);
-  last = std::min(n - 1, int(std::ceil((hi + 1.0) * 0.5 * n - 0.5)) + 1);
+  first = std::max(0, int(std::ceil((lo + 1.0) * 0.5 * n - 0.5 - 1e-3)));
+  last = std::min(n - 1, int(std::floor((hi + 1.0) * 0.5 * n - 0.5 + 1e-3)));
 }
 
+// The widest angle between a texel centre of an n² face and a point of its
+// footprint: the face-plane distance to a corner, √2/n, bounds the chord
+// (projecting onto the unit sphere from outside it shortens distances).
+inline double footprint_reach(int n) { return 2.0 * std::asin(std::min(1.0, std::sqrt(0.5) / n)); }
+
+// Which texels a cap enumeration must visit: those whose centre lies in the
+// cap (taps at texel centres), or those whose footprint meets it (taps at a
+// point inside the texel, such as a centroid).
+enum class CapTexels { centres, footprints };
+
 // Calls row(face, j, i_first, i_last) for every row of an n² level with
-// texels that may lie within angle acos(c0) of unit direction r.
+// texels within angle acos(c0) of unit direction r, per `which`. The spans
+// are tight: a texel visited may still lie just outside, so callers test
+// each one.
 template <class Row>
-inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row) {
-  // A face is reachable when r is within acos(c0) + (centre-to-corner
-  // angle, acos(1/√3)) of its centre.
-  const double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));
+inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row,
+                                                            CapTexels which = CapTexels::centres) {
+  double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));
+  if (which == CapTexels::footprints) {
+    // A footprint meets the cap when its centre lies in the cap widened by
+    // the footprint's reach.
+    theta += footprint_reach(n);
+    c0 = theta < M_PI ? std::cos(theta) : -1.0;
+  }
+  // A face is reachable when r is within theta + (centre-to-corner angle,
+  // acos(1/√3)) of its centre.
   const double reach = theta + 0.9553166181245093;  // acos(1/√3)
   const double min_rw = reach < M_PI ? std::cos(reach) - 1e-9 : -2.0;
   for (int f = 0; f < 6; ++f) {

@@ -36,8 +36,8 @@ std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::
                                           double quality, int threads);
 
 // Runs value(lobe, level, n, f, i, j) for every texel (f, i, j) of the n²
-// faces of levels 1..levels-1 on o.threads workers. Each texel is computed independently, so the chain is
-// bit-identical for any thread count.
+// faces of levels 1..levels-1 on o.threads workers, a row at a time. Each texel is computed independently, so
+// the chain is bit-identical for any thread count.
 template <class Value>
 cube::Chain filter_per_texel(const cube::Level& level0, int levels, const FilterOptions& o, const Value& value) {
   const int n0 = level0.size;
@@ -53,12 +53,15 @@ cube::Chain filter_per_texel(const cube::Level& level0, int levels, const Filter
     cube::Level& out = chain.levels[size_t(l)];
     const int n = out.size;
     const Lobe lobe = level_lobe(l, levels, o);
-    parallel_for(size_t(6) * size_t(n) * size_t(n), o.threads, [&](size_t k) {
-      const int f = int(k / (size_t(n) * size_t(n))), j = int(k / size_t(n) % size_t(n)), i = int(k % size_t(n));
-      out.at(f, i, j) = glm::vec4(glm::vec3(value(lobe, l, n, f, i, j)), 1.0f);
+    // Rows, not texels, are the work items: one shared counter per row
+    // instead of two per texel.
+    parallel_for(size_t(6) * size_t(n), o.threads, [&](size_t row) {
+      const int f = int(row / size_t(n)), j = int(row % size_t(n));
+      for (int i = 0; i < n; ++i) out.at(f, i, j) = glm::vec4(glm::vec3(value(lobe, l, n, f, i, j)), 1.0f);
       if (o.progress) {
-        const size_t d = ++done;
-        if (d % 256 == 0 || d == total) {
+        const size_t d = done += size_t(n);
+        // About every 256 texels, and at the end.
+        if (d / 256 != (d - size_t(n)) / 256 || d == total) {
           std::lock_guard lock(progress_mutex);
           o.progress(d, total);
         }

@@ -9,7 +9,10 @@
 // light stays exactly where it is at every pyramid level instead of moving
 // to its texel's centre, which is what makes texels as wide as the lobe
 // usable. The normaliser uses each texel's solid angle at its geometric
-// centroid, so a constant environment stays constant exactly.
+// centroid, so a constant environment stays constant (to the float
+// rounding of the taps' weights, ~1e-5). It depends on geometry alone, so
+// each level computes it for one octant of one face and reads it for all
+// 48 symmetric texels: the tap loop then sums energy only.
 //
 // A second-order correction keeps the error down at that coarseness: a
 // coarse texel whose energy spreads s² (angle², about its centroid) is the
@@ -68,7 +71,7 @@ glm::dvec3 CentroidLevel::total_energy(size_t k) const {
 // A coarse texel is split when one of its sub-texels is at least this much
 // brighter (luminance per solid angle) than another, and it holds at least
 // the level's mean texel energy: smooth content never is, so a constant
-// environment still stays exactly constant.
+// environment still stays constant.
 constexpr double kDetailContrast = 1.25;
 // A split texel holding this many times the mean (a light) keeps its
 // level-0 texels themselves, as points, when they are at most 64.
@@ -216,21 +219,26 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
   return out;
 }
 
-struct TapSums {
-  glm::dvec3 energy{0.0};  // Σ w(centroid)·E
-  double weight = 0.0;     // Σ w(centre)·Ω
-};
+// What one pass of the tap loop sums over the cap: the energy Σ w(centroid)·E
+// (the split texels' sub-texels included), or the normaliser Σ w(centre)·Ω,
+// which depends on the geometry alone, so a level takes it from one octant
+// of one face (level_normalisers).
+enum class TapSum { energy, weight };
 
 // The taps of one sub-direction r over the cap c ≥ c0 of a pyramid level.
 // A tap's lobe is broadened by its texel's spread, e = κ/(var + s²), and
 // scaled by e so it keeps its mass; in log form the weight is e·g(c) with
 // phong g = log c, κ = 1, and blinn g = log((1 + c)/2), κ = 2 (n/2, n = 4/var).
-// Rows run in lanes of kLanes independent accumulators (vector extensions),
+// Rows run in lanes of kWidth independent accumulators (vector extensions),
 // summed in a fixed order: results do not depend on the machine or threads.
-template <bool kPhong, int kWidth>
-GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
+// Returns the energy, or the normaliser in x.
+template <bool kPhong, int kWidth, TapSum kSum>
+GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
   using F = typename simd::Lanes<kWidth>::F;
+  using F4 = typename simd::Lanes<4>::F;
+  constexpr bool kEnergy = kSum == TapSum::energy;
   const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(c0d));
+  const F tiny = simd::splat<F>(1e-30f);
   F lane;
   for (int l = 0; l < kWidth; ++l) lane[l] = float(l);
   auto load = [](const std::vector<float>& v, size_t k) __attribute__((always_inline)) {
@@ -238,45 +246,45 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
     std::memcpy(&x, v.data() + k, sizeof x);
     return x;
   };
+  // The tap's point (centroid or centre), spread and what it weights.
+  const std::vector<float>& px = kEnergy ? src.cx : src.gx;
+  const std::vector<float>& py = kEnergy ? src.cy : src.gy;
+  const std::vector<float>& pz = kEnergy ? src.cz : src.gz;
+  const std::vector<float>& spread = kEnergy ? src.spread : src.centre_spread;
   // Lane accumulators run over the whole cap and are summed once, in lane
-  // order, at the end.
-  F ar{}, ag{}, ab{}, aw{};
-  glm::dvec3 detail(0.0);
+  // order, at the end; the split texels' sub-texels have their own.
+  F ar{}, ag{}, ab{};
+  F4 dr{}, dg{}, db{};
+  double weight = 0.0;
   const int m = src.n;
-  for_each_cap_row(m, glm::dvec3(r), c0d, [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
+  auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
     const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
     for (size_t k = first; k <= last; k += kWidth) {
       const F live = simd::select<F>(lane <= simd::splat<F>(float(last - k)), simd::splat<F>(1.0f), F{});
-      const F ce = r.x * load(src.cx, k) + r.y * load(src.cy, k) + r.z * load(src.cz, k);
-      const F cg = r.x * load(src.gx, k) + r.y * load(src.gy, k) + r.z * load(src.gz, k);
-      // Both weights of a tap (at the centroid for the energy, at the centre
-      // for the normaliser), one division for both exponents and one for
-      // both logarithms.
-      const F ve = base_var + load(src.spread, k), vg = base_var + load(src.centre_spread, k);
-      const F inv = kappa / (ve * vg);
-      const F ee = vg * inv, eg = ve * inv;  // κ/ve, κ/vg
-      const F tiny = simd::splat<F>(1e-30f);
-      F le, lg;
-      simd::log2x(simd::max(kPhong ? ce : 0.5f * (1.0f + ce), tiny), simd::max(kPhong ? cg : 0.5f * (1.0f + cg), tiny),
-                  le, lg);
-      const F we = simd::select<F>(ce >= c0, ee * simd::exp(ee * le) * live, F{});
-      const F wg = simd::select<F>(cg >= c0, eg * simd::exp(eg * lg) * live, F{});
-      ar += we * load(src.er, k);
-      ag += we * load(src.eg, k);
-      ab += we * load(src.eb, k);
-      aw += wg * load(src.omega, k);
+      const F c = r.x * load(px, k) + r.y * load(py, k) + r.z * load(pz, k);
+      const F e = kappa / (base_var + load(spread, k));
+      const F w = simd::select<F>(
+          c >= c0, e * simd::exp(e * simd::log(simd::max(kPhong ? c : 0.5f * (1.0f + c), tiny))) * live, F{});
+      if constexpr (kEnergy) {
+        ar += w * load(src.er, k);
+        ag += w * load(src.eg, k);
+        ab += w * load(src.eb, k);
+      } else {
+        // In double: one normaliser serves 48 texels.
+        const F wo = w * load(src.omega, k);
+        for (int l = 0; l < kWidth; ++l) weight += double(wo[l]);
+      }
     }
-    if (src.row_begin.empty()) return;
+    if (!kEnergy || src.row_begin.empty()) return;
     // Split texels in the span: their sub-texels' numerators, in column order.
     const uint32_t* cols = src.detail_cols.data();
     const size_t row_index = size_t(face) * size_t(m) + size_t(row);
     const uint32_t* end = cols + src.row_begin[row_index + 1];
-    for (const uint32_t* c = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
-         c != end && *c <= uint32_t(i1); ++c) {
+    for (const uint32_t* col = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
+         col != end && *col <= uint32_t(i1); ++col) {
       // Its entries in 4-lane groups.
-      using F4 = typename simd::Lanes<4>::F;
-      const size_t d = src.detail_index[row_base + *c] - 1;
+      const size_t d = src.detail_index[row_base + *col] - 1;
       for (size_t q = src.sub_begin[d]; q < src.sub_begin[d + 1]; q += 4) {
         auto load4 = [&](const std::vector<float>& v) __attribute__((always_inline)) {
           F4 x;
@@ -284,20 +292,20 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
           return x;
         };
         const F4 cs = r.x * load4(src.sub_cx) + r.y * load4(src.sub_cy) + r.z * load4(src.sub_cz);
-        const F4 e = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
+        const F4 es = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
         const F4 g = simd::max(kPhong ? cs : 0.5f * (1.0f + cs), simd::splat<F4>(1e-30f));
-        const F4 w = simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), e * simd::exp(e * simd::log(g)), F4{});
-        const F4 dr = w * load4(src.sub_er), dg = w * load4(src.sub_eg), db = w * load4(src.sub_eb);
-        for (int l = 0; l < 4; ++l) detail += glm::dvec3(dr[l], dg[l], db[l]);
+        const F4 w =
+            simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), es * simd::exp(es * simd::log(g)), F4{});
+        dr += w * load4(src.sub_er), dg += w * load4(src.sub_eg), db += w * load4(src.sub_eb);
       }
     }
-  });
-  TapSums out;
-  out.energy = detail;
-  for (int l = 0; l < kWidth; ++l) {
-    out.energy += glm::dvec3(ar[l], ag[l], ab[l]);
-    out.weight += aw[l];
-  }
+  };
+  // Taps sit at centroids or centres, anywhere in their texel.
+  for_each_cap_row(m, glm::dvec3(r), c0d, row_taps, CapTexels::footprints);
+  if constexpr (!kEnergy) return glm::dvec3(weight, 0.0, 0.0);
+  glm::dvec3 out(0.0);
+  for (int l = 0; l < 4; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
+  for (int l = 0; l < kWidth; ++l) out += glm::dvec3(ar[l], ag[l], ab[l]);
   return out;
 }
 
@@ -305,21 +313,25 @@ GLINT_INLINE TapSums cap_taps(const CentroidLevel& src, const glm::vec3& r, doub
 // chosen at run time, and 4 (SSE2) otherwise. Lane groups fix the order of
 // the sums, so a chain depends on the machine's lane width (never on the
 // thread count).
-TapSums cap_taps_4(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
-  return phong ? cap_taps<true, 4>(src, r, c0, base_var) : cap_taps<false, 4>(src, r, c0, base_var);
+template <TapSum kSum>
+glm::dvec3 cap_taps_4(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+  return phong ? cap_taps<true, 4, kSum>(src, r, c0, base_var) : cap_taps<false, 4, kSum>(src, r, c0, base_var);
 }
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-__attribute__((target("avx2"))) TapSums cap_taps_8(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0,
-                                                   float base_var) {
-  return phong ? cap_taps<true, 8>(src, r, c0, base_var) : cap_taps<false, 8>(src, r, c0, base_var);
+template <TapSum kSum>
+__attribute__((target("avx2"))) glm::dvec3 cap_taps_8(bool phong, const CentroidLevel& src, const glm::vec3& r,
+                                                      double c0, float base_var) {
+  return phong ? cap_taps<true, 8, kSum>(src, r, c0, base_var) : cap_taps<false, 8, kSum>(src, r, c0, base_var);
 }
-TapSums cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+template <TapSum kSum>
+glm::dvec3 cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? cap_taps_8(phong, src, r, c0, base_var) : cap_taps_4(phong, src, r, c0, base_var);
+  return avx2 ? cap_taps_8<kSum>(phong, src, r, c0, base_var) : cap_taps_4<kSum>(phong, src, r, c0, base_var);
 }
 #else
-TapSums cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
-  return cap_taps_4(phong, src, r, c0, base_var);
+template <TapSum kSum>
+glm::dvec3 cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+  return cap_taps_4<kSum>(phong, src, r, c0, base_var);
 }
 #endif
 
@@ -335,20 +347,54 @@ int pyramid_level_for(int n0, double sigma, double quality) {
 // the tails matter well below cone's default 1e-4.
 constexpr double kFastCutoff = 1e-5;
 
-// The convolution with a (non-mirror) lobe at direction `d` (any length)
-// over one pyramid level: the cut-off cone's taps, or, for a lobe narrower
-// than its nearest texel, that texel. What filter_fast gives a texel centre
-// and fast_point_values a query.
-glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
+// One sum of the tap loop for a (non-mirror) lobe at direction `d` (any
+// length) over one pyramid level.
+template <TapSum kSum>
+glm::dvec3 lobe_taps(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
   // The cut-off of the widest lobe any tap uses (spreads only widen it).
-  const TapSums sums = cap_taps_any(lobe.kind == LobeKind::phong, src, glm::vec3(glm::normalize(d)),
-                                    lobe.cutoff_cos(kFastCutoff), float(1.0 / lobe.phong_equivalent()));
-  if (sums.weight > 0.0) return sums.energy / sums.weight;
+  return cap_taps_any<kSum>(lobe.kind == LobeKind::phong, src, glm::vec3(glm::normalize(d)),
+                            lobe.cutoff_cos(kFastCutoff), float(1.0 / lobe.phong_equivalent()));
+}
+
+// The energy over the normaliser or, for a lobe narrower than its nearest
+// texel (no tap in its cut-off cone), that texel.
+glm::dvec3 normalised(const CentroidLevel& src, const glm::dvec3& energy, double weight, const glm::dvec3& d) {
+  if (weight > 0.0) return energy / weight;
   const int m = src.n;
   const cube::FaceCoord c = cube::face_coord(d);
   const size_t k = (size_t(c.face) * size_t(m) + size_t(std::min(m - 1, int(c.t * m)))) * size_t(m) +
                    size_t(std::min(m - 1, int(c.s * m)));
   return src.total_energy(k) / double(src.omega[k]);
+}
+
+// The convolution with a (non-mirror) lobe at direction `d` (any length)
+// over one pyramid level: what fast_point_values gives a query.
+glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
+  return normalised(src, lobe_taps<TapSum::energy>(src, lobe, d), lobe_taps<TapSum::weight>(src, lobe, d).x, d);
+}
+
+// The normalisers of an n² output level's texel centres. They depend on
+// geometry alone, and the cube's symmetries map texels onto texels, pyramid
+// and output alike: every face is +X turned or mirrored, and a face is
+// symmetric under its 8 flips and swaps. So one octant of +X is computed
+// (a ≤ b < ⌈n/2⌉) and read through normaliser_index. A mirrored texel's
+// float dot products round differently, so its normaliser and the energy
+// pass's weights may differ by ~1e-5 relative: a constant environment stays
+// constant to that.
+std::vector<double> level_normalisers(const CentroidLevel& src, const Lobe& lobe, int n, int threads) {
+  const int h = (n + 1) / 2;
+  std::vector<double> out(size_t(h) * size_t(h), 0.0);
+  parallel_for(size_t(h), threads, [&](size_t b) {
+    for (size_t a = 0; a <= b; ++a)
+      out[b * size_t(h) + a] =
+          lobe_taps<TapSum::weight>(src, lobe, cube::texel_direction(cube::pos_x, n, int(a), int(b))).x;
+  });
+  return out;
+}
+size_t normaliser_index(int n, int i, int j) {
+  int a = std::min(i, n - 1 - i), b = std::min(j, n - 1 - j);
+  if (a > b) std::swap(a, b);
+  return size_t(b) * size_t((n + 1) / 2) + size_t(a);
 }
 
 // How finely one level samples: its pyramid texels are at most σ/pyramid wide.
@@ -413,13 +459,22 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
     wanted[size_t(source[size_t(l)])] = true;
   }
   const std::vector<CentroidLevel> pyramid = build_pyramid(base, wanted, o.threads);
+  std::vector<std::vector<double>> normalisers(static_cast<size_t>(levels));
+  for (int l = 1; l < levels; ++l) {
+    const Lobe lobe = level_lobe(l, levels, o);
+    if (o.filters(l) && !lobe.is_mirror())
+      normalisers[size_t(l)] =
+          level_normalisers(pyramid[size_t(source[size_t(l)])], lobe, cube::level_size(level0.size, l), o.threads);
+  }
   return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int l, int n, int f, int i, int j) -> glm::dvec3 {
     const CentroidLevel& src = pyramid[size_t(source[size_t(l)])];
     if (lobe.is_mirror()) {
       const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
       return src.total_energy(k) / double(src.omega[k]);
     }
-    return convolve_at(src, lobe, cube::texel_direction(f, n, i, j));
+    const glm::dvec3 d = cube::texel_direction(f, n, i, j);
+    return normalised(src, lobe_taps<TapSum::energy>(src, lobe, d), normalisers[size_t(l)][normaliser_index(n, i, j)],
+                      d);
   });
 }
 
