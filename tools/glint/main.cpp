@@ -1,21 +1,14 @@
 // glint: the material-pipeline CLI. Subcommands are registered here; each
 // lives in its own file.
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "heap.hpp"
 #include "glint/compiler/version.hpp"
 
 int main(int argc, char** argv) {
-  // Cube levels, lookup tables and images are large blocks allocated and
-  // freed in turn. By default glibc maps each one fresh and unmaps it on
-  // free, so the next faults every page in again. Keeping freed memory for
-  // reuse takes a 256² bake from 10.9k page faults to 7.6k and from 0.37 s
-  // to 0.33 s (docs/performance.md, "Against cmft").
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  glint::cli::prepare_heap();
   CLI::App app{"glint: compiles materials into shader permutations for every target"};
   app.require_subcommand(1);
   app.set_version_flag("--version", fmt::format("glint {}", glint::version()));
