@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -59,7 +60,9 @@ bool load_latlong(const std::filesystem::path& path, NegativeRule rule, LatLong&
 
 namespace {
 
-// The bilinear lookup at lat-long coordinates (u wraps, v clamps).
+// The bilinear lookup at lat-long coordinates (u wraps, v clamps), in
+// double: next to a light, texels differ 10⁴-fold, and float coordinates
+// (3e-5 of a texel at 512 wide) would move a dim neighbour by 0.2 %.
 glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
   const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
@@ -82,33 +85,50 @@ glm::dvec3 sample_latlong(const LatLong& src, const glm::dvec3& dir) {
   return sample_latlong_uv(src, u, v);
 }
 
-
 namespace {
 
+// An uninitialised table: every entry is written before it is read, and
+// zeroing megabytes first costs about as much as filling them.
+template <class T>
+std::unique_ptr<T[]> uninitialised(size_t count) {
+  return std::unique_ptr<T[]>(new T[count]);
+}
+
 // Fills a level by averaging samples² lookups over each texel's footprint,
-// each weighted by its solid angle on the face plane (|d|^-3 for an
-// unnormalised face-plane direction d). lookup(face, a, b, d) gets the
-// sample's column and row a, b on the face's (size·samples)² sample grid
-// besides d. Rows are independent, so they run on `threads` workers with
+// each weighted by its solid angle on the face plane (|d|^-3 for the
+// face-plane direction d, the same on every face: one table). lookup(face,
+// a, b) gets the sample's column and row a, b on the face's (size·samples)²
+// sample grid. Rows are independent, so they run on `threads` workers with
 // the same result for any count.
 template <class Lookup>
 cube::Level integrate_footprints(int size, int samples, int threads, const Lookup& lookup) {
+  const size_t m = size_t(size) * size_t(samples);
+  // Float: the weights are normalised by their own sum.
+  const std::unique_ptr<float[]> weight = uninitialised<float>(m * m);
+  parallel_for(m, threads, [&](size_t b) {
+    const double tc = 2.0 * (double(b) + 0.5) / double(m) - 1.0;
+    for (size_t a = 0; a < m; ++a) {
+      const double sc = 2.0 * (double(a) + 0.5) / double(m) - 1.0, l2 = 1.0 + sc * sc + tc * tc;
+      weight[b * m + a] = float(1.0 / (l2 * std::sqrt(l2)));
+    }
+  });
   cube::Level lv;
   lv.size = size;
-  for (auto& f : lv.faces) f.assign(size_t(size) * size_t(size), glm::vec4(0.0f));
+  for (auto& f : lv.faces) f.resize(size_t(size) * size_t(size));
   parallel_for(size_t(6) * size_t(size), threads, [&](size_t row) {
     const int f = int(row / size_t(size)), j = int(row % size_t(size));
     for (int i = 0; i < size; ++i) {
       glm::dvec3 sum(0.0);
       double wsum = 0.0;
-      for (int sj = 0; sj < samples; ++sj)
+      for (int sj = 0; sj < samples; ++sj) {
+        const size_t b = size_t(j * samples + sj);
         for (int si = 0; si < samples; ++si) {
-          const glm::dvec3 d = cube::direction(f, (i + (si + 0.5) / samples) / size, (j + (sj + 0.5) / samples) / size);
-          const double l2 = glm::dot(d, d);
-          const double w = 1.0 / (l2 * std::sqrt(l2));
-          sum += w * lookup(f, size_t(i * samples + si), size_t(j * samples + sj), d);
+          const size_t a = size_t(i * samples + si);
+          const double w = weight[b * m + a];
+          sum += w * glm::dvec3(lookup(f, a, b));
           wsum += w;
         }
+      }
       lv.at(f, i, j) = glm::vec4(glm::vec3(sum / wsum), 1.0f);
     }
   });
@@ -141,8 +161,10 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   // On +X, u depends on the column alone (x = 1 and z = 1 − 2s), so it is
   // one row's worth of atan2.
   const size_t m = size_t(size) * size_t(samples);
-  std::vector<double> side_u(m), side_v(m * m), top_u(m * m), top_v(m * m);
-  for (size_t a = 0; a < m; ++a) side_u[a] = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
+  const std::unique_ptr<double[]> side_u = uninitialised<double>(m), side_v = uninitialised<double>(m * m),
+                                  top_u = uninitialised<double>(m * m), top_v = uninitialised<double>(m * m);
+  for (size_t a = 0; a < m; ++a)
+    side_u[a] = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
   parallel_for(m, threads, [&](size_t b) {
     for (size_t a = 0; a < m; ++a) {
       const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
@@ -151,7 +173,7 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
       cube::latlong_uv(cube::direction(cube::pos_y, s, t), top_u[k], top_v[k]);
     }
   });
-  return integrate_footprints(size, samples, threads, [&](int f, size_t a, size_t b, const glm::dvec3& d) {
+  return integrate_footprints(size, samples, threads, [&](int f, size_t a, size_t b) {
     double u, v;
     if (f == cube::pos_y) {
       u = top_u[b * m + a], v = top_v[b * m + a];
@@ -161,7 +183,7 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
     } else if (f == cube::neg_y) {
       // The pole itself, where u is undefined and signed zeros pick it:
       // latlong_uv's own choice, so every sample is the direct lookup.
-      cube::latlong_uv(d, u, v);
+      cube::latlong_uv(cube::direction(f, (double(a) + 0.5) / double(m), (double(b) + 0.5) / double(m)), u, v);
     } else {
       const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
       u = side_u[a] + shift, v = side_v[b * m + a];
@@ -180,8 +202,9 @@ std::shared_ptr<const cube::Level> latlong_detail(const LatLong& src, int size, 
 cube::Level resample_cube(const cube::Level& src, int size, int samples, int threads) {
   if (src.size == size) return src;
   if (samples <= 0) samples = footprint_samples(double(src.size) / size);
-  return integrate_footprints(size, samples, threads, [&](int, size_t, size_t, const glm::dvec3& d) {
-    return glm::dvec3(cube::sample_bilinear(src, d));
+  const double m = double(size) * double(samples);
+  return integrate_footprints(size, samples, threads, [&](int f, size_t a, size_t b) {
+    return cube::sample_bilinear(src, cube::direction(f, (double(a) + 0.5) / m, (double(b) + 0.5) / m));
   });
 }
 
