@@ -85,13 +85,13 @@ inline double footprint_reach(int n) { return 2.0 * std::asin(std::min(1.0, std:
 // point inside the texel, such as a centroid).
 enum class CapTexels { centres, footprints };
 
-// Calls row(face, j, i_first, i_last) for every row of an n² level with
-// texels within angle acos(c0) of unit direction r, per `which`. The spans
-// are tight: a texel visited may still lie just outside, so callers test
-// each one.
-template <class Row>
-inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row,
-                                                            CapTexels which = CapTexels::centres) {
+// What an enumeration needs of a cap on an n² level, computed once per
+// lobe and level: the cut-off it tests rows against (widened for
+// footprints) and the least r·(face centre) of a face it can reach.
+struct CapBounds {
+  double c0 = -1.0, min_rw = -2.0;
+};
+inline CapBounds cap_bounds(int n, double c0, CapTexels which = CapTexels::centres) {
   double theta = c0 >= 1.0 ? 0.0 : std::acos(std::max(-1.0, c0));
   if (which == CapTexels::footprints) {
     // A footprint meets the cap when its centre lies in the cap widened by
@@ -102,11 +102,21 @@ inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dv
   // A face is reachable when r is within theta + (centre-to-corner angle,
   // acos(1/√3)) of its centre.
   const double reach = theta + 0.9553166181245093;  // acos(1/√3)
-  const double min_rw = reach < M_PI ? std::cos(reach) - 1e-9 : -2.0;
+  return {c0, reach < M_PI ? std::cos(reach) - 1e-9 : -2.0};
+}
+
+// Calls row(face, j, i_first, i_last) for every row of an n² level with
+// texels within the cap around unit direction r, per the CapTexels the
+// bounds were made for. The spans are tight: a texel visited may still lie
+// just outside, so callers test each one.
+template <class Row>
+inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, const CapBounds& cap,
+                                                            const Row& row) {
+  const double c0 = cap.c0;
   for (int f = 0; f < 6; ++f) {
     const FaceFrame& fr = face_frames()[size_t(f)];
     const double rw = glm::dot(r, fr.ma), ru = glm::dot(r, fr.su), rv = glm::dot(r, fr.tv);
-    if (rw < min_rw) continue;
+    if (rw < cap.min_rw) continue;
     int j0 = 0, j1 = n - 1;
     if (c0 > 0.0 && ru * ru < c0 * c0) {
       // Rows meeting the cap: the row's best column turns the condition into
@@ -120,6 +130,13 @@ inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dv
       if (i0 <= i1) row(f, j, i0, i1);
     }
   }
+}
+
+// The same for the cap r·ω ≥ c0.
+template <class Row>
+inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dvec3& r, double c0, const Row& row,
+                                                            CapTexels which = CapTexels::centres) {
+  for_each_cap_row(n, r, cap_bounds(n, c0, which), row);
 }
 
 }  // namespace glint::bake

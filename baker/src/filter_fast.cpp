@@ -114,7 +114,15 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
   parallel_for(size_t(n0), threads, [&](size_t j) {
     for (int i = 0; i < n0; ++i) solid_angle[j * size_t(n0) + size_t(i)] = cube::texel_solid_angle(n0, i, int(j));
   });
-  // Faces map onto the same face at every level: one worker per face.
+  // A grid whose double is a grid too is summed from it, 2×2 children per
+  // texel (the grids nest exactly); the others, usually only the finest,
+  // from level 0 in one pass. Faces map onto the same face at every level:
+  // one worker per face.
+  std::vector<size_t> order(grids.size()), roots;
+  for (size_t q = 0; q < grids.size(); ++q) order[q] = q;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return grids[a] > grids[b]; });
+  for (size_t q : order)
+    if (!grid_sums(2 * grids[q])) roots.push_back(q);
   parallel_for(6, threads, [&](size_t face) {
     const int f = int(face);
     for (int j = 0; j < n0; ++j)
@@ -123,7 +131,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
         const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
-        for (size_t q = 0; q < grids.size(); ++q) {
+        for (size_t q : roots) {
           const int n = grids[q];
           const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
           Sums& s = sums[q];
@@ -134,6 +142,24 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           s.g[k] += w * d;
         }
       }
+    for (size_t q : order) {
+      const Sums* fine = grid_sums(2 * grids[q]);
+      if (!fine) continue;
+      const size_t n = size_t(grids[q]);
+      Sums& s = sums[q];
+      for (size_t j = 0; j < n; ++j)
+        for (size_t i = 0; i < n; ++i) {
+          const size_t k = (face * n + j) * n + i;
+          for (size_t c = 0; c < 4; ++c) {
+            const size_t kc = (face * 2 * n + 2 * j + c / 2) * 2 * n + 2 * i + c % 2;
+            s.e[k] += fine->e[kc];
+            s.om[k] += fine->om[kc];
+            s.y[k] += fine->y[kc];
+            s.lum[k] += fine->lum[kc];
+            s.g[k] += fine->g[kc];
+          }
+        }
+    }
   });
   auto centroid_of = [](const Sums& s, size_t k, double& spread) {
     const double gl = glm::length(s.g[k]), yl = glm::length(s.y[k]);
@@ -202,7 +228,8 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
               for (int a = a0; a < a1; ++a)
                 push(glm::normalize(cube::texel_direction(f, n0, a, b)),
                      solid_angle[size_t(b) * size_t(n0) + size_t(a)] * glm::dvec3(level0.at(f, a, b)), 0.0);
-            while (lv.sub_er.size() % 4) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);  // whole lane groups
+            // Whole groups of the widest lanes (sub-texel quads stay 4).
+            while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
           } else {
             for (size_t c : sub) {
               double spread;
@@ -225,6 +252,62 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
 // of one face (level_normalisers).
 enum class TapSum { energy, weight };
 
+// The cut-off: bright lights are thousands of times the mean in real maps, so
+// the tails matter well below cone's default 1e-4.
+constexpr double kFastCutoff = 1e-5;
+
+// Where −log(1 − δ) as its series to δ⁶ is within 2e-7 of the logarithm:
+// the narrow caps of the sharp levels, which then need no frexp and no
+// division per tap.
+constexpr double kSeriesReach = 0.1;
+
+// One lobe's cap on one pyramid level, computed once per level: the lobe's
+// cut-off cosine c0 (the widest lobe any tap uses; spreads only widen it),
+// the bounds the rows are enumerated with, and how its logarithm is taken.
+struct TapCap {
+  bool phong = true;
+  float base_var = 1.0f;  // 1/n of the phong-equivalent exponent
+  double c0 = -1.0;
+  CapBounds bounds;
+  bool series = false;  // 1 − g(c0) ≤ kSeriesReach
+  // Per pyramid texel and per split entry, the energy pass's broadened
+  // exponent κ/(var + s²), when the cap serves a whole level (energy_tables);
+  // empty: computed per tap.
+  std::vector<float> energy_e, sub_e;
+};
+TapCap tap_cap(const CentroidLevel& src, const Lobe& lobe) {
+  TapCap t;
+  t.phong = lobe.kind == LobeKind::phong;
+  t.base_var = float(1.0 / lobe.phong_equivalent());
+  t.c0 = lobe.cutoff_cos(kFastCutoff);
+  // Taps sit at centroids or centres, anywhere in their texel.
+  t.bounds = cap_bounds(src.n, t.c0, CapTexels::footprints);
+  const double g0 = t.phong ? t.c0 : 0.5 * (1.0 + t.c0);
+  t.series = 1.0 - g0 <= kSeriesReach;
+  return t;
+}
+
+// Fills the cap's exponent tables for the energy pass over a whole level:
+// a division per texel once instead of once per tap.
+void energy_tables(const CentroidLevel& src, TapCap& t) {
+  const float kappa = t.phong ? 1.0f : 2.0f;
+  t.energy_e.resize(src.spread.size());
+  for (size_t k = 0; k < src.spread.size(); ++k) t.energy_e[k] = kappa / (t.base_var + src.spread[k]);
+  t.sub_e.resize(src.sub_spread.size());
+  for (size_t k = 0; k < src.sub_spread.size(); ++k) t.sub_e[k] = kappa / (t.base_var + src.sub_spread[k]);
+}
+
+// log g for g in [1 − kSeriesReach, 1] (kSeries) or any g > 0.
+template <bool kSeries, class F>
+GLINT_INLINE F lobe_log(F g) {
+  if constexpr (kSeries) {
+    const F d = 1.0f - g;
+    return -d * (1.0f + d * (0.5f + d * (1.0f / 3 + d * (0.25f + d * (0.2f + d * (1.0f / 6))))));
+  } else {
+    return simd::log(simd::max(g, simd::splat<F>(1e-30f)));
+  }
+}
+
 // The taps of one sub-direction r over the cap c ≥ c0 of a pyramid level.
 // A tap's lobe is broadened by its texel's spread, e = κ/(var + s²), and
 // scaled by e so it keeps its mass; in log form the weight is e·g(c) with
@@ -232,13 +315,13 @@ enum class TapSum { energy, weight };
 // Rows run in lanes of kWidth independent accumulators (vector extensions),
 // summed in a fixed order: results do not depend on the machine or threads.
 // Returns the energy, or the normaliser in x.
-template <bool kPhong, int kWidth, TapSum kSum>
-GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, double c0d, float base_var) {
+template <bool kPhong, bool kSeries, int kWidth, TapSum kSum>
+GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
   using F = typename simd::Lanes<kWidth>::F;
   using F4 = typename simd::Lanes<4>::F;
   constexpr bool kEnergy = kSum == TapSum::energy;
-  const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(c0d));
-  const F tiny = simd::splat<F>(1e-30f);
+  const float base_var = cap.base_var;
+  const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(cap.c0));
   F lane;
   for (int l = 0; l < kWidth; ++l) lane[l] = float(l);
   auto load = [](const std::vector<float>& v, size_t k) __attribute__((always_inline)) {
@@ -253,19 +336,35 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, d
   const std::vector<float>& spread = kEnergy ? src.spread : src.centre_spread;
   // Lane accumulators run over the whole cap and are summed once, in lane
   // order, at the end; the split texels' sub-texels have their own.
-  F ar{}, ag{}, ab{};
-  F4 dr{}, dg{}, db{};
+  F ar{}, ag{}, ab{}, dr{}, dg{}, db{};
+  F4 dr4{}, dg4{}, db4{};
   double weight = 0.0;
+  const bool tables = !cap.energy_e.empty();
   const int m = src.n;
+  // The split texels' entries [q0, q1) in groups of V's lanes.
+  auto sub_taps = [&]<class V>(V, size_t q0, size_t q1, V& vr, V& vg, V& vb) __attribute__((always_inline)) {
+    for (size_t q = q0; q < q1; q += sizeof(V) / sizeof(float)) {
+      auto load_sub = [&](const std::vector<float>& v) __attribute__((always_inline)) {
+        V x;
+        std::memcpy(&x, v.data() + q, sizeof x);
+        return x;
+      };
+      const V cs = r.x * load_sub(src.sub_cx) + r.y * load_sub(src.sub_cy) + r.z * load_sub(src.sub_cz);
+      const V es = tables ? load_sub(cap.sub_e) : (kPhong ? 1.0f : 2.0f) / (base_var + load_sub(src.sub_spread));
+      const V w = simd::select<V>(cs >= simd::splat<V>(float(cap.c0)),
+                                  es * simd::exp(es * lobe_log<kSeries>(kPhong ? cs : 0.5f * (1.0f + cs))), V{});
+      vr += w * load_sub(src.sub_er), vg += w * load_sub(src.sub_eg), vb += w * load_sub(src.sub_eb);
+    }
+  };
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
     const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
     for (size_t k = first; k <= last; k += kWidth) {
       const F live = simd::select<F>(lane <= simd::splat<F>(float(last - k)), simd::splat<F>(1.0f), F{});
       const F c = r.x * load(px, k) + r.y * load(py, k) + r.z * load(pz, k);
-      const F e = kappa / (base_var + load(spread, k));
-      const F w = simd::select<F>(
-          c >= c0, e * simd::exp(e * simd::log(simd::max(kPhong ? c : 0.5f * (1.0f + c), tiny))) * live, F{});
+      const F e = kEnergy && tables ? load(cap.energy_e, k) : kappa / (base_var + load(spread, k));
+      const F w =
+          simd::select<F>(c >= c0, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))) * live, F{});
       if constexpr (kEnergy) {
         ar += w * load(src.er, k);
         ag += w * load(src.eg, k);
@@ -283,28 +382,20 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, d
     const uint32_t* end = cols + src.row_begin[row_index + 1];
     for (const uint32_t* col = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
          col != end && *col <= uint32_t(i1); ++col) {
-      // Its entries in 4-lane groups.
-      const size_t d = src.detail_index[row_base + *col] - 1;
-      for (size_t q = src.sub_begin[d]; q < src.sub_begin[d + 1]; q += 4) {
-        auto load4 = [&](const std::vector<float>& v) __attribute__((always_inline)) {
-          F4 x;
-          std::memcpy(&x, v.data() + q, sizeof x);
-          return x;
-        };
-        const F4 cs = r.x * load4(src.sub_cx) + r.y * load4(src.sub_cy) + r.z * load4(src.sub_cz);
-        const F4 es = (kPhong ? 1.0f : 2.0f) / (base_var + load4(src.sub_spread));
-        const F4 g = simd::max(kPhong ? cs : 0.5f * (1.0f + cs), simd::splat<F4>(1e-30f));
-        const F4 w =
-            simd::select<F4>(cs >= simd::splat<F4>(float(c0d)), es * simd::exp(es * simd::log(g)), F4{});
-        dr += w * load4(src.sub_er), dg += w * load4(src.sub_eg), db += w * load4(src.sub_eb);
-      }
+      const size_t d = src.detail_index[row_base + *col] - 1, q0 = src.sub_begin[d], q1 = src.sub_begin[d + 1];
+      // Its entries in 4-lane groups (sub-texel quads), or whole groups of
+      // kWidth (a light's level-0 texels, padded to kLanes).
+      if ((q1 - q0) % kWidth == 0)
+        sub_taps(F{}, q0, q1, dr, dg, db);
+      else
+        sub_taps(F4{}, q0, q1, dr4, dg4, db4);
     }
   };
-  // Taps sit at centroids or centres, anywhere in their texel.
-  for_each_cap_row(m, glm::dvec3(r), c0d, row_taps, CapTexels::footprints);
+  for_each_cap_row(m, glm::dvec3(r), cap.bounds, row_taps);
   if constexpr (!kEnergy) return glm::dvec3(weight, 0.0, 0.0);
   glm::dvec3 out(0.0);
-  for (int l = 0; l < 4; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
+  for (int l = 0; l < 4; ++l) out += glm::dvec3(dr4[l], dg4[l], db4[l]);
+  for (int l = 0; l < kWidth; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
   for (int l = 0; l < kWidth; ++l) out += glm::dvec3(ar[l], ag[l], ab[l]);
   return out;
 }
@@ -313,25 +404,31 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, d
 // chosen at run time, and 4 (SSE2) otherwise. Lane groups fix the order of
 // the sums, so a chain depends on the machine's lane width (never on the
 // thread count).
+template <int kWidth, TapSum kSum>
+GLINT_INLINE glm::dvec3 cap_taps_of(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
+  if (cap.phong)
+    return cap.series ? cap_taps<true, true, kWidth, kSum>(src, r, cap) : cap_taps<true, false, kWidth, kSum>(src, r, cap);
+  return cap.series ? cap_taps<false, true, kWidth, kSum>(src, r, cap) : cap_taps<false, false, kWidth, kSum>(src, r, cap);
+}
 template <TapSum kSum>
-glm::dvec3 cap_taps_4(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
-  return phong ? cap_taps<true, 4, kSum>(src, r, c0, base_var) : cap_taps<false, 4, kSum>(src, r, c0, base_var);
+glm::dvec3 cap_taps_4(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
+  return cap_taps_of<4, kSum>(src, r, cap);
 }
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 template <TapSum kSum>
-__attribute__((target("avx2"))) glm::dvec3 cap_taps_8(bool phong, const CentroidLevel& src, const glm::vec3& r,
-                                                      double c0, float base_var) {
-  return phong ? cap_taps<true, 8, kSum>(src, r, c0, base_var) : cap_taps<false, 8, kSum>(src, r, c0, base_var);
+__attribute__((target("avx2"))) glm::dvec3 cap_taps_8(const CentroidLevel& src, const glm::vec3& r,
+                                                      const TapCap& cap) {
+  return cap_taps_of<8, kSum>(src, r, cap);
 }
 template <TapSum kSum>
-glm::dvec3 cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
+glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2 ? cap_taps_8<kSum>(phong, src, r, c0, base_var) : cap_taps_4<kSum>(phong, src, r, c0, base_var);
+  return avx2 ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
 }
 #else
 template <TapSum kSum>
-glm::dvec3 cap_taps_any(bool phong, const CentroidLevel& src, const glm::vec3& r, double c0, float base_var) {
-  return cap_taps_4<kSum>(phong, src, r, c0, base_var);
+glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
+  return cap_taps_4<kSum>(src, r, cap);
 }
 #endif
 
@@ -343,17 +440,10 @@ int pyramid_level_for(int n0, double sigma, double quality) {
   return p;
 }
 
-// The cut-off: bright lights are thousands of times the mean in real maps, so
-// the tails matter well below cone's default 1e-4.
-constexpr double kFastCutoff = 1e-5;
-
-// One sum of the tap loop for a (non-mirror) lobe at direction `d` (any
-// length) over one pyramid level.
+// One sum of the tap loop at direction `d` (any length).
 template <TapSum kSum>
-glm::dvec3 lobe_taps(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
-  // The cut-off of the widest lobe any tap uses (spreads only widen it).
-  return cap_taps_any<kSum>(lobe.kind == LobeKind::phong, src, glm::vec3(glm::normalize(d)),
-                            lobe.cutoff_cos(kFastCutoff), float(1.0 / lobe.phong_equivalent()));
+glm::dvec3 lobe_taps(const CentroidLevel& src, const TapCap& cap, const glm::dvec3& d) {
+  return cap_taps_any<kSum>(src, glm::vec3(glm::normalize(d)), cap);
 }
 
 // The energy over the normaliser or, for a lobe narrower than its nearest
@@ -370,7 +460,8 @@ glm::dvec3 normalised(const CentroidLevel& src, const glm::dvec3& energy, double
 // The convolution with a (non-mirror) lobe at direction `d` (any length)
 // over one pyramid level: what fast_point_values gives a query.
 glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
-  return normalised(src, lobe_taps<TapSum::energy>(src, lobe, d), lobe_taps<TapSum::weight>(src, lobe, d).x, d);
+  const TapCap cap = tap_cap(src, lobe);
+  return normalised(src, lobe_taps<TapSum::energy>(src, cap, d), lobe_taps<TapSum::weight>(src, cap, d).x, d);
 }
 
 // The normalisers of an n² output level's texel centres. They depend on
@@ -381,13 +472,13 @@ glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dv
 // float dot products round differently, so its normaliser and the energy
 // pass's weights may differ by ~1e-5 relative: a constant environment stays
 // constant to that.
-std::vector<double> level_normalisers(const CentroidLevel& src, const Lobe& lobe, int n, int threads) {
+std::vector<double> level_normalisers(const CentroidLevel& src, const TapCap& cap, int n, int threads) {
   const int h = (n + 1) / 2;
   std::vector<double> out(size_t(h) * size_t(h), 0.0);
   parallel_for(size_t(h), threads, [&](size_t b) {
     for (size_t a = 0; a <= b; ++a)
       out[b * size_t(h) + a] =
-          lobe_taps<TapSum::weight>(src, lobe, cube::texel_direction(cube::pos_x, n, int(a), int(b))).x;
+          lobe_taps<TapSum::weight>(src, cap, cube::texel_direction(cube::pos_x, n, int(a), int(b))).x;
   });
   return out;
 }
@@ -459,12 +550,15 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
     wanted[size_t(source[size_t(l)])] = true;
   }
   const std::vector<CentroidLevel> pyramid = build_pyramid(base, wanted, o.threads);
+  std::vector<TapCap> caps(static_cast<size_t>(levels));
   std::vector<std::vector<double>> normalisers(static_cast<size_t>(levels));
   for (int l = 1; l < levels; ++l) {
     const Lobe lobe = level_lobe(l, levels, o);
-    if (o.filters(l) && !lobe.is_mirror())
-      normalisers[size_t(l)] =
-          level_normalisers(pyramid[size_t(source[size_t(l)])], lobe, cube::level_size(level0.size, l), o.threads);
+    if (!o.filters(l) || lobe.is_mirror()) continue;
+    const CentroidLevel& src = pyramid[size_t(source[size_t(l)])];
+    caps[size_t(l)] = tap_cap(src, lobe);
+    normalisers[size_t(l)] = level_normalisers(src, caps[size_t(l)], cube::level_size(level0.size, l), o.threads);
+    energy_tables(src, caps[size_t(l)]);
   }
   return filter_per_texel(level0, levels, o, [&](const Lobe& lobe, int l, int n, int f, int i, int j) -> glm::dvec3 {
     const CentroidLevel& src = pyramid[size_t(source[size_t(l)])];
@@ -473,8 +567,8 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
       return src.total_energy(k) / double(src.omega[k]);
     }
     const glm::dvec3 d = cube::texel_direction(f, n, i, j);
-    return normalised(src, lobe_taps<TapSum::energy>(src, lobe, d), normalisers[size_t(l)][normaliser_index(n, i, j)],
-                      d);
+    return normalised(src, lobe_taps<TapSum::energy>(src, caps[size_t(l)], d),
+                      normalisers[size_t(l)][normaliser_index(n, i, j)], d);
   });
 }
 
