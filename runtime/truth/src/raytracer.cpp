@@ -1,7 +1,5 @@
 #include "glint/truth/raytracer.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "embree_api.hpp"
 #include "triangle.hpp"
 
 namespace glint::truth {
@@ -59,6 +58,7 @@ void validate(const TriangleMesh& mesh, size_t list_index) {
 }  // namespace
 
 struct RayTracer::Impl {
+  const detail::EmbreeApi* rtc = nullptr;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<Geometry> geometries;  // by Embree geomID
@@ -81,7 +81,7 @@ struct RayTracer::Impl {
   }
 
   void check(const char* call) {
-    RTCError code = rtcGetDeviceError(device);
+    RTCError code = rtc->get_device_error(device);
     std::lock_guard lock(error_mutex);
     if (error_code == RTC_ERROR_NONE && code == RTC_ERROR_NONE) return;
     if (error_code == RTC_ERROR_NONE) error_code = code;
@@ -93,8 +93,8 @@ struct RayTracer::Impl {
   }
 
   ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
+    if (scene) rtc->release_scene(scene);
+    if (device) rtc->release_device(device);
   }
 };
 
@@ -102,18 +102,22 @@ RayTracer::RayTracer(const std::vector<TriangleMesh>& meshes) : impl_(std::make_
   for (size_t m = 0; m < meshes.size(); ++m) validate(meshes[m], m);
 
   Impl& s = *impl_;
-  s.device = rtcNewDevice("verbose=0");
+  std::string load_error;
+  s.rtc = detail::embree_api(load_error);
+  if (!s.rtc) throw std::runtime_error("glint::truth::RayTracer: " + load_error);
+  const detail::EmbreeApi& rtc = *s.rtc;
+  s.device = rtc.new_device("verbose=0");
   if (!s.device)
     throw std::runtime_error(std::string("glint::truth::RayTracer: Embree rtcNewDevice failed: ") +
-                             error_name(rtcGetDeviceError(nullptr)));
-  rtcSetDeviceErrorFunction(s.device, &Impl::on_error, &s);
+                             error_name(rtc.get_device_error(nullptr)));
+  rtc.set_device_error_function(s.device, &Impl::on_error, &s);
 
-  s.scene = rtcNewScene(s.device);
+  s.scene = rtc.new_scene(s.device);
   s.check("rtcNewScene");
   // Robust mode keeps the watertight triangle test exact at shared edges and
   // corners (no leaks out of a closed room); the truth is built once per view.
-  rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(s.scene, RTC_BUILD_QUALITY_HIGH);
+  rtc.set_scene_flags(s.scene, RTC_SCENE_FLAG_ROBUST);
+  rtc.set_scene_build_quality(s.scene, RTC_BUILD_QUALITY_HIGH);
   s.check("rtcSetSceneFlags");
 
   for (const TriangleMesh& mesh : meshes) {
@@ -133,16 +137,16 @@ RayTracer::RayTracer(const std::vector<TriangleMesh>& meshes) : impl_(std::make_
     g.normals = mesh.normals;
     g.uvs = mesh.uvs;
 
-    RTCGeometry geom = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    RTCGeometry geom = rtc.new_geometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     s.check("rtcNewGeometry");
-    rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+    rtc.set_geometry_build_quality(geom, RTC_BUILD_QUALITY_HIGH);
     // Buffers Embree allocates itself carry the padding its SIMD loads need.
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+    auto* vertices = static_cast<float*>(rtc.set_new_geometry_buffer(
         geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), g.positions.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    auto* indices = static_cast<unsigned*>(rtc.set_new_geometry_buffer(
         geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), g.source_triangle.size()));
     if (!vertices || !indices) {
-      rtcReleaseGeometry(geom);
+      rtc.release_geometry(geom);
       s.check("rtcSetNewGeometryBuffer");
       throw std::runtime_error("glint::truth::RayTracer: Embree rtcSetNewGeometryBuffer returned no buffer");
     }
@@ -156,9 +160,9 @@ RayTracer::RayTracer(const std::vector<TriangleMesh>& meshes) : impl_(std::make_
       vertices[3 * v + 2] = finite ? p.z : 0.0f;
     }
     for (size_t i = 0; i < g.indices.size(); ++i) indices[i] = g.indices[i];
-    rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(s.scene, geom);
-    rtcReleaseGeometry(geom);
+    rtc.commit_geometry(geom);
+    unsigned id = rtc.attach_geometry(s.scene, geom);
+    rtc.release_geometry(geom);
     s.check("rtcAttachGeometry");
     if (id != s.geometries.size())
       throw std::runtime_error("glint::truth::RayTracer: Embree gave geometry id " + std::to_string(id) + ", expected " +
@@ -166,7 +170,7 @@ RayTracer::RayTracer(const std::vector<TriangleMesh>& meshes) : impl_(std::make_
     s.triangles += g.source_triangle.size();
     s.geometries.push_back(std::move(g));
   }
-  rtcCommitScene(s.scene);
+  rtc.commit_scene(s.scene);
   s.check("rtcCommitScene");
 }
 
@@ -206,7 +210,7 @@ std::optional<Hit> RayTracer::trace(const glm::dvec3& origin, const glm::dvec3& 
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    rtcIntersect1(impl_->scene, &context, &rh);
+    impl_->rtc->intersect1(impl_->scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= impl_->geometries.size()) return std::nullopt;
 
     const Geometry& g = impl_->geometries[rh.hit.geomID];
