@@ -165,12 +165,19 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
                                   top_u = uninitialised<double>(m * m), top_v = uninitialised<double>(m * m);
   for (size_t a = 0; a < m; ++a)
     side_u[a] = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
+  // v is mirror-symmetric: on +X in s (it depends on y/|d|), on +Y in s and
+  // t (it depends on |d| alone), so the arc cosines are taken for half and a
+  // quarter of the samples. u needs its atan2 everywhere.
   parallel_for(m, threads, [&](size_t b) {
+    const size_t mb = m - 1 - b;
     for (size_t a = 0; a < m; ++a) {
       const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
-      const size_t k = b * m + a;
-      side_v[k] = cube::latlong_v(cube::direction(cube::pos_x, s, t));
-      cube::latlong_uv(cube::direction(cube::pos_y, s, t), top_u[k], top_v[k]);
+      const size_t k = b * m + a, ma = m - 1 - a;
+      if (a <= ma) side_v[k] = side_v[b * m + ma] = cube::latlong_v(cube::direction(cube::pos_x, s, t));
+      const glm::dvec3 top = cube::direction(cube::pos_y, s, t);
+      top_u[k] = cube::latlong_u(top);
+      if (a <= ma && b <= mb)
+        top_v[k] = top_v[b * m + ma] = top_v[mb * m + a] = top_v[mb * m + ma] = cube::latlong_v(top);
     }
   });
   return integrate_footprints(size, samples, threads, [&](int f, size_t a, size_t b) {
