@@ -73,29 +73,41 @@ glm::dvec3 CentroidLevel::total_energy(size_t k) const {
 // the level's mean texel energy: smooth content never is, so a constant
 // environment still stays constant.
 constexpr double kDetailContrast = 1.25;
-// A split texel holding this many times the mean (a light) keeps its
-// level-0 texels themselves, as points, when they are at most 64.
+// A split texel holding this many times the mean (a light) keeps finer
+// entries still: blocks at most half the narrowest lobe reading the level
+// wide (light_grid), or its level-0 texels themselves, as points, when
+// those are finer and at most 64.
 constexpr double kPointSplit = 8.0;
 
-// Builds the pyramid levels flagged in `wanted` in one pass over level 0.
+// The grid, a power-of-two multiple of n, whose texels are at most σ/2 wide
+// (2/g at a face centre) for a light's entries; n0 or more means points.
+int light_grid(int n, int n0, double sigma) {
+  int g = 2 * n;
+  while (g < n0 && 2.0 / g > 0.5 * sigma && g < 8 * n) g *= 2;
+  return g;
+}
+
+// Builds the pyramid levels p with sigma[p] > 0 in one pass over level 0;
+// sigma[p] is the width of the narrowest lobe that reads level p.
 // Every coarse texel is a sum over the level-0 texels it covers, so the
 // spreads come from the sums too: the weighted mean of 2(1 − d·ȳ) about the
 // normalised mean ȳ = Y/|Y| is 2(1 − |Y|/Σw).
-std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::vector<bool>& wanted, int threads) {
+std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::vector<double>& sigma, int threads) {
   // (Texels may also be split for detail; see kDetailContrast.)
   const int n0 = level0.size;
   struct Sums {
     std::vector<glm::dvec3> e, y, g;
     std::vector<double> om, lum;
   };
-  std::vector<CentroidLevel> out(wanted.size());
-  // Sums on each wanted level's grid (n) and on its half-size sub-grid (2n,
-  // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋).
+  std::vector<CentroidLevel> out(sigma.size());
+  // Sums on each wanted level's grid (n), on its half-size sub-grid (2n,
+  // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋) and on its lights' grid.
   std::vector<int> grids;
-  for (size_t p = 0; p < wanted.size(); ++p) {
-    if (!wanted[p]) continue;
+  for (size_t p = 0; p < sigma.size(); ++p) {
+    if (!(sigma[p] > 0.0)) continue;
     const int n = cube::level_size(n0, int(p));
-    for (int g : {n, 2 * n})
+    const int lg = light_grid(n, n0, sigma[p]);
+    for (int g : {n, 2 * n, lg < n0 ? lg : n})
       if (g <= n0 && std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
   }
   std::vector<Sums> sums(grids.size());
@@ -167,8 +179,8 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     spread = lit ? std::max(0.0, 2.0 * (1.0 - yl / s.lum[k])) : std::max(0.0, 2.0 * (1.0 - gl / s.om[k]));
     return lit ? s.y[k] / yl : s.g[k] / gl;
   };
-  for (size_t p = 0; p < wanted.size(); ++p) {
-    if (!wanted[p]) continue;
+  for (size_t p = 0; p < sigma.size(); ++p) {
+    if (!(sigma[p] > 0.0)) continue;
     const int n = cube::level_size(n0, int(p));
     const Sums& s = *grid_sums(n);
     CentroidLevel& lv = out[p];
@@ -192,6 +204,9 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     }
     const Sums* fine = grid_sums(2 * n);
     if (!fine) continue;  // level-0 texels are points already
+    // The lights' grid: nullptr where its texels would be level 0's (points).
+    const int lg = light_grid(n, n0, sigma[p]);
+    const Sums* lights = lg < n0 ? grid_sums(lg) : nullptr;
     double mean_lum = 0.0;
     for (size_t k = 0; k < count; ++k) mean_lum += s.lum[k];
     mean_lum /= double(count);
@@ -223,12 +238,24 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           // The level-0 texels a with ⌊a·n/n0⌋ = i, per axis.
           const int a0 = (i * n0 + n - 1) / n, a1 = ((i + 1) * n0 + n - 1) / n;
           const int b0 = (j * n0 + n - 1) / n, b1 = ((j + 1) * n0 + n - 1) / n;
-          if (s.lum[k] >= kPointSplit * mean_lum && (a1 - a0) * (b1 - b0) <= 64) {
+          const bool light = s.lum[k] >= kPointSplit * mean_lum;
+          if (light && lights && lights != fine) {
+            // Blocks of the lights' grid, q² of them.
+            const size_t q = size_t(lg / n), g = size_t(lg);
+            for (size_t b = 0; b < q; ++b)
+              for (size_t a = 0; a < q; ++a) {
+                const size_t c = (size_t(f) * g + size_t(j) * q + b) * g + size_t(i) * q + a;
+                double spread;
+                const glm::dvec3 centroid = centroid_of(*lights, c, spread);
+                push(centroid, lights->e[c], spread);
+              }
+            // Whole groups of the widest lanes (sub-texel quads stay 4).
+            while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
+          } else if (light && !lights && (a1 - a0) * (b1 - b0) <= 64) {
             for (int b = b0; b < b1; ++b)
               for (int a = a0; a < a1; ++a)
                 push(glm::normalize(cube::texel_direction(f, n0, a, b)),
                      solid_angle[size_t(b) * size_t(n0) + size_t(a)] * glm::dvec3(level0.at(f, a, b)), 0.0);
-            // Whole groups of the widest lanes (sub-texel quads stay 4).
             while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
           } else {
             for (size_t c : sub) {
@@ -540,16 +567,18 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   // The pyramid level each output level reads (the mirror: its own, whose
   // texels are the footprint averages of level 0), built once up front.
   std::vector<int> source(size_t(levels), 0);
-  std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
+  std::vector<double> narrowest(size_t(cube::max_levels(n0)), 0.0);
   for (int l = 1; l < levels; ++l) {
     if (!o.filters(l)) continue;
     const Lobe lobe = level_lobe(l, levels, o);
     source[size_t(l)] = lobe.is_mirror() ? l + shift
                                          : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
                                                              plans[size_t(l)].pyramid);
-    wanted[size_t(source[size_t(l)])] = true;
+    double& w = narrowest[size_t(source[size_t(l)])];
+    const double sigma = lobe.is_mirror() ? 2.0 / n0 : 1.0 / std::sqrt(lobe.phong_equivalent());
+    w = w > 0.0 ? std::min(w, sigma) : sigma;
   }
-  const std::vector<CentroidLevel> pyramid = build_pyramid(base, wanted, o.threads);
+  const std::vector<CentroidLevel> pyramid = build_pyramid(base, narrowest, o.threads);
   std::vector<TapCap> caps(static_cast<size_t>(levels));
   std::vector<std::vector<double>> normalisers(static_cast<size_t>(levels));
   for (int l = 1; l < levels; ++l) {
@@ -575,13 +604,17 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
 std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::vector<PointQuery>& queries,
                                           double quality, int threads) {
   const int n0 = level0.size;
-  std::vector<bool> wanted(size_t(cube::max_levels(n0)), false);
+  std::vector<double> narrowest(size_t(cube::max_levels(n0)), 0.0);
   auto source_of = [&](const Lobe& lobe) {
     return pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()), quality);
   };
-  for (const PointQuery& q : queries)
-    if (!q.lobe.is_mirror()) wanted[size_t(source_of(q.lobe))] = true;
-  const std::vector<CentroidLevel> pyramid = build_pyramid(level0, wanted, threads);
+  for (const PointQuery& q : queries) {
+    if (q.lobe.is_mirror()) continue;
+    double& w = narrowest[size_t(source_of(q.lobe))];
+    const double sigma = 1.0 / std::sqrt(q.lobe.phong_equivalent());
+    w = w > 0.0 ? std::min(w, sigma) : sigma;
+  }
+  const std::vector<CentroidLevel> pyramid = build_pyramid(level0, narrowest, threads);
   std::vector<glm::dvec3> out(queries.size());
   constexpr size_t kBlock = 256;
   parallel_for((queries.size() + kBlock - 1) / kBlock, threads, [&](size_t b) {
