@@ -44,7 +44,7 @@ struct Span {
 // The x with a + b·x ≥ c0·sqrt(q + x²), for 0 < c0 ≤ 1 (a convex cone cut
 // by a line: one interval, possibly unbounded). Degenerate cases return the
 // whole line: callers still test each texel, so erring wide is safe.
-inline Span cap_span(double a, double b, double c0, double q) {
+inline __attribute__((always_inline)) Span cap_span(double a, double b, double c0, double q) {
   const double k = c0 * c0;
   const double A = b * b - k, B = 2.0 * a * b, C = a * a - k * q;
   const double disc = B * B - 4.0 * A * C;
@@ -65,7 +65,7 @@ inline Span cap_span(double a, double b, double c0, double q) {
 // Index range [first, last] of an n-texel axis whose centres fall in span,
 // with a thousandth of a texel of slack for the roots' rounding; first > last
 // when none.
-inline void span_indices(const Span& s, int n, int& first, int& last) {
+inline __attribute__((always_inline)) void span_indices(const Span& s, int n, int& first, int& last) {
   if (s.empty()) {
     first = 1, last = 0;
     return;

@@ -63,7 +63,7 @@ namespace {
 // The bilinear lookup at lat-long coordinates (u wraps, v clamps), in
 // double: next to a light, texels differ 10⁴-fold, and float coordinates
 // (3e-5 of a texel at 512 wide) would move a dim neighbour by 0.2 %.
-glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
+inline __attribute__((always_inline)) glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
   const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const double fx = x - x0, fy = y - y0;
