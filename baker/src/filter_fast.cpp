@@ -87,6 +87,8 @@ int light_grid(int n, int n0, double sigma) {
   return g;
 }
 
+double luminance(const glm::dvec3& v) { return 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z; }
+
 // Builds the pyramid levels p with sigma[p] > 0 in one pass over level 0;
 // sigma[p] is the width of the narrowest lobe that reads level p.
 // Every coarse texel is a sum over the level-0 texels it covers, so the
@@ -100,14 +102,14 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     std::vector<double> om, lum;
   };
   std::vector<CentroidLevel> out(sigma.size());
-  // Sums on each wanted level's grid (n), on its half-size sub-grid (2n,
-  // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋) and on its lights' grid.
+  // Sums on each wanted level's grid (n) and on its half-size sub-grid (2n,
+  // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋). Lights' finer blocks
+  // are summed from level 0 when a light is split: they are few.
   std::vector<int> grids;
   for (size_t p = 0; p < sigma.size(); ++p) {
     if (!(sigma[p] > 0.0)) continue;
     const int n = cube::level_size(n0, int(p));
-    const int lg = light_grid(n, n0, sigma[p]);
-    for (int g : {n, 2 * n, lg < n0 ? lg : n})
+    for (int g : {n, 2 * n})
       if (g <= n0 && std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
   }
   std::vector<Sums> sums(grids.size());
@@ -142,7 +144,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         const double w = solid_angle[size_t(j) * size_t(n0) + size_t(i)];
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
-        const double lum = 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z;
+        const double lum = luminance(v);
         for (size_t q : roots) {
           const int n = grids[q];
           const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
@@ -173,11 +175,15 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         }
     }
   });
-  auto centroid_of = [](const Sums& s, size_t k, double& spread) {
-    const double gl = glm::length(s.g[k]), yl = glm::length(s.y[k]);
-    const bool lit = yl > 0.0 && s.lum[k] > 0.0;
-    spread = lit ? std::max(0.0, 2.0 * (1.0 - yl / s.lum[k])) : std::max(0.0, 2.0 * (1.0 - gl / s.om[k]));
-    return lit ? s.y[k] / yl : s.g[k] / gl;
+  // The centroid and spread of summed y = Σ w·lum·d, g = Σ w·d, lum, om.
+  auto centroid_from = [](const glm::dvec3& y, const glm::dvec3& g, double lum, double om, double& spread) {
+    const double gl = glm::length(g), yl = glm::length(y);
+    const bool lit = yl > 0.0 && lum > 0.0;
+    spread = lit ? std::max(0.0, 2.0 * (1.0 - yl / lum)) : std::max(0.0, 2.0 * (1.0 - gl / om));
+    return lit ? y / yl : g / gl;
+  };
+  auto centroid_of = [&](const Sums& s, size_t k, double& spread) {
+    return centroid_from(s.y[k], s.g[k], s.lum[k], s.om[k], spread);
   };
   for (size_t p = 0; p < sigma.size(); ++p) {
     if (!(sigma[p] > 0.0)) continue;
@@ -204,9 +210,8 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     }
     const Sums* fine = grid_sums(2 * n);
     if (!fine) continue;  // level-0 texels are points already
-    // The lights' grid: nullptr where its texels would be level 0's (points).
+    // The lights' grid: n0 or more where its texels would be level 0's (points).
     const int lg = light_grid(n, n0, sigma[p]);
-    const Sums* lights = lg < n0 ? grid_sums(lg) : nullptr;
     double mean_lum = 0.0;
     for (size_t k = 0; k < count; ++k) mean_lum += s.lum[k];
     mean_lum /= double(count);
@@ -239,19 +244,28 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           const int a0 = (i * n0 + n - 1) / n, a1 = ((i + 1) * n0 + n - 1) / n;
           const int b0 = (j * n0 + n - 1) / n, b1 = ((j + 1) * n0 + n - 1) / n;
           const bool light = s.lum[k] >= kPointSplit * mean_lum;
-          if (light && lights && lights != fine) {
-            // Blocks of the lights' grid, q² of them.
-            const size_t q = size_t(lg / n), g = size_t(lg);
-            for (size_t b = 0; b < q; ++b)
-              for (size_t a = 0; a < q; ++a) {
-                const size_t c = (size_t(f) * g + size_t(j) * q + b) * g + size_t(i) * q + a;
+          if (light && lg > 2 * n && lg < n0) {
+            // Blocks of the lights' grid, q² of them, each summed from the
+            // level-0 texels a with ⌊a·lg/n0⌋ = its column (and rows alike).
+            const int q = lg / n;
+            for (int bq = j * q; bq < (j + 1) * q; ++bq)
+              for (int aq = i * q; aq < (i + 1) * q; ++aq) {
+                glm::dvec3 e(0.0), y(0.0), g(0.0);
+                double om = 0.0, lum = 0.0;
+                for (int b = (bq * n0 + lg - 1) / lg; b < ((bq + 1) * n0 + lg - 1) / lg; ++b)
+                  for (int a = (aq * n0 + lg - 1) / lg; a < ((aq + 1) * n0 + lg - 1) / lg; ++a) {
+                    const double w = solid_angle[size_t(b) * size_t(n0) + size_t(a)];
+                    const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, a, b)), v(level0.at(f, a, b));
+                    const double l = luminance(v);
+                    e += w * v, om += w, y += w * l * d, lum += w * l, g += w * d;
+                  }
                 double spread;
-                const glm::dvec3 centroid = centroid_of(*lights, c, spread);
-                push(centroid, lights->e[c], spread);
+                const glm::dvec3 centroid = centroid_from(y, g, lum, om, spread);
+                push(centroid, e, spread);
               }
             // Whole groups of the widest lanes (sub-texel quads stay 4).
             while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
-          } else if (light && !lights && (a1 - a0) * (b1 - b0) <= 64) {
+          } else if (light && lg >= n0 && (a1 - a0) * (b1 - b0) <= 64) {
             for (int b = b0; b < b1; ++b)
               for (int a = a0; a < a1; ++a)
                 push(glm::normalize(cube::texel_direction(f, n0, a, b)),
