@@ -42,16 +42,18 @@ struct Span {
 };
 
 // The x with a + b·x ≥ c0·sqrt(q + x²), for 0 < c0 ≤ 1 (a convex cone cut
-// by a line: one interval, possibly unbounded). Degenerate cases return the
-// whole line: callers still test each texel, so erring wide is safe.
-inline __attribute__((always_inline)) Span cap_span(double a, double b, double c0, double q) {
-  const double k = c0 * c0;
-  const double A = b * b - k, B = 2.0 * a * b, C = a * a - k * q;
+// by a line: one interval, possibly unbounded), given k = c0², A = b² − k
+// and half_inv_a = 1/(2A), which a caller sweeping a over rows computes
+// once. Degenerate cases return the whole line: callers still test each
+// texel, so erring wide is safe.
+inline __attribute__((always_inline)) Span cap_span(double a, double b, double k, double A, double half_inv_a,
+                                                    double q) {
+  const double B = 2.0 * a * b, C = a * a - k * q;
   const double disc = B * B - 4.0 * A * C;
   if (std::abs(A) < 1e-12) return {};
   if (disc < 0.0) return A < 0.0 ? Span{1.0, -1.0} : Span{};
   const double sq = std::sqrt(disc);
-  double x1 = (-B - sq) / (2.0 * A), x2 = (-B + sq) / (2.0 * A);
+  double x1 = (-B - sq) * half_inv_a, x2 = (-B + sq) * half_inv_a;
   if (x1 > x2) std::swap(x1, x2);
   if (A < 0.0) {
     // Between the roots, on the nappe facing r (a + b·x > 0).
@@ -60,6 +62,10 @@ inline __attribute__((always_inline)) Span cap_span(double a, double b, double c
   }
   // The line's direction lies inside the cone: a ray towards it.
   return b > 0.0 ? Span{x2, INFINITY} : Span{-INFINITY, x1};
+}
+inline __attribute__((always_inline)) Span cap_span(double a, double b, double c0, double q) {
+  const double k = c0 * c0, A = b * b - k;
+  return cap_span(a, b, k, A, 0.5 / A, q);
 }
 
 // Index range [first, last] of an n-texel axis whose centres fall in span,
@@ -123,10 +129,12 @@ inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dv
       // rw + tc·rv ≥ sqrt(c0² − ru²)·sqrt(1 + tc²).
       span_indices(cap_span(rw, rv, std::sqrt(c0 * c0 - ru * ru), 1.0), n, j0, j1);
     }
+    // Each row's columns: the same quadratic in sc with a = rw + tc·rv.
+    const double k = c0 * c0, A = ru * ru - k, half_inv_a = 0.5 / A;
     for (int j = j0; j <= j1; ++j) {
       const double tc = (2.0 * j + 1.0) / n - 1.0;
       int i0 = 0, i1 = n - 1;
-      if (c0 > 0.0) span_indices(cap_span(rw + tc * rv, ru, c0, 1.0 + tc * tc), n, i0, i1);
+      if (c0 > 0.0) span_indices(cap_span(rw + tc * rv, ru, k, A, half_inv_a, 1.0 + tc * tc), n, i0, i1);
       if (i0 <= i1) row(f, j, i0, i1);
     }
   }

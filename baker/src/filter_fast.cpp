@@ -401,11 +401,11 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
     const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
     for (size_t k = first; k <= last; k += kWidth) {
-      const F live = simd::select<F>(lane <= simd::splat<F>(float(last - k)), simd::splat<F>(1.0f), F{});
       const F c = r.x * load(px, k) + r.y * load(py, k) + r.z * load(pz, k);
+      // In the cap and in the row (the last group reads past the row's end).
+      const auto taken = (c >= c0) & (lane <= simd::splat<F>(float(last - k)));
       const F e = kEnergy && tables ? load(cap.energy_e, k) : kappa / (base_var + load(spread, k));
-      const F w =
-          simd::select<F>(c >= c0, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))) * live, F{});
+      const F w = simd::select<F>(taken, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
       if constexpr (kEnergy) {
         ar += w * load(src.er, k);
         ag += w * load(src.eg, k);
