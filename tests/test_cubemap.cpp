@@ -71,6 +71,22 @@ TEST(Cube, SolidAnglesSumToFourPi) {
   EXPECT_GT(texel_solid_angle(8, 3, 3), texel_solid_angle(8, 0, 0)) << "centre texels subtend more";
 }
 
+TEST(Cube, FaceSolidAngleTableMatchesTheTexelFormula) {
+  // The corner-sharing table is the same arithmetic as texel_solid_angle,
+  // so it must agree exactly, odd sizes included.
+  for (int size : {1, 2, 3, 16, 33}) {
+    const std::vector<double> table = face_solid_angles(size);
+    ASSERT_EQ(table.size(), size_t(size) * size_t(size));
+    double sum = 0;
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        EXPECT_EQ(table[size_t(j) * size_t(size) + size_t(i)], texel_solid_angle(size, i, j)) << size << " " << i << "," << j;
+        sum += table[size_t(j) * size_t(size) + size_t(i)];
+      }
+    EXPECT_NEAR(sum, 4 * M_PI / 6, 1e-12) << size;
+  }
+}
+
 TEST(Cube, LatLongConventions) {
   auto near = [](glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b) < 1e-12; };
   EXPECT_TRUE(near(latlong_direction(0.3, 0.0), {0, 1, 0})) << "top row looks at +Y";

@@ -19,11 +19,12 @@ struct SourceTexels {
   std::vector<double> omega;
   explicit SourceTexels(const cube::Level& level0) {
     const int n0 = level0.size;
+    const std::vector<double> solid_angle = cube::face_solid_angles(n0);
     for (int f = 0; f < 6; ++f)
       for (int j = 0; j < n0; ++j)
         for (int i = 0; i < n0; ++i) {
           dirs.push_back(glm::normalize(cube::texel_direction(f, n0, i, j)));
-          omega.push_back(cube::texel_solid_angle(n0, i, j));
+          omega.push_back(solid_angle[size_t(j) * size_t(n0) + size_t(i)]);
           values.push_back(glm::dvec3(level0.at(f, i, j)));
         }
   }

@@ -124,10 +124,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
   };
   // Every face has the same texel solid angles: one table, not six faces'
   // worth of atan2.
-  std::vector<double> solid_angle(size_t(n0) * size_t(n0));
-  parallel_for(size_t(n0), threads, [&](size_t j) {
-    for (int i = 0; i < n0; ++i) solid_angle[j * size_t(n0) + size_t(i)] = cube::texel_solid_angle(n0, i, int(j));
-  });
+  const std::vector<double> solid_angle = cube::face_solid_angles(n0);
   // A grid whose double is a grid too is summed from it, 2×2 children per
   // texel (the grids nest exactly); the others, usually only the finest,
   // from level 0 in one pass. Faces map onto the same face at every level:

@@ -56,6 +56,18 @@ double texel_solid_angle(int size, int i, int j) {
   return area_element(x1, y1) - area_element(x0, y1) - area_element(x1, y0) + area_element(x0, y0);
 }
 
+std::vector<double> face_solid_angles(int size) {
+  const size_t n = size_t(std::max(size, 0)), c = n + 1;
+  std::vector<double> corner(c * c), out(n * n);
+  for (size_t j = 0; j < c; ++j)
+    for (size_t i = 0; i < c; ++i)
+      corner[j * c + i] = area_element(2.0 * double(i) / size - 1.0, 2.0 * double(j) / size - 1.0);
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = 0; i < n; ++i)
+      out[j * n + i] = corner[(j + 1) * c + i + 1] - corner[(j + 1) * c + i] - corner[j * c + i + 1] + corner[j * c + i];
+  return out;
+}
+
 glm::dvec3 latlong_direction(double u, double v) {
   const double phi = 2.0 * M_PI * (u - 0.5), theta = M_PI * v;
   return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};

@@ -39,6 +39,10 @@ glm::dvec3 texel_direction(int face, int size, int i, int j);
 // Solid angle of texel (i, j) of an S×S face (docs/method.md §4); the texels of
 // all six faces sum to 4π.
 double texel_solid_angle(int size, int i, int j);
+// texel_solid_angle for every texel of a size² face (the same on all six),
+// row-major: one arctangent per texel corner, shared by the four texels
+// that meet there, instead of four per texel; the values are identical.
+std::vector<double> face_solid_angles(int size);
 
 // Lat-long (equirectangular) mapping of docs/method.md §7: u, v in [0, 1],
 // v = 0 is the top row (+Y), the centre looks at -Z, u = 0.75 at +X.
