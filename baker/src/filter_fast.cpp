@@ -49,10 +49,11 @@ struct CentroidLevel {
   glm::dvec3 energy(size_t k) const { return {er[k], eg[k], eb[k]}; }
   // Texels with strong contrast inside (a light's edge, a small light) keep
   // their numerator as their four half-size sub-texels instead (energy,
-  // centroid and spread each), or, for the brightest, as their level-0
-  // texels. Their er/eg/eb are 0 so the vector loop adds only their
-  // normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
-  // row_begin[row + 1]) lists their columns.
+  // centroid and spread each), or, for the brightest, as finer blocks or
+  // their level-0 texels. Their er/eg/eb are 0 so the vector loop adds only
+  // their normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
+  // row_begin[row + 1]) lists their columns; their entries follow each
+  // other in the same order, and the entry arrays end with kLanes of zeros.
   std::vector<uint32_t> row_begin, detail_cols;
   std::vector<float> sub_er, sub_eg, sub_eb, sub_cx, sub_cy, sub_cz, sub_spread;
   std::vector<uint32_t> sub_begin;  // per split texel d: its entries are [sub_begin[d], sub_begin[d + 1])
@@ -260,14 +261,11 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
                 const glm::dvec3 centroid = centroid_from(y, g, lum, om, spread);
                 push(centroid, e, spread);
               }
-            // Whole groups of the widest lanes (sub-texel quads stay 4).
-            while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
           } else if (light && lg >= n0 && (a1 - a0) * (b1 - b0) <= 64) {
             for (int b = b0; b < b1; ++b)
               for (int a = a0; a < a1; ++a)
                 push(glm::normalize(cube::texel_direction(f, n0, a, b)),
                      solid_angle[size_t(b) * size_t(n0) + size_t(a)] * glm::dvec3(level0.at(f, a, b)), 0.0);
-            while (lv.sub_er.size() % kLanes) push(glm::dvec3(0.0), glm::dvec3(0.0), 0.0);
           } else {
             for (size_t c : sub) {
               double spread;
@@ -280,6 +278,9 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         }
       }
     lv.row_begin[size_t(6 * n)] = uint32_t(lv.detail_cols.size());
+    // The tap loop reads whole lane groups past a run's end.
+    for (auto* v : {&lv.sub_er, &lv.sub_eg, &lv.sub_eb, &lv.sub_cx, &lv.sub_cy, &lv.sub_cz, &lv.sub_spread})
+      v->resize(v->size() + kLanes, 0.0f);
   }
   return out;
 }
@@ -356,7 +357,6 @@ GLINT_INLINE F lobe_log(F g) {
 template <bool kPhong, bool kSeries, int kWidth, TapSum kSum>
 GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
   using F = typename simd::Lanes<kWidth>::F;
-  using F4 = typename simd::Lanes<4>::F;
   constexpr bool kEnergy = kSum == TapSum::energy;
   const float base_var = cap.base_var;
   const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(cap.c0));
@@ -375,23 +375,20 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   // Lane accumulators run over the whole cap and are summed once, in lane
   // order, at the end; the split texels' sub-texels have their own.
   F ar{}, ag{}, ab{}, dr{}, dg{}, db{};
-  F4 dr4{}, dg4{}, db4{};
   double weight = 0.0;
   const bool tables = !cap.energy_e.empty();
   const int m = src.n;
   // The split texels' entries [q0, q1) in groups of V's lanes.
-  auto sub_taps = [&]<class V>(V, size_t q0, size_t q1, V& vr, V& vg, V& vb) __attribute__((always_inline)) {
-    for (size_t q = q0; q < q1; q += sizeof(V) / sizeof(float)) {
-      auto load_sub = [&](const std::vector<float>& v) __attribute__((always_inline)) {
-        V x;
-        std::memcpy(&x, v.data() + q, sizeof x);
-        return x;
-      };
-      const V cs = r.x * load_sub(src.sub_cx) + r.y * load_sub(src.sub_cy) + r.z * load_sub(src.sub_cz);
-      const V es = tables ? load_sub(cap.sub_e) : (kPhong ? 1.0f : 2.0f) / (base_var + load_sub(src.sub_spread));
-      const V w = simd::select<V>(cs >= simd::splat<V>(float(cap.c0)),
-                                  es * simd::exp(es * lobe_log<kSeries>(kPhong ? cs : 0.5f * (1.0f + cs))), V{});
-      vr += w * load_sub(src.sub_er), vg += w * load_sub(src.sub_eg), vb += w * load_sub(src.sub_eb);
+  // Split texels' entries [q0, q1) in groups of kWidth: a row's split
+  // texels have consecutive entries, so quads pack two to a group.
+  auto sub_taps = [&](size_t q0, size_t q1) __attribute__((always_inline)) {
+    for (size_t q = q0; q < q1; q += kWidth) {
+      auto load_sub = [&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, q); };
+      const F cs = r.x * load_sub(src.sub_cx) + r.y * load_sub(src.sub_cy) + r.z * load_sub(src.sub_cz);
+      const F es = tables ? load_sub(cap.sub_e) : kappa / (base_var + load_sub(src.sub_spread));
+      const auto taken = (cs >= c0) & (lane < simd::splat<F>(float(q1 - q)));
+      const F w = simd::select<F>(taken, es * simd::exp(es * lobe_log<kSeries>(kPhong ? cs : 0.5f * (1.0f + cs))), F{});
+      dr += w * load_sub(src.sub_er), dg += w * load_sub(src.sub_eg), db += w * load_sub(src.sub_eb);
     }
   };
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
@@ -414,25 +411,17 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
       }
     }
     if (!kEnergy || src.row_begin.empty()) return;
-    // Split texels in the span: their sub-texels' numerators, in column order.
+    // Split texels in the span: their entries, one run in column order.
     const uint32_t* cols = src.detail_cols.data();
     const size_t row_index = size_t(face) * size_t(m) + size_t(row);
-    const uint32_t* end = cols + src.row_begin[row_index + 1];
-    for (const uint32_t* col = std::lower_bound(cols + src.row_begin[row_index], end, uint32_t(i0));
-         col != end && *col <= uint32_t(i1); ++col) {
-      const size_t d = src.detail_index[row_base + *col] - 1, q0 = src.sub_begin[d], q1 = src.sub_begin[d + 1];
-      // Its entries in 4-lane groups (sub-texel quads), or whole groups of
-      // kWidth (a light's level-0 texels, padded to kLanes).
-      if ((q1 - q0) % kWidth == 0)
-        sub_taps(F{}, q0, q1, dr, dg, db);
-      else
-        sub_taps(F4{}, q0, q1, dr4, dg4, db4);
-    }
+    const uint32_t* row_end = cols + src.row_begin[row_index + 1];
+    const uint32_t* begin = std::lower_bound(cols + src.row_begin[row_index], row_end, uint32_t(i0));
+    const uint32_t* end = std::upper_bound(begin, row_end, uint32_t(i1));
+    if (begin != end) sub_taps(src.sub_begin[size_t(begin - cols)], src.sub_begin[size_t(end - cols)]);
   };
   for_each_cap_row(m, glm::dvec3(r), cap.bounds, row_taps);
   if constexpr (!kEnergy) return glm::dvec3(weight, 0.0, 0.0);
   glm::dvec3 out(0.0);
-  for (int l = 0; l < 4; ++l) out += glm::dvec3(dr4[l], dg4[l], db4[l]);
   for (int l = 0; l < kWidth; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
   for (int l = 0; l < kWidth; ++l) out += glm::dvec3(ar[l], ag[l], ab[l]);
   return out;
