@@ -360,8 +360,11 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   constexpr bool kEnergy = kSum == TapSum::energy;
   const float base_var = cap.base_var;
   const F kappa = simd::splat<F>(kPhong ? 1.0f : 2.0f), c0 = simd::splat<F>(float(cap.c0));
-  F lane;
-  for (int l = 0; l < kWidth; ++l) lane[l] = float(l);
+  using IntF = simd::IntOf<F>;
+  F lane, half_lane;  // l, and l mod kWidth/2
+  IntF upper;         // lanes kWidth/2 and up
+  for (int l = 0; l < kWidth; ++l)
+    lane[l] = float(l), half_lane[l] = float(l % (kWidth / 2)), upper[l] = l >= kWidth / 2 ? -1 : 0;
   auto load = [](const std::vector<float>& v, size_t k) __attribute__((always_inline)) {
     F x;
     std::memcpy(&x, v.data() + k, sizeof x);
@@ -391,25 +394,57 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
       dr += w * load_sub(src.sub_er), dg += w * load_sub(src.sub_eg), db += w * load_sub(src.sub_eb);
     }
   };
+  // One lane group: get(v) loads array v's kWidth values, `in` marks the
+  // lanes that are taps of this cap's rows.
+  auto group = [&](const auto& get, IntF in) __attribute__((always_inline)) {
+    const F c = r.x * get(px) + r.y * get(py) + r.z * get(pz);
+    const F e = kEnergy && tables ? get(cap.energy_e) : kappa / (base_var + get(spread));
+    const F w =
+        simd::select<F>((c >= c0) & in, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
+    if constexpr (kEnergy) {
+      ar += w * get(src.er);
+      ag += w * get(src.eg);
+      ab += w * get(src.eb);
+    } else {
+      // In double: one normaliser serves 48 texels.
+      const F wo = w * get(src.omega);
+      for (int l = 0; l < kWidth; ++l) weight += double(wo[l]);
+    }
+  };
+  // Rows of at most half a group (a cap's top and bottom, a third of its
+  // rows) wait for another and share its group: 8 lanes only.
+  constexpr size_t kHalf = kWidth / 2;
+  size_t narrow = 0, narrow_count = 0;  // a waiting row: first texel, taps
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
-    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
-    for (size_t k = first; k <= last; k += kWidth) {
-      const F c = r.x * load(px, k) + r.y * load(py, k) + r.z * load(pz, k);
-      // In the cap and in the row (the last group reads past the row's end).
-      const auto taken = (c >= c0) & (lane <= simd::splat<F>(float(last - k)));
-      const F e = kEnergy && tables ? load(cap.energy_e, k) : kappa / (base_var + load(spread, k));
-      const F w = simd::select<F>(taken, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
-      if constexpr (kEnergy) {
-        ar += w * load(src.er, k);
-        ag += w * load(src.eg, k);
-        ab += w * load(src.eb, k);
-      } else {
-        // In double: one normaliser serves 48 texels.
-        const F wo = w * load(src.omega, k);
-        for (int l = 0; l < kWidth; ++l) weight += double(wo[l]);
+    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1), count = last - first + 1;
+    bool paired = false;
+    if constexpr (kWidth == 8) {
+      if (count <= kHalf) {
+        paired = true;
+        if (narrow_count == 0) {
+          narrow = first, narrow_count = count;
+        } else {
+          // Lanes 0..3 from the waiting row, 4..7 from this one.
+          const size_t a = narrow, b = first;
+          group(
+              [&](const std::vector<float>& v) __attribute__((always_inline)) {
+                typename simd::Lanes<int(kHalf)>::F lo, hi;
+                std::memcpy(&lo, v.data() + a, sizeof lo);
+                std::memcpy(&hi, v.data() + b, sizeof hi);
+                return F(__builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7));
+              },
+              ((half_lane < simd::splat<F>(float(narrow_count))) & ~upper) |
+                  ((half_lane < simd::splat<F>(float(count))) & upper));
+          narrow_count = 0;
+        }
       }
     }
+    if (!paired)
+      for (size_t k = first; k <= last; k += kWidth)
+        // In the row (the last group reads past the row's end).
+        group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); },
+              lane <= simd::splat<F>(float(last - k)));
     if (!kEnergy || src.row_begin.empty()) return;
     // Split texels in the span: their entries, one run in column order.
     const uint32_t* cols = src.detail_cols.data();
@@ -420,6 +455,9 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
     if (begin != end) sub_taps(src.sub_begin[size_t(begin - cols)], src.sub_begin[size_t(end - cols)]);
   };
   for_each_cap_row(m, glm::dvec3(r), cap.bounds, row_taps);
+  if (narrow_count)  // a narrow row left over, alone
+    group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, narrow); },
+          lane < simd::splat<F>(float(narrow_count)));
   if constexpr (!kEnergy) return glm::dvec3(weight, 0.0, 0.0);
   glm::dvec3 out(0.0);
   for (int l = 0; l < kWidth; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
