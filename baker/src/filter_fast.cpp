@@ -412,21 +412,27 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
     }
   };
   // Rows of at most half a group (a cap's top and bottom, a third of its
-  // rows) wait for another and share its group: 8 lanes only.
+  // rows), and the tails of longer rows, wait for another and share its
+  // group: 8 lanes only.
   constexpr size_t kHalf = kWidth / 2;
   size_t narrow = 0, narrow_count = 0;  // a waiting row: first texel, taps
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
-    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1), count = last - first + 1;
-    bool paired = false;
+    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
     if constexpr (kWidth == 8) {
-      if (count <= kHalf) {
-        paired = true;
+      // Whole groups while more than half a group is left, then the tail
+      // (the whole row when it is narrow) waits for a partner.
+      size_t k = first;
+      for (; k + kHalf <= last; k += kWidth)
+        group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); },
+              lane <= simd::splat<F>(float(last - k)));
+      if (k <= last) {
+        const size_t count = last + 1 - k;
         if (narrow_count == 0) {
-          narrow = first, narrow_count = count;
+          narrow = k, narrow_count = count;
         } else {
-          // Lanes 0..3 from the waiting row, 4..7 from this one.
-          const size_t a = narrow, b = first;
+          // Lanes 0..3 from the waiting tail, 4..7 from this one.
+          const size_t a = narrow, b = k;
           group(
               [&](const std::vector<float>& v) __attribute__((always_inline)) {
                 typename simd::Lanes<int(kHalf)>::F lo, hi;
@@ -439,12 +445,12 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
           narrow_count = 0;
         }
       }
-    }
-    if (!paired)
+    } else {
       for (size_t k = first; k <= last; k += kWidth)
         // In the row (the last group reads past the row's end).
         group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); },
               lane <= simd::splat<F>(float(last - k)));
+    }
     if (!kEnergy || src.row_begin.empty()) return;
     // Split texels in the span: their entries, one run in column order.
     const uint32_t* cols = src.detail_cols.data();
