@@ -381,21 +381,8 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   double weight = 0.0;
   const bool tables = !cap.energy_e.empty();
   const int m = src.n;
-  // The split texels' entries [q0, q1) in groups of V's lanes.
-  // Split texels' entries [q0, q1) in groups of kWidth: a row's split
-  // texels have consecutive entries, so quads pack two to a group.
-  auto sub_taps = [&](size_t q0, size_t q1) __attribute__((always_inline)) {
-    for (size_t q = q0; q < q1; q += kWidth) {
-      auto load_sub = [&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, q); };
-      const F cs = r.x * load_sub(src.sub_cx) + r.y * load_sub(src.sub_cy) + r.z * load_sub(src.sub_cz);
-      const F es = tables ? load_sub(cap.sub_e) : kappa / (base_var + load_sub(src.sub_spread));
-      const auto taken = (cs >= c0) & (lane < simd::splat<F>(float(q1 - q)));
-      const F w = simd::select<F>(taken, es * simd::exp(es * lobe_log<kSeries>(kPhong ? cs : 0.5f * (1.0f + cs))), F{});
-      dr += w * load_sub(src.sub_er), dg += w * load_sub(src.sub_eg), db += w * load_sub(src.sub_eb);
-    }
-  };
-  // One lane group: get(v) loads array v's kWidth values, `in` marks the
-  // lanes that are taps of this cap's rows.
+  // One lane group of pyramid texels: get(v) loads array v's kWidth values,
+  // `in` marks the lanes that are taps of this cap's rows.
   auto group = [&](const auto& get, IntF in) __attribute__((always_inline)) {
     const F c = r.x * get(px) + r.y * get(py) + r.z * get(pz);
     const F e = kEnergy && tables ? get(cap.energy_e) : kappa / (base_var + get(spread));
@@ -411,46 +398,57 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
       for (int l = 0; l < kWidth; ++l) weight += double(wo[l]);
     }
   };
-  // Rows of at most half a group (a cap's top and bottom, a third of its
-  // rows), and the tails of longer rows, wait for another and share its
-  // group: 8 lanes only.
+  // One lane group of split texels' entries.
+  auto sub_group = [&](const auto& get, IntF in) __attribute__((always_inline)) {
+    const F c = r.x * get(src.sub_cx) + r.y * get(src.sub_cy) + r.z * get(src.sub_cz);
+    const F e = tables ? get(cap.sub_e) : kappa / (base_var + get(src.sub_spread));
+    const F w =
+        simd::select<F>((c >= c0) & in, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
+    dr += w * get(src.sub_er), dg += w * get(src.sub_eg), db += w * get(src.sub_eb);
+  };
+  // A run [first, end) of one family of arrays goes to `body` in whole
+  // groups while more than half a group is left. On 8 lanes the tail (the
+  // whole run when it is short, as a cap's top and bottom rows are) waits
+  // in `waiting` and shares a group with the next family member's tail.
+  struct Tail {
+    size_t at = 0, count = 0;
+  };
   constexpr size_t kHalf = kWidth / 2;
-  size_t narrow = 0, narrow_count = 0;  // a waiting row: first texel, taps
+  auto whole = [&](size_t k) {
+    return [&, k](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); };
+  };
+  auto feed = [&](const auto& body, Tail& waiting, size_t first, size_t end) __attribute__((always_inline)) {
+    size_t k = first;
+    if constexpr (kWidth == 8) {
+      for (; k + kHalf < end; k += kWidth) body(whole(k), lane < simd::splat<F>(float(end - k)));
+      if (k >= end) return;
+      if (waiting.count == 0) {
+        waiting = {k, end - k};
+        return;
+      }
+      // Lanes 0..3 from the waiting tail, 4..7 from this one.
+      const size_t a = waiting.at, b = k;
+      body(
+          [&](const std::vector<float>& v) __attribute__((always_inline)) {
+            typename simd::Lanes<int(kHalf)>::F lo, hi;
+            std::memcpy(&lo, v.data() + a, sizeof lo);
+            std::memcpy(&hi, v.data() + b, sizeof hi);
+            return F(__builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7));
+          },
+          ((half_lane < simd::splat<F>(float(waiting.count))) & ~upper) |
+              ((half_lane < simd::splat<F>(float(end - k))) & upper));
+      waiting.count = 0;
+    } else {
+      for (; k < end; k += kWidth) body(whole(k), lane < simd::splat<F>(float(end - k)));
+    }
+  };
+  auto flush = [&](const auto& body, const Tail& waiting) __attribute__((always_inline)) {
+    if (waiting.count) body(whole(waiting.at), lane < simd::splat<F>(float(waiting.count)));
+  };
+  Tail row_tail, entry_tail;
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
-    const size_t first = row_base + size_t(i0), last = row_base + size_t(i1);
-    if constexpr (kWidth == 8) {
-      // Whole groups while more than half a group is left, then the tail
-      // (the whole row when it is narrow) waits for a partner.
-      size_t k = first;
-      for (; k + kHalf <= last; k += kWidth)
-        group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); },
-              lane <= simd::splat<F>(float(last - k)));
-      if (k <= last) {
-        const size_t count = last + 1 - k;
-        if (narrow_count == 0) {
-          narrow = k, narrow_count = count;
-        } else {
-          // Lanes 0..3 from the waiting tail, 4..7 from this one.
-          const size_t a = narrow, b = k;
-          group(
-              [&](const std::vector<float>& v) __attribute__((always_inline)) {
-                typename simd::Lanes<int(kHalf)>::F lo, hi;
-                std::memcpy(&lo, v.data() + a, sizeof lo);
-                std::memcpy(&hi, v.data() + b, sizeof hi);
-                return F(__builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7));
-              },
-              ((half_lane < simd::splat<F>(float(narrow_count))) & ~upper) |
-                  ((half_lane < simd::splat<F>(float(count))) & upper));
-          narrow_count = 0;
-        }
-      }
-    } else {
-      for (size_t k = first; k <= last; k += kWidth)
-        // In the row (the last group reads past the row's end).
-        group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, k); },
-              lane <= simd::splat<F>(float(last - k)));
-    }
+    feed(group, row_tail, row_base + size_t(i0), row_base + size_t(i1) + 1);
     if (!kEnergy || src.row_begin.empty()) return;
     // Split texels in the span: their entries, one run in column order.
     const uint32_t* cols = src.detail_cols.data();
@@ -458,12 +456,12 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
     const uint32_t* row_end = cols + src.row_begin[row_index + 1];
     const uint32_t* begin = std::lower_bound(cols + src.row_begin[row_index], row_end, uint32_t(i0));
     const uint32_t* end = std::upper_bound(begin, row_end, uint32_t(i1));
-    if (begin != end) sub_taps(src.sub_begin[size_t(begin - cols)], src.sub_begin[size_t(end - cols)]);
+    if (begin != end)
+      feed(sub_group, entry_tail, src.sub_begin[size_t(begin - cols)], src.sub_begin[size_t(end - cols)]);
   };
   for_each_cap_row(m, glm::dvec3(r), cap.bounds, row_taps);
-  if (narrow_count)  // a narrow row left over, alone
-    group([&](const std::vector<float>& v) __attribute__((always_inline)) { return load(v, narrow); },
-          lane < simd::splat<F>(float(narrow_count)));
+  flush(group, row_tail);
+  flush(sub_group, entry_tail);
   if constexpr (!kEnergy) return glm::dvec3(weight, 0.0, 0.0);
   glm::dvec3 out(0.0);
   for (int l = 0; l < kWidth; ++l) out += glm::dvec3(dr[l], dg[l], db[l]);
