@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   if (a.levels <= 0) a.levels = cube::max_levels(a.size);
   fs::create_directories(a.work);
   const Layout linear = linear_layout(a.levels, 10.0, 1.0);
-  fmt::print("{}², {} levels, {} threads, {} repeats (the three run alternately, the first rotating each repeat), "
+  fmt::print("{}², {} levels, {} threads, {} repeats (the three run alternately, the first rotating each repeat, after one untimed run of each), "
              "{} lookups per direction set\n",
              a.size, a.levels, a.threads, a.repeat, a.lookups);
   for (Tool t : {glint_texel, glint_linear, cmft}) {
@@ -215,6 +215,11 @@ int main(int argc, char** argv) {
   for (const std::string& map : a.maps) {
     const auto outs = outputs_of(map);
     std::vector<double> secs[kTools], rss[kTools];
+    // One untimed run of each first: the map's first process otherwise
+    // pays for a cold page cache (its input, glint's image module), which
+    // made the first map of a run 20 % slower than the same map later.
+    for (int k = 0; k < kTools; ++k)
+      bench::run_process(command(a, Tool(k), map, path_of(map, "_latlong.ktx"), outs[Tool(k)]));
     for (int r = 0; r < a.repeat; ++r)
       for (int k = 0; k < kTools; ++k) {
         const Tool t = Tool((r + k) % kTools);
