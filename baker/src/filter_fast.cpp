@@ -381,13 +381,17 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   double weight = 0.0;
   const bool tables = !cap.energy_e.empty();
   const int m = src.n;
+  // Taps' weights e·exp(e·g(c)) at cosines c with exponents e, 0 outside
+  // the cap and in the lanes `in` leaves out.
+  auto weights = [&](F c, F e, IntF in) __attribute__((always_inline)) {
+    return simd::select<F>((c >= c0) & in, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))),
+                           F{});
+  };
   // One lane group of pyramid texels: get(v) loads array v's kWidth values,
   // `in` marks the lanes that are taps of this cap's rows.
   auto group = [&](const auto& get, IntF in) __attribute__((always_inline)) {
     const F c = r.x * get(px) + r.y * get(py) + r.z * get(pz);
-    const F e = kEnergy && tables ? get(cap.energy_e) : kappa / (base_var + get(spread));
-    const F w =
-        simd::select<F>((c >= c0) & in, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
+    const F w = weights(c, kEnergy && tables ? get(cap.energy_e) : kappa / (base_var + get(spread)), in);
     if constexpr (kEnergy) {
       ar += w * get(src.er);
       ag += w * get(src.eg);
@@ -401,9 +405,7 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   // One lane group of split texels' entries.
   auto sub_group = [&](const auto& get, IntF in) __attribute__((always_inline)) {
     const F c = r.x * get(src.sub_cx) + r.y * get(src.sub_cy) + r.z * get(src.sub_cz);
-    const F e = tables ? get(cap.sub_e) : kappa / (base_var + get(src.sub_spread));
-    const F w =
-        simd::select<F>((c >= c0) & in, e * simd::exp(e * lobe_log<kSeries>(kPhong ? c : 0.5f * (1.0f + c))), F{});
+    const F w = weights(c, tables ? get(cap.sub_e) : kappa / (base_var + get(src.sub_spread)), in);
     dr += w * get(src.sub_er), dg += w * get(src.sub_eg), db += w * get(src.sub_eb);
   };
   // A run [first, end) of one family of arrays goes to `body` in whole
