@@ -282,7 +282,7 @@ TEST(Fit, EndToEndBelowTheFloorOnASmallMapWithACompactLight) {
     }
   const int size = 64;
   FilterOptions o = fit_options(size);
-  o.source_convolution = [&map](const glm::dvec3& d, const Lobe& lobe) { return convolve_source(map, d, lobe); };
+  o.source_convolution = source_convolution_of(map);
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
   expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 7), o), "light 64²", {2, 3}, 1.2);
@@ -296,7 +296,7 @@ TEST(Fit, EndToEndBelowTheFloorOnARealMap) {
   ASSERT_TRUE(load_latlong(path, NegativeRule::clamp, map, error)) << error;
   const int size = 32;
   FilterOptions o = fit_options(size);
-  o.source_convolution = [&map](const glm::dvec3& d, const Lobe& lobe) { return convolve_source(map, d, lobe); };
+  o.source_convolution = source_convolution_of(map);
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
   expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 4}, 1.3);

@@ -111,6 +111,10 @@ double gloss_level(double gloss, int levels) {
   return (1.0 - std::clamp(gloss, 0.0, 1.0)) * std::max(levels - 1, 0);
 }
 
+decltype(FilterOptions::source_convolution) source_convolution_of(const LatLong& source) {
+  return [&source](const glm::dvec3& d, const Lobe& l) { return convolve_source(source, d, l); };
+}
+
 glm::dvec3 convolve_source(const LatLong& src, const glm::dvec3& direction, const Lobe& lobe) {
   if (lobe.is_mirror()) return sample_latlong(src, direction);
   const glm::dvec3 dir = glm::normalize(direction);

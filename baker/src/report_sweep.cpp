@@ -86,7 +86,7 @@ bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string
           // As `glint bake` does for a lat-long input: fit's sharp targets
           // convolve the map itself.
           if (s.method == Method::fit)
-            o.source_convolution = [&source](const glm::dvec3& d, const Lobe& l) { return convolve_source(source, d, l); };
+            o.source_convolution = source_convolution_of(source);
           const auto t0 = std::chrono::steady_clock::now();
           FilterResult r = filter_chain(level0, levels, o);
           const double seconds = seconds_since(t0);

@@ -172,9 +172,7 @@ int run_bake(const BakeArgs& a) {
   // fit: a lat-long input is the source its sharp targets convolve (level 0
   // has moved every light to a texel centre); crosses and faces use level 0.
   if (source.width > 0)
-    o.source_convolution = [&source](const glm::dvec3& d, const bake::Lobe& l) {
-      return bake::convolve_source(source, d, l);
-    };
+    o.source_convolution = bake::source_convolution_of(source);
   bake::FilterResult filtered = bake::filter_chain(level0, levels, o);
   progress.finish();
   if (!filtered.error.empty()) return fail(filtered.error);

@@ -47,6 +47,9 @@ double gloss_level(double gloss, int levels);
 // The lobe is cut where its weight falls below 1e-7 of its peak, and only the
 // rows and columns of the map inside that cone are summed.
 glm::dvec3 convolve_source(const LatLong& source, const glm::dvec3& direction, const Lobe& lobe);
+// convolve_source over `source` as FilterOptions::source_convolution (fit's
+// sharp targets) takes it; the map must outlive the options.
+decltype(FilterOptions::source_convolution) source_convolution_of(const LatLong& source);
 // The same over every texel of the map with no cut-off: the brute-force
 // reference the tests hold convolve_source to.
 glm::dvec3 convolve_source_brute(const LatLong& source, const glm::dvec3& direction, const Lobe& lobe);
