@@ -124,11 +124,11 @@ TEST(FastMath, LogAndExpAreAccurate) {
     const float x = std::exp(-20.0f * float(k) / 20000.0f) * (1.0f - 1e-7f * float(k % 7));
     const float y = -87.0f * float(k) / 20000.0f;
     using F = simd::Lanes<4>::F;
-    F vx = simd::splat<F>(x), vy = simd::splat<F>(y), l2, l3;
+    F vx = simd::splat<F>(x), vy = simd::splat<F>(y);
+    // Arguments near 1 too, where log's mantissa split matters.
     const float x2 = 0.5f * x + 0.25f;
-    simd::log2x(vx, simd::splat<F>(x2), l2, l3);
+    const F l3 = simd::log(simd::splat<F>(x2));
     const double l = simd::log(vx)[0], e = simd::exp(vy)[0];
-    ASSERT_NEAR(l2[0], l, 3e-7 * std::max(1e-3, std::abs(l))) << "log2x agrees with log";
     ASSERT_NEAR(l3[0], std::log(double(x2)), 3e-7 * std::max(1e-3, std::abs(std::log(double(x2)))));
     worst_log = std::max(worst_log, std::abs(l - std::log(double(x))) / std::max(1e-3, std::abs(std::log(double(x)))));
     // The float argument itself carries |y|·6e-8 of relative error.

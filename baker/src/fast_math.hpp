@@ -62,18 +62,6 @@ GLINT_INLINE F log(F x) {
   return __builtin_convertvector(e, F) * 0.693147181f + atanh2((m - 1.0f) / (m + 1.0f));
 }
 
-// log(x) and log(y) with one division between them.
-template <class F>
-GLINT_INLINE void log2x(F x, F y, F& lx, F& ly) {
-  F mx, my;
-  IntOf<F> ex, ey;
-  frexp_sqrt2(x, mx, ex);
-  frexp_sqrt2(y, my, ey);
-  const F inv = 1.0f / ((mx + 1.0f) * (my + 1.0f));
-  lx = __builtin_convertvector(ex, F) * 0.693147181f + atanh2((mx - 1.0f) * (my + 1.0f) * inv);
-  ly = __builtin_convertvector(ey, F) * 0.693147181f + atanh2((my - 1.0f) * (mx + 1.0f) * inv);
-}
-
 // exp(y) for y ≤ 0; results below e^-87 flush to 0.
 template <class F>
 GLINT_INLINE F exp(F y) {
