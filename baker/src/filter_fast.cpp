@@ -90,6 +90,33 @@ int light_grid(int n, int n0, double sigma) {
 
 double luminance(const glm::dvec3& v) { return 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z; }
 
+// What a pyramid texel (or a light's block) sums over the level-0 texels it
+// covers, each of solid angle w, value v and unit direction d: the energy
+// Σw·v, Σw, Y = Σw·lum·d, Σw·lum and G = Σw·d.
+struct Moments {
+  glm::dvec3 e{0.0}, y{0.0}, g{0.0};
+  double om = 0.0, lum = 0.0;
+  void add(double w, const glm::dvec3& v, const glm::dvec3& d) {
+    const double l = luminance(v);
+    e += w * v, om += w, y += w * l * d, lum += w * l, g += w * d;
+  }
+  Moments& operator+=(const Moments& o) {
+    e += o.e, om += o.om, y += o.y, lum += o.lum, g += o.g;
+    return *this;
+  }
+  // The solid-angle centroid, and the mean angle² about it.
+  glm::dvec3 centre() const { return g / glm::length(g); }
+  double centre_spread() const { return std::max(0.0, 2.0 * (1.0 - glm::length(g) / om)); }
+  // The luminance centroid, and the mean angle² about it; a black texel has
+  // none, so its centre's (its energy is zero anyway).
+  glm::dvec3 centroid(double& spread) const {
+    const double yl = glm::length(y);
+    if (!(yl > 0.0 && lum > 0.0)) return spread = centre_spread(), centre();
+    spread = std::max(0.0, 2.0 * (1.0 - yl / lum));
+    return y / yl;
+  }
+};
+
 // Builds the pyramid levels p with sigma[p] > 0 in one pass over level 0;
 // sigma[p] is the width of the narrowest lobe that reads level p.
 // Every coarse texel is a sum over the level-0 texels it covers, so the
@@ -98,10 +125,7 @@ double luminance(const glm::dvec3& v) { return 0.2126 * v.x + 0.7152 * v.y + 0.0
 std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::vector<double>& sigma, int threads) {
   // (Texels may also be split for detail; see kDetailContrast.)
   const int n0 = level0.size;
-  struct Sums {
-    std::vector<glm::dvec3> e, y, g;
-    std::vector<double> om, lum;
-  };
+  using Sums = std::vector<Moments>;
   std::vector<CentroidLevel> out(sigma.size());
   // Sums on each wanted level's grid (n) and on its half-size sub-grid (2n,
   // which nests exactly: ⌊⌊a·2n/n0⌋/2⌋ = ⌊a·n/n0⌋). Lights' finer blocks
@@ -114,11 +138,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
       if (g <= n0 && std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
   }
   std::vector<Sums> sums(grids.size());
-  for (size_t q = 0; q < grids.size(); ++q) {
-    const size_t count = size_t(6) * size_t(grids[q]) * size_t(grids[q]);
-    sums[q] = {std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count),
-               std::vector<double>(count), std::vector<double>(count)};
-  }
+  for (size_t q = 0; q < grids.size(); ++q) sums[q].resize(size_t(6) * size_t(grids[q]) * size_t(grids[q]));
   auto grid_sums = [&](int g) -> const Sums* {
     const auto it = std::find(grids.begin(), grids.end(), g);
     return it == grids.end() ? nullptr : &sums[size_t(it - grids.begin())];
@@ -142,16 +162,9 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         const double w = solid_angle[size_t(j) * size_t(n0) + size_t(i)];
         const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, i, j));
         const glm::dvec3 v(level0.at(f, i, j));
-        const double lum = luminance(v);
         for (size_t q : roots) {
           const int n = grids[q];
-          const size_t k = (size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0);
-          Sums& s = sums[q];
-          s.e[k] += w * v;
-          s.om[k] += w;
-          s.y[k] += w * lum * d;
-          s.lum[k] += w * lum;
-          s.g[k] += w * d;
+          sums[q][(size_t(f) * size_t(n) + size_t(j * n / n0)) * size_t(n) + size_t(i * n / n0)].add(w, v, d);
         }
       }
     for (size_t q : order) {
@@ -162,56 +175,37 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
       for (size_t j = 0; j < n; ++j)
         for (size_t i = 0; i < n; ++i) {
           const size_t k = (face * n + j) * n + i;
-          for (size_t c = 0; c < 4; ++c) {
-            const size_t kc = (face * 2 * n + 2 * j + c / 2) * 2 * n + 2 * i + c % 2;
-            s.e[k] += fine->e[kc];
-            s.om[k] += fine->om[kc];
-            s.y[k] += fine->y[kc];
-            s.lum[k] += fine->lum[kc];
-            s.g[k] += fine->g[kc];
-          }
+          for (size_t c = 0; c < 4; ++c) s[k] += (*fine)[(face * 2 * n + 2 * j + c / 2) * 2 * n + 2 * i + c % 2];
         }
     }
   });
-  // The centroid and spread of summed y = Σ w·lum·d, g = Σ w·d, lum, om.
-  auto centroid_from = [](const glm::dvec3& y, const glm::dvec3& g, double lum, double om, double& spread) {
-    const double gl = glm::length(g), yl = glm::length(y);
-    const bool lit = yl > 0.0 && lum > 0.0;
-    spread = lit ? std::max(0.0, 2.0 * (1.0 - yl / lum)) : std::max(0.0, 2.0 * (1.0 - gl / om));
-    return lit ? y / yl : g / gl;
-  };
-  auto centroid_of = [&](const Sums& s, size_t k, double& spread) {
-    return centroid_from(s.y[k], s.g[k], s.lum[k], s.om[k], spread);
-  };
   for (size_t p = 0; p < sigma.size(); ++p) {
     if (!(sigma[p] > 0.0)) continue;
     const int n = cube::level_size(n0, int(p));
     const Sums& s = *grid_sums(n);
     CentroidLevel& lv = out[p];
     lv.n = n;
-    const size_t count = s.om.size();
+    const size_t count = s.size();
     for (auto* v : {&lv.er, &lv.eg, &lv.eb, &lv.omega, &lv.cx, &lv.cy, &lv.cz, &lv.gx, &lv.gy, &lv.gz, &lv.spread,
                     &lv.centre_spread})
       v->assign(count + kLanes, 0.0f);
     for (size_t k = 0; k < count; ++k) {
-      lv.er[k] = float(s.e[k].x), lv.eg[k] = float(s.e[k].y), lv.eb[k] = float(s.e[k].z);
-      lv.omega[k] = float(s.om[k]);
-      const double gl = glm::length(s.g[k]), yl = glm::length(s.y[k]);
-      const glm::dvec3 centre = s.g[k] / gl;
-      // A black texel has no luminance centroid; its energy is zero anyway.
-      const bool lit = yl > 0.0 && s.lum[k] > 0.0;
-      const glm::dvec3 centroid = lit ? s.y[k] / yl : centre;
+      const Moments& t = s[k];
+      lv.er[k] = float(t.e.x), lv.eg[k] = float(t.e.y), lv.eb[k] = float(t.e.z);
+      lv.omega[k] = float(t.om);
+      double spread;
+      const glm::dvec3 centroid = t.centroid(spread), centre = t.centre();
       lv.cx[k] = float(centroid.x), lv.cy[k] = float(centroid.y), lv.cz[k] = float(centroid.z);
       lv.gx[k] = float(centre.x), lv.gy[k] = float(centre.y), lv.gz[k] = float(centre.z);
-      lv.centre_spread[k] = float(std::max(0.0, 2.0 * (1.0 - gl / s.om[k])));
-      lv.spread[k] = lit ? float(std::max(0.0, 2.0 * (1.0 - yl / s.lum[k]))) : lv.centre_spread[k];
+      lv.centre_spread[k] = float(t.centre_spread());
+      lv.spread[k] = float(spread);
     }
     const Sums* fine = grid_sums(2 * n);
     if (!fine) continue;  // level-0 texels are points already
     // The lights' grid: n0 or more where its texels would be level 0's (points).
     const int lg = light_grid(n, n0, sigma[p]);
     double mean_lum = 0.0;
-    for (size_t k = 0; k < count; ++k) mean_lum += s.lum[k];
+    for (size_t k = 0; k < count; ++k) mean_lum += s[k].lum;
     mean_lum /= double(count);
     lv.detail_index.assign(count, 0);
     lv.row_begin.assign(size_t(6 * n) + 1, 0);
@@ -220,12 +214,12 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         lv.row_begin[size_t(f * n + j)] = uint32_t(lv.detail_cols.size());
         for (int i = 0; i < n; ++i) {
           const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
-          if (s.lum[k] < mean_lum || s.lum[k] <= 0.0) continue;
+          if (s[k].lum < mean_lum || s[k].lum <= 0.0) continue;
           size_t sub[4];
           double lo = INFINITY, hi = 0.0;
           for (int c = 0; c < 4; ++c) {
             sub[c] = (size_t(f) * size_t(2 * n) + size_t(2 * j + c / 2)) * size_t(2 * n) + size_t(2 * i + c % 2);
-            const double density = fine->lum[sub[c]] / fine->om[sub[c]];
+            const double density = (*fine)[sub[c]].lum / (*fine)[sub[c]].om;
             lo = std::min(lo, density), hi = std::max(hi, density);
           }
           if (!(hi > kDetailContrast * lo)) continue;
@@ -241,25 +235,21 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           // The level-0 texels a with ⌊a·n/n0⌋ = i, per axis.
           const int a0 = (i * n0 + n - 1) / n, a1 = ((i + 1) * n0 + n - 1) / n;
           const int b0 = (j * n0 + n - 1) / n, b1 = ((j + 1) * n0 + n - 1) / n;
-          const bool light = s.lum[k] >= kPointSplit * mean_lum;
+          const bool light = s[k].lum >= kPointSplit * mean_lum;
           if (light && lg > 2 * n && lg < n0) {
             // Blocks of the lights' grid, q² of them, each summed from the
             // level-0 texels a with ⌊a·lg/n0⌋ = its column (and rows alike).
             const int q = lg / n;
             for (int bq = j * q; bq < (j + 1) * q; ++bq)
               for (int aq = i * q; aq < (i + 1) * q; ++aq) {
-                glm::dvec3 e(0.0), y(0.0), g(0.0);
-                double om = 0.0, lum = 0.0;
+                Moments block;
                 for (int b = (bq * n0 + lg - 1) / lg; b < ((bq + 1) * n0 + lg - 1) / lg; ++b)
-                  for (int a = (aq * n0 + lg - 1) / lg; a < ((aq + 1) * n0 + lg - 1) / lg; ++a) {
-                    const double w = solid_angle[size_t(b) * size_t(n0) + size_t(a)];
-                    const glm::dvec3 d = glm::normalize(cube::texel_direction(f, n0, a, b)), v(level0.at(f, a, b));
-                    const double l = luminance(v);
-                    e += w * v, om += w, y += w * l * d, lum += w * l, g += w * d;
-                  }
+                  for (int a = (aq * n0 + lg - 1) / lg; a < ((aq + 1) * n0 + lg - 1) / lg; ++a)
+                    block.add(solid_angle[size_t(b) * size_t(n0) + size_t(a)], glm::dvec3(level0.at(f, a, b)),
+                              glm::normalize(cube::texel_direction(f, n0, a, b)));
                 double spread;
-                const glm::dvec3 centroid = centroid_from(y, g, lum, om, spread);
-                push(centroid, e, spread);
+                const glm::dvec3 centroid = block.centroid(spread);
+                push(centroid, block.e, spread);
               }
           } else if (light && lg >= n0 && (a1 - a0) * (b1 - b0) <= 64) {
             for (int b = b0; b < b1; ++b)
@@ -269,8 +259,8 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
           } else {
             for (size_t c : sub) {
               double spread;
-              const glm::dvec3 centroid = centroid_of(*fine, c, spread);
-              push(centroid, fine->e[c], spread);
+              const glm::dvec3 centroid = (*fine)[c].centroid(spread);
+              push(centroid, (*fine)[c].e, spread);
             }
           }
           lv.sub_begin.push_back(uint32_t(lv.sub_er.size()));
