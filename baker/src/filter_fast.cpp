@@ -461,10 +461,10 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   return out;
 }
 
-// The tap loop is compiled twice on x86-64: 8 lanes for AVX2 machines,
-// chosen at run time, and 4 (SSE2) otherwise. Lane groups fix the order of
-// the sums, so a chain depends on the machine's lane width (never on the
-// thread count).
+// The tap loop is compiled twice on x86-64: 8 lanes with fused multiply-adds
+// for AVX2+FMA machines, chosen at run time, and 4 (SSE2) otherwise. Lane
+// groups fix the order of the sums, so a chain depends on which of the two
+// a machine runs (never on the thread count).
 template <int kWidth, TapSum kSum>
 GLINT_INLINE glm::dvec3 cap_taps_of(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
   if (cap.phong)
@@ -477,13 +477,13 @@ glm::dvec3 cap_taps_4(const CentroidLevel& src, const glm::vec3& r, const TapCap
 }
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 template <TapSum kSum>
-__attribute__((target("avx2"))) glm::dvec3 cap_taps_8(const CentroidLevel& src, const glm::vec3& r,
+__attribute__((target("avx2,fma"))) glm::dvec3 cap_taps_8(const CentroidLevel& src, const glm::vec3& r,
                                                       const TapCap& cap) {
   return cap_taps_of<8, kSum>(src, r, cap);
 }
 template <TapSum kSum>
 glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   return avx2 ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
 }
 #else
