@@ -51,21 +51,20 @@ struct CentroidLevel {
   // their numerator as their four half-size sub-texels instead (energy,
   // centroid and spread each), or, for the brightest, as finer blocks or
   // their level-0 texels. Their er/eg/eb are 0 so the vector loop adds only
-  // their normaliser. Per row (f·n + j), detail_cols[row_begin[row] ..
-  // row_begin[row + 1]) lists their columns; their entries follow each
-  // other in the same order, and the entry arrays end with kLanes of zeros.
-  std::vector<uint32_t> row_begin, detail_cols;
+  // their normaliser. Their entries follow each other in texel order, and
+  // the entry arrays end with kLanes of zeros. sub_start[k] (one per texel
+  // and one past the last) is the first entry of the split texels at k or
+  // after, so the entries of a texel span [k0, k1] are [sub_start[k0],
+  // sub_start[k1 + 1]): a row's in two loads, without a search.
   std::vector<float> sub_er, sub_eg, sub_eb, sub_cx, sub_cy, sub_cz, sub_spread;
-  std::vector<uint32_t> sub_begin;  // per split texel d: its entries are [sub_begin[d], sub_begin[d + 1])
+  std::vector<uint32_t> sub_start;           // empty: no texel is split
   glm::dvec3 total_energy(size_t k) const;  // er/eg/eb or the sub-texels' sum
-  std::vector<uint32_t> detail_index;        // per texel: d + 1, or 0
 };
 
 glm::dvec3 CentroidLevel::total_energy(size_t k) const {
-  if (detail_index.empty() || detail_index[k] == 0) return energy(k);
+  if (sub_start.empty() || sub_start[k] == sub_start[k + 1]) return energy(k);
   glm::dvec3 e(0.0);
-  const size_t d = detail_index[k] - 1;
-  for (size_t c = sub_begin[d]; c < sub_begin[d + 1]; ++c) e += glm::dvec3(sub_er[c], sub_eg[c], sub_eb[c]);
+  for (size_t c = sub_start[k]; c < sub_start[k + 1]; ++c) e += glm::dvec3(sub_er[c], sub_eg[c], sub_eb[c]);
   return e;
 }
 
@@ -207,13 +206,12 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
     double mean_lum = 0.0;
     for (size_t k = 0; k < count; ++k) mean_lum += s[k].lum;
     mean_lum /= double(count);
-    lv.detail_index.assign(count, 0);
-    lv.row_begin.assign(size_t(6 * n) + 1, 0);
+    lv.sub_start.assign(count + 1, 0);
     for (int f = 0; f < 6; ++f)
       for (int j = 0; j < n; ++j) {
-        lv.row_begin[size_t(f * n + j)] = uint32_t(lv.detail_cols.size());
         for (int i = 0; i < n; ++i) {
           const size_t k = (size_t(f) * size_t(n) + size_t(j)) * size_t(n) + size_t(i);
+          lv.sub_start[k] = uint32_t(lv.sub_er.size());
           if (s[k].lum < mean_lum || s[k].lum <= 0.0) continue;
           size_t sub[4];
           double lo = INFINITY, hi = 0.0;
@@ -223,9 +221,6 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
             lo = std::min(lo, density), hi = std::max(hi, density);
           }
           if (!(hi > kDetailContrast * lo)) continue;
-          lv.detail_cols.push_back(uint32_t(i));
-          lv.detail_index[k] = uint32_t(lv.detail_cols.size());
-          if (lv.sub_begin.empty()) lv.sub_begin.push_back(0);
           auto push = [&](const glm::dvec3& centroid, const glm::dvec3& e, double spread) {
             lv.sub_cx.push_back(float(centroid.x)), lv.sub_cy.push_back(float(centroid.y));
             lv.sub_cz.push_back(float(centroid.z));
@@ -263,11 +258,10 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
               push(centroid, (*fine)[c].e, spread);
             }
           }
-          lv.sub_begin.push_back(uint32_t(lv.sub_er.size()));
           lv.er[k] = lv.eg[k] = lv.eb[k] = 0.0f;
         }
       }
-    lv.row_begin[size_t(6 * n)] = uint32_t(lv.detail_cols.size());
+    lv.sub_start[count] = uint32_t(lv.sub_er.size());
     // The tap loop reads whole lane groups past a run's end.
     for (auto* v : {&lv.sub_er, &lv.sub_eg, &lv.sub_eb, &lv.sub_cx, &lv.sub_cy, &lv.sub_cz, &lv.sub_spread})
       v->resize(v->size() + kLanes, 0.0f);
@@ -441,15 +435,10 @@ GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, c
   auto row_taps = [&](int face, int row, int i0, int i1) __attribute__((always_inline)) {
     const size_t row_base = (size_t(face) * size_t(m) + size_t(row)) * size_t(m);
     feed(group, row_tail, row_base + size_t(i0), row_base + size_t(i1) + 1);
-    if (!kEnergy || src.row_begin.empty()) return;
+    if (!kEnergy || src.sub_start.empty()) return;
     // Split texels in the span: their entries, one run in column order.
-    const uint32_t* cols = src.detail_cols.data();
-    const size_t row_index = size_t(face) * size_t(m) + size_t(row);
-    const uint32_t* row_end = cols + src.row_begin[row_index + 1];
-    const uint32_t* begin = std::lower_bound(cols + src.row_begin[row_index], row_end, uint32_t(i0));
-    const uint32_t* end = std::upper_bound(begin, row_end, uint32_t(i1));
-    if (begin != end)
-      feed(sub_group, entry_tail, src.sub_begin[size_t(begin - cols)], src.sub_begin[size_t(end - cols)]);
+    const uint32_t first = src.sub_start[row_base + size_t(i0)], end = src.sub_start[row_base + size_t(i1) + 1];
+    if (first != end) feed(sub_group, entry_tail, first, end);
   };
   for_each_cap_row(m, glm::dvec3(r), cap.bounds, row_taps);
   flush(group, row_tail);
