@@ -31,13 +31,16 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
   out.pixels.resize(pixels);
   for (size_t i = 0; i < pixels; ++i) {
     glm::vec3 p(data[i * 3], data[i * 3 + 1], data[i * 3 + 2]);
-    const int x = int(i % size_t(spec.width)), y = int(i / size_t(spec.width));
+    // The pixel's column and row, for messages only (two divisions a texel
+    // were a fifth of the read).
+    auto x = [&] { return int(i % size_t(spec.width)); };
+    auto y = [&] { return int(i / size_t(spec.width)); };
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      return error = fmt::format("{}: non-finite texel at pixel ({}, {})", path.string(), x, y), false;
+      return error = fmt::format("{}: non-finite texel at pixel ({}, {})", path.string(), x(), y()), false;
     if (p.x < 0 || p.y < 0 || p.z < 0) {
       if (rule == NegativeRule::error)
         return error = fmt::format("{}: negative texel at pixel ({}, {}) (--negative=clamp accepts it)", path.string(),
-                                   x, y),
+                                   x(), y()),
                false;
       ++out.negatives_clamped;
       out.negative_values += size_t(p.x < 0) + size_t(p.y < 0) + size_t(p.z < 0);
@@ -63,18 +66,38 @@ namespace {
 // The bilinear lookup at lat-long coordinates (u wraps, v clamps), in
 // double: next to a light, texels differ 10⁴-fold, and float coordinates
 // (3e-5 of a texel at 512 wide) would move a dim neighbour by 0.2 %.
-inline __attribute__((always_inline)) glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
-  const double x = u * src.width - 0.5, y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
-  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-  const double fx = x - x0, fy = y - y0;
+// Its columns depend on u alone and its rows on v alone, so a caller whose
+// samples share either computes that half once.
+struct LatLongColumns {
+  int i0, i1;
+  double fx;
+};
+struct LatLongRows {
+  int j0, j1;
+  double fy;
+};
+inline __attribute__((always_inline)) LatLongColumns latlong_columns(const LatLong& src, double u) {
+  const double x = u * src.width - 0.5;
+  const int x0 = int(std::floor(x));
   // u wraps: one remainder for both columns (x0 may lie a width or more out).
   int i0 = x0 % src.width;
   if (i0 < 0) i0 += src.width;
-  const int i1 = i0 + 1 == src.width ? 0 : i0 + 1;
-  const int j0 = std::clamp(y0, 0, src.height - 1), j1 = std::clamp(y0 + 1, 0, src.height - 1);
+  return {i0, i0 + 1 == src.width ? 0 : i0 + 1, x - x0};
+}
+inline __attribute__((always_inline)) LatLongRows latlong_rows(const LatLong& src, double v) {
+  const double y = std::clamp(v * src.height - 0.5, 0.0, double(src.height - 1));
+  const int y0 = int(std::floor(y));
+  return {std::clamp(y0, 0, src.height - 1), std::clamp(y0 + 1, 0, src.height - 1), y - y0};
+}
+inline __attribute__((always_inline)) glm::dvec3 bilinear(const LatLong& src, const LatLongColumns& c,
+                                                          const LatLongRows& r) {
   auto at = [&](int i, int j) { return glm::dvec3(src.pixels[size_t(j) * size_t(src.width) + size_t(i)]); };
-  return (1 - fx) * (1 - fy) * at(i0, j0) + fx * (1 - fy) * at(i1, j0) + (1 - fx) * fy * at(i0, j1) +
-         fx * fy * at(i1, j1);
+  const double fx = c.fx, fy = r.fy;
+  return (1 - fx) * (1 - fy) * at(c.i0, r.j0) + fx * (1 - fy) * at(c.i1, r.j0) + (1 - fx) * fy * at(c.i0, r.j1) +
+         fx * fy * at(c.i1, r.j1);
+}
+inline __attribute__((always_inline)) glm::dvec3 sample_latlong_uv(const LatLong& src, double u, double v) {
+  return bilinear(src, latlong_columns(src, u), latlong_rows(src, v));
 }
 
 }  // namespace
@@ -159,12 +182,16 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   // +X 0, +Z 1/4, −X 1/2, −Z 3/4; −Y at (s, t) is +Y at (s, 1 − t) with
   // v → 1 − v.
   // On +X, u depends on the column alone (x = 1 and z = 1 − 2s), so it is
-  // one row's worth of atan2.
+  // one row's worth of atan2, and so are the lookup's columns on each side
+  // face; its rows (from v) are shared by all four.
   const size_t m = size_t(size) * size_t(samples);
-  const std::unique_ptr<double[]> side_u = uninitialised<double>(m), side_v = uninitialised<double>(m * m),
-                                  top_u = uninitialised<double>(m * m), top_v = uninitialised<double>(m * m);
-  for (size_t a = 0; a < m; ++a)
-    side_u[a] = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
+  const std::unique_ptr<LatLongColumns[]> side_columns = uninitialised<LatLongColumns>(4 * m);
+  const std::unique_ptr<LatLongRows[]> side_rows = uninitialised<LatLongRows>(m * m);
+  const std::unique_ptr<double[]> top_u = uninitialised<double>(m * m), top_v = uninitialised<double>(m * m);
+  for (size_t a = 0; a < m; ++a) {
+    const double u = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
+    for (size_t side = 0; side < 4; ++side) side_columns[side * m + a] = latlong_columns(src, u + 0.25 * double(side));
+  }
   // v is mirror-symmetric: on +X in s (it depends on y/|d|), on +Y in s and
   // t (it depends on |d| alone), so the arc cosines are taken for half and a
   // quarter of the samples. u needs its atan2 everywhere.
@@ -173,7 +200,8 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
     for (size_t a = 0; a < m; ++a) {
       const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
       const size_t k = b * m + a, ma = m - 1 - a;
-      if (a <= ma) side_v[k] = side_v[b * m + ma] = cube::latlong_v(cube::direction(cube::pos_x, s, t));
+      if (a <= ma)
+        side_rows[k] = side_rows[b * m + ma] = latlong_rows(src, cube::latlong_v(cube::direction(cube::pos_x, s, t)));
       const glm::dvec3 top = cube::direction(cube::pos_y, s, t);
       top_u[k] = cube::latlong_u(top);
       if (a <= ma && b <= mb)
@@ -192,8 +220,8 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
       // latlong_uv's own choice, so every sample is the direct lookup.
       cube::latlong_uv(cube::direction(f, (double(a) + 0.5) / double(m), (double(b) + 0.5) / double(m)), u, v);
     } else {
-      const double shift = f == cube::pos_z ? 0.25 : f == cube::neg_x ? 0.5 : f == cube::neg_z ? 0.75 : 0.0;
-      u = side_u[a] + shift, v = side_v[b * m + a];
+      const size_t side = f == cube::pos_z ? 1 : f == cube::neg_x ? 2 : f == cube::neg_z ? 3 : 0;
+      return bilinear(src, side_columns[side * m + a], side_rows[b * m + a]);
     }
     return sample_latlong_uv(src, u, v);
   });
