@@ -67,14 +67,18 @@ template <class F>
 GLINT_INLINE F exp(F y) {
   using I = IntOf<F>;
   const I live = y >= splat<F>(-87.0f);
-  const F z = max(y, splat<F>(-87.0f)) * 1.44269504f;  // log2(e)·y
-  I i = __builtin_convertvector(z, I);                 // truncates towards 0
-  i += (__builtin_convertvector(i, F) > z);            // floor (true is -1)
-  const F x = (z - __builtin_convertvector(i, F) - 0.5f) * 0.693147181f;  // |x| ≤ ln2/2
+  const F z = max(y, splat<F>(-87.0f)) * 1.44269504f;  // log2(e)·y, in [-125.6, 0]
+  // z rounded to the nearest integer i by adding 1.5·2^23: the sum's
+  // mantissa then holds i in its low bits, so i and its float come from
+  // two subtractions instead of two conversions and a floor correction.
+  constexpr float kShift = 12582912.0f;
+  const F shifted = z + kShift;
+  const I i = (I)shifted - (I)splat<F>(kShift);
+  const F x = (z - (shifted - kShift)) * 0.693147181f;  // |x| ≤ ln2/2
   const F p =
       1.0f + x * (1.0f + x * (0.5f + x * (1.0f / 6 + x * (1.0f / 24 + x * (1.0f / 120 + x * (1.0f / 720))))));
-  const F scale = (F)((i + 127) << 23);
-  return select<F>(live, scale * p * 1.41421356f, splat<F>(0.0f));  // 2^i · 2^(f−½) · √2
+  const F scale = (F)((i + 127) << 23);  // 2^i, normal for i ≥ -126
+  return select<F>(live, scale * p, splat<F>(0.0f));
 }
 
 }  // namespace glint::bake::simd
