@@ -11,6 +11,7 @@
 
 #include "../baker/src/cap.hpp"
 #include "../baker/src/fast_math.hpp"
+#include "../baker/src/filter_common.hpp"
 #include "glint/baker/baker.hpp"
 #include "glint/baker/metrics.hpp"
 
@@ -184,6 +185,41 @@ TEST(Filters, FastHotTexelConservesEnergy) {
     EXPECT_NEAR(er / e0, 1.0, 0.03) << "level " << l;
     EXPECT_NEAR(e / er, 1.0, 0.025) << "level " << l;
   }
+}
+
+TEST(Filters, FastFourLaneLoopMatchesTheWidest) {
+  // The 4-lane SSE2 tap loop is what x86-64 machines without AVX2 and FMA
+  // run; on those that have them it is otherwise never reached. Both sum the
+  // same taps (split lights' entries and paired row tails included) in
+  // different lane orders, with and without fused multiply-adds. A tap's
+  // weight is exp(n·log c) with c a float cosine: one rounding of c (6e-8)
+  // moves it by about n·6e-8, so the two agree to that, not to float
+  // rounding, for sharp lobes (measured: up to 1.2e-7·n).
+  const cube::Level lv = sharp_level(64);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  std::vector<PointQuery> queries;
+  for (double n : {4.0, 40.0, 400.0, 4000.0, 40000.0})
+    for (int k = 0; k < 60; ++k) {
+      // Half of them around the light on the +X/+Z edge.
+      const glm::dvec3 d = k % 2 ? glm::dvec3(g(rng), g(rng), g(rng))
+                                 : glm::dvec3(1.0, 0.0, 1.0) + 0.05 * glm::dvec3(g(rng), g(rng), g(rng));
+      queries.push_back({d, Lobe{LobeKind::phong, n}});
+      queries.push_back({d, Lobe{LobeKind::blinn, 4.0 * n}});
+    }
+  const std::vector<glm::dvec3> widest = fast_point_values(lv, queries, 0.5, 2, TapLanes::widest);
+  const std::vector<glm::dvec3> four = fast_point_values(lv, queries, 0.5, 2, TapLanes::four);
+  double worst = 0.0, worst_share = 0.0;
+  for (size_t k = 0; k < queries.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_GT(four[k][c], 0.0) << k;
+      const double rel = std::abs(four[k][c] - widest[k][c]) / widest[k][c];
+      const double allowed = 1e-5 + 2.5e-7 * queries[k].lobe.phong_equivalent();
+      worst = std::max(worst, rel), worst_share = std::max(worst_share, rel / allowed);
+      EXPECT_LT(rel, allowed) << "query " << k << " n " << queries[k].lobe.exponent;
+    }
+  fmt::print("fast 4 lanes against the widest: worst relative difference {:.2e}, {:.2f} of its allowance ({} queries)\n",
+             worst, worst_share, queries.size());
 }
 
 TEST(Filters, FastMatchesTheExactCentreValuesOnASharpEnvironment) {

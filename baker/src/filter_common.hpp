@@ -32,8 +32,12 @@ struct PointQuery {
   glm::dvec3 direction{0.0, 0.0, -1.0};
   Lobe lobe;
 };
+// Which compiled tap loop runs: the widest this CPU has (8 lanes with FMA on
+// x86-64 machines with AVX2 and FMA), or the 4-lane SSE2 one every x86-64
+// runs, which such machines never reach otherwise (tests compare the two).
+enum class TapLanes { widest, four };
 std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::vector<PointQuery>& queries,
-                                          double quality, int threads);
+                                          double quality, int threads, TapLanes lanes = TapLanes::widest);
 
 // Runs value(lobe, level, n, f, i, j) for every texel (f, i, j) of the n²
 // faces of levels 1..levels-1 on o.threads workers, a row at a time. Each texel is computed independently, so

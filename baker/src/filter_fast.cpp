@@ -471,13 +471,13 @@ __attribute__((target("avx2,fma"))) glm::dvec3 cap_taps_8(const CentroidLevel& s
   return cap_taps_of<8, kSum>(src, r, cap);
 }
 template <TapSum kSum>
-glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
+glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap, TapLanes lanes) {
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return avx2 ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
+  return avx2 && lanes == TapLanes::widest ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
 }
 #else
 template <TapSum kSum>
-glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
+glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap, TapLanes) {
   return cap_taps_4<kSum>(src, r, cap);
 }
 #endif
@@ -492,8 +492,9 @@ int pyramid_level_for(int n0, double sigma, double quality) {
 
 // One sum of the tap loop at direction `d` (any length).
 template <TapSum kSum>
-glm::dvec3 lobe_taps(const CentroidLevel& src, const TapCap& cap, const glm::dvec3& d) {
-  return cap_taps_any<kSum>(src, glm::vec3(glm::normalize(d)), cap);
+glm::dvec3 lobe_taps(const CentroidLevel& src, const TapCap& cap, const glm::dvec3& d,
+                     TapLanes lanes = TapLanes::widest) {
+  return cap_taps_any<kSum>(src, glm::vec3(glm::normalize(d)), cap, lanes);
 }
 
 // The energy over the normaliser or, for a lobe narrower than its nearest
@@ -509,9 +510,10 @@ glm::dvec3 normalised(const CentroidLevel& src, const glm::dvec3& energy, double
 
 // The convolution with a (non-mirror) lobe at direction `d` (any length)
 // over one pyramid level: what fast_point_values gives a query.
-glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d) {
+glm::dvec3 convolve_at(const CentroidLevel& src, const Lobe& lobe, const glm::dvec3& d, TapLanes lanes) {
   const TapCap cap = tap_cap(src, lobe);
-  return normalised(src, lobe_taps<TapSum::energy>(src, cap, d), lobe_taps<TapSum::weight>(src, cap, d).x, d);
+  return normalised(src, lobe_taps<TapSum::energy>(src, cap, d, lanes), lobe_taps<TapSum::weight>(src, cap, d, lanes).x,
+                    d);
 }
 
 // The normalisers of an n² output level's texel centres. They depend on
@@ -625,7 +627,7 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
 }
 
 std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::vector<PointQuery>& queries,
-                                          double quality, int threads) {
+                                          double quality, int threads, TapLanes lanes) {
   const int n0 = level0.size;
   std::vector<double> narrowest(size_t(cube::max_levels(n0)), 0.0);
   auto source_of = [&](const Lobe& lobe) {
@@ -648,7 +650,7 @@ std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::
         out[k] = glm::dvec3(cube::sample_bilinear(level0, r));
         continue;
       }
-      out[k] = convolve_at(pyramid[size_t(source_of(q.lobe))], q.lobe, q.direction);
+      out[k] = convolve_at(pyramid[size_t(source_of(q.lobe))], q.lobe, q.direction, lanes);
     }
   });
   return out;
