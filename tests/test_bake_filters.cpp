@@ -188,8 +188,9 @@ TEST(Filters, FastHotTexelConservesEnergy) {
 }
 
 TEST(Filters, FastFourLaneLoopMatchesTheWidest) {
-  // The 4-lane SSE2 tap loop is what x86-64 machines without AVX2 and FMA
-  // run; on those that have them it is otherwise never reached. Both sum the
+  // The 4-lane SSE2 tap loop is what x86-64 machines without AVX2 or FMA
+  // run; on those that have both it is otherwise never reached (elsewhere
+  // the two calls run the same loop, and the test says so). Both sum the
   // same taps (split lights' entries and paired row tails included) in
   // different lane orders, with and without fused multiply-adds. A tap's
   // weight is exp(n·log c) with c a float cosine: one rounding of c (6e-8)
@@ -220,6 +221,7 @@ TEST(Filters, FastFourLaneLoopMatchesTheWidest) {
     }
   fmt::print("fast 4 lanes against the widest: worst relative difference {:.2e}, {:.2f} of its allowance ({} queries)\n",
              worst, worst_share, queries.size());
+  if (worst == 0.0) fmt::print("(identical: this machine runs the 4-lane loop for both)\n");
 }
 
 TEST(Filters, FastMatchesTheExactCentreValuesOnASharpEnvironment) {

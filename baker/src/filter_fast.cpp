@@ -262,6 +262,7 @@ std::vector<CentroidLevel> build_pyramid(const cube::Level& level0, const std::v
         }
       }
     lv.sub_start[count] = uint32_t(lv.sub_er.size());
+    if (lv.sub_start[count] == 0) lv.sub_start.clear();  // nothing split: no lookups per row
     // The tap loop reads whole lane groups past a run's end.
     for (auto* v : {&lv.sub_er, &lv.sub_eg, &lv.sub_eb, &lv.sub_cx, &lv.sub_cy, &lv.sub_cz, &lv.sub_spread})
       v->resize(v->size() + kLanes, 0.0f);
@@ -336,7 +337,8 @@ GLINT_INLINE F lobe_log(F g) {
 // scaled by e so it keeps its mass; in log form the weight is e·g(c) with
 // phong g = log c, κ = 1, and blinn g = log((1 + c)/2), κ = 2 (n/2, n = 4/var).
 // Rows run in lanes of kWidth independent accumulators (vector extensions),
-// summed in a fixed order: results do not depend on the machine or threads.
+// summed in a fixed order: results depend on which of the compiled loops
+// runs (cap_taps_any), never on the thread count.
 // Returns the energy, or the normaliser in x.
 template <bool kPhong, bool kSeries, int kWidth, TapSum kSum>
 GLINT_INLINE glm::dvec3 cap_taps(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap) {
@@ -472,8 +474,8 @@ __attribute__((target("avx2,fma"))) glm::dvec3 cap_taps_8(const CentroidLevel& s
 }
 template <TapSum kSum>
 glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapCap& cap, TapLanes lanes) {
-  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return avx2 && lanes == TapLanes::widest ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
+  static const bool avx2_fma = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return avx2_fma && lanes == TapLanes::widest ? cap_taps_8<kSum>(src, r, cap) : cap_taps_4<kSum>(src, r, cap);
 }
 #else
 template <TapSum kSum>

@@ -183,10 +183,10 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
   // v → 1 − v.
   // On +X, u depends on the column alone (x = 1 and z = 1 − 2s), so it is
   // one row's worth of atan2, and so are the lookup's columns on each side
-  // face; its rows (from v) are shared by all four.
+  // face; its v (from which the rows follow) is shared by all four.
   const size_t m = size_t(size) * size_t(samples);
   const std::unique_ptr<LatLongColumns[]> side_columns = uninitialised<LatLongColumns>(4 * m);
-  const std::unique_ptr<LatLongRows[]> side_rows = uninitialised<LatLongRows>(m * m);
+  const std::unique_ptr<double[]> side_v = uninitialised<double>(m * m);
   const std::unique_ptr<double[]> top_u = uninitialised<double>(m * m), top_v = uninitialised<double>(m * m);
   for (size_t a = 0; a < m; ++a) {
     const double u = cube::latlong_u(cube::direction(cube::pos_x, (double(a) + 0.5) / double(m), 0.5));
@@ -200,8 +200,7 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
     for (size_t a = 0; a < m; ++a) {
       const double s = (double(a) + 0.5) / double(m), t = (double(b) + 0.5) / double(m);
       const size_t k = b * m + a, ma = m - 1 - a;
-      if (a <= ma)
-        side_rows[k] = side_rows[b * m + ma] = latlong_rows(src, cube::latlong_v(cube::direction(cube::pos_x, s, t)));
+      if (a <= ma) side_v[k] = side_v[b * m + ma] = cube::latlong_v(cube::direction(cube::pos_x, s, t));
       const glm::dvec3 top = cube::direction(cube::pos_y, s, t);
       top_u[k] = cube::latlong_u(top);
       if (a <= ma && b <= mb)
@@ -221,7 +220,7 @@ cube::Level latlong_to_cube(const LatLong& src, int size, int samples, int threa
       cube::latlong_uv(cube::direction(f, (double(a) + 0.5) / double(m), (double(b) + 0.5) / double(m)), u, v);
     } else {
       const size_t side = f == cube::pos_z ? 1 : f == cube::neg_x ? 2 : f == cube::neg_z ? 3 : 0;
-      return bilinear(src, side_columns[side * m + a], side_rows[b * m + a]);
+      return bilinear(src, side_columns[side * m + a], latlong_rows(src, side_v[b * m + a]));
     }
     return sample_latlong_uv(src, u, v);
   });
