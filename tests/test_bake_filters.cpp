@@ -139,6 +139,16 @@ TEST(FastMath, LogAndExpAreAccurate) {
   EXPECT_LT(worst_log, 1e-6);
   EXPECT_LT(worst_exp, 2e-7);
   using F = simd::Lanes<4>::F;
+  // The series the tap loop takes near 1, over its whole reach and a little
+  // past 1 (float cosines of nearly equal unit vectors).
+  double worst_near_one = 0;
+  for (int k = 0; k <= 20000; ++k) {
+    const float x = float(1.0 - simd::kNearOneReach * k / 20000.0) + (k % 3 == 0 ? 1e-7f : 0.0f);
+    const double truth = std::log(double(x)), got = simd::log_near_one(simd::splat<F>(x))[0];
+    worst_near_one = std::max(worst_near_one, std::abs(got - truth) / std::max(1e-7, std::abs(truth)));
+  }
+  fmt::print("log near 1: worst relative error {:.2e}\n", worst_near_one);
+  EXPECT_LT(worst_near_one, 3e-7);  // measured 2.3e-7
   EXPECT_EQ(simd::exp(simd::splat<F>(-100.0f))[0], 0.0f) << "flushes below e^-87";
   EXPECT_NEAR(simd::exp(simd::splat<F>(0.0f))[0], 1.0f, 2e-7f);
 }

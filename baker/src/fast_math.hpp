@@ -1,9 +1,9 @@
 // Branch-free float log and exp over lanes (GCC/Clang vector extensions;
 // compilers will not vectorise libm calls), for the fast filter's tap loop.
 // F is a float vector type such as `float __attribute__((vector_size(16)))`.
-// Relative error below 2e-7 over the ranges used there. Everything is
-// always_inline so a caller compiled for a wider instruction set (see
-// filter_fast.cpp) gets these compiled for it too.
+// Relative error below 2e-7 over the ranges used there (2.5e-7 for the
+// series near 1). Everything is always_inline so a caller compiled for a
+// wider instruction set (see filter_fast.cpp) gets these compiled for it too.
 #pragma once
 
 #include <cstdint>
@@ -60,6 +60,19 @@ GLINT_INLINE F log(F x) {
   IntOf<F> e;
   frexp_sqrt2(x, m, e);
   return __builtin_convertvector(e, F) * 0.693147181f + atanh2((m - 1.0f) / (m + 1.0f));
+}
+
+// Where log_near_one holds: x in [1 − kNearOneReach, 1].
+constexpr double kNearOneReach = 0.1;
+
+// log(x) near 1 as the series −Σ δ^k/k to δ⁶ (δ = 1 − x): within 2.5e-7 of
+// the logarithm (relative) for δ ≤ kNearOneReach (the truncation is 1.5e-7
+// at δ = 0.1, the rest float rounding), with no frexp and no division; x
+// slightly above 1 (a float cosine) is fine too.
+template <class F>
+GLINT_INLINE F log_near_one(F x) {
+  const F d = 1.0f - x;
+  return -d * (1.0f + d * (0.5f + d * (1.0f / 3 + d * (0.25f + d * (0.2f + d * (1.0f / 6))))));
 }
 
 // exp(y) for y ≤ 0; results below e^-87 flush to 0.

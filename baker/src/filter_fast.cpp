@@ -280,10 +280,10 @@ enum class TapSum { energy, weight };
 // the tails matter well below cone's default 1e-4.
 constexpr double kFastCutoff = 1e-5;
 
-// Where −log(1 − δ) as its series to δ⁶ is within 2e-7 of the logarithm:
-// the narrow caps of the sharp levels, which then need no frexp and no
-// division per tap.
-constexpr double kSeriesReach = 0.1;
+// Where the logarithm is taken as its series (simd::log_near_one): the
+// narrow caps of the sharp levels, which then need no frexp and no division
+// per tap.
+constexpr double kSeriesReach = simd::kNearOneReach;
 
 // One lobe's cap on one pyramid level, computed once per level: the lobe's
 // cut-off cosine c0 (the widest lobe any tap uses; spreads only widen it),
@@ -325,8 +325,7 @@ void energy_tables(const CentroidLevel& src, TapCap& t) {
 template <bool kSeries, class F>
 GLINT_INLINE F lobe_log(F g) {
   if constexpr (kSeries) {
-    const F d = 1.0f - g;
-    return -d * (1.0f + d * (0.5f + d * (1.0f / 3 + d * (0.25f + d * (0.2f + d * (1.0f / 6))))));
+    return simd::log_near_one(g);
   } else {
     return simd::log(simd::max(g, simd::splat<F>(1e-30f)));
   }
