@@ -130,12 +130,21 @@ inline __attribute__((always_inline)) void for_each_cap_row(int n, const glm::dv
       span_indices(cap_span(rw, rv, std::sqrt(c0 * c0 - ru * ru), 1.0), n, j0, j1);
     }
     // Each row's columns: the same quadratic in sc with a = rw + tc·rv.
+    // Spans are computed a chunk of rows ahead of the calls: the rows are
+    // independent, so their square roots and roundings overlap instead of
+    // each waiting behind the previous row's taps.
     const double k = c0 * c0, A = ru * ru - k, half_inv_a = 0.5 / A;
-    for (int j = j0; j <= j1; ++j) {
-      const double tc = (2.0 * j + 1.0) / n - 1.0;
-      int i0 = 0, i1 = n - 1;
-      if (c0 > 0.0) span_indices(cap_span(rw + tc * rv, ru, k, A, half_inv_a, 1.0 + tc * tc), n, i0, i1);
-      if (i0 <= i1) row(f, j, i0, i1);
+    constexpr int kChunk = 16;
+    int first[kChunk], last[kChunk];
+    for (int jc = j0; jc <= j1; jc += kChunk) {
+      const int count = std::min(kChunk, j1 - jc + 1);
+      for (int t = 0; t < count; ++t) {
+        const double tc = (2.0 * (jc + t) + 1.0) / n - 1.0;
+        first[t] = 0, last[t] = n - 1;
+        if (c0 > 0.0) span_indices(cap_span(rw + tc * rv, ru, k, A, half_inv_a, 1.0 + tc * tc), n, first[t], last[t]);
+      }
+      for (int t = 0; t < count; ++t)
+        if (first[t] <= last[t]) row(f, jc + t, first[t], last[t]);
     }
   }
 }
