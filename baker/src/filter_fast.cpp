@@ -483,6 +483,13 @@ glm::dvec3 cap_taps_any(const CentroidLevel& src, const glm::vec3& r, const TapC
 }
 #endif
 
+// Records a lobe of width sigma reading pyramid level p: narrowest[p] is the
+// narrowest such lobe (0: none), which build_pyramid sizes lights' blocks by.
+void note_reader(std::vector<double>& narrowest, int p, double sigma) {
+  double& w = narrowest[size_t(p)];
+  w = w > 0.0 ? std::min(w, sigma) : sigma;
+}
+
 // The coarsest pyramid level (face max(1, n0 >> p)) whose centre texels,
 // 2/size radians wide, are at most `sigma / quality`.
 int pyramid_level_for(int n0, double sigma, double quality) {
@@ -548,7 +555,7 @@ struct LevelPlan {
 
 // Relative work of one level: texels × taps per texel.
 double level_cost(int n0, int n, const Lobe& lobe, const LevelPlan& plan) {
-  const double sigma = 1.0 / std::sqrt(lobe.phong_equivalent());
+  const double sigma = lobe.width();
   const int m = cube::level_size(n0, pyramid_level_for(n0, sigma, plan.pyramid));
   const double theta = std::acos(std::max(-1.0, lobe.cutoff_cos(kFastCutoff)));
   const double cap = std::min(4.0 * M_PI, 2.0 * M_PI * (1.0 - std::cos(theta)));
@@ -597,12 +604,9 @@ cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptio
   for (int l = 1; l < levels; ++l) {
     if (!o.filters(l)) continue;
     const Lobe lobe = level_lobe(l, levels, o);
-    source[size_t(l)] = lobe.is_mirror() ? l + shift
-                                         : pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()),
-                                                             plans[size_t(l)].pyramid);
-    double& w = narrowest[size_t(source[size_t(l)])];
-    const double sigma = lobe.is_mirror() ? 2.0 / n0 : 1.0 / std::sqrt(lobe.phong_equivalent());
-    w = w > 0.0 ? std::min(w, sigma) : sigma;
+    source[size_t(l)] =
+        lobe.is_mirror() ? l + shift : pyramid_level_for(n0, lobe.width(), plans[size_t(l)].pyramid);
+    note_reader(narrowest, source[size_t(l)], lobe.is_mirror() ? 2.0 / n0 : lobe.width());
   }
   const std::vector<CentroidLevel> pyramid = build_pyramid(base, narrowest, o.threads);
   std::vector<TapCap> caps(static_cast<size_t>(levels));
@@ -632,14 +636,10 @@ std::vector<glm::dvec3> fast_point_values(const cube::Level& level0, const std::
   const int n0 = level0.size;
   std::vector<double> narrowest(size_t(cube::max_levels(n0)), 0.0);
   auto source_of = [&](const Lobe& lobe) {
-    return pyramid_level_for(n0, 1.0 / std::sqrt(lobe.phong_equivalent()), quality);
+    return pyramid_level_for(n0, lobe.width(), quality);
   };
-  for (const PointQuery& q : queries) {
-    if (q.lobe.is_mirror()) continue;
-    double& w = narrowest[size_t(source_of(q.lobe))];
-    const double sigma = 1.0 / std::sqrt(q.lobe.phong_equivalent());
-    w = w > 0.0 ? std::min(w, sigma) : sigma;
-  }
+  for (const PointQuery& q : queries)
+    if (!q.lobe.is_mirror()) note_reader(narrowest, source_of(q.lobe), q.lobe.width());
   const std::vector<CentroidLevel> pyramid = build_pyramid(level0, narrowest, threads);
   std::vector<glm::dvec3> out(queries.size());
   constexpr size_t kBlock = 256;

@@ -112,7 +112,7 @@ std::vector<glm::dvec3> fit_targets(const cube::Level& level0, const std::vector
   // A level-0 texel at a face centre is 2/S radians wide.
   const double texel = 2.0 / level0.size;
   auto from_source = [&](const Lobe& l) {
-    return o.source_convolution && !l.is_mirror() && 1.0 / std::sqrt(l.phong_equivalent()) < kFitSourceTexels * texel;
+    return o.source_convolution && !l.is_mirror() && l.width() < kFitSourceTexels * texel;
   };
   std::vector<glm::dvec3> out(directions.size());
   std::vector<size_t> sharp, wide;

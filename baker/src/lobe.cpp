@@ -30,6 +30,8 @@ double Lobe::cutoff_cos(double eps) const {
 
 double Lobe::phong_equivalent() const { return kind == LobeKind::phong ? exponent : exponent / 4.0; }
 
+double Lobe::width() const { return 1.0 / std::sqrt(phong_equivalent()); }
+
 double Lobe::pdf(double c) const {
   // ∫ max(c,0)^n dω = 2π/(n+1); ∫ cos(θ/2)^n dω = 8π/(n+2).
   if (kind == LobeKind::phong) return (exponent + 1.0) / (2.0 * std::numbers::pi) * weight(c);

@@ -31,8 +31,8 @@ bool read_rgb_image(const std::filesystem::path& path, NegativeRule rule, RgbIma
   out.pixels.resize(pixels);
   for (size_t i = 0; i < pixels; ++i) {
     glm::vec3 p(data[i * 3], data[i * 3 + 1], data[i * 3 + 2]);
-    // The pixel's column and row, for messages only (two divisions a texel
-    // were a fifth of the read).
+    // The pixel's column and row, for messages only: two divisions a texel
+    // otherwise.
     auto x = [&] { return int(i % size_t(spec.width)); };
     auto y = [&] { return int(i / size_t(spec.width)); };
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))

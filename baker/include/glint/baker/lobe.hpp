@@ -31,6 +31,8 @@ struct Lobe {
   // Exponent of the phong lobe with the same width at the peak: n (phong),
   // n/4 (blinn). Near the peak weight ≈ exp(-θ²·e/2), e = phong_equivalent.
   double phong_equivalent() const;
+  // Angular width at the peak, 1/sqrt(phong_equivalent()) rad (0: the mirror).
+  double width() const;
   // Density with respect to solid angle (the normalised lobe) at cos θ = c.
   double pdf(double c) const;
   // cos θ of a sample drawn with density pdf from u in [0, 1).
