@@ -25,7 +25,7 @@ target_link_libraries(glint_reference PUBLIC glint_cubemap glint_compiler)
 # codecs are in the glint_oiio module, dlopen'ed on first use, so a process
 # that reads or writes no image never loads OpenImageIO (~260 libraries,
 # ~0.9 s of dynamic loading; docs/architecture.md, "Image files").
-add_library(glint_image STATIC image/src/image_file.cpp)
+add_library(glint_image STATIC image/src/image_file.cpp image/src/header_claims.cpp)
 glint_target_defaults(glint_image)
 target_include_directories(glint_image PUBLIC image/include)
 target_link_libraries(glint_image PRIVATE glint_compiler fmt::fmt ${CMAKE_DL_LIBS})

@@ -103,6 +103,33 @@ TEST(ImageFile, ExrAttributeLargerThanTheFileIsRefusedBeforeDecoding) {
   EXPECT_NE(error.find("truncated EXR header"), std::string::npos) << error;
 }
 
+// A PNG with a text chunk claiming 2 GB after its header: libpng allocates
+// an ancillary chunk at its claimed size before reading it (found by
+// fuzz_image, docs/reliability.md).
+TEST(ImageFile, PngChunkLargerThanTheFileIsRefusedBeforeDecoding) {
+  TempDir dir;
+  std::string error;
+  ASSERT_TRUE(img::write_png_srgb(dir.path() / "a.png", 2, 2, std::vector<float>(16, 0.5f), error)) << error;
+  const std::string bytes = read_text(dir.path() / "a.png");
+  const size_t after_ihdr = 8 + 12 + 13;  // signature, then IHDR's length, type, 13 bytes and CRC
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  // length 0x7e000000, "tEXt", then the rest of the file (no CRC needed: the
+  // claim is refused before anything checks one).
+  const std::string claim = std::string("\x7e\x00\x00\x00tEXt", 8) + "Comment";
+  dir.write("b.png", bytes.substr(0, after_ihdr) + claim + bytes.substr(after_ihdr));
+  img::ImageReader r;
+  EXPECT_FALSE(r.open(dir.path() / "b.png", error));
+  EXPECT_NE(error.find("PNG chunk 'tEXt' at byte 33 claims 2113929216 bytes, more than the file holds"),
+            std::string::npos)
+      << error;
+  // 2^31 is past the largest length PNG allows, however large the file.
+  dir.write("c.png", bytes.substr(0, after_ihdr) + std::string("\x80\x00\x00\x00tEXt", 8) + bytes.substr(after_ihdr));
+  EXPECT_FALSE(r.open(dir.path() / "c.png", error));
+  EXPECT_NE(error.find("claims 2147483648 bytes"), std::string::npos) << error;
+  // The untouched file still reads: the walk accepts every chunk of a real PNG.
+  EXPECT_TRUE(r.open(dir.path() / "a.png", error)) << error;
+}
+
 TEST(ImageFile, MissingAndMisSizedAreErrors) {
   TempDir dir;
   std::string error;

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "glint/compiler/atomic_file.hpp"
+#include "header_claims.hpp"
 #include "module_abi.h"
 
 namespace glint::image {
@@ -126,11 +127,6 @@ const glint_image_module* exr_module(std::string& error) {
   return m.table;
 }
 
-// OpenEXR's magic number, 76 2f 31 01, at the start of `bytes` (4 or more).
-bool is_exr_magic(const unsigned char* bytes) {
-  return bytes[0] == 0x76 && bytes[1] == 0x2f && bytes[2] == 0x31 && bytes[3] == 0x01;
-}
-
 // By content, not by name: a file that starts with OpenEXR's magic number.
 bool has_exr_magic(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -168,56 +164,6 @@ ImageReader::~ImageReader() {
   if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
 }
 
-namespace {
-
-// OpenEXR (3.1) allocates each header attribute at the size the file claims
-// before it reads it, so a 300-byte file claiming a 1 GB attribute costs
-// 1 GB (found by fuzz_image). Walk the header(s) first: every attribute must
-// fit in the file. Not an EXR, or a plausible one: true.
-bool exr_header_fits(const fs::path& path, std::string& problem) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  const auto file_size = fs::file_size(path, ec);
-  unsigned char magic[8];
-  if (!in || ec || !in.read(reinterpret_cast<char*>(magic), 8)) return true;
-  if (!is_exr_magic(magic)) return true;
-  const bool multipart = (magic[5] & 0x10) != 0;  // version field bit 12
-  auto read_name = [&](std::string& name) {
-    name.clear();
-    for (char c; in.get(c);) {
-      if (c == '\0') return true;
-      if (name.size() == 255) return false;
-      name += c;
-    }
-    return false;
-  };
-  for (bool first = true;; first = false) {
-    std::string name, type;
-    if (!read_name(name)) return problem = "truncated or malformed EXR header", false;
-    if (name.empty()) {
-      if (!multipart || !first) return true;  // end of the header, or of the list of part headers
-      return problem = "empty EXR multi-part header", false;
-    }
-    // One header's attributes up to its terminating empty name.
-    for (;;) {
-      if (!read_name(type)) return problem = "truncated or malformed EXR header", false;
-      unsigned char b[4];
-      if (!in.read(reinterpret_cast<char*>(b), 4)) return problem = "truncated EXR header", false;
-      const int64_t size = int32_t(uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24);
-      const auto at = in.tellg();
-      if (size < 0 || at < 0 || uint64_t(at) + uint64_t(size) > file_size)
-        return problem = fmt::format("EXR header attribute '{}' claims {} bytes, more than the file holds", name, size),
-               false;
-      in.seekg(size, std::ios::cur);
-      if (!read_name(name)) return problem = "truncated or malformed EXR header", false;
-      if (name.empty()) break;
-    }
-    if (!multipart) return true;
-  }
-}
-
-}  // namespace
-
 bool ImageReader::open(const fs::path& path, std::string& error) {
   if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
   reader_ = nullptr;
@@ -225,7 +171,7 @@ bool ImageReader::open(const fs::path& path, std::string& error) {
   if (!m) return false;
   module_ = m;
   path_ = path;
-  if (std::string problem; !exr_header_fits(path, problem))
+  if (std::string problem; !container_claims_fit(path, problem))
     return error = fmt::format("{}: cannot read image: {}", path.string(), problem), false;
   glint_image_header h{};
   char message[1024] = "";
