@@ -1,7 +1,8 @@
 // The `fit` method (baker/fit.hpp): the lookup's taps are the renderer's
 // lookup, the system's rows are the shader's trilinear lookups, CGLS reaches
 // the dense normal-equation solution on tiny chains, the fit lowers the
-// lookup error below its centre-value start, keeps a constant environment,
+// lookup error below its centre-value start, samples the brightest texels'
+// surroundings beside the sphere, keeps a constant environment,
 // does not depend on the thread count, and end to end lies below its
 // layout's centre-value floor.
 #include <gtest/gtest.h>
@@ -228,6 +229,66 @@ TEST(Fit, FittedChainsLookupErrorIsBelowItsCentreValueStart) {
       for (const glm::vec4& t : face) EXPECT_TRUE(t.x >= 0 && t.y >= 0 && t.z >= 0) << "level " << l;
 }
 
+// Each lod has kFitPeakDirections samples within kFitPeakDegrees of level 0's
+// brightest texels, weighing kFitPeakShare of its sub-grid, and balanced
+// apart from it: after balance_fit_weights each set's start error equals
+// the weight it had.
+TEST(Fit, SamplesNearTheBrightestTexelsCountBesideTheSphere) {
+  const int size = 16;
+  const cube::Level level0 = sky_with_light(size);
+  const FilterOptions o = fit_options(size);
+  const int levels = o.layout->levels();
+  std::vector<FitSample> samples = fit_samples(level0, levels, o);
+  // The brightest texels, ranked here by brute force.
+  std::vector<std::pair<double, glm::dvec3>> texels;
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        const glm::vec4 v = level0.at(f, i, j);
+        texels.push_back({0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z, glm::normalize(cube::texel_direction(f, size, i, j))});
+      }
+  std::stable_sort(texels.begin(), texels.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  texels.resize(size_t(kFitPeakTexels));
+  std::map<double, double> grid_weight, peak_weight;
+  std::map<double, int> peak_count;
+  bool seen_peak = false;
+  double worst_degrees = 0.0;
+  for (const FitSample& s : samples) {
+    if (!s.near_peak) {
+      EXPECT_FALSE(seen_peak) << "the sub-grid comes first";
+      grid_weight[s.lod] += s.weight;
+      continue;
+    }
+    seen_peak = true;
+    peak_weight[s.lod] += s.weight;
+    ++peak_count[s.lod];
+    double nearest = 180.0;
+    for (const auto& t : texels)
+      nearest = std::min(nearest, std::acos(std::clamp(glm::dot(s.direction, t.second), -1.0, 1.0)) * 180.0 / M_PI);
+    worst_degrees = std::max(worst_degrees, nearest);
+  }
+  fmt::print("{} lods; near-peak directions at most {:.3f}° from a brightest texel\n", grid_weight.size(), worst_degrees);
+  EXPECT_LE(worst_degrees, kFitPeakDegrees + 1e-9);
+  EXPECT_GT(worst_degrees, 0.5 * kFitPeakDegrees) << "spread over the cap, not on its axis";
+  ASSERT_EQ(peak_count.size(), grid_weight.size());
+  for (const auto& [lod, w] : grid_weight) {
+    EXPECT_EQ(peak_count[lod], kFitPeakDirections) << "lod " << lod;
+    EXPECT_NEAR(peak_weight[lod], kFitPeakShare * w, 1e-12 * w) << "lod " << lod;
+  }
+  // Balanced per lod and set.
+  balance_fit_weights(samples, fit_start(level0, levels, o), 2);
+  const cube::Chain start = fit_start(level0, levels, o);
+  std::map<std::pair<double, bool>, double> error;
+  for (const FitSample& s : samples) {
+    const glm::dvec3 d = glm::dvec3(cube::sample_trilinear(start, s.lod, s.direction)) - s.target;
+    error[{s.lod, s.near_peak}] += s.weight * glm::dot(d, d);
+  }
+  for (const auto& [lod, w] : grid_weight) {
+    EXPECT_NEAR((error[{lod, false}]), w, 1e-9 * w) << "lod " << lod;
+    EXPECT_NEAR((error[{lod, true}]), kFitPeakShare * w, 1e-9 * w) << "lod " << lod;
+  }
+}
+
 TEST(Fit, ConstantEnvironmentStaysConstantAndThreadsDoNotMatter) {
   const int size = 16;
   const FilterOptions o = fit_options(size);
@@ -251,9 +312,9 @@ namespace {
 
 // Per band and set, fit against the floor of its layout; prints both. Every
 // uniform band must lie below the floor. Near the peaks, the bands in
-// `peaks_below` must too, and the others stay within `peak_slack` of it:
-// there the fit trades a point (the light's own direction, under wide lobes)
-// for the mean over the sphere it minimises (docs/baking.md, "fit").
+// `peaks_below` must too, and the others stay within `peak_slack` of it
+// (docs/baking.md, "fit": the mirror's blends are not fitted, and the
+// near-peak samples are a share of the objective, not all of it).
 void expect_below_floor(const EndToEnd& e, const char* what, std::vector<size_t> peaks_below, double peak_slack) {
   for (size_t b = 0; b < kGlossBands; ++b) {
     fmt::print("{} [{:.2f}, {:.2f}): uniform fit {:.4f} floor {:.4f}; near peaks fit {:.4f} floor {:.4f}\n", what,
@@ -285,7 +346,7 @@ TEST(Fit, EndToEndBelowTheFloorOnASmallMapWithACompactLight) {
   o.source_convolution = source_convolution_of(map);
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 7), o), "light 64²", {2, 3}, 1.2);
+  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 7), o), "light 64²", {0, 1, 2, 3}, 1.05);
 }
 
 TEST(Fit, EndToEndBelowTheFloorOnARealMap) {
@@ -299,7 +360,7 @@ TEST(Fit, EndToEndBelowTheFloorOnARealMap) {
   o.source_convolution = source_convolution_of(map);
   const FilterResult r = filter_chain(latlong_to_cube(map, size), o.layout->levels(), o);
   ASSERT_TRUE(r.error.empty()) << r.error;
-  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 4}, 1.3);
+  expect_below_floor(judge_end_to_end(r.chain, map, make_lookups(map, 600, 5), o), "studio 32²", {0, 1, 4}, 1.01);
 }
 
 TEST(Fit, GlintBakeTakesTheMethodAndRecordsIt) {

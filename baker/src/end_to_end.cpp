@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/compiler/thread_pool.hpp"
+#include "filter_common.hpp"
 #include "splitmix.hpp"
 
 namespace glint::bake {
@@ -17,23 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 // Where convolve_source cuts the lobe, relative to its peak.
 constexpr double kCutoff = 1e-7;
 
-
-glm::dvec3 uniform_direction(SplitMix64& r) {
-  const double z = 1.0 - 2.0 * r.uniform(), phi = 2.0 * kPi * r.uniform();
-  const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
-  return {s * std::cos(phi), s * std::sin(phi), z};
-}
-
-// A direction uniformly within `angle` radians of the unit vector `axis`.
-glm::dvec3 direction_in_cap(SplitMix64& r, const glm::dvec3& axis, double angle) {
-  const double c = 1.0 - r.uniform() * (1.0 - std::cos(angle)), phi = 2.0 * kPi * r.uniform();
-  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-  const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  const glm::dvec3 t = glm::normalize(glm::cross(axis, helper)), b = glm::cross(axis, t);
-  return glm::normalize(c * axis + s * (std::cos(phi) * t + std::sin(phi) * b));
-}
-
-double luminance(const glm::vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
 // k×k quadrature points per source texel, so a lobe narrower than a texel
 // is still integrated over the texel's area rather than point-sampled.
@@ -83,13 +67,9 @@ LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, do
     l.gloss = r.uniform();
     s.uniform.push_back(l);
   }
-  std::vector<size_t> order(source.pixels.size());
-  std::iota(order.begin(), order.end(), size_t(0));
-  const size_t top = std::min(std::max<size_t>(peak_texels, 1), order.size());
-  std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(top), order.end(), [&](size_t a, size_t b) {
-    const double la = luminance(source.pixels[a]), lb = luminance(source.pixels[b]);
-    return la != lb ? la > lb : a < b;  // ties by index: deterministic
-  });
+  const std::vector<size_t> order = brightest(source.pixels.size(), std::max<size_t>(peak_texels, 1),
+                                              [&](size_t k) { return luminance(source.pixels[k]); });
+  const size_t top = order.size();
   for (size_t i = 0; i < per_set && top > 0; ++i) {
     const size_t t = order[size_t(r.next() % top)];
     const double u = (double(t % size_t(source.width)) + 0.5) / source.width;

@@ -15,6 +15,24 @@
 
 namespace glint::bake {
 
+// Rec. 709 luminance: what "brightest" means wherever the baker ranks texels.
+inline double luminance(const glm::dvec3& v) { return 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z; }
+
+// The indices of the `count` largest of lum(0..n−1), largest first, ties by
+// index (deterministic on every platform).
+template <class Lum>
+std::vector<size_t> brightest(size_t n, size_t count, const Lum& lum) {
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  const size_t top = std::min(count, n);
+  std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(top), order.end(), [&](size_t a, size_t b) {
+    const double la = lum(a), lb = lum(b);
+    return la != lb ? la > lb : a < b;
+  });
+  order.resize(top);
+  return order;
+}
+
 // k for a k×k subdivision of an output texel of an n² face, so that
 // sub-texels are at most 1/per_width of the lobe's width 1/sqrt(e) (a lobe
 // much narrower than its texel would otherwise be point-sampled and lose or

@@ -87,8 +87,6 @@ int light_grid(int n, int n0, double sigma) {
   return g;
 }
 
-double luminance(const glm::dvec3& v) { return 0.2126 * v.x + 0.7152 * v.y + 0.0722 * v.z; }
-
 // What a pyramid texel (or a light's block) sums over the level-0 texels it
 // covers, each of solid angle w, value v and unit direction d: the energy
 // Σw·v, Σw, Y = Σw·lum·d, Σw·lum and G = Σw·d.

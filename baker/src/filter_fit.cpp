@@ -10,6 +10,7 @@
 #include "glint/baker/end_to_end.hpp"
 #include "glint/baker/fit.hpp"
 #include "glint/compiler/thread_pool.hpp"
+#include "splitmix.hpp"
 
 namespace glint::bake {
 namespace {
@@ -67,6 +68,17 @@ void residual(const FitSystem& s, const std::vector<glm::dvec3>& x, std::vector<
 
 double total(const glm::dvec3& v) { return v.x + v.y + v.z; }
 
+// The directions of a level's `count` brightest texels by luminance.
+std::vector<glm::dvec3> brightest_directions(const cube::Level& level, size_t count) {
+  const size_t n = size_t(level.size), per_face = n * n;
+  std::vector<glm::dvec3> out;
+  for (size_t k : brightest(6 * per_face, count, [&](size_t k) {
+         return luminance(glm::dvec3(glm::vec3(level.faces[k / per_face][k % per_face])));
+       }))
+    out.push_back(glm::normalize(cube::texel_direction(int(k / per_face), level.size, int(k % per_face % n), int(k % per_face / n))));
+  return out;
+}
+
 }  // namespace
 
 std::vector<FitSample> fit_samples(const cube::Level& level0, int levels, const FilterOptions& o) {
@@ -95,6 +107,23 @@ std::vector<FitSample> fit_samples(const cube::Level& level0, int levels, const 
         for (int i = 0; i < g; ++i)
           out.push_back({glm::normalize(cube::texel_direction(f, g, i, j)), lod,
                          cube::texel_solid_angle(g, i, j) * dgloss, glm::dvec3(0.0)});
+  }
+  // Near the brightest texels, the same lods; each lod's set weighs
+  // kFitPeakShare of its sub-grid (4π times its gloss interval), which
+  // balance_fit_weights keeps.
+  const std::vector<glm::dvec3> peaks = brightest_directions(level0, size_t(kFitPeakTexels));
+  const size_t grid = out.size();
+  SplitMix64 r{0x6c696768u};
+  const double cap = kFitPeakDegrees * 3.14159265358979323846 / 180.0;
+  for (size_t s = 0; s < grid && !peaks.empty(); ++s) {
+    if (s > 0 && out[s].lod == out[s - 1].lod) continue;
+    double lod_weight = 0.0;
+    for (size_t t = s; t < grid && out[t].lod == out[s].lod; ++t) lod_weight += out[t].weight;
+    for (int k = 0; k < kFitPeakDirections; ++k) {
+      const glm::dvec3& axis = peaks[size_t(k) % peaks.size()];
+      out.push_back({direction_in_cap(r, axis, cap), out[s].lod, kFitPeakShare * lod_weight / kFitPeakDirections,
+                     glm::dvec3(0.0), true});
+    }
   }
   std::vector<glm::dvec3> directions(out.size());
   std::vector<Lobe> lobes(out.size());
@@ -136,11 +165,11 @@ void balance_fit_weights(std::vector<FitSample>& samples, const cube::Chain& sta
       err[s] = samples[s].weight * glm::dot(d, d);
     }
   });
-  // Samples of one lod are contiguous (fit_samples).
+  // Samples of one lod and set are contiguous (fit_samples).
   for (size_t a = 0; a < samples.size();) {
     size_t b = a;
     double e = 0.0, w = 0.0, y2 = 0.0;
-    for (; b < samples.size() && samples[b].lod == samples[a].lod; ++b) {
+    for (; b < samples.size() && samples[b].lod == samples[a].lod && samples[b].near_peak == samples[a].near_peak; ++b) {
       e += err[b];
       w += samples[b].weight;
       y2 += samples[b].weight * glm::dot(samples[b].target, samples[b].target);

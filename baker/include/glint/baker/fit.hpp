@@ -7,7 +7,8 @@
 //   Σ_s w_s |trilinear(x, lod_s, d_s) − y_s|²
 // over samples s at lods spread over the range the shader reaches from level
 // 1 on (so the blends between levels are fitted too, not only the levels), and directions
-// on a sub-grid of each lod's finer level, y_s the convolution at d_s with
+// on a sub-grid of each lod's finer level and near level 0's brightest texels
+// (where the lights' own lobes are), y_s the convolution at d_s with
 // the exponent the shader's lod means, w_s the sample's share of solid angle
 // and gloss. The lookup is cube::bilinear_taps / trilinear_levels, the one
 // definition the renderer samples with. Solved by CGLS from the centre
@@ -31,6 +32,7 @@ struct FitSample {
   double lod = 0.0;     // the fractional level the shader samples
   double weight = 0.0;  // solid angle × gloss interval this sample stands for
   glm::dvec3 target{0.0};
+  bool near_peak = false;  // one of the directions near the brightest texels
 };
 
 // Lod steps per level (FilterOptions::quality for fit); 1 fits each level on
@@ -41,6 +43,17 @@ inline constexpr int kFitSubgrid = 2;
 // Lobes narrower than this many level-0 texels take their targets from
 // FilterOptions::source_convolution where it is set.
 inline constexpr double kFitSourceTexels = 4.0;
+// Besides a sub-grid over the sphere, each lod has directions near level 0's
+// brightest texels (by luminance), where lookups see a light's own lobe: the
+// fit counts the error there, relative to the centre values', kFitPeakShare
+// times as much as the error over the sphere (the end-to-end judge has a
+// near-peak set beside its uniform one). Per lod, kFitPeakDirections
+// directions, spread over the kFitPeakTexels brightest texels, uniformly
+// within kFitPeakDegrees of each.
+inline constexpr int kFitPeakTexels = 16;
+inline constexpr int kFitPeakDirections = 512;
+inline constexpr double kFitPeakDegrees = 3.0;
+inline constexpr double kFitPeakShare = 0.5;
 // Wider lobes (and all, without a source) read `fast`'s centroid pyramid at
 // texels of at most 1/kFitPyramidQuality of the lobe's width.
 inline constexpr double kFitPyramidQuality = 2.0;
@@ -53,14 +66,16 @@ std::vector<glm::dvec3> fit_targets(const cube::Level& level0, const std::vector
 // The samples of a `levels` chain from level0 under o (layout, lobe, quality:
 // lod steps per level), targets on o.threads workers (fit_targets). Lods
 // j/steps from 1 up to the lod of gloss 0: the blends of the mirror (level
-// 0, the input) with level 1 are not fitted.
+// 0, the input) with level 1 are not fitted. The sub-grid samples of every
+// lod come first, then the near-peak ones (deterministic: a fixed seed).
 std::vector<FitSample> fit_samples(const cube::Level& level0, int levels, const FilterOptions& o);
 
 // The fit's start: at the centre of each texel of levels 1..L−1, the same
 // convolution as the targets (fit_targets).
 cube::Chain fit_start(const cube::Level& level0, int levels, const FilterOptions& o);
 
-// Scales each lod's weights so that the start's error there, Σ w|lookup −
+// Scales the weights of each lod's sub-grid samples, and apart from them its
+// near-peak samples, so that the start's error there, Σ w|lookup −
 // y|², equals the lod's share of gloss and solid angle: the fit then
 // minimises the sum over lods of (its error / the start's), so a lod with
 // large absolute errors (the blend of the mirror with level 1 next to a
