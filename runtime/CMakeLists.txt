@@ -46,7 +46,7 @@ foreach(_module glint_oiio glint_exr)
     VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 target_link_libraries(glint_oiio PRIVATE PkgConfig::OIIO)
-target_link_libraries(glint_exr PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(glint_exr PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore)
 target_compile_definitions(glint_image PRIVATE GLINT_IMAGE_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>"
                                                GLINT_EXR_MODULE_BUILD_PATH="$<TARGET_FILE:glint_exr>")
 # An installed glint finds the modules relative to its own path: bin/glint →

@@ -206,6 +206,37 @@ TEST(ImageFile, HeaderPastThePixelBudgetFails) {
       << error;
 }
 
+// An `int` attribute whose size field claims 4 + N bytes: a walk by sizes
+// skips the N, but OpenEXR's C++ reader reads an int's 4 bytes and takes
+// the N as the next attribute, here a string claiming 256 MB, which it
+// allocates and zero-fills before finding the file too short (the layout
+// of fuzz_image's input regress-exr-attribute-layout.exr). OpenEXRCore's
+// check of each attribute against its type refuses the file first.
+TEST(ImageFile, ExrAttributeWhoseTypeDisagreesWithItsSizeIsRefused) {
+  TempDir dir;
+  std::string error;
+  ASSERT_TRUE(img::write_exr(dir.path() / "a.exr", 2, 2, 3, std::vector<float>(12, 0.5f), error)) << error;
+  const std::string bytes = read_text(dir.path() / "a.exr");
+  auto le32 = [](uint32_t v) {
+    std::string b(4, '\0');
+    for (int i = 0; i < 4; ++i) b[size_t(i)] = char((v >> (8 * i)) & 0xffu);
+    return b;
+  };
+  const std::string hidden = std::string("y\0string\0", 9) + le32(0x10000000u);
+  const std::string attribute = std::string("glint\0int\0", 10) + le32(uint32_t(4 + hidden.size())) + le32(7) + hidden;
+  dir.write("b.exr", bytes.substr(0, 8) + attribute + bytes.substr(8));
+  img::ImageReader r;
+  const long peak_before = peak_rss_kib();
+  EXPECT_FALSE(r.open(dir.path() / "b.exr", error));
+  EXPECT_FALSE(error.empty());
+  fmt::print("refused: {}\n", error);
+  EXPECT_LT(peak_rss_kib() - peak_before, 64L * 1024) << "KiB of peak RSS added while refusing the header";
+  // The same attribute with its true size reads.
+  const std::string honest = std::string("glint\0int\0", 10) + le32(4) + le32(7);
+  dir.write("c.exr", bytes.substr(0, 8) + honest + bytes.substr(8));
+  EXPECT_TRUE(r.open(dir.path() / "c.exr", error)) << error;
+}
+
 TEST(ImageFile, MinimumFileSizesPerFormat) {
   // An RLE Radiance scanline of 20000 pixels: 4 + 4 * 2 * ceil(20000/127).
   EXPECT_EQ(img::min_file_bytes({20000, 1, 3, "hdr"}), 4u + 8u * 158u);

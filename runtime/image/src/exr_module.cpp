@@ -21,6 +21,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/OpenEXRConfig.h>
+#include <OpenEXR/openexr.h>
 
 #include "module_abi.h"
 
@@ -56,8 +57,36 @@ std::vector<std::string> channel_order(const Imf::ChannelList& list, std::string
   return first;
 }
 
+// The C++ reader (OpenEXR 3.1) reads a known attribute type by the type's
+// own layout, not by the size the file gives it (a chlist up to its
+// terminator, a box2i 16 bytes), so a hostile header can lead it to bytes
+// that ImageReader's walk of the sizes read as something else, and a claim
+// there is allocated before it is read (found by fuzz_image). OpenEXRCore,
+// the library's own C parser, checks every attribute against its type and
+// the file's size: the C++ reader only sees headers it accepts.
+// The first message is the cause; later ones follow from it.
+void record_core_error(exr_const_context_t ctxt, exr_result_t, const char* message) {
+  void* user = nullptr;
+  if (exr_get_user_data(ctxt, &user) == EXR_ERR_SUCCESS && user && message && static_cast<std::string*>(user)->empty())
+    *static_cast<std::string*>(user) = message;
+}
+
+bool core_accepts(const char* path, std::string& problem) {
+  std::string message;
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = record_core_error;
+  init.user_data = &message;
+  exr_context_t ctxt = nullptr;
+  const exr_result_t r = exr_start_read(&ctxt, path, &init);
+  exr_finish(&ctxt);
+  if (r == EXR_ERR_SUCCESS) return true;
+  problem = message.empty() ? exr_get_default_error_message(r) : message;
+  return false;
+}
+
 glint_image_reader* open_reader(const char* path, glint_image_header* header, char* error, size_t error_size) {
   try {
+    if (std::string problem; !core_accepts(path, problem)) return fail(error, error_size, problem), nullptr;
     auto reader = std::make_unique<glint_image_reader>();
     reader->file = std::make_unique<Imf::InputFile>(path);
     const Imf::Header& h = reader->file->header();
