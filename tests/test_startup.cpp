@@ -155,4 +155,4 @@ INSTANTIATE_TEST_SUITE_P(Modules, StartupModule,
                          ::testing::Values(ModuleCase{"GLINT_EXR_MODULE", "libglint_exr.so", ""},
                                            ModuleCase{"GLINT_IMAGE_MODULE", "libglint_oiio.so",
                                                       " --preview preview"}),
-                         [](const auto& info) { return std::string(info.param.variable); });
+                         [](const auto& test_case) { return std::string(test_case.param.variable); });

@@ -60,7 +60,9 @@ uintmax_t min_file_bytes(const ImageInfo& info);
 
 // Reads in two steps, so a caller can check the header (size, channel
 // count, format, budgets) before any pixel memory is allocated. open()
-// refuses a header past the budgets (check_budget).
+// refuses a header past the budgets (check_budget), and before any codec
+// sees the file, an EXR attribute or PNG chunk claiming more than the file
+// holds (codecs allocate such claims before reading them).
 class ImageReader {
  public:
   ImageReader() = default;
