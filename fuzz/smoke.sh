@@ -6,8 +6,9 @@
 # so a smoke repeats the same inputs until timing enters libFuzzer's choices
 # (two 5 s runs of fuzz_ktx2 agreed for their first ~3,800 inputs; 10 s of
 # fuzz_image is ~600): a red smoke is reproducible, and CI's is the start of
-# what a longer smoke ran before landing. campaign.sh explores. Exit status: libFuzzer's (non-zero on any crash, leak, timeout
-# or out-of-memory); the crash input is left in SCRATCH.
+# what a longer smoke ran before landing. campaign.sh explores.
+# Exit status: libFuzzer's (non-zero on any crash, leak, timeout or
+# out-of-memory); the crash input is left in SCRATCH.
 set -euo pipefail
 bin="$1" corpus="$2" scratch="$3" seconds="${GLINT_FUZZ_SMOKE_SECONDS:-$4}"
 shift 4

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -114,7 +115,7 @@ std::vector<FitSample> fit_samples(const cube::Level& level0, int levels, const 
   const std::vector<glm::dvec3> peaks = brightest_directions(level0, size_t(kFitPeakTexels));
   const size_t grid = out.size();
   SplitMix64 r{0x6c696768u};
-  const double cap = kFitPeakDegrees * 3.14159265358979323846 / 180.0;
+  const double cap = kFitPeakDegrees * std::numbers::pi / 180.0;
   for (size_t s = 0; s < grid && !peaks.empty(); ++s) {
     if (s > 0 && out[s].lod == out[s - 1].lod) continue;
     double lod_weight = 0.0;

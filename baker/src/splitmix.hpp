@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -28,16 +29,14 @@ struct SplitMix64 {
 
 // A direction uniformly distributed over the sphere.
 inline glm::dvec3 uniform_direction(SplitMix64& r) {
-  constexpr double kTwoPi = 6.28318530717958647692;
-  const double z = 1.0 - 2.0 * r.uniform(), phi = kTwoPi * r.uniform();
+  const double z = 1.0 - 2.0 * r.uniform(), phi = 2.0 * std::numbers::pi * r.uniform();
   const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
   return {s * std::cos(phi), s * std::sin(phi), z};
 }
 
 // A direction uniformly within `angle` radians of the unit vector `axis`.
 inline glm::dvec3 direction_in_cap(SplitMix64& r, const glm::dvec3& axis, double angle) {
-  constexpr double kTwoPi = 6.28318530717958647692;
-  const double c = 1.0 - r.uniform() * (1.0 - std::cos(angle)), phi = kTwoPi * r.uniform();
+  const double c = 1.0 - r.uniform() * (1.0 - std::cos(angle)), phi = 2.0 * std::numbers::pi * r.uniform();
   const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
   const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 t = glm::normalize(glm::cross(axis, helper)), b = glm::cross(axis, t);

@@ -77,19 +77,19 @@ bool png_chunks_fit(std::ifstream& in, uintmax_t file_size, std::string& problem
 
 }  // namespace
 
-bool is_exr_magic(const unsigned char* bytes) {
-  return bytes[0] == 0x76 && bytes[1] == 0x2f && bytes[2] == 0x31 && bytes[3] == 0x01;
-}
-
-bool container_claims_fit(const fs::path& path, std::string& problem) {
+bool container_claims_fit(const fs::path& path, Container& kind, std::string& problem) {
+  kind = Container::other;
   std::ifstream in(path, std::ios::binary);
+  unsigned char magic[8];
+  if (!in.read(reinterpret_cast<char*>(magic), 8) && in.gcount() < 4) return true;
+  if (magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01) kind = Container::exr;
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+  if (in.gcount() == 8 && std::equal(magic, magic + 8, kPng)) kind = Container::png;
   std::error_code ec;
   const uintmax_t file_size = fs::file_size(path, ec);
-  unsigned char magic[8];
-  if (!in || ec || !in.read(reinterpret_cast<char*>(magic), 8)) return true;
-  if (is_exr_magic(magic)) return exr_attributes_fit(in, magic, file_size, problem);
-  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
-  if (std::equal(magic, magic + 8, kPng)) return png_chunks_fit(in, file_size, problem);
+  if (ec || in.gcount() < 8) return true;  // the codec names an unreadable or truncated file
+  if (kind == Container::exr) return exr_attributes_fit(in, magic, file_size, problem);
+  if (kind == Container::png) return png_chunks_fit(in, file_size, problem);
   return true;
 }
 

@@ -11,13 +11,15 @@
 
 namespace glint::image {
 
-// True when `path` is neither an EXR nor a PNG (by magic number), or when
-// every EXR header attribute and every PNG chunk up to IEND fits in the rest
-// of the file. Otherwise false with `problem` saying which claim does not.
-// A file that ends early is left to the codec, which names it better.
-bool container_claims_fit(const std::filesystem::path& path, std::string& problem);
+// What a file is by its magic number (not its name): OpenEXR's 76 2f 31 01,
+// PNG's 8-byte signature, or anything else.
+enum class Container { other, exr, png };
 
-// OpenEXR's magic number, 76 2f 31 01, at the start of `bytes` (4 or more).
-bool is_exr_magic(const unsigned char* bytes);
+// Sets `kind` from the file's first bytes, then: true when every EXR header
+// attribute and every PNG chunk up to IEND fits in the rest of the file (or
+// the file is neither). Otherwise false with `problem` saying which claim
+// does not. A file that ends early is left to the codec, which names it
+// better.
+bool container_claims_fit(const std::filesystem::path& path, Container& kind, std::string& problem);
 
 }  // namespace glint::image

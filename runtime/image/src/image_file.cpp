@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <new>
 #include <optional>
 #include <system_error>
@@ -127,13 +126,6 @@ const glint_image_module* exr_module(std::string& error) {
   return m.table;
 }
 
-// By content, not by name: a file that starts with OpenEXR's magic number.
-bool has_exr_magic(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[4];
-  return in && in.read(reinterpret_cast<char*>(magic), 4) && is_exr_magic(magic);
-}
-
 void append(void* context, const void* bytes, size_t size) {
   static_cast<std::string*>(context)->append(static_cast<const char*>(bytes), size);
 }
@@ -167,12 +159,14 @@ ImageReader::~ImageReader() {
 bool ImageReader::open(const fs::path& path, std::string& error) {
   if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
   reader_ = nullptr;
-  const glint_image_module* m = has_exr_magic(path) ? exr_module(error) : oiio_module(error);
+  // The claims before any codec, and the module by content, not by name.
+  Container kind = Container::other;
+  if (std::string problem; !container_claims_fit(path, kind, problem))
+    return error = fmt::format("{}: cannot read image: {}", path.string(), problem), false;
+  const glint_image_module* m = kind == Container::exr ? exr_module(error) : oiio_module(error);
   if (!m) return false;
   module_ = m;
   path_ = path;
-  if (std::string problem; !container_claims_fit(path, problem))
-    return error = fmt::format("{}: cannot read image: {}", path.string(), problem), false;
   glint_image_header h{};
   char message[1024] = "";
   reader_ = m->open(path.c_str(), &h, message, sizeof message);
