@@ -26,6 +26,7 @@ include(GNUInstallDirs)
 include(GlintTargets)
 include(GlintDependencies)
 
+add_subdirectory(base)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(baker)

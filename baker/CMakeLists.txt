@@ -11,16 +11,18 @@ add_library(glint_baker STATIC
   src/filter_fast.cpp
   src/filter_importance.cpp
   src/filter_fit.cpp
-  src/filter_vulkan.cpp
   src/report_sweep.cpp
   src/metrics.cpp
   src/end_to_end.cpp
   src/report.cpp)
 glint_target_defaults(glint_baker)
 target_include_directories(glint_baker PUBLIC include)
-# The vulkan filter fills Vulkan structs as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`.
-set_source_files_properties(src/filter_vulkan.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
-target_link_libraries(glint_baker PUBLIC glint_cubemap PRIVATE glint_compiler glint_runtime glint_image fmt::fmt)
+target_link_libraries(glint_baker PUBLIC glint_cubemap glint_base PRIVATE glint_image fmt::fmt)
 # 8-lane vectors pass between the AVX2 tap loop and its helpers; GCC warns
 # that such code would change the ABI without AVX, which cannot happen there.
 set_source_files_properties(src/filter_fast.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+
+# glint_baker_vulkan: the `vulkan` method (importance sampling in a compute
+# shader), apart from the baker so that the baker links no GPU code; its
+# users set FilterOptions::vulkan to bake::filter_vulkan.
+add_subdirectory(vulkan)

@@ -25,7 +25,7 @@
 #include "glint/baker/baker.hpp"
 #include "glint/baker/metrics.hpp"
 #include "glint/baker/report.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
 namespace fs = std::filesystem;

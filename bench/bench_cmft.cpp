@@ -116,7 +116,7 @@ bool read_glint(const fs::path& path, cube::Chain& chain, Layout& layout, std::s
   std::map<std::string, std::string> kv;
   if (!cube::read_ktx2(path, chain, kv, error)) return false;
   const auto it = kv.find("glint.level_exponents");
-  if (it == kv.end() || !cube::parse_exponents(it->second, layout.exponents)) {
+  if (it == kv.end() || !parse_exponents(it->second, layout.exponents)) {
     error = fmt::format("{}: no glint.level_exponents", path.string());
     return false;
   }
@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   }
   if (a.levels <= 0) a.levels = cube::max_levels(a.size);
   fs::create_directories(a.work);
-  const Layout linear = linear_layout(a.levels, 10.0, 1.0);
+  const Layout linear = linear_layout(a.levels, GlossMapping{});
   fmt::print("{}², {} levels, {} threads, {} repeats (the three run alternately, the first rotating each repeat, after one untimed run of each), "
              "{} lookups per direction set\n",
              a.size, a.levels, a.threads, a.repeat, a.lookups);

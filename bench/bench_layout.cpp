@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--layout")) only = next();
     else maps.emplace_back(argv[i]);
   }
-  const Layout layouts[2] = {linear_layout(linear_levels ? linear_levels : cube::max_levels(size), 10.0, 1.0),
-                             texel_layout(size, 10.0, 1.0, LobeKind::phong, texels, 0, min_face)};
+  const Layout layouts[2] = {linear_layout(linear_levels ? linear_levels : cube::max_levels(size), GlossMapping{}),
+                             texel_layout(size, GlossMapping{}, LobeKind::phong, texels, 0, min_face)};
   for (const Layout& l : layouts) {
     fmt::print("layout {}: {} levels, {} texels, exponents", layout_name(l.kind), l.levels(), texel_count(l, size));
     for (double e : l.exponents) fmt::print(" {:.4g}", e);

@@ -1,15 +1,17 @@
 # What `cmake --install` puts in a prefix (docs/integration.md):
 #   bin/glint                               the command line (glint::glint)
+#   lib/libglint_base.a                     glint::base, the floor both libraries stand on
 #   lib/libglint_compiler.a                 glint::compiler
 #   lib/libglint_package.a                  glint::package, the consumer library
 #   lib/glint/libglint_{oiio,exr}.so        the image modules glint dlopens
-#   include/glint/{compiler,package}/       public headers
+#   include/glint/{base,compiler,package}/  public headers
 #   lib/cmake/glint/                        glintConfig.cmake, version, targets,
 #                                           glint_add_materials (GlintMaterials.cmake)
 #   lib/pkgconfig/glint.pc                  glint::package for pkg-config
 # Every installed path is relative to the prefix (GNUInstallDirs), so the
 # prefix can be moved. One export set per component, so a consumer that only
-# loads packages (COMPONENTS package) needs nlohmann_json and nothing else.
+# loads packages (COMPONENTS package) needs nlohmann_json and GLM (header-only)
+# and nothing else.
 include(CMakePackageConfigHelpers)
 
 set(GLINT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint CACHE STRING
@@ -21,6 +23,14 @@ set(GLINT_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/glint)
 install(TARGETS glint EXPORT glintToolTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS glint_oiio glint_exr LIBRARY DESTINATION ${GLINT_INSTALL_MODULEDIR})
 install(EXPORT glintToolTargets NAMESPACE glint:: DESTINATION ${GLINT_INSTALL_CMAKEDIR})
+
+# The floor and its headers.
+install(TARGETS glint_base EXPORT glintBaseTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/base/include/glint/base
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/glint FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT glintBaseTargets NAMESPACE glint:: DESTINATION ${GLINT_INSTALL_CMAKEDIR})
 
 # The compiler library and its headers.
 install(TARGETS glint_compiler EXPORT glintCompilerTargets

@@ -9,8 +9,11 @@ endif()
 # backend code (pass lists, SPIRV-Cross options, bindings, reflection), not
 # just by its version: fingerprint the sources, and re-run configure when
 # any of them changes.
+# The floor's tables (block members, bindings, targets, features) shape the
+# generated code too.
 file(GLOB _glint_compiler_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/include/glint/compiler/*.hpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/glint/compiler/*.hpp
+     ${PROJECT_SOURCE_DIR}/base/src/*.cpp ${PROJECT_SOURCE_DIR}/base/include/glint/base/*.hpp)
 list(SORT _glint_compiler_sources)
 set(_glint_src_fp "")
 foreach(f ${_glint_compiler_sources})
@@ -22,24 +25,16 @@ string(SHA256 GLINT_SOURCE_FINGERPRINT "${_glint_src_fp}")
 configure_file(glint_build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glint_build_info.hpp @ONLY)
 
 add_library(glint_compiler STATIC
-  src/diagnostics.cpp
   src/lexer.cpp
   src/parser.cpp
   src/loader.cpp
   src/sema.cpp
-  src/features.cpp
   src/planner.cpp
-  src/block_members.cpp
   src/emit_glsl.cpp
   src/shader_tools.cpp
   src/cross_compile.cpp
-  src/conventions.cpp
   src/reflection.cpp
-  src/hash.cpp
-  src/atomic_file.cpp
-  src/depfile.cpp
   src/cache.cpp
-  src/thread_pool.cpp
   src/variant_compiler.cpp
   src/package.cpp
   src/version.cpp
@@ -51,6 +46,6 @@ target_include_directories(glint_compiler
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(glint_compiler
-  PUBLIC nlohmann_json::nlohmann_json fmt::fmt glm::glm
+  PUBLIC glint_base nlohmann_json::nlohmann_json fmt::fmt glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools-static glint::spirv_cross PkgConfig::XXHASH Threads::Threads)
+          SPIRV-Tools-opt SPIRV-Tools-static glint::spirv_cross Threads::Threads)

@@ -46,7 +46,7 @@ TEST(Detail, TheDetailFaceFollowsTheSourceAndTheSharpestLobe) {
   EXPECT_EQ(detail_size(16, 1e-6, 64), 64);
   EXPECT_EQ(detail_size(16, 0.0), 16) << "no useful texel: no detail";
   // Half the sharpest blurred lobe's width: linear 16², level 1 n = 2^8.5.
-  const Layout linear = linear_layout(5, 10.0, 1.0);
+  const Layout linear = linear_layout(5, GlossMapping{});
   EXPECT_NEAR(finest_useful_texel(linear, LobeKind::phong), 0.5 / std::sqrt(std::pow(2.0, 8.5)), 1e-12);
   // Blinn's exponent n is as wide as phong's n/4.
   EXPECT_NEAR(finest_useful_texel(linear, LobeKind::blinn), 0.5 / std::sqrt(std::pow(2.0, 8.5) / 4), 1e-12);
@@ -76,7 +76,7 @@ TEST(Detail, SharpLevelsOfASmallChainSeeTheSourcesDetail) {
   // finer detail into noise (0.19 → 0.21 at level 1 when it read the detail).
   const LatLong map = detailed_map();
   const int size = 16, levels = 5;
-  const Layout layout = linear_layout(levels, 10.0, 1.0);
+  const Layout layout = linear_layout(levels, GlossMapping{});
   const cube::Level level0 = latlong_to_cube(map, size);
   const int face = detail_size(size, std::max(M_PI / map.height, finest_useful_texel(layout, LobeKind::phong)));
   ASSERT_EQ(face, 128);

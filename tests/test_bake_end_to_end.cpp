@@ -102,8 +102,10 @@ TEST(EndToEnd, BandErrorsMeasureAKnownScaleError) {
   const LookupSets sets = make_lookups(dummy, 500, 3);
   std::vector<glm::dvec3> truth;
   for (const Lookup& l : sets.uniform)
-    truth.emplace_back(cube::sample_trilinear(truth_chain, gloss_level(l.gloss, 5), l.direction));
-  const BandErrors e = judge_chain(bright, sets.uniform, truth, linear_layout(5, 10.0, 1.0));
+    // The linear layout's level, written out here as method.md states it:
+    // (1 − g)(L − 1).
+    truth.emplace_back(cube::sample_trilinear(truth_chain, (1.0 - l.gloss) * 4.0, l.direction));
+  const BandErrors e = judge_chain(bright, sets.uniform, truth, linear_layout(5, GlossMapping{}));
   size_t total = 0;
   for (size_t b = 0; b < kGlossBands; ++b) {
     total += e[b].lookups;
@@ -111,7 +113,7 @@ TEST(EndToEnd, BandErrorsMeasureAKnownScaleError) {
     EXPECT_NEAR(e[b].p99, 0.1, 2e-3) << "band " << b;
   }
   EXPECT_EQ(total, 500u);
-  EXPECT_EQ(judge_chain(truth_chain, sets.uniform, truth, linear_layout(5, 10.0, 1.0))[0].rel_rmse, 0.0);
+  EXPECT_EQ(judge_chain(truth_chain, sets.uniform, truth, linear_layout(5, GlossMapping{}))[0].rel_rmse, 0.0);
 }
 
 TEST(EndToEnd, LookupSetsAreDeterministicAndNearPeaksAreNearTheBrightestTexels) {

@@ -181,7 +181,7 @@ TEST(Filters, FastHotTexelConservesEnergy) {
   lv.at(cube::pos_z, 5, 9) = glm::vec4(1e6f, 1e6f, 1e6f, 1.0f);
   const double e0 = cube::level_energy(lv, 0);
   FilterOptions o = with(Method::fast);
-  o.layout = texel_layout(16, o.gloss_scale, o.gloss_bias);
+  o.layout = texel_layout(16, o.gloss);
   ASSERT_EQ(o.layout->levels(), 4);
   const cube::Chain c = filter_chain(lv, 4, o).chain;
   FilterOptions ro = o;
@@ -263,7 +263,7 @@ TEST(Filters, ConePointSamplingIsCloseOnlyWhereLobesAreWide) {
   // to exact on fine levels, off on coarse ones; the report shows by how much.
   const cube::Level lv = sharp_level(16);
   FilterOptions wide = with(Method::cone);
-  wide.gloss_scale = 2.0;  // level 1: n ≈ 5.7, σ ≈ 0.42 rad against 0.25 rad texels
+  wide.gloss.scale = 2.0;  // level 1: n ≈ 5.7, σ ≈ 0.42 rad against 0.25 rad texels
   const cube::Chain exact = filter_exact(lv, 5, wide);
   const cube::Chain cone = filter_chain(lv, 5, wide).chain;
   const ErrorStats fine = compare_level(cone.levels[1], exact.levels[1]);
@@ -281,7 +281,7 @@ TEST(Filters, BlinnExponentMapsToAQuarterPhongExponent) {
   // cos(θ/2)^(4n) and cos^n θ agree near the peak, so their chains are close.
   const cube::Level lv = cube::make_test_pattern(16, 1).levels[0];
   FilterOptions phong = with(Method::fast), blinn = with(Method::fast, LobeKind::blinn);
-  blinn.gloss_bias = phong.gloss_bias + 2.0;  // ×4
+  blinn.gloss.bias = phong.gloss.bias + 2.0;  // ×4
   const cube::Chain a = filter_chain(lv, 5, phong).chain, b = filter_chain(lv, 5, blinn).chain;
   const ErrorStats e = compare_level(b.levels[1], a.levels[1]);
   fmt::print("blinn 4n vs phong n, level 1: rel RMSE {:.3f} %\n", 100 * e.rel_rmse);
@@ -294,7 +294,7 @@ TEST(Filters, ExtremeExponentsStayFinite) {
   for (Method m : {Method::cone, Method::fast})
     for (double scale : {0.0, 19.0, 1e5}) {  // gloss-independent 2^bias, 2^20, +inf
       FilterOptions o = with(m);
-      o.gloss_scale = scale;
+      o.gloss.scale = scale;
       const cube::Chain c = filter_chain(lv, 4, o).chain;
       for (const auto& level : c.levels)
         for (const auto& face : level.faces)

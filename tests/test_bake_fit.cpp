@@ -105,7 +105,7 @@ FilterOptions fit_options(int size, int threads = 2) {
   FilterOptions o;
   o.method = Method::fit;
   o.threads = threads;
-  o.layout = texel_layout(size, 10.0, 1.0);
+  o.layout = texel_layout(size, GlossMapping{});
   return o;
 }
 
@@ -175,7 +175,7 @@ TEST(Fit, CglsReachesTheDenseNormalEquationSolution) {
       const int size = 8;
       const cube::Level level0 = sky_with_light(size);
       FilterOptions o = fit_options(size);
-      if (linear) o.layout = linear_layout(4, 10.0, 1.0);
+      if (linear) o.layout = linear_layout(4, GlossMapping{});
       o.quality = steps;
       const int levels = o.layout->levels();
       const FitSystem s = fit_system(level0, levels, fit_samples(level0, levels, o));
@@ -378,5 +378,5 @@ TEST(Fit, GlintBakeTakesTheMethodAndRecordsIt) {
   std::string error;
   ASSERT_TRUE(cube::decode_ktx2(read_text(out), chain, kv, error)) << error;
   EXPECT_EQ(kv["glint.method"], "fit");
-  EXPECT_EQ(chain.level_count(), texel_layout(16, 10.0, 1.0).levels());
+  EXPECT_EQ(chain.level_count(), texel_layout(16, GlossMapping{}).levels());
 }

@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/baker/filter.hpp"
+#include "glint/baker_vulkan/filter_vulkan.hpp"
 #include "glint/runtime/context.hpp"
 
 using namespace glint;
@@ -232,10 +233,10 @@ TEST(Importance, BitIdenticalForOneAndTwoThreads) {
 TEST(Importance, GlossZeroAndTheMirrorAreFinite) {
   const cube::Level lv = sunny_level(kSize);
   FilterOptions wide = importance(64);
-  wide.gloss_bias = 0.0;  // gloss 0 is n = 1, the widest phong lobe
+  wide.gloss.bias = 0.0;  // gloss 0 is n = 1, the widest phong lobe
   EXPECT_TRUE(all_finite_positive(filter_importance(lv, kLevels, wide)));
   FilterOptions mirror = importance(64);
-  mirror.gloss_scale = 1e5;  // every level but the last is +inf
+  mirror.gloss.scale = 1e5;  // every level but the last is +inf
   ASSERT_TRUE(level_lobe(1, kLevels, mirror).is_mirror());
   const cube::Chain m = filter_importance(lv, kLevels, mirror);
   EXPECT_TRUE(all_finite_positive(m));
@@ -312,8 +313,8 @@ TEST(Vulkan, GlossZeroAndTheMirrorAreFinite) {
   SKIP_WITHOUT_VULKAN();
   const cube::Level lv = sunny_level(kSize);
   FilterOptions wide = importance(64), mirror = importance(64);
-  wide.gloss_bias = 0.0;
-  mirror.gloss_scale = 1e5;
+  wide.gloss.bias = 0.0;
+  mirror.gloss.scale = 1e5;
   double worst = 0;
   for (const FilterOptions& o : {wide, mirror}) {
     const FilterResult r = on_gpu(lv, kLevels, o);

@@ -21,7 +21,7 @@ double gloss_of(double n) { return (std::log2(n) - 1.0) / 10.0; }  // n = 2^(10g
 TEST(Layout, TexelLayoutStartsAsSharpAsTexelsAllowAndEndsAtGlossZeroOnTwoSquared) {
   for (int size : {4, 16, 32, 64, 128, 256, 512, 1024})
     for (double texels : {1.0, 1.5, 2.0}) {
-      const Layout l = texel_layout(size, 10.0, 1.0, LobeKind::phong, texels);
+      const Layout l = texel_layout(size, GlossMapping{}, LobeKind::phong, texels);
       ASSERT_GE(l.levels(), 2) << size;
       EXPECT_TRUE(std::isinf(l.exponents[0]));
       // Level 1: its lobe (width n^-1/2) spans at least `texels` face-centre texels (2/S_1).
@@ -43,33 +43,33 @@ TEST(Layout, TexelLayoutStartsAsSharpAsTexelsAllowAndEndsAtGlossZeroOnTwoSquared
     }
   // 128² at one texel: level 1 as sharp as 64² allows (n = 32² = 1024), then
   // 1.8 octaves per level down to 2² at gloss 0.
-  const Layout l = texel_layout(128, 10.0, 1.0);
+  const Layout l = texel_layout(128, GlossMapping{});
   EXPECT_EQ(l.levels(), 7);
   EXPECT_DOUBLE_EQ(l.exponents[1], 1024.0);
   EXPECT_NEAR(std::log2(l.exponents[2]), 8.2, 1e-12);
   EXPECT_DOUBLE_EQ(l.exponents[6], 2.0);
   // 256²: level 1 at the gloss cap (n = 1024), 1.5 octaves per level, 8 levels.
-  const Layout l256 = texel_layout(256, 10.0, 1.0);
+  const Layout l256 = texel_layout(256, GlossMapping{});
   EXPECT_EQ(l256.levels(), 8);
   EXPECT_NEAR(std::log2(l256.exponents[2]), 8.5, 1e-12);
   EXPECT_NEAR(l256.lod.slope, 10.0 / 1.5, 1e-12);
   // A 2² chain is the mirror and one level; a 1² chain is the mirror alone.
-  EXPECT_EQ(texel_layout(2, 10.0, 1.0).levels(), 2);
-  EXPECT_EQ(texel_layout(1, 10.0, 1.0).levels(), 1);
+  EXPECT_EQ(texel_layout(2, GlossMapping{}).levels(), 2);
+  EXPECT_EQ(texel_layout(1, GlossMapping{}).levels(), 1);
   // --levels caps the chain; the shader then clamps there.
-  EXPECT_EQ(texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 4).levels(), 4);
-  EXPECT_DOUBLE_EQ(texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 4).exponents[2], l.exponents[2]);
+  EXPECT_EQ(texel_layout(128, GlossMapping{}, LobeKind::phong, 1.0, 4).levels(), 4);
+  EXPECT_DOUBLE_EQ(texel_layout(128, GlossMapping{}, LobeKind::phong, 1.0, 4).exponents[2], l.exponents[2]);
   // A larger minimum face: fewer levels, the last still at gloss 0.
-  const Layout m4 = texel_layout(128, 10.0, 1.0, LobeKind::phong, 1.0, 0, 4);
+  const Layout m4 = texel_layout(128, GlossMapping{}, LobeKind::phong, 1.0, 0, 4);
   EXPECT_EQ(m4.levels(), 6);
   EXPECT_DOUBLE_EQ(m4.exponents.back(), 2.0);
   // blinn's lobe is as wide as phong's n/4: level 1 holds four times the exponent.
-  EXPECT_DOUBLE_EQ(texel_layout(32, 10.0, 1.0, LobeKind::blinn).exponents[1], 4.0 * texel_layout(32, 10.0, 1.0).exponents[1]);
+  EXPECT_DOUBLE_EQ(texel_layout(32, GlossMapping{}, LobeKind::blinn).exponents[1], 4.0 * texel_layout(32, GlossMapping{}).exponents[1]);
 }
 
 TEST(Layout, ShaderLevelInvertsTheTable) {
-  for (const Layout& l : {texel_layout(128, 10.0, 1.0), texel_layout(256, 10.0, 1.0), linear_layout(8, 10.0, 1.0),
-                          linear_layout(2, 10.0, 1.0)}) {
+  for (const Layout& l : {texel_layout(128, GlossMapping{}), texel_layout(256, GlossMapping{}), linear_layout(8, GlossMapping{}),
+                          linear_layout(2, GlossMapping{})}) {
     EXPECT_NEAR(l.level(1.0), 0.0, 1e-12) << "gloss 1 is the mirror";
     for (int i = 1; i < l.levels(); ++i) EXPECT_NEAR(l.level(gloss_of(l.exponents[size_t(i)])), double(i), 1e-9);
     // between levels: linear in log2 n, so monotone and continuous at g1
@@ -77,20 +77,20 @@ TEST(Layout, ShaderLevelInvertsTheTable) {
     EXPECT_NEAR(l.level(l.lod.gloss1 + 1e-9), 1.0, 1e-6);
     EXPECT_LE(l.level(-5.0), double(l.levels() - 1)) << "clamped to the chain";
   }
-  const Layout lin = linear_layout(8, 10.0, 1.0);
+  const Layout lin = linear_layout(8, GlossMapping{});
   for (double g : {0.0, 0.1, 0.5, 0.93}) EXPECT_NEAR(lin.level(g), (1.0 - g) * 7.0, 1e-12) << "the original rule";
-  EXPECT_DOUBLE_EQ(cube::GlossLod::linear(1).level(0.2), 0.0);
+  EXPECT_DOUBLE_EQ(GlossLod::linear(1).level(0.2), 0.0);
 }
 
 TEST(Layout, ExponentsRoundTripThroughTheFileAndGiveTheSameTable) {
-  for (const Layout& l : {texel_layout(128, 10.0, 1.0), linear_layout(8, 10.0, 1.0), texel_layout(32, 10.0, 1.0, LobeKind::blinn)}) {
+  for (const Layout& l : {texel_layout(128, GlossMapping{}), linear_layout(8, GlossMapping{}), texel_layout(32, GlossMapping{}, LobeKind::blinn)}) {
     std::vector<double> back;
-    ASSERT_TRUE(cube::parse_exponents(cube::format_exponents(l.exponents), back));
+    ASSERT_TRUE(parse_exponents(format_exponents(l.exponents), back));
     ASSERT_EQ(back.size(), l.exponents.size());
     for (size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], l.exponents[i]) << "exact to the bit";
-    cube::GlossLod lod;
+    GlossLod lod;
     std::string error;
-    ASSERT_TRUE(cube::lod_from_exponents(back, 10.0, 1.0, lod, error)) << error;
+    ASSERT_TRUE(lod_from_exponents(back, GlossMapping{}, lod, error)) << error;
     EXPECT_NEAR(lod.mirror_slope, l.lod.mirror_slope, 1e-9);
     EXPECT_NEAR(lod.gloss1, l.lod.gloss1, 1e-12);
     EXPECT_NEAR(lod.slope, l.lod.slope, 1e-9);
@@ -99,7 +99,7 @@ TEST(Layout, ExponentsRoundTripThroughTheFileAndGiveTheSameTable) {
     // KTX2: the key sets the decoded chain's table.
     const cube::Chain chain = cube::make_chain(128, l.levels());
     cube::Ktx2Options o;
-    o.key_values = {{"glint.level_exponents", cube::format_exponents(l.exponents)}, {"glint.gloss_scale", "10"},
+    o.key_values = {{"glint.level_exponents", format_exponents(l.exponents)}, {"glint.gloss_scale", "10"},
                     {"glint.gloss_bias", "1"}};
     cube::Chain decoded;
     std::map<std::string, std::string> kv;
@@ -115,10 +115,10 @@ TEST(Layout, ExponentsRoundTripThroughTheFileAndGiveTheSameTable) {
   EXPECT_FALSE(decoded.lod.has_value());
   EXPECT_DOUBLE_EQ(decoded.gloss_lod().level(0.5), 2.0);
   // Tables a shader cannot invert, and keys that do not match the file, are refused.
-  cube::GlossLod lod;
-  EXPECT_FALSE(cube::lod_from_exponents({INFINITY, 100, 50, 10}, 10, 1, lod, error));
-  EXPECT_FALSE(cube::lod_from_exponents({100, 50}, 10, 1, lod, error));
-  EXPECT_FALSE(cube::lod_from_exponents({INFINITY, 4096}, 10, 1, lod, error)) << "level 1 past gloss 1";
+  GlossLod lod;
+  EXPECT_FALSE(lod_from_exponents({INFINITY, 100, 50, 10}, GlossMapping{}, lod, error));
+  EXPECT_FALSE(lod_from_exponents({100, 50}, GlossMapping{}, lod, error));
+  EXPECT_FALSE(lod_from_exponents({INFINITY, 4096}, GlossMapping{}, lod, error)) << "level 1 past gloss 1";
   cube::Ktx2Options bad;
   bad.key_values = {{"glint.level_exponents", "inf 1024 256"}};
   EXPECT_FALSE(cube::decode_ktx2(cube::encode_ktx2(cube::make_chain(16, 5), bad), decoded, kv, error));
@@ -147,7 +147,7 @@ TEST(Layout, TexelLayoutLowersTheFloorWhereTheLinearOneIsWorst) {
   o.threads = 2;
   double lowest[2] = {};
   for (int k = 0; k < 2; ++k) {
-    const Layout l = k == 0 ? linear_layout(cube::max_levels(32), 10.0, 1.0) : texel_layout(32, 10.0, 1.0);
+    const Layout l = k == 0 ? linear_layout(cube::max_levels(32), GlossMapping{}) : texel_layout(32, GlossMapping{});
     o.layout = l;
     const cube::Chain floor = exact_center_chain(map, 32, l.levels(), o);
     const BandErrors e = judge_chain(floor, sets.near_peak, exact_lookups(map, sets.near_peak, o), l);

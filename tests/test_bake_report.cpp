@@ -477,7 +477,7 @@ TEST(Sweep, EveryLayoutAndSettingJudgedWithTheFloorComputedOnce) {
   std::string error;
   ASSERT_TRUE(run_sweep(so, runs, error)) << error;
   ASSERT_EQ(runs.size(), 2 * so.settings.size());
-  const int texel_levels = texel_layout(8, 10.0, 1.0).levels(), linear_levels = cube::max_levels(8);
+  const int texel_levels = texel_layout(8, GlossMapping{}).levels(), linear_levels = cube::max_levels(8);
   double worst_ratio = 0, best_ratio = HUGE_VAL;
   for (size_t k = 0; k < runs.size(); ++k) {
     const ReportRun& r = runs[k];

@@ -14,7 +14,7 @@
 #include "glint/baker/baker.hpp"
 #include "glint/compiler/loader.hpp"
 #include "glint/cubemap/ktx2.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/image/rgba_file.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;
@@ -44,18 +44,18 @@ TEST(Baker, HotTexelConservesEnergy) {
 }
 
 TEST(Baker, ExponentsFollowTheDocumentedMapping) {
-  EXPECT_TRUE(std::isinf(level_exponent(0, 9, 10, 1))) << "level 0 is the mirror";
-  EXPECT_DOUBLE_EQ(level_exponent(8, 9, 10, 1), 2.0) << "gloss 0: 2^bias";
-  EXPECT_DOUBLE_EQ(level_exponent(1, 9, 10, 1), std::exp2(10.0 * 7.0 / 8.0 + 1.0));
-  EXPECT_TRUE(std::isinf(level_exponent(1, 3, 1e5, 1))) << "a scale that overflows the exponent";
+  EXPECT_TRUE(std::isinf(linear_level_exponent(0, 9, GlossMapping{10, 1}))) << "level 0 is the mirror";
+  EXPECT_DOUBLE_EQ(linear_level_exponent(8, 9, GlossMapping{10, 1}), 2.0) << "gloss 0: 2^bias";
+  EXPECT_DOUBLE_EQ(linear_level_exponent(1, 9, GlossMapping{10, 1}), std::exp2(10.0 * 7.0 / 8.0 + 1.0));
+  EXPECT_TRUE(std::isinf(linear_level_exponent(1, 3, GlossMapping{1e5, 1}))) << "a scale that overflows the exponent";
 }
 
 TEST(Baker, HugeAndOverflowingExponentsStayFinite) {
   cube::Level lv = cube::make_test_pattern(8, 1).levels[0];
   for (double scale : {19.0, 1e5}) {  // 2^20 and +inf
     FilterOptions o;
-    o.gloss_scale = scale;
-    o.gloss_bias = 1.0;
+    o.gloss.scale = scale;
+    o.gloss.bias = 1.0;
     cube::Chain c = filter_exact(lv, 3, o);
     for (const auto& face : c.levels[1].faces)
       for (const auto& t : face) EXPECT_TRUE(std::isfinite(t.x) && t.x > 0.0f) << scale;
@@ -156,10 +156,10 @@ TEST(Baker, RealMapsNegativeTexelsAreClampedAndCounted) {
 
 TEST(Baker, NonFiniteTexelsAreRejectedNamingThePixel) {
   glint::test::TempDir dir;
-  vk::ImageRGBA img{8, 4, std::vector<glm::vec4>(32, glm::vec4(1.0f))};
+  ImageRGBA img{8, 4, std::vector<glm::vec4>(32, glm::vec4(1.0f))};
   img.at(5, 2).y = std::nanf("");
   std::string error;
-  ASSERT_TRUE(vk::write_image(dir.path() / "bad.exr", img, error)) << error;
+  ASSERT_TRUE(image::write_image(dir.path() / "bad.exr", img, error)) << error;
   LatLong map;
   EXPECT_FALSE(load_latlong(dir.path() / "bad.exr", NegativeRule::clamp, map, error));
   EXPECT_NE(error.find("non-finite texel at pixel (5, 2)"), std::string::npos) << error;
@@ -226,7 +226,7 @@ TEST(BakeCli, TheIssueInvocationBakesA256ChainWithProgress) {
   EXPECT_EQ(chain.level_count(), 8);
   EXPECT_EQ(kv["glint.method"], "fast");
   std::vector<double> exponents;
-  ASSERT_TRUE(cube::parse_exponents(kv["glint.level_exponents"], exponents)) << kv["glint.level_exponents"];
+  ASSERT_TRUE(parse_exponents(kv["glint.level_exponents"], exponents)) << kv["glint.level_exponents"];
   ASSERT_EQ(exponents.size(), 8u);
   EXPECT_TRUE(std::isinf(exponents[0]));
   for (size_t l = 1; l < 8; ++l) EXPECT_NEAR(std::log2(exponents[l]), 10.0 - 1.5 * double(l - 1), 1e-12) << l;

@@ -14,8 +14,8 @@
 #include <unistd.h>
 
 #include "glint/baker/filter.hpp"
-#include "glint/build/plan.hpp"
-#include "glint/build/report.hpp"
+#include "glint/scene_build/plan.hpp"
+#include "glint/scene_build/report.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/compiler/version.hpp"
 #include "glint/probes/capture.hpp"
@@ -64,10 +64,10 @@ TEST(InputKey, HoldsTheRunningBuildsIdentity) {
 }
 
 TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {
-  using build::GlossUse;
-  using build::sampled_levels;
+  using scene_build::GlossUse;
+  using scene_build::sampled_levels;
   // The linear layout, L = 9: level = (1 − g)·8.
-  const cube::GlossLod lin = cube::GlossLod::linear(9);
+  const GlossLod lin = GlossLod::linear(9);
   EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, lin, 9), (std::vector<int>{0, 1}));        // 0.8
   EXPECT_EQ(sampled_levels(GlossUse{0.85, 0.85}, lin, 9), (std::vector<int>{0, 1, 2}));   // 1.2
   EXPECT_EQ(sampled_levels(GlossUse{0.75, 0.75}, lin, 9), (std::vector<int>{0, 2}));      // exactly 2
@@ -78,11 +78,11 @@ TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {
   EXPECT_EQ(sampled_levels(mirror, lin, 9), (std::vector<int>{0}));
   GlossUse all{0.6, 0.6};
   all.all_levels = true;
-  EXPECT_EQ(sampled_levels(all, cube::GlossLod::linear(5), 5), (std::vector<int>{0, 1, 2, 3, 4}));
-  EXPECT_EQ(sampled_levels(GlossUse{0.3, 0.3}, cube::GlossLod::linear(1), 1), (std::vector<int>{0}));
+  EXPECT_EQ(sampled_levels(all, GlossLod::linear(5), 5), (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(sampled_levels(GlossUse{0.3, 0.3}, GlossLod::linear(1), 1), (std::vector<int>{0}));
   // What scene builds bake, the texel layout: at 128², 7 levels of gloss
   // 0.9, 0.72, 0.54, 0.36, 0.18, 0 (level = 1 + (0.9 − g)·10/1.8, or (1 − g)·10 above 0.9).
-  const bake::Layout texel = build::probe_layout(128, build::PlanSettings{});
+  const bake::Layout texel = scene_build::probe_layout(128, scene_build::PlanSettings{});
   ASSERT_EQ(texel.levels(), 7);
   EXPECT_EQ(sampled_levels(GlossUse{0.9, 0.9}, texel.lod, 7), (std::vector<int>{0, 1}));     // exactly 1
   EXPECT_EQ(sampled_levels(GlossUse{0.95, 0.95}, texel.lod, 7), (std::vector<int>{0, 1}));   // 0.5
@@ -93,12 +93,12 @@ TEST(LevelMath, GlossIntervalsToTheLevelsTrilinearReads) {
 
 TEST(LevelMath, FaceSizeFromTheSharpestLobe) {
   // S ≥ 2·q·√(2^(10g + 1)), a power of two, capped.
-  EXPECT_EQ(build::face_size_for(1.0, false, 2.0, 1024), 256);  // 181
-  EXPECT_EQ(build::face_size_for(1.0, false, 1.0, 1024), 128);  // 90.5
-  EXPECT_EQ(build::face_size_for(0.9, false, 2.0, 1024), 128);  // 128 exactly
-  EXPECT_EQ(build::face_size_for(0.0, false, 2.0, 1024), 8);    // 5.7
-  EXPECT_EQ(build::face_size_for(1.0, false, 2.0, 64), 64);     // the probe's face_size caps it
-  EXPECT_EQ(build::face_size_for(0.2, true, 2.0, 512), 512);    // a mirror needs the probe's own size
+  EXPECT_EQ(scene_build::face_size_for(1.0, false, 2.0, 1024), 256);  // 181
+  EXPECT_EQ(scene_build::face_size_for(1.0, false, 1.0, 1024), 128);  // 90.5
+  EXPECT_EQ(scene_build::face_size_for(0.9, false, 2.0, 1024), 128);  // 128 exactly
+  EXPECT_EQ(scene_build::face_size_for(0.0, false, 2.0, 1024), 8);    // 5.7
+  EXPECT_EQ(scene_build::face_size_for(1.0, false, 2.0, 64), 64);     // the probe's face_size caps it
+  EXPECT_EQ(scene_build::face_size_for(0.2, true, 2.0, 512), 512);    // a mirror needs the probe's own size
 }
 
 cube::Level pattern_level(int size) { return cube::make_test_pattern(size, 1).levels[0]; }
@@ -403,7 +403,7 @@ TEST(SceneLights, RangeLimitsWhichLightsADrawCounts) {
   ASSERT_TRUE(s) << (errors.empty() ? "" : errors[0]);
   auto rs = probes::resolve_scene(std::move(*s), errors);
   ASSERT_TRUE(rs) << (errors.empty() ? "" : errors[0]);
-  const build::BuildPlan plan = build::plan_build(*rs, {});
+  const scene_build::BuildPlan plan = scene_build::plan_build(*rs, {});
   std::map<std::string, int> lights;
   for (const auto& d : plan.draws) lights[d.name] = d.features.lights;
   EXPECT_EQ(lights["bathtub"], 3);
@@ -428,7 +428,7 @@ TEST(BuildOutput, RefusesADirectoryThatIsNotABuildOutput) {
 }
 
 TEST(ReportPage, EscapesNamesAndLinksOnlyRelativeFiles) {
-  EXPECT_EQ(build::html_escape("<a href=\"x\">&</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&lt;/a&gt;");
+  EXPECT_EQ(scene_build::html_escape("<a href=\"x\">&</a>"), "&lt;a href=&quot;x&quot;&gt;&amp;&lt;/a&gt;");
 }
 
 }  // namespace

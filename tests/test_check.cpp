@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "glint/compiler/hash.hpp"
+#include "glint/base/hash.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/package/package.hpp"
@@ -64,7 +64,7 @@ std::unique_ptr<ScenePackage> make_scene_package() {
     filter.keys->insert(d.features.key());
     if (!seen.insert(d.instance->name).second) continue;
     s->scene.draws.push_back({d.instance->name, d.material->name, d.features.key(), d.features.lights,
-                              precision_name(d.features.precision), d.probe ? d.probe->name : ""});
+                              d.features.precision, d.probe ? d.probe->name : ""});
   }
   s->plan = plan_variants(s->rs->library.buildable(), filter);
   BuildOptions options;
@@ -87,7 +87,7 @@ std::unique_ptr<ScenePackage> make_scene_package() {
     // A small real cube (the test pattern), so render --env package can read it.
     const std::string bytes = cube::encode_ktx2(cube::make_test_pattern(16, 5), cube::Ktx2Options{});
     std::ofstream(s->out / "probes" / (name + ".ktx2")) << bytes;
-    PackageProbe pp;
+    manifest::ProbeRecord pp;
     pp.name = name;
     pp.file = "../probes/" + name + ".ktx2";
     pp.file_hash = content_hash(bytes);
@@ -95,11 +95,11 @@ std::unique_ptr<ScenePackage> make_scene_package() {
     pp.face_size = p->face_size;
     pp.levels = 5;
     pp.levels_baked = {0, 3, 4};
-    pp.center = p->center;
-    pp.box_min = p->box_min;
-    pp.box_max = p->box_max;
-    pp.radius = p->radius;
-    pp.offset_distance = p->offset_distance;
+    pp.block.center = p->center;
+    pp.block.box_min = p->box_min;
+    pp.block.box_max = p->box_max;
+    pp.block.radius = p->radius;
+    pp.block.offset_distance = p->offset_distance;
     s->scene.probes.push_back(pp);
   }
   s->input.library = &s->rs->library;
@@ -135,9 +135,9 @@ TEST(Check, ACompleteScenePackagePasses) {
   ASSERT_TRUE(pkg) << error;
   EXPECT_EQ(pkg->draws().size(), s->scene.draws.size());
   for (const auto& d : pkg->draws()) {
-    auto sel = pkg->select(d.material, {d.lights, d.precision}, error);
+    auto sel = pkg->select(d.material, {d.lights, precision_name(d.precision)}, error);
     ASSERT_TRUE(sel) << d.name << ": " << error;
-    EXPECT_EQ(sel->variant->key_hex, d.key_hex) << d.name;
+    EXPECT_EQ(sel->variant->key, d.key) << d.name;
     EXPECT_EQ(sel->environment.has_value(), !d.probe.empty()) << d.name;
   }
   const json& probe = pkg->manifest()["probes"][0];

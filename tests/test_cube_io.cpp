@@ -13,7 +13,7 @@
 
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker/synthetic.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/image/rgba_file.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;
@@ -59,7 +59,7 @@ bool same_bits(const cube::Level& a, const cube::Level& b) {
 }
 
 // The face as an image, for writing face files.
-vk::ImageRGBA face_image(const cube::Level& lv, int f) { return vk::ImageRGBA{lv.size, lv.size, lv.faces[size_t(f)]}; }
+ImageRGBA face_image(const cube::Level& lv, int f) { return ImageRGBA{lv.size, lv.size, lv.faces[size_t(f)]}; }
 
 struct ReadBack {
   int width = 0, height = 0, channels = 0;
@@ -94,7 +94,7 @@ std::string write_faces(const fs::path& dir, const cube::Level& lv, int skip = -
   std::string error;
   for (int f = 0; f < 6; ++f) {
     if (f == skip) continue;
-    EXPECT_TRUE(vk::write_image(dir / fmt::format("env_{}.exr", kNames[f]), face_image(lv, f), error)) << error;
+    EXPECT_TRUE(image::write_image(dir / fmt::format("env_{}.exr", kNames[f]), face_image(lv, f), error)) << error;
   }
   return (dir / "env_{face}.exr").string();
 }
@@ -105,7 +105,7 @@ struct Seams {
   double worst = 0;
   int pairs = 0;
 };
-Seams seams(const vk::ImageRGBA& img, int size) {
+Seams seams(const ImageRGBA& img, int size) {
   Seams s;
   auto visit = [&](int x0, int y0, int x1, int y1) {
     const glm::vec4 a = img.at(x0, y0), b = img.at(x1, y1);
@@ -133,7 +133,7 @@ double texel_step(const cube::Level& lv) {
   return step;
 }
 
-glm::vec3 rgb(const vk::ImageRGBA& img, int x, int y) { return glm::vec3(img.at(x, y)); }
+glm::vec3 rgb(const ImageRGBA& img, int x, int y) { return glm::vec3(img.at(x, y)); }
 glm::vec3 dir_of(int face, int size, int i, int j) {
   return glm::vec3(glm::normalize(cube::texel_direction(face, size, i, j)));
 }
@@ -142,7 +142,7 @@ glm::vec3 dir_of(int face, int size, int i, int j) {
 
 TEST(CubeIo, HorizontalCrossRoundTripsBitExactly) {
   const cube::Level lv = numbered_level(5);
-  const vk::ImageRGBA img = cross_image(lv, CrossLayout::horizontal);
+  const ImageRGBA img = cross_image(lv, CrossLayout::horizontal);
   EXPECT_EQ(img.width, 20);
   EXPECT_EQ(img.height, 15);
   EXPECT_TRUE(same_bits(level_from_cross(img, CrossLayout::horizontal), lv));
@@ -150,14 +150,14 @@ TEST(CubeIo, HorizontalCrossRoundTripsBitExactly) {
 
 TEST(CubeIo, VerticalCrossRoundTripsBitExactly) {
   const cube::Level lv = numbered_level(5);
-  const vk::ImageRGBA img = cross_image(lv, CrossLayout::vertical);
+  const ImageRGBA img = cross_image(lv, CrossLayout::vertical);
   EXPECT_EQ(img.width, 15);
   EXPECT_EQ(img.height, 20);
   EXPECT_TRUE(same_bits(level_from_cross(img, CrossLayout::vertical), lv));
 }
 
 TEST(CubeIo, CrossOfTheWrongSizeGivesAnEmptyLevel) {
-  const vk::ImageRGBA img{10, 7, std::vector<glm::vec4>(70, glm::vec4(1.0f))};
+  const ImageRGBA img{10, 7, std::vector<glm::vec4>(70, glm::vec4(1.0f))};
   EXPECT_EQ(level_from_cross(img, CrossLayout::horizontal).size, 0);
   EXPECT_EQ(level_from_cross(img, CrossLayout::vertical).size, 0);
 }
@@ -181,7 +181,7 @@ TEST(CubeIo, CrossesAreContinuousAcrossEveryInternalEdge) {
 TEST(CubeIo, HorizontalCrossPutsFacesWhereTheHeaderSays) {
   const int n = 4;
   const cube::Level lv = level_of(n, [](const glm::dvec3& d) { return glm::vec3(d); });
-  const vk::ImageRGBA img = cross_image(lv, CrossLayout::horizontal);
+  const ImageRGBA img = cross_image(lv, CrossLayout::horizontal);
   // Cell (col, row) → face, each with s right and t down.
   EXPECT_EQ(rgb(img, 1 * n + 0, 0 * n + 0), dir_of(cube::pos_y, n, 0, 0));
   EXPECT_EQ(rgb(img, 0 * n + 3, 1 * n + 1), dir_of(cube::neg_x, n, 3, 1));
@@ -197,7 +197,7 @@ TEST(CubeIo, HorizontalCrossPutsFacesWhereTheHeaderSays) {
 TEST(CubeIo, VerticalCrossTurnsNegativeZ) {
   const int n = 4;
   const cube::Level lv = level_of(n, [](const glm::dvec3& d) { return glm::vec3(d); });
-  const vk::ImageRGBA img = cross_image(lv, CrossLayout::vertical);
+  const ImageRGBA img = cross_image(lv, CrossLayout::vertical);
   EXPECT_EQ(rgb(img, 1 * n + 0, 0 * n + 0), dir_of(cube::pos_y, n, 0, 0));
   EXPECT_EQ(rgb(img, 0 * n + 1, 1 * n + 2), dir_of(cube::neg_x, n, 1, 2));
   EXPECT_EQ(rgb(img, 2 * n + 3, 1 * n + 0), dir_of(cube::pos_x, n, 3, 0));
@@ -209,8 +209,8 @@ TEST(CubeIo, VerticalCrossTurnsNegativeZ) {
 
 TEST(CubeIo, UnusedCellsAreTransparentBlack) {
   const int n = 3;
-  const vk::ImageRGBA h = cross_image(numbered_level(n), CrossLayout::horizontal);
-  const vk::ImageRGBA v = cross_image(numbered_level(n), CrossLayout::vertical);
+  const ImageRGBA h = cross_image(numbered_level(n), CrossLayout::horizontal);
+  const ImageRGBA v = cross_image(numbered_level(n), CrossLayout::vertical);
   for (auto [img, cells] :
        {std::pair{&h, std::vector<std::pair<int, int>>{{0, 0}, {2, 0}, {3, 0}, {0, 2}, {2, 2}, {3, 2}}},
         std::pair{&v, std::vector<std::pair<int, int>>{{0, 0}, {2, 0}, {0, 2}, {2, 2}, {0, 3}, {2, 3}}}})
@@ -225,7 +225,7 @@ TEST(CubeIo, LoadCrossTellsTheLayoutFromTheAspect) {
   std::string error;
   for (CrossLayout layout : {CrossLayout::horizontal, CrossLayout::vertical}) {
     const fs::path p = dir.path() / fmt::format("cross{}.exr", int(layout));
-    ASSERT_TRUE(vk::write_image(p, cross_image(lv, layout), error)) << error;
+    ASSERT_TRUE(image::write_image(p, cross_image(lv, layout), error)) << error;
     cube::Level back;
     size_t negatives = 99;
     ASSERT_TRUE(load_cross(p, NegativeRule::error, back, negatives, error)) << error;
@@ -238,7 +238,7 @@ TEST(CubeIo, BadCrossAspectIsAnErrorNamingTheSize) {
   glint::test::TempDir dir;
   std::string error;
   const fs::path p = dir.path() / "odd.exr";
-  ASSERT_TRUE(vk::write_image(p, vk::ImageRGBA{10, 6, std::vector<glm::vec4>(60, glm::vec4(1.0f))}, error)) << error;
+  ASSERT_TRUE(image::write_image(p, ImageRGBA{10, 6, std::vector<glm::vec4>(60, glm::vec4(1.0f))}, error)) << error;
   cube::Level out;
   size_t negatives = 0;
   EXPECT_FALSE(load_cross(p, NegativeRule::clamp, out, negatives, error));
@@ -249,12 +249,12 @@ TEST(CubeIo, BadCrossAspectIsAnErrorNamingTheSize) {
 
 TEST(CubeIo, LoadCrossCountsClampedNegatives) {
   glint::test::TempDir dir;
-  vk::ImageRGBA img =
+  ImageRGBA img =
       cross_image(level_of(2, [](const glm::dvec3&) { return glm::vec3(1.0f); }), CrossLayout::horizontal);
   img.at(2, 2).g = -1.0f;  // +Z
   img.at(6, 3).b = -1.0f;  // -Z
   std::string error;
-  ASSERT_TRUE(vk::write_image(dir.path() / "neg.exr", img, error)) << error;
+  ASSERT_TRUE(image::write_image(dir.path() / "neg.exr", img, error)) << error;
   cube::Level out;
   size_t negatives = 0;
   ASSERT_TRUE(load_cross(dir.path() / "neg.exr", NegativeRule::clamp, out, negatives, error)) << error;
@@ -303,7 +303,7 @@ TEST(CubeIo, MismatchedFaceSizesAreAnError) {
   glint::test::TempDir dir;
   const std::string pattern = write_faces(dir.path(), numbered_level(4), cube::pos_z);
   std::string error;
-  ASSERT_TRUE(vk::write_image(dir.path() / "env_pz.exr", face_image(numbered_level(8), cube::pos_z), error)) << error;
+  ASSERT_TRUE(image::write_image(dir.path() / "env_pz.exr", face_image(numbered_level(8), cube::pos_z), error)) << error;
   cube::Level out;
   size_t negatives = 0;
   EXPECT_FALSE(load_faces(pattern, NegativeRule::clamp, out, negatives, error));
@@ -315,8 +315,8 @@ TEST(CubeIo, NonSquareFaceIsAnError) {
   glint::test::TempDir dir;
   const std::string pattern = write_faces(dir.path(), numbered_level(4), cube::pos_x);
   std::string error;
-  ASSERT_TRUE(vk::write_image(dir.path() / "env_px.exr",
-                              vk::ImageRGBA{4, 3, std::vector<glm::vec4>(12, glm::vec4(1.0f))}, error))
+  ASSERT_TRUE(image::write_image(dir.path() / "env_px.exr",
+                              ImageRGBA{4, 3, std::vector<glm::vec4>(12, glm::vec4(1.0f))}, error))
       << error;
   cube::Level out;
   size_t negatives = 0;
@@ -328,10 +328,10 @@ TEST(CubeIo, NanInAFaceFileIsRejectedNamingFileAndPixel) {
   glint::test::TempDir dir;
   const cube::Level lv = level_of(4, [](const glm::dvec3&) { return glm::vec3(0.5f); });
   const std::string pattern = write_faces(dir.path(), lv, cube::pos_y);
-  vk::ImageRGBA bad = face_image(lv, cube::pos_y);
+  ImageRGBA bad = face_image(lv, cube::pos_y);
   bad.at(3, 1).r = std::nanf("");
   std::string error;
-  ASSERT_TRUE(vk::write_image(dir.path() / "env_py.exr", bad, error)) << error;
+  ASSERT_TRUE(image::write_image(dir.path() / "env_py.exr", bad, error)) << error;
   cube::Level out;
   size_t negatives = 0;
   EXPECT_FALSE(load_faces(pattern, NegativeRule::clamp, out, negatives, error));

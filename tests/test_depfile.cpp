@@ -1,11 +1,11 @@
-// Depfiles (glint/compiler/depfile.hpp, `glint compile --depfile`): the Make
+// Depfiles (glint/base/depfile.hpp, `glint compile --depfile`): the Make
 // rule a build system reads to rebuild a package when a file it was made
 // from changes, imports included.
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "glint/compiler/depfile.hpp"
+#include "glint/base/depfile.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint;

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/block_members.hpp"
+#include "glint/base/block_members.hpp"
 #include "glint/compiler/emit_glsl.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/shader_tools.hpp"
@@ -127,8 +127,9 @@ TEST(Emit, ReflectionShowsOnlyLiveFeatures) {
   }
 }
 
-// The table itself: names unique per block, every id has its row, and a
-// variant's Material block is never empty.
+// The table itself: names unique per block, every id has its row, the
+// PointLight fields belong to Lighting, and a variant's Material block is
+// never empty.
 TEST(BlockMembers, TableIsConsistent) {
   std::set<std::pair<int, std::string>> names;
   for (const BlockMember& m : block_members()) {
@@ -136,7 +137,13 @@ TEST(BlockMembers, TableIsConsistent) {
     EXPECT_EQ(&member(m.id), &m);
     EXPECT_EQ(find_member(m.block, m.name), &m);
     const std::string type = m.glsl_type;
-    EXPECT_TRUE(type == "float" || type == "vec3" || type == "vec4") << m.name;
+    if (m.shape == MemberShape::light_array)
+      EXPECT_EQ(type, "PointLight") << m.name;
+    else
+      EXPECT_TRUE(type == "float" || type == "vec3" || type == "vec4" || type == "mat4") << m.name;
+    EXPECT_EQ(m.shape == MemberShape::light_field || m.shape == MemberShape::light_array, m.block == Block::lighting &&
+                                                                                            m.id != MemberId::lighting_eye)
+        << m.name;
   }
   EXPECT_EQ(find_member(Block::material, "center"), nullptr) << "the probe's members are not the material's";
   EXPECT_EQ(find_member(Block::probe, "box_min")->id, MemberId::probe_box_min);

@@ -82,7 +82,7 @@ std::vector<GoldenFile> render(const Features& f) {
   Variant v{f.key(), n, f};
   VariantArtifacts a = compile_variant(v, CompileOptions{}, stats, log);
   EXPECT_TRUE(a.ok) << log;
-  for (Target t : kAllTargets)
+  for (Target t : all_targets())
     for (Stage s : {Stage::vertex, Stage::fragment}) {
       std::string blob = a.blobs[fmt::format("{}.{}", target_id(t), stage_name(s))];
       if (t == Target::spirv)

@@ -14,7 +14,7 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint::test;

@@ -15,7 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "glint/compiler/hash.hpp"
+#include "glint/base/hash.hpp"
 #include "support/test_support.hpp"
 
 using namespace glint::test;

@@ -87,20 +87,20 @@ TEST(PackageApi, OpensAndRejectsOtherVersions) {
 TEST(PackageApi, VariantKeysFollowFromTheCanonicalFeatures) {
   package::Package p = open_sample();
   ASSERT_FALSE(p.variants().empty());
-  for (const auto& v : p.variants()) EXPECT_EQ(package::variant_key(v.canonical), v.key_hex) << v.name;
+  for (const auto& v : p.variants()) EXPECT_EQ(package::variant_key(v.canonical), key_hex(v.key)) << v.name;
 }
 
 TEST(PackageApi, SelectsEveryVariantOfEveryMaterialAndReadsItsModules) {
   package::Package p = open_sample();
   size_t selected = 0;
   for (const auto& m : p.materials())
-    for (const auto& k : m.variant_keys) {
+    for (const auto& k : m.variants) {
       const package::Variant* v = p.find_variant(k);
-      ASSERT_TRUE(v) << k;
+      ASSERT_TRUE(v) << key_hex(k);
       std::string error;
-      auto s = p.select(m.name, {v->lights, v->precision}, error);
+      auto s = p.select(m.name, {v->features.lights, precision_name(v->features.precision)}, error);
       ASSERT_TRUE(s) << error;
-      EXPECT_EQ(s->variant->key_hex, k) << m.name;
+      EXPECT_EQ(s->variant->key, k) << m.name;
       for (const char* stage : {"vert", "frag"}) {
         auto spv = p.read_module(*v, "spv", stage, error);
         ASSERT_TRUE(spv) << error;
@@ -127,7 +127,7 @@ TEST(PackageApi, SelectNamesTheMissingVariant) {
   EXPECT_TRUE(chrome->lit);
   EXPECT_FALSE(p.select("chrome", {9, "full"}, error));
   EXPECT_NE(error.find("material 'chrome': the package lacks variant "), std::string::npos) << error;
-  EXPECT_NE(error.find("(lights 9, precision full, correction " + chrome->correction + ")"), std::string::npos)
+  EXPECT_NE(error.find(std::string("(lights 9, precision full, correction ") + correction_name(chrome->reflection->correction) + ")"), std::string::npos)
       << error;
 }
 
@@ -189,11 +189,11 @@ TEST(PackageApi, PackMaterialBlockMatchesTheRuntimesFillBlock) {
   for (const auto& pm : p.materials()) {
     const Material* m = s.build.library.find(pm.name);
     ASSERT_TRUE(m) << pm.name;
-    for (const auto& k : pm.variant_keys) {
+    for (const auto& k : pm.variants) {
       const package::Variant* v = p.find_variant(k);
       ASSERT_TRUE(v);
       std::string error;
-      auto sel = p.select(pm.name, {v->lights, v->precision}, error);
+      auto sel = p.select(pm.name, {v->features.lights, precision_name(v->features.precision)}, error);
       ASSERT_TRUE(sel) << error;
       auto refl = p.read_reflection(*v, error);
       ASSERT_TRUE(refl) << error;
@@ -202,7 +202,7 @@ TEST(PackageApi, PackMaterialBlockMatchesTheRuntimesFillBlock) {
       auto packed = package::pack_material_block(p, *sel, *refl, values, error);
       ASSERT_TRUE(packed) << pm.name << " " << v->name << ": " << error;
       vk::FrameValues frame;
-      frame.environment_lod = cube::GlossLod::linear(7);
+      frame.environment_lod = GlossLod::linear(7);
       const json* block = material_block(*refl);
       ASSERT_TRUE(block);
       auto expected = vk::fill_block(*block, frame, vk::material_values(*m), error);
@@ -220,9 +220,9 @@ TEST(PackageApi, PackMaterialBlockTakesParametersAndRefusesUnknownOnes) {
   for (const auto& m : p.materials())
     if (!m.params.empty() && m.params[0].type == "float") withp = &m;
   ASSERT_TRUE(withp);
-  const package::Variant* v = p.find_variant(withp->variant_keys[0]);
+  const package::Variant* v = p.find_variant(withp->variants[0]);
   std::string error;
-  auto sel = p.select(withp->name, {v->lights, v->precision}, error);
+  auto sel = p.select(withp->name, {v->features.lights, precision_name(v->features.precision)}, error);
   ASSERT_TRUE(sel) << error;
   auto refl = p.read_reflection(*v, error);
   ASSERT_TRUE(refl);

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "support/test_support.hpp"
 

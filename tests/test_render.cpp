@@ -10,7 +10,7 @@
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/cubemap/ktx2.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/runtime/gltf.hpp"
 #include "glint/runtime/verify_scene.hpp"
 #include "support/test_support.hpp"
 

@@ -14,7 +14,6 @@
 #include <tiny_gltf.h>
 
 #include "glint/runtime/gltf.hpp"
-#include "glint/runtime/image_io.hpp"
 #include "glint/scene/scene.hpp"
 #include "support/test_support.hpp"
 

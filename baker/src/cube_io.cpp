@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "glint/baker/synthetic.hpp"
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/image/rgba_file.hpp"
 
 namespace glint::bake {
 
@@ -79,16 +79,16 @@ bool check_chain(const cube::Chain& chain, std::string& error) {
 
 }  // namespace
 
-glint::vk::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout) {
+glint::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout) {
   const Layout& l = layout_of(layout);
   const int s = level.size;
-  glint::vk::ImageRGBA img{l.cols * s, l.rows * s, {}};
+  glint::ImageRGBA img{l.cols * s, l.rows * s, {}};
   img.pixels.assign(size_t(img.width) * size_t(img.height), glm::vec4(0.0f));
   for_each_texel(l, s, [&](int f, int i, int j, int x, int y) { img.at(x, y) = level.at(f, i, j); });
   return img;
 }
 
-cube::Level level_from_cross(const glint::vk::ImageRGBA& image, CrossLayout layout) {
+cube::Level level_from_cross(const glint::ImageRGBA& image, CrossLayout layout) {
   const Layout& l = layout_of(layout);
   const int s = image.width / l.cols;
   if (s < 1 || image.width != l.cols * s || image.height != l.rows * s ||
@@ -121,7 +121,7 @@ bool level_from_rgb_cross(const RgbImage& rgb, const std::filesystem::path& path
                "cross) of square faces",
                path.string(), rgb.width, rgb.height),
            false;
-  glint::vk::ImageRGBA img{rgb.width, rgb.height, {}};
+  glint::ImageRGBA img{rgb.width, rgb.height, {}};
   img.pixels.reserve(rgb.pixels.size());
   for (const glm::vec3& p : rgb.pixels) img.pixels.emplace_back(p, 1.0f);
   out = level_from_cross(img, *layout);
@@ -181,9 +181,9 @@ bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out,
 }
 
 namespace {
-bool add_image(OutputSet& out, const std::filesystem::path& path, const glint::vk::ImageRGBA& img, std::string& error) {
+bool add_image(OutputSet& out, const std::filesystem::path& path, const glint::ImageRGBA& img, std::string& error) {
   std::string bytes;
-  return glint::vk::encode_image(path, img, bytes, error) && out.add(path, bytes, error);
+  return image::encode_image(path, img, bytes, error) && out.add(path, bytes, error);
 }
 }  // namespace
 
@@ -193,7 +193,7 @@ bool add_face_exrs(const std::filesystem::path& dir, const cube::Chain& chain, O
   for (int l = 0; l < chain.level_count(); ++l) {
     const cube::Level& level = chain.levels[size_t(l)];
     for (int f = 0; f < 6; ++f) {
-      const glint::vk::ImageRGBA img{level.size, level.size, level.faces[size_t(f)]};
+      const glint::ImageRGBA img{level.size, level.size, level.faces[size_t(f)]};
       if (!add_image(out, dir / fmt::format("level{}_{}.exr", l, kFaceNames[size_t(f)]), img, error))
         return false;
     }
@@ -222,7 +222,7 @@ bool add_previews(const std::filesystem::path& dir, const cube::Chain& chain, do
   const int gap = std::max(2, tile_face / 8);
   const int n = chain.level_count();
   const int cols = int(std::ceil(std::sqrt(double(n)))), rows = (n + cols - 1) / cols;
-  glint::vk::ImageRGBA grid{cols * tile_w + (cols - 1) * gap, rows * tile_h + (rows - 1) * gap, {}};
+  glint::ImageRGBA grid{cols * tile_w + (cols - 1) * gap, rows * tile_h + (rows - 1) * gap, {}};
   grid.pixels.assign(size_t(grid.width) * size_t(grid.height), glm::vec4(0.0f));
 
   for (int l = 0; l < n; ++l) {
@@ -231,7 +231,7 @@ bool add_previews(const std::filesystem::path& dir, const cube::Chain& chain, do
     cube::Level level = chain.levels[size_t(l)];
     for (auto& face : level.faces)
       for (auto& t : face) t = glm::vec4(glm::vec3(t) * scale, 1.0f);
-    const glint::vk::ImageRGBA cross = cross_image(level, CrossLayout::horizontal);
+    const glint::ImageRGBA cross = cross_image(level, CrossLayout::horizontal);
     if (!add_image(out, dir / fmt::format("level{}.png", l), cross, error)) return false;
     // Nearest scaling: tile pixel (x, y) takes cross pixel (x, y)·s/tile_face.
     const int64_t s = level.size;

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "filter_common.hpp"
 #include "splitmix.hpp"
 
@@ -84,11 +84,7 @@ LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, do
 
 double gloss_exponent(double gloss, const FilterOptions& o) {
   if (gloss >= 1.0) return std::numeric_limits<double>::infinity();
-  return std::exp2(o.gloss_scale * gloss + o.gloss_bias);
-}
-
-double gloss_level(double gloss, int levels) {
-  return (1.0 - std::clamp(gloss, 0.0, 1.0)) * std::max(levels - 1, 0);
+  return o.gloss.exponent(gloss);
 }
 
 decltype(FilterOptions::source_convolution) source_convolution_of(const LatLong& source) {

@@ -1,4 +1,5 @@
 #include "glint/baker/filter.hpp"
+#include "glint/cubemap/ktx2.hpp"
 
 #include <fmt/format.h>
 
@@ -38,12 +39,20 @@ int default_samples() { return 256; }
 
 Lobe level_lobe(int level, int levels, const FilterOptions& o) {
   if (o.layout && size_t(level) < o.layout->exponents.size()) return Lobe{o.lobe, o.layout->exponents[size_t(level)]};
-  return Lobe{o.lobe, level_exponent(level, levels, o.gloss_scale, o.gloss_bias)};
+  return Lobe{o.lobe, linear_level_exponent(level, levels, o.gloss)};
+}
+
+std::map<std::string, std::string> chain_key_values(const FilterOptions& o, const Layout& layout) {
+  std::map<std::string, std::string> kv{{"glint.lobe", lobe_name(o.lobe)},
+                                        {"glint.method", method_name(o.method)},
+                                        {"glint.layout", layout_name(layout.kind)}};
+  cube::set_gloss_key_values(kv, o.gloss, layout.exponents);
+  return kv;
 }
 
 Layout chain_layout(const FilterOptions& o, int levels) {
   if (o.layout && o.layout->levels() == levels) return *o.layout;
-  return linear_layout(levels, o.gloss_scale, o.gloss_bias);
+  return linear_layout(levels, o.gloss);
 }
 
 std::vector<int> baked_levels(const FilterOptions& o, int levels) {
@@ -80,7 +89,9 @@ FilterResult filter_masked(const cube::Level& level0, int levels, const FilterOp
     case Method::cone: return {filter_cone(level0, levels, o), {}};
     case Method::fast: return {filter_fast(level0, levels, o), {}};
     case Method::importance: return {filter_importance(level0, levels, o), {}};
-    case Method::vulkan: return filter_vulkan(level0, levels, o);
+    case Method::vulkan:
+      if (o.vulkan) return o.vulkan(level0, levels, o);
+      return {{}, "the vulkan method is not linked into this program (glint_baker_vulkan, FilterOptions::vulkan)"};
     case Method::fit: return {filter_fit(level0, levels, o), {}};
   }
   return {{}, "unknown method"};

@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "glint/baker/filter.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 
 namespace glint::bake {
 

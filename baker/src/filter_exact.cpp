@@ -9,7 +9,7 @@
 
 #include "filter_common.hpp"
 #include "glint/baker/filter.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 
 namespace glint::bake {
 namespace {

@@ -10,7 +10,7 @@
 #include "filter_common.hpp"
 #include "glint/baker/end_to_end.hpp"
 #include "glint/baker/fit.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "splitmix.hpp"
 
 namespace glint::bake {

@@ -47,12 +47,6 @@ double Lobe::sample_cos(double u) const {
   return 2.0 * ch * ch - 1.0;
 }
 
-double level_exponent(int level, int levels, double scale, double bias) {
-  if (level == 0 || levels <= 1) return INFINITY;
-  const double g = 1.0 - double(level) / double(levels - 1);
-  return std::exp2(scale * g + bias);  // overflows to +inf: the mirror
-}
-
 }  // namespace glint::bake
 
 namespace glint::bake {
@@ -65,16 +59,18 @@ std::optional<LayoutKind> parse_layout(const std::string& name) {
   return std::nullopt;
 }
 
-Layout linear_layout(int levels, double scale, double bias) {
+Layout linear_layout(int levels, const GlossMapping& mapping) {
   Layout out;
   out.kind = LayoutKind::linear;
   levels = std::max(levels, 1);
-  for (int l = 0; l < levels; ++l) out.exponents.push_back(level_exponent(l, levels, scale, bias));
-  out.lod = cube::GlossLod::linear(levels);
+  for (int l = 0; l < levels; ++l) out.exponents.push_back(linear_level_exponent(l, levels, mapping));
+  out.lod = GlossLod::linear(levels);
   return out;
 }
 
-Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double texels, int max_levels, int min_face) {
+Layout texel_layout(int size, const GlossMapping& mapping, LobeKind lobe, double texels, int max_levels,
+                    int min_face) {
+  const double scale = mapping.scale, bias = mapping.bias;
   Layout out;
   out.kind = LayoutKind::texel;
   out.exponents.push_back(INFINITY);
@@ -83,8 +79,8 @@ Layout texel_layout(int size, double scale, double bias, LobeKind lobe, double t
   // phong-equivalent width n_e^-1/2 ≥ texels · 2/S_1  →  n_e ≤ (S_1 / 2·texels)².
   const double to_phong = lobe == LobeKind::blinn ? 0.25 : 1.0;
   double log2_n1 = 2.0 * std::log2(double(s1) / (2.0 * texels)) - std::log2(to_phong);
-  log2_n1 = std::min(log2_n1, scale * (1.0 - 1.0 / scale) + bias);  // not past gloss 1 − 1/scale
-  const double g1 = (log2_n1 - bias) / scale;
+  log2_n1 = std::min(log2_n1, mapping.log2_exponent(1.0 - 1.0 / scale));  // not past gloss 1 − 1/scale
+  const double g1 = mapping.gloss_of_log2(log2_n1);
   // Blurred levels 1 .. B on faces S/2 .. min_face (at least one level, never
   // a face below 1²); the last holds gloss 0 unless level 1 is already there.
   int blurred = 1;

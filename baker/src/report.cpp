@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/markup.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/markup.hpp"
 
 namespace glint::bake {
 namespace {

@@ -40,7 +40,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string& error) {
-  const std::vector<SweepSetting> settings = so.settings.empty() ? sweep_settings(so.vulkan) : so.settings;
+  const std::vector<SweepSetting> settings = so.settings.empty() ? sweep_settings(bool(so.vulkan)) : so.settings;
   constexpr LayoutKind kLayouts[] = {LayoutKind::texel, LayoutKind::linear};
   size_t total = 0, done = 0;
   for (size_t m = 0; m < so.maps.size(); ++m) {
@@ -56,6 +56,7 @@ bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string
   };
   FilterOptions base;
   base.threads = so.threads;
+  base.vulkan = so.vulkan;
   for (const auto& map : so.maps) {
     const std::string name = map.filename().string();
     LatLong source;
@@ -67,8 +68,8 @@ bool run_sweep(const SweepOptions& so, std::vector<ReportRun>& runs, std::string
       const cube::Level level0 = latlong_to_cube(source, size, 0, so.threads);
       for (const LayoutKind kind : kLayouts) {
         FilterOptions lo = base;
-        lo.layout = kind == LayoutKind::texel ? texel_layout(size, base.gloss_scale, base.gloss_bias, base.lobe)
-                                              : linear_layout(cube::max_levels(size), base.gloss_scale, base.gloss_bias);
+        lo.layout = kind == LayoutKind::texel ? texel_layout(size, base.gloss, base.lobe)
+                                              : linear_layout(cube::max_levels(size), base.gloss);
         const int levels = lo.layout->levels();
         // The detail cube as `glint bake` makes it for this layout (it
         // depends on the layout's sharpest lobe).

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/baker/synthetic.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint/image/image_file.hpp"
 
 namespace glint::bake {

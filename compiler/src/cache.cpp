@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/hash.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/hash.hpp"
 #include "glint/compiler/loader.hpp"
 
 namespace fs = std::filesystem;

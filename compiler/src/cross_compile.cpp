@@ -4,61 +4,9 @@
 #include <spirv_cross/spirv_hlsl.hpp>
 #include <spirv_cross/spirv_msl.hpp>
 
-#include "glint/compiler/emit_glsl.hpp"
+#include "glint/base/bindings.hpp"
 
 namespace glint {
-
-const char* target_id(Target t) {
-  switch (t) {
-    case Target::spirv: return "spv";
-    case Target::glsl330: return "glsl330";
-    case Target::essl300: return "essl300";
-    case Target::hlsl50: return "hlsl50";
-    case Target::hlsl60: return "hlsl60";
-    case Target::msl21: return "msl21";
-  }
-  return "?";
-}
-
-const char* target_extension(Target t) {
-  switch (t) {
-    case Target::spirv: return "spv";
-    case Target::glsl330: return "glsl";
-    case Target::essl300: return "essl";
-    case Target::hlsl50:
-    case Target::hlsl60: return "hlsl";
-    case Target::msl21: return "metal";
-  }
-  return "?";
-}
-
-bool parse_target(std::string_view id, Target& out) {
-  for (Target t : kAllTargets)
-    if (id == target_id(t)) {
-      out = t;
-      return true;
-    }
-  return false;
-}
-
-std::span<const BindingPoint> binding_points() {
-  using namespace binding;
-  // Texture binding = kTextureBindingBase + Term index; registers and MSL
-  // indices of samplers equal their binding.
-  static constexpr BindingPoint kPoints[] = {
-      {"Transform", true, kFrameSet, kTransformBinding, 0, 16},
-      {"Lighting", true, kFrameSet, kLightingBinding, 1, 17},
-      {"Material", true, kMaterialSet, kMaterialBinding, 2, 18},
-      {"Probe", true, kFrameSet, kProbeBinding, 3, 19},
-      {"ambient_texture", false, kMaterialSet, kTextureBindingBase + 0, kTextureBindingBase + 0, kTextureBindingBase + 0},
-      {"diffuse_texture", false, kMaterialSet, kTextureBindingBase + 1, kTextureBindingBase + 1, kTextureBindingBase + 1},
-      {"specular_texture", false, kMaterialSet, kTextureBindingBase + 2, kTextureBindingBase + 2, kTextureBindingBase + 2},
-      {"emissive_texture", false, kMaterialSet, kTextureBindingBase + 3, kTextureBindingBase + 3, kTextureBindingBase + 3},
-      {"environment", false, kMaterialSet, kEnvironmentBinding, kEnvironmentBinding, kEnvironmentBinding},
-      {"probe_distance", false, kMaterialSet, kProbeDistanceBinding, kProbeDistanceBinding, kProbeDistanceBinding},
-  };
-  return kPoints;
-}
 
 namespace {
 
@@ -101,14 +49,14 @@ void apply_msl_bindings(spirv_cross::CompilerMSL& c, Stage stage) {
 
 CrossResult cross_compile(const SpirvWords& words, Stage stage, Target target) {
   CrossResult r;
+  const TargetInfo& t = target_info(target);
   try {
-    switch (target) {
-      case Target::glsl330:
-      case Target::essl300: {
+    switch (t.backend) {
+      case Backend::glsl: {
         spirv_cross::CompilerGLSL c(words);
         auto o = c.get_common_options();
-        o.es = target == Target::essl300;
-        o.version = o.es ? 300 : 330;
+        o.es = t.es;
+        o.version = uint32_t(t.backend_version);
         o.vulkan_semantics = false;
         o.enable_420pack_extension = false;  // bindings are set by name in GL
         // Highp by default, so only RelaxedPrecision values become mediump.
@@ -117,27 +65,26 @@ CrossResult cross_compile(const SpirvWords& words, Stage stage, Target target) {
         r.source = c.compile();
         break;
       }
-      case Target::hlsl50:
-      case Target::hlsl60: {
+      case Backend::hlsl: {
         spirv_cross::CompilerHLSL c(words);
         auto ho = c.get_hlsl_options();
-        ho.shader_model = target == Target::hlsl50 ? 50 : 60;
+        ho.shader_model = uint32_t(t.backend_version);
         c.set_hlsl_options(ho);
         apply_hlsl_bindings(c, stage);
         r.source = c.compile();
         break;
       }
-      case Target::msl21: {
+      case Backend::msl: {
         spirv_cross::CompilerMSL c(words);
         auto mo = c.get_msl_options();
-        mo.set_msl_version(2, 1);
+        mo.msl_version = uint32_t(t.backend_version);
         mo.platform = spirv_cross::CompilerMSL::Options::macOS;
         c.set_msl_options(mo);
         apply_msl_bindings(c, stage);
         r.source = c.compile();
         break;
       }
-      case Target::spirv:
+      case Backend::none:
         r.log = "cross_compile called for the SPIR-V target";
         return r;
     }

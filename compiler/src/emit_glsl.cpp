@@ -1,8 +1,11 @@
 #include "glint/compiler/emit_glsl.hpp"
 
+#include <algorithm>
+#include <cstring>
+
 #include <fmt/format.h>
 
-#include "glint/compiler/block_members.hpp"
+#include "glint/base/block_members.hpp"
 
 namespace glint {
 namespace {
@@ -178,32 +181,59 @@ struct Writer {
 
 const char* kTermNames[] = {"ambient", "diffuse", "specular", "emissive"};
 
-bool needs_position(const Features& f) { return f.lit() || f.needs_eye(); }
-bool needs_normal(const Features& f) { return f.lit() || f.reflection != ReflectionMode::off; }
+// A uniform block of the member table (block_members.hpp), its live members
+// only, at its binding point (bindings.hpp). `cp` prefixes colour math
+// ("mediump " in relaxed variants).
+void write_block(Writer& w, Block b, const Features& f, const std::string& cp) {
+  int set = 0, binding_index = 0;
+  for (const BindingPoint& p : binding_points())
+    if (p.block && std::string_view(p.name) == block_name(b)) set = p.set, binding_index = p.binding;
+  w.line("layout(set = {}, binding = {}, std140) uniform {} {{", set, binding_index, block_name(b));
+  for (const BlockMember* m : live_members(b, f)) {
+    std::string comment = m->comment;
+    if (m->term >= 0 && f.is_textured(Term(m->term)) && std::string_view(m->glsl_type) == "vec3")
+      comment = "factor on the texture";
+    std::string declarator = m->name;
+    if (m->shape == MemberShape::light_array) declarator += fmt::format("[{}]", f.lights);
+    w.line("    {}{} {};{}", m->colour_math ? cp : "", m->glsl_type, declarator,
+           comment.empty() ? "" : "  // " + comment);
+  }
+  w.line("}} {};", block_instance(b));
+}
+
+// struct PointLight, the element of Lighting.lights: its live fields, with
+// the comments aligned.
+void write_point_light(Writer& w, const Features& f) {
+  const std::vector<const BlockMember*> fields = live_light_fields(f);
+  size_t width = 0;
+  for (const BlockMember* m : fields) width = std::max(width, std::strlen(m->glsl_type) + std::strlen(m->name) + 2);
+  w.line("struct PointLight {{");
+  for (const BlockMember* m : fields) {
+    const std::string decl = fmt::format("{} {};", m->glsl_type, m->name);
+    w.line("    {}{}// {}", decl, std::string(width + 2 - decl.size(), ' '), m->comment);
+  }
+  w.line("}};");
+}
+
 
 std::string vertex_shader(const Features& f) {
   Writer w;
   w.line("#version 450");
   w.line("// glint variant {} ({})", f.name(), key_hex(f.key()));
   w.line("layout(location = 0) in vec3 in_position;");
-  if (needs_normal(f)) w.line("layout(location = 1) in vec3 in_normal;");
+  if (f.needs_normal()) w.line("layout(location = 1) in vec3 in_normal;");
   if (f.any_texture()) w.line("layout(location = 2) in vec2 in_uv;");
   w.line("");
-  w.line("layout(set = {}, binding = {}, std140) uniform Transform {{", binding::kFrameSet,
-         binding::kTransformBinding);
-  w.line("    mat4 model;");
-  w.line("    mat4 view_proj;");
-  if (needs_normal(f)) w.line("    mat4 normal_matrix;  // inverse transpose of model");
-  w.line("}} transform;");
+  write_block(w, Block::transform, f, "");
   w.line("");
-  if (needs_position(f)) w.line("layout(location = 0) out vec3 v_position;");
-  if (needs_normal(f)) w.line("layout(location = 1) out vec3 v_normal;");
+  if (f.needs_position()) w.line("layout(location = 0) out vec3 v_position;");
+  if (f.needs_normal()) w.line("layout(location = 1) out vec3 v_normal;");
   if (f.any_texture()) w.line("layout(location = 2) out vec2 v_uv;");
   w.line("");
   w.line("void main() {{");
   w.line("    vec4 world = transform.model * vec4(in_position, 1.0);");
-  if (needs_position(f)) w.line("    v_position = world.xyz;");
-  if (needs_normal(f)) w.line("    v_normal = mat3(transform.normal_matrix) * in_normal;");
+  if (f.needs_position()) w.line("    v_position = world.xyz;");
+  if (f.needs_normal()) w.line("    v_normal = mat3(transform.normal_matrix) * in_normal;");
   if (f.any_texture()) w.line("    v_uv = in_uv;");
   w.line("    gl_Position = transform.view_proj * world;");
   w.line("}}");
@@ -225,44 +255,24 @@ std::string fragment_shader(const Features& f) {
   w.line("#version 450");
   w.line("// glint variant {} ({})", f.name(), key_hex(f.key()));
   w.line("");
-  if (needs_position(f)) w.line("layout(location = 0) in vec3 v_position;");
-  if (needs_normal(f)) w.line("layout(location = 1) in vec3 v_normal;");
+  if (f.needs_position()) w.line("layout(location = 0) in vec3 v_position;");
+  if (f.needs_normal()) w.line("layout(location = 1) in vec3 v_normal;");
   if (f.any_texture()) w.line("layout(location = 2) in vec2 v_uv;");
   w.line("layout(location = 0) out vec4 out_color;");
   w.line("");
-  if (f.lit() || f.needs_eye()) {
+  // Blocks and their members come from the one table (block_members.hpp).
+  if (!live_members(Block::lighting, f).empty()) {
     if (f.lit()) {
-      w.line("struct PointLight {{");
-      w.line("    vec4 position;  // xyz: world position");
-      if (f.has(Term::diffuse)) w.line("    vec4 diffuse;   // rgb: diffuse intensity I_d");
-      if (f.has(Term::specular)) w.line("    vec4 specular;  // rgb: specular intensity I_s");
-      w.line("}};");
+      write_point_light(w, f);
       w.line("");
     }
-    w.line("layout(set = {}, binding = {}, std140) uniform Lighting {{", binding::kFrameSet,
-           binding::kLightingBinding);
-    if (f.needs_eye()) w.line("    vec4 eye;  // xyz: world eye position E");
-    if (f.lit()) w.line("    PointLight lights[{}];", f.lights);
-    w.line("}} lighting;");
+    write_block(w, Block::lighting, f, cp);
     w.line("");
   }
-
-  // Members come from the one table (block_members.hpp); only live ones.
-  auto block = [&](Block b, int set, int binding_index) {
-    w.line("layout(set = {}, binding = {}, std140) uniform {} {{", set, binding_index, block_name(b));
-    for (const BlockMember* m : live_members(b, f)) {
-      std::string comment = m->comment;
-      if (m->term >= 0 && f.is_textured(Term(m->term)) && std::string_view(m->glsl_type) == "vec3")
-        comment = "factor on the texture";
-      w.line("    {}{} {};{}", m->colour_math ? cp : "", m->glsl_type, m->name,
-             comment.empty() ? "" : "  // " + comment);
-    }
-    w.line("}} {};", block_instance(b));
-  };
-  block(Block::material, binding::kMaterialSet, binding::kMaterialBinding);
+  write_block(w, Block::material, f, cp);
   if (!live_members(Block::probe, f).empty()) {
     w.line("");
-    block(Block::probe, binding::kFrameSet, binding::kProbeBinding);
+    write_block(w, Block::probe, f, cp);
   }
   w.line("");
   for (Term t : kAllTerms)
@@ -299,8 +309,8 @@ std::string fragment_shader(const Features& f) {
   };
 
   w.line("void main() {{");
-  if (needs_position(f)) w.line("    vec3 P = v_position;");
-  if (needs_normal(f)) {
+  if (f.needs_position()) w.line("    vec3 P = v_position;");
+  if (f.needs_normal()) {
     if (f.needs_eye()) {
       // Degenerate inputs: a zero normal faces the eye; the eye on the
       // surface looks along the normal; both degenerate: +Y.

@@ -22,10 +22,10 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/block_members.hpp"
-#include "glint/compiler/conventions.hpp"
-#include "glint/compiler/hash.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/block_members.hpp"
+#include "glint/base/targets.hpp"
+#include "glint/base/hash.hpp"
 #include "glint_build_info.hpp"
 
 namespace fs = std::filesystem;
@@ -49,23 +49,6 @@ json color_json(const ColorInput& c, const Material& m) {
   if (c.param) j["param"] = *c.param;
   j[c.param ? "default" : "value"] = vec_json(m.value(c));
   if (c.texture) j["texture"] = *c.texture;
-  return j;
-}
-
-json features_json(const Features& f) {
-  json j;
-  for (Term t : kAllTerms) j[term_name(t)] = f.has(t);
-  json tex = json::object();
-  for (Term t : kAllTerms)
-    if (f.is_textured(t)) tex[term_name(t)] = true;
-  j["textured"] = tex;
-  j["specular_model"] = specular_model_name(f.model);
-  j["reflection"] = reflection_mode_name(f.reflection);
-  j["correction"] = correction_name(f.correction);
-  j["depth_steps"] = f.depth_steps;
-  j["distance_blur"] = f.distance_blur;
-  j["lights"] = f.lights;
-  j["precision"] = precision_name(f.precision);
   return j;
 }
 
@@ -114,26 +97,19 @@ SceneTextures scene_textures(const PackageScene* scene) {
 // How a material's texture is bound and sampled: what the Vulkan runtime
 // does (vk_objects.cpp make_sampler: 2D textures REPEAT, linear, one level;
 // the values are decoded to linear before upload).
-json texture_descriptor(Term t, const std::string& name, const SceneTextures& shipped) {
-  json j;
-  j["term"] = term_name(t);
-  j["name"] = name;
-  j["sampler"] = fmt::format("{}_texture", term_name(t));
-  auto it = shipped.find(name);
-  if (it != shipped.end()) {
-    j["file"] = it->second.rel;
-    j["hash"] = it->second.hash;
-    j["color_space"] = it->second.texture->color_space;
-    j["width"] = it->second.texture->width;
-    j["height"] = it->second.texture->height;
-  } else {
-    j["file"] = nullptr;          // a package without a scene ships no texture
-    j["color_space"] = nullptr;   // the scene that binds the texture says
+manifest::TextureRecord texture_record(Term t, const std::string& name, const SceneTextures& shipped) {
+  manifest::TextureRecord r;
+  r.term = term_name(t);
+  r.name = name;
+  r.sampler = fmt::format("{}_texture", term_name(t));
+  if (auto it = shipped.find(name); it != shipped.end()) {
+    r.file = it->second.rel;
+    r.hash = it->second.hash;
+    r.color_space = it->second.texture->color_space;
+    r.width = it->second.texture->width;
+    r.height = it->second.texture->height;
   }
-  j["wrap"] = "repeat";
-  j["filter"] = "linear";
-  j["mipmaps"] = false;
-  return j;
+  return r;
 }
 
 // Who supplies a block's values at draw time.
@@ -183,50 +159,6 @@ json variant_resources(const nlohmann::json& refl) {
   return r;
 }
 
-json vec4_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z, 0.0}); }
-
-json probe_json(const PackageProbe& p) {
-  json j;
-  j["name"] = p.name;
-  j["file"] = p.file;
-  j["hash"] = p.file_hash;
-  if (!p.distance_file.empty()) {
-    j["distance_file"] = p.distance_file;
-    j["distance_hash"] = p.distance_hash;
-  } else {
-    j["distance_file"] = nullptr;
-  }
-  j["format"] = p.format;
-  j["face_size"] = p.face_size;
-  j["levels"] = p.levels;
-  j["levels_baked"] = p.levels_baked;
-  // The shader's environment_lod: the file's, or the linear layout's.
-  std::vector<double> lod = p.lod;
-  if (lod.size() != 4) {
-    const double s = std::max(p.levels - 1, 0);
-    lod = {s, p.levels > 1 ? 1.0 - 1.0 / s : 1.0, s, s};
-  }
-  j["gloss"] = json{{"scale", p.gloss_scale},
-                    {"bias", p.gloss_bias},
-                    {"exponent", "2^(scale * gloss + bias)"},
-                    {"level", "clamp(1 + (lod[1] - gloss) * (gloss > lod[1] ? lod[0] : lod[2]), 0, lod[3])"},
-                    {"lod", lod}};
-  if (!p.exponents.empty()) {
-    json e = json::array();
-    for (double x : p.exponents) e.push_back(std::isinf(x) ? json("inf") : json(x));
-    j["gloss"]["exponents"] = e;
-  }
-  // vk_objects.cpp make_sampler for cubes; seamless is Vulkan's (and ES 3's) only behaviour.
-  j["sampler"] = json{{"wrap", "clamp_to_edge"}, {"filter", "linear"}, {"mipmap", "linear"}, {"seamless", true}};
-  // The Probe block's values, padded to the block table's types.
-  j["block"] = json{{member(MemberId::probe_center).name, vec4_json(p.center)},
-                    {member(MemberId::probe_offset_distance).name, p.offset_distance},
-                    {member(MemberId::probe_radius).name, p.radius},
-                    {member(MemberId::probe_box_min).name, vec4_json(p.box_min)},
-                    {member(MemberId::probe_box_max).name, vec4_json(p.box_max)}};
-  return j;
-}
-
 json scene_json(const PackageScene& sc, const SceneTextures& shipped) {
   json j;
   j["file"] = sc.scene;
@@ -240,13 +172,7 @@ json scene_json(const PackageScene& sc, const SceneTextures& shipped) {
                             {"height", t.texture->height}});
   j["textures"] = textures;
   json draws = json::array();
-  for (const PackageDraw& d : sc.draws)
-    draws.push_back(json{{"name", d.name},
-                         {"material", d.material},
-                         {"variant", key_hex(d.key)},
-                         {"lights", d.lights},
-                         {"precision", d.precision},
-                         {"probe", d.probe.empty() ? json(nullptr) : json(d.probe)}});
+  for (const manifest::DrawRecord& d : sc.draws) draws.push_back(manifest::to_json(d));
   j["draws"] = draws;
   return j;
 }
@@ -256,9 +182,7 @@ json scene_json(const PackageScene& sc, const SceneTextures& shipped) {
 // A member's value padded to its type from the block table: a vec4 member
 // gets 4 components (w = 0), a vec3 3, a float one number.
 static json padded(MemberId id, json value) {
-  const BlockMember& bm = member(id);
-  const std::string_view type = bm.glsl_type;
-  const size_t n = type == "vec4" ? 4 : type == "vec3" ? 3 : type == "vec2" ? 2 : 1;
+  const size_t n = size_t(member_components(member(id)));
   if (n == 1) return value.is_array() && !value.empty() ? value[0] : value;
   if (!value.is_array()) value = json::array({value});
   while (value.size() < n) value.push_back(0.0);
@@ -296,22 +220,85 @@ json material_uniforms(const Material& m) {
   return u;
 }
 
-static json material_reflection(const Material& m) {
-  // The probe (C and the proxy) is scene data: the manifest names the probe
-  // and says how the material uses it, never a proxy value.
-  const Reflection& r = m.reflection;
-  json j;
-  j["probe"] = r.probe;
-  j["correction"] = correction_name(r.correction.kind);
-  if (r.correction.kind == CorrectionKind::depth) j["depth_steps"] = r.correction.depth_steps;
-  j["blur"] = blur_mode_name(r.blur);
-  return j;
+namespace {
+
+manifest::MaterialRecord material_record(const Material& mat, const MaterialPlan& mp, const fs::path& root,
+                                         const SceneTextures& shipped) {
+  manifest::MaterialRecord r;
+  r.name = mp.material;
+  // Relative to the source root, so the manifest does not depend on the
+  // directory glint was run from.
+  r.source = fs::path(mat.file).lexically_relative(root).generic_string();
+  if (mat.base) r.base = *mat.base;
+  for (const Param& p : mat.params) {
+    manifest::ParamRecord q;
+    q.name = p.name;
+    q.type = p.type == ParamType::color ? "color" : "float";
+    q.default_value = p.type == ParamType::color
+                          ? std::vector<double>{p.default_value.x, p.default_value.y, p.default_value.z}
+                          : std::vector<double>{p.default_value.x};
+    // Without a declared range the parameter takes the range of the
+    // properties it feeds (their intersection).
+    const PropertyRange eff = effective_range(mat, p);
+    q.min = std::isfinite(p.min) ? p.min : eff.min;
+    q.max = std::isfinite(p.max) ? p.max : eff.max;
+    r.params.push_back(std::move(q));
+  }
+  r.uniforms = material_uniforms(mat);
+  for (Term t : kAllTerms) {
+    const ColorInput& c = t == Term::emissive ? mat.emissive : mat.term(t).color;
+    if (c.texture && (t == Term::emissive ? mat.emissive_present : mat.term(t).present))
+      r.textures.push_back(texture_record(t, *c.texture, shipped));
+  }
+  if (mat.reflection.present) {
+    const Reflection& refl = mat.reflection;
+    r.reflection = manifest::ReflectionRecord{refl.probe, refl.correction.kind, refl.correction.depth_steps,
+                                              blur_mode_name(refl.blur)};
+  }
+  // The variant template: its folded features, light count and precision
+  // left to the draw (a consumer substitutes l= and p= and hashes).
+  const Features folded = fold_material(mat);
+  r.canonical = folded.canonical();
+  r.lit = folded.lit();
+  r.space = mp.space;
+  r.valid = mp.valid;
+  r.variants = mp.variants;
+  return r;
 }
+
+manifest::VariantRecord variant_record(const Variant& v, const VariantArtifacts& artifacts,
+                                       const std::vector<Target>& targets) {
+  const Blobs& blobs = artifacts.blobs;
+  manifest::VariantRecord r;
+  r.key = v.key;
+  r.name = v.name;
+  r.canonical = v.features.canonical();
+  r.features = v.features;
+  if (auto it = blobs.find("reflection.json"); it != blobs.end()) {
+    const std::string h = content_hash(it->second);
+    r.reflection = manifest::FileRef{fmt::format("reflection/{}.json", h), h, std::nullopt};
+    r.resources = variant_resources(json::parse(it->second, nullptr, false));
+  }
+  for (Target t : targets) {
+    r.target_order.push_back(target_id(t));
+    auto& stages = r.targets[target_id(t)];
+    for (Stage s : {Stage::vertex, Stage::fragment}) {
+      auto it = blobs.find(fmt::format("{}.{}", target_id(t), stage_name(s)));
+      if (it == blobs.end()) continue;
+      const std::string h = content_hash(it->second);
+      stages[stage_name(s)] = manifest::FileRef{
+          fmt::format("modules/{}.{}.{}", h, stage_name(s), target_extension(t)), h, it->second.size()};
+    }
+  }
+  return r;
+}
+
+}  // namespace
 
 json build_manifest(const PackageInput& in) {
   json m;
-  m["format"] = "glint-package";
-  m["format_version"] = 2;
+  m["format"] = manifest::kFormat;
+  m["format_version"] = manifest::kFormatVersion;
   m["glint_version"] = GLINT_VERSION;
   m["tools"] = tool_versions();
   json opts;
@@ -327,95 +314,22 @@ json build_manifest(const PackageInput& in) {
   const SceneTextures shipped = scene_textures(in.scene);
 
   json mats = json::array();
-  for (size_t i = 0; i < in.plan->materials.size(); ++i) {
-    const MaterialPlan& mp = in.plan->materials[i];
+  for (const MaterialPlan& mp : in.plan->materials) {
     if (mp.variants.empty()) continue;  // not drawn by the scene: not shipped
     const Material* mat = in.library->find(mp.material);
-    json j;
-    j["name"] = mp.material;
-    // Relative to the source root, so the manifest does not depend on the
-    // directory glint was run from.
-    if (mat) j["source"] = fs::path(mat->file).lexically_relative(in.library->root).generic_string();
-    if (mat && mat->base) j["base"] = *mat->base;
-    json params = json::array();
-    if (mat)
-      for (const Param& p : mat->params) {
-        json pj;
-        pj["name"] = p.name;
-        pj["type"] = p.type == ParamType::color ? "color" : "float";
-        pj["default"] = p.type == ParamType::color ? vec_json(p.default_value) : json(p.default_value.x);
-        // Without a declared range the parameter takes the range of the
-        // properties it feeds (their intersection).
-        PropertyRange eff = effective_range(*mat, p);
-        pj["min"] = std::isfinite(p.min) ? p.min : eff.min;
-        pj["max"] = std::isfinite(p.max) ? p.max : eff.max;
-        params.push_back(pj);
-      }
-    j["params"] = params;
-    if (mat) {
-      j["uniforms"] = material_uniforms(*mat);
-      json textures = json::array();
-      for (Term t : kAllTerms) {
-        const ColorInput& c = t == Term::emissive ? mat->emissive : mat->term(t).color;
-        if (c.texture && (t == Term::emissive ? mat->emissive_present : mat->term(t).present))
-          textures.push_back(texture_descriptor(t, *c.texture, shipped));
-      }
-      j["textures"] = textures;
-      if (mat->reflection.present) {
-        j["probe"] = mat->reflection.probe;
-        j["reflection"] = material_reflection(*mat);
-      }
-    }
-    if (mat) {
-      // The variant template: its folded features, light count and precision
-      // left to the draw (a consumer substitutes l= and p= and hashes).
-      const Features folded = fold_material(*mat);
-      j["canonical"] = folded.canonical();
-      j["lit"] = folded.lit();
-    }
-    j["funnel"] = json{{"space", mp.space}, {"valid", mp.valid}, {"selected", mp.variants.size()}};
-    json keys = json::array();
-    for (uint64_t k : mp.variants) keys.push_back(key_hex(k));
-    j["variants"] = keys;
-    mats.push_back(std::move(j));
+    if (!mat) continue;  // the plan's materials come from the library
+    mats.push_back(manifest::to_json(material_record(*mat, mp, in.library->root, shipped)));
   }
   m["materials"] = mats;
 
   json vars = json::array();
-  for (size_t i = 0; i < in.plan->variants.size(); ++i) {
-    const Variant& v = in.plan->variants[i];
-    const Blobs& blobs = (*in.artifacts)[i].blobs;
-    json j;
-    j["key"] = key_hex(v.key);
-    j["name"] = v.name;
-    j["canonical"] = v.features.canonical();
-    j["features"] = features_json(v.features);
-    if (auto it = blobs.find("reflection.json"); it != blobs.end()) {
-      std::string h = content_hash(it->second);
-      j["reflection"] = json{{"file", fmt::format("reflection/{}.json", h)}, {"hash", h}};
-      j["resources"] = variant_resources(json::parse(it->second, nullptr, false));
-    }
-    json targets_j;
-    for (Target t : in.options.targets) {
-      json stages;
-      for (Stage s : {Stage::vertex, Stage::fragment}) {
-        auto it = blobs.find(fmt::format("{}.{}", target_id(t), stage_name(s)));
-        if (it == blobs.end()) continue;
-        std::string h = content_hash(it->second);
-        stages[stage_name(s)] = json{{"file", fmt::format("modules/{}.{}.{}", h, stage_name(s), target_extension(t))},
-                                     {"hash", h},
-                                     {"size", it->second.size()}};
-      }
-      targets_j[target_id(t)] = stages;
-    }
-    j["targets"] = targets_j;
-    vars.push_back(std::move(j));
-  }
+  for (size_t i = 0; i < in.plan->variants.size(); ++i)
+    vars.push_back(manifest::to_json(variant_record(in.plan->variants[i], (*in.artifacts)[i], in.options.targets)));
   m["variants"] = vars;
   if (in.scene) {
     m["scene"] = scene_json(*in.scene, shipped);
     json probes = json::array();
-    for (const PackageProbe& p : in.scene->probes) probes.push_back(probe_json(p));
+    for (const manifest::ProbeRecord& p : in.scene->probes) probes.push_back(manifest::to_json(p));
     m["probes"] = probes;
   }
   return m;
@@ -429,7 +343,7 @@ bool looks_like_package_or_empty(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) return false;
   if (auto text = read_file_bytes(dir / "manifest.json")) {
     auto j = json::parse(*text, nullptr, false);
-    return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == "glint-package";
+    return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == manifest::kFormat;
   }
   return fs::is_empty(dir, ec);
 }

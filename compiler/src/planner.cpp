@@ -48,9 +48,8 @@ Features fold_material(const Material& m) {
     f.correction = r.correction.kind;
     f.depth_steps = f.correction == CorrectionKind::depth ? r.correction.depth_steps : 0;
     // A mirror has no blur to correct: `blur: distance` folds away there.
-    f.distance_blur = r.blur == BlurMode::distance && f.reflection == ReflectionMode::blurred &&
-                      (f.correction == CorrectionKind::sphere || f.correction == CorrectionKind::box ||
-                       f.correction == CorrectionKind::depth);
+    f.distance_blur =
+        r.blur == BlurMode::distance && f.reflection == ReflectionMode::blurred && has_hit_point(f.correction);
   }
   return f;
 }

@@ -11,27 +11,7 @@
 
 namespace glint {
 
-const char* term_name(Term t) {
-  switch (t) {
-    case Term::ambient: return "ambient";
-    case Term::diffuse: return "diffuse";
-    case Term::specular: return "specular";
-    case Term::emissive: return "emissive";
-  }
-  return "?";
-}
-const char* specular_model_name(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
 const char* blur_mode_name(BlurMode b) { return b == BlurMode::gloss ? "gloss" : "distance"; }
-const char* correction_name(CorrectionKind c) {
-  switch (c) {
-    case CorrectionKind::none: return "none";
-    case CorrectionKind::offset: return "offset";
-    case CorrectionKind::sphere: return "sphere";
-    case CorrectionKind::box: return "box";
-    case CorrectionKind::depth: return "depth";
-  }
-  return "none";
-}
 
 const Param* Material::find_param(std::string_view n) const {
   for (const auto& p : params)
@@ -427,8 +407,8 @@ class Analyzer {
         r.blur_loc = p->value.loc;
         // The distance-aware level needs a hit point; none and offset have none.
         const CorrectionKind k = r.correction.kind;
-        if (r.blur == BlurMode::distance && k != CorrectionKind::sphere && k != CorrectionKind::box &&
-            k != CorrectionKind::depth && !merged->bad && sink_.error_count() == errors_before)
+        if (r.blur == BlurMode::distance && !has_hit_point(k) && !merged->bad &&
+            sink_.error_count() == errors_before)
           error(DiagCode::bad_enum, p->value.loc,
                 fmt::format("'blur: distance' needs a hit point: use correction sphere, box or depth (got {})",
                             correction_name(k)));
@@ -737,6 +717,45 @@ Library analyze_source(std::string_view file, std::string_view text, DiagnosticS
   opts.read_file = [content](const std::filesystem::path&) { return std::optional<std::string>(content); };
   SourceSet set = load_sources({std::string(file)}, opts, sink);
   return analyze(set, sink);
+}
+
+bool AnalyzedSources::ok() const {
+  for (const auto& d : diagnostics)
+    if (d.severity == Severity::error) return false;
+  return true;
+}
+
+std::vector<std::string> AnalyzedSources::formatted_errors() const {
+  std::vector<std::string> out;
+  for (const auto& d : diagnostics)
+    if (d.severity == Severity::error) out.push_back(format_diagnostic(d, &sources.texts));
+  return out;
+}
+
+int AnalyzedSources::file_index(const std::filesystem::path& canonical) const {
+  for (size_t i = 0; i < sources.paths.size(); ++i)
+    if (sources.paths[i] == canonical) return int(i);
+  return -1;
+}
+
+std::vector<size_t> AnalyzedSources::closure(size_t index) const {
+  std::vector<size_t> out{index};
+  std::vector<bool> seen(sources.paths.size(), false);
+  if (index < seen.size()) seen[index] = true;
+  for (size_t k = 0; k < out.size(); ++k)
+    if (out[k] < sources.imports.size())
+      for (size_t i : sources.imports[out[k]])
+        if (i < seen.size() && !seen[i]) seen[i] = true, out.push_back(i);
+  return out;
+}
+
+AnalyzedSources load_and_analyze(const std::vector<std::string>& files, const LoadOptions& options) {
+  AnalyzedSources a;
+  DiagnosticSink sink;
+  a.sources = load_sources(files, options, sink);
+  a.library = analyze(a.sources, sink);
+  a.diagnostics = sink.all();
+  return a;
 }
 
 }  // namespace glint

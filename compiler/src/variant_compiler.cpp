@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "glint/compiler/emit_glsl.hpp"
-#include "glint/compiler/hash.hpp"
+#include "glint/base/hash.hpp"
 #include "glint/compiler/reflection.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint_build_info.hpp"
 
 namespace glint {

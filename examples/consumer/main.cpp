@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   if (!selection) return fail(error);
   const glint::package::Variant& v = *selection->variant;
   std::printf("material %s, %d lights, %s precision -> variant %s (%s)\n", material.c_str(), query.lights,
-              query.precision.c_str(), v.name.c_str(), v.key_hex.c_str());
+              query.precision.c_str(), v.name.c_str(), glint::key_hex(v.key).c_str());
   for (const auto& [target, stages] : v.targets)
     for (const auto& [stage, file] : stages) {
       auto bytes = package->read_module(v, target, stage, error);

@@ -10,4 +10,4 @@ glint_target_defaults(glint_truth)
 target_include_directories(glint_truth PUBLIC include)
 target_include_directories(glint_truth SYSTEM PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(glint_truth PRIVATE GLINT_EMBREE_SONAME="$<TARGET_SONAME_FILE_NAME:embree>")
-target_link_libraries(glint_truth PRIVATE ${CMAKE_DL_LIBS} glint_compiler)  # glint_compiler: parallel_for
+target_link_libraries(glint_truth PUBLIC glint_base PRIVATE ${CMAKE_DL_LIBS})

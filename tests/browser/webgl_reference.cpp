@@ -60,7 +60,7 @@ json chain_json(const cube::Chain& c, const fs::path& dir, const std::string& na
     for (const auto& f : l.faces) all.insert(all.end(), glm::value_ptr(f[0]), glm::value_ptr(f[0]) + f.size() * 4);
   }
   write_floats(dir / (name + ".f32"), all.data(), all.size());
-  const cube::GlossLod lod = c.gloss_lod();  // the shader's environment_lod
+  const GlossLod lod = c.gloss_lod();  // the shader's environment_lod
   return {{"file", name + ".f32"},  // level by level, faces +X −X +Y −Y +Z −Z, rows first
           {"levels", levels},
           {"lod", lod.components()}};

@@ -36,7 +36,7 @@ set(expected
   ${LIBDIR}/pkgconfig/glint.pc
   include/glint/package/package.hpp
   include/glint/compiler/package.hpp
-  include/glint/compiler/depfile.hpp)
+  include/glint/base/depfile.hpp)
 foreach(f IN LISTS expected)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "not installed: ${f}")

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "glint/compiler/diagnostics.hpp"
-#include "glint/compiler/features.hpp"
+#include "glint/base/diagnostics.hpp"
+#include "glint/base/features.hpp"
 #include "glint/compiler/sema.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 

@@ -15,8 +15,9 @@
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker/end_to_end.hpp"
 #include "glint/baker/report.hpp"
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/baker_vulkan/filter_vulkan.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint/cubemap/ktx2.hpp"
 
 namespace fs = std::filesystem;
@@ -34,7 +35,7 @@ struct BakeArgs {
   int samples = 0;
   std::string lobe = "phong";
   int threads = 0;
-  double gloss_scale = 10.0, gloss_bias = 1.0;
+  GlossMapping gloss;
   std::string negative = "clamp";
   std::string format = "auto";
   std::string exr_dir, cross_dir, preview_dir;
@@ -92,6 +93,7 @@ int run_report(const BakeArgs& a) {
   so.exact_max_size = std::clamp(a.report_small, so.exact_max_size, kExactMaxSize);
   so.lookups = a.end_to_end ? a.end_to_end : kReportLookups;
   so.threads = a.threads > 0 ? a.threads : default_thread_count();  // the report states it
+  so.vulkan = bake::filter_vulkan;
   Progress progress("report", a.quiet);
   so.progress = [&](const std::string& what, size_t done, size_t total) { progress.update(done, total, what); };
   std::vector<bake::ReportRun> runs;
@@ -130,7 +132,7 @@ int run_bake(const BakeArgs& a) {
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", a.levels, max_levels, a.size));
   if (!(a.texels >= 0.25 && a.texels <= 64)) return fail(fmt::format("--texels {} is outside 0.25..64", a.texels));
   const bake::LobeKind lobe = a.lobe == "blinn" ? bake::LobeKind::blinn : bake::LobeKind::phong;
-  const bake::Layout layout = choose_layout(a.layout, a.size, a.levels, a.gloss_scale, a.gloss_bias, lobe, a.texels);
+  const bake::Layout layout = choose_layout(a.layout, a.size, a.levels, a.gloss, lobe, a.texels);
   const int levels = layout.levels();
   const bake::Method method = *bake::parse_method(a.method);
   if (method == bake::Method::exact && a.size > kExactMaxSize)
@@ -164,10 +166,10 @@ int run_bake(const BakeArgs& a) {
   o.lobe = lobe;
   o.layout = layout;
   o.detail = detail;
-  o.gloss_scale = a.gloss_scale;
-  o.gloss_bias = a.gloss_bias;
+  o.gloss = a.gloss;
   o.threads = a.threads;
   o.device = a.device;
+  o.vulkan = bake::filter_vulkan;
   o.progress = [&](size_t done, size_t total) { progress.update(done, total, "texels"); };
   // fit: a lat-long input is the source its sharp targets convolve (level 0
   // has moved every light to a texel centre); crosses and faces use level 0.
@@ -180,13 +182,8 @@ int run_bake(const BakeArgs& a) {
 
   cube::Ktx2Options k;
   k.format = choose_cube_format(a.format, chain, a.output, a.quiet);
-  k.key_values = {{"KTXwriter", "glint"},
-                  {"glint.gloss_scale", fmt::format("{}", a.gloss_scale)},
-                  {"glint.gloss_bias", fmt::format("{}", a.gloss_bias)},
-                  {"glint.lobe", a.lobe},
-                  {"glint.method", a.method},
-                  {"glint.layout", a.layout},
-                  {"glint.level_exponents", cube::format_exponents(layout.exponents)}};
+  k.key_values = bake::chain_key_values(o, layout);
+  k.key_values["KTXwriter"] = "glint";
   // Every output as one set (OutputSet): a failure part-way (a full disk)
   // leaves none of them.
   OutputSet outputs;
@@ -226,8 +223,8 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
       ->check(CLI::IsMember({"phong", "blinn"}));
   c->add_option("--threads", a->threads, "Worker threads (0: core count); output does not depend on it");
-  c->add_option("--gloss-scale", a->gloss_scale, "n = 2^(scale * gloss + bias)");
-  c->add_option("--gloss-bias", a->gloss_bias, "n = 2^(scale * gloss + bias)");
+  c->add_option("--gloss-scale", a->gloss.scale, "n = 2^(scale * gloss + bias)");
+  c->add_option("--gloss-bias", a->gloss.bias, "n = 2^(scale * gloss + bias)");
   c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")
       ->check(CLI::IsMember({"clamp", "error"}));
   c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));

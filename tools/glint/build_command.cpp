@@ -1,6 +1,6 @@
-// `glint build SCENE -o OUT`: the scene-driven build (runtime/build). This
+// `glint build SCENE -o OUT`: the scene-driven build (runtime/scene_build). This
 // file parses options and prints the funnel, the savings and where the
-// outputs are; the work is glint::build::run_build.
+// outputs are; the work is glint::scene_build::run_build.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,10 +10,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "glint/build/inputs.hpp"
-#include "glint/build/runner.hpp"
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/depfile.hpp"
+#include "glint/scene_build/runner.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/depfile.hpp"
 #include "glint/compiler/cache.hpp"
 
 namespace fs = std::filesystem;
@@ -39,7 +38,7 @@ std::string bytes_text(double b) {
 
 std::string ratio(double a, double b) { return b > 0 ? fmt::format("{:.1f}×", a / b) : "n/a"; }
 
-void print_summary(const BuildArgs& a, const build::BuildOutcome& o) {
+void print_summary(const BuildArgs& a, const scene_build::BuildOutcome& o) {
   const json& r = o.report;
   const json& t = r["totals"];
   const json& s = r["scene_build"];
@@ -96,7 +95,7 @@ int run_build_command(const BuildArgs& a) {
     return fmt::print(stderr, "glint: error: --max-probe-size {}: expected a power of two up to 4096\n",
                       a.max_probe_size),
            kExitUsage;
-  build::BuildRequest rq;
+  scene_build::BuildRequest rq;
   rq.scene = a.scene;
   rq.out = a.output;
   rq.settings.probe_quality = a.probe_quality;
@@ -128,7 +127,7 @@ int run_build_command(const BuildArgs& a) {
     }
     std::fflush(stderr);
   };
-  const build::BuildOutcome o = build::run_build(rq);
+  const scene_build::BuildOutcome o = scene_build::run_build(rq);
   if (drawn) fmt::print(stderr, "\r\033[K");
   if (!o.ok) {
     for (const auto& e : o.errors) {
@@ -142,20 +141,19 @@ int run_build_command(const BuildArgs& a) {
   // textures, the materials and all they import), as the input key covers
   // them; written after the outputs, also when they were up to date.
   if (!a.depfile.empty()) {
-    const std::optional<build::InputKey> key = build::input_key(a.scene, "");
     std::string error;
     const fs::path target = a.depfile_target.empty()
                                 ? (fs::absolute(a.output) / "package" / "manifest.json").lexically_normal()
                                 : fs::path(a.depfile_target);
-    if (!key || !write_file_atomic(a.depfile, make_depfile(target, key->files), error)) {
-      fmt::print(stderr, "glint: error: --depfile: {}\n", key ? error : "cannot read the scene's inputs");
+    if (!write_file_atomic(a.depfile, make_depfile(target, o.inputs), error)) {
+      fmt::print(stderr, "glint: error: --depfile: {}\n", error);
       return kExitUserError;
     }
   }
   if (a.quiet) return kExitOk;
   fmt::print("glint build: {} -> {}\n", a.scene, a.output);
   print_summary(a, o);
-  const build::Work& w = o.work;
+  const scene_build::Work& w = o.work;
   if (o.up_to_date) {
     fmt::print("up to date: {} variants compiled, {} probes captured, {} levels baked, {} views rendered\n",
                w.variants_compiled, w.probes_captured, w.levels_baked, w.views_rendered);

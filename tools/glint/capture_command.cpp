@@ -11,7 +11,8 @@
 #include "console.hpp"
 #include "layout_option.hpp"
 #include "glint/baker/cube_io.hpp"
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/baker_vulkan/filter_vulkan.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "glint/compiler/cache.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/probes/capture.hpp"
@@ -55,11 +56,12 @@ int run_capture(const CaptureArgs& a) {
   o.levels = a.levels;
   o.bounces = a.bounces;
   o.filter.method = *bake::parse_method(a.method);
+  o.filter.vulkan = bake::filter_vulkan;
   o.filter.threads = a.threads;
   const int size = a.size ? a.size : probe->face_size;
   if (o.levels < 0 || o.levels > cube::max_levels(size))
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", o.levels, cube::max_levels(size), size));
-  o.filter.layout = choose_layout(a.layout, size, a.levels, o.filter.gloss_scale, o.filter.gloss_bias, o.filter.lobe);
+  o.filter.layout = choose_layout(a.layout, size, a.levels, o.filter.gloss, o.filter.lobe);
   o.levels = o.filter.layout->levels();
   Progress progress("capture", a.quiet);
   o.progress = [&](const std::string& stage, size_t done, size_t total) { progress.update(done, total, stage); };

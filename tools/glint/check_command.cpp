@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "glint/compiler/features.hpp"
+#include "glint/base/features.hpp"
 #include "glint/package/package.hpp"
 #include "scene_common.hpp"
 
@@ -62,9 +62,9 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
     out.push_back(fmt::format("draw '{}': {}", name, error));
     return out;
   }
-  if (s->variant->key_hex != key) {
+  if (key_hex(s->variant->key) != key) {
     out.push_back(fmt::format("{}: the package selects variant {} instead (its features disagree)", who,
-                              s->variant->key_hex));
+                              key_hex(s->variant->key)));
     return out;
   }
   tally.materials.insert(material);
@@ -95,7 +95,7 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
   }
   // The probe a reflective draw samples.
   if (d.reflective()) {
-    const std::string probe = d.probe ? d.probe->name : s->material->probe;
+    const std::string probe = d.probe ? d.probe->name : s->material->reflection ? s->material->reflection->probe : "";
     auto env = pkg.environment(probe);
     if (!env) {
       out.push_back(fmt::format("{}: the package has no probe '{}'", who, probe));

@@ -8,13 +8,13 @@
 
 #include "commands.hpp"
 #include "console.hpp"
-#include "glint/compiler/atomic_file.hpp"
-#include "glint/compiler/depfile.hpp"
+#include "glint/base/atomic_file.hpp"
+#include "glint/base/depfile.hpp"
 #include "glint/compiler/loader.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/compiler/planner.hpp"
 #include "glint/compiler/sema.hpp"
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 
 namespace glint::cli {
@@ -97,7 +97,7 @@ int run_compile(const CompileArgs& a) {
     for (const auto& id : a.targets) {
       Target t;
       if (!parse_target(id, t)) {
-        fmt::print(stderr, "glint: error: unknown target '{}': expected spv, glsl330, essl300, hlsl50, hlsl60 or msl21\n", id);
+        fmt::print(stderr, "glint: error: unknown target '{}': expected {}\n", id, target_ids(", ", " or "));
         return kExitUsage;
       }
       // A target named twice is built and recorded once.
@@ -244,7 +244,7 @@ Runner add_compile_command(CLI::App& app) {
   c->add_option("--max-lights", args->max_lights, "Largest point-light count to plan for")->check(CLI::Range(1, 16));
   c->add_option("--lights", args->lights, "Scene filter: light counts to build (e.g. 1,2)");
   c->add_option("--precision", args->precisions, "Scene filter: full and/or relaxed")->delimiter(',');
-  c->add_option("--targets", args->targets, "Targets: spv,glsl330,essl300,hlsl50,hlsl60,msl21 (default: all)")->delimiter(',');
+  c->add_option("--targets", args->targets, "Targets: " + target_ids(",") + " (default: all)")->delimiter(',');
   c->add_option("--material", args->materials, "Scene filter: only these materials")->delimiter(',');
   c->add_flag("-q,--quiet", args->quiet, "No progress or summary output");
   return [args] { return run_compile(*args); };

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
 
 namespace glint::cli {
 

@@ -10,8 +10,8 @@ namespace glint::cli {
 
 // "linear": `levels` levels (0: down to 1²); "texel" (anything else): at
 // most `levels` (0: down to gloss 0).
-bake::Layout choose_layout(const std::string& name, int size, int levels, double gloss_scale, double gloss_bias,
-                           bake::LobeKind lobe, double texels = bake::kLayoutTexels);
+bake::Layout choose_layout(const std::string& name, int size, int levels, const GlossMapping& gloss, bake::LobeKind lobe,
+                           double texels = bake::kLayoutTexels);
 
 inline constexpr const char* kLayoutHelp =
     "texel (default: level 1 as sharp as --texels texels per lobe allow, exponents falling in equal steps to gloss 0 "

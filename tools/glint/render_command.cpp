@@ -13,7 +13,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "glint/compiler/planner.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
@@ -21,7 +21,8 @@
 #include "glint/image/image_file.hpp"
 #include "glint/package/package.hpp"
 #include "glint/scene/scene.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/image/rgba_file.hpp"
+#include "glint/runtime/gltf.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
 
@@ -151,7 +152,7 @@ struct PackageSource {
   std::optional<package::Package> package;
   package::Selection selection;           // points into *package
   package::Values values;                 // --param; environment_lod once bound
-  std::array<vk::ImageRGBA, 4> textures;  // shipped textures, decoded
+  std::array<ImageRGBA, 4> textures;  // shipped textures, decoded
 };
 
 int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, PackageSource& src) {
@@ -178,9 +179,9 @@ int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, Pa
   d.vertex = bytes_to_words(*vert);
   d.fragment = bytes_to_words(*frag);
   d.reflection = *refl;
-  info.key_hex = v.key_hex;
+  info.key_hex = key_hex(v.key);
   info.name = v.name;
-  if (v.correction == "depth") info.correction = CorrectionKind::depth;
+  if (v.features.correction == CorrectionKind::depth) info.correction = CorrectionKind::depth;
   src.selection = *sel;
   // Parameters by name, checked against the manifest's ranges.
   package::Values& values = src.values;
@@ -298,13 +299,7 @@ int run_render(const RenderArgs& a) {
   // own block values.
   d.probe = vk::bathroom_probe();
   d.probe.center = d.camera.target;
-  if (const auto& e = src.selection.environment) {
-    d.probe.center = {e->center[0], e->center[1], e->center[2]};
-    d.probe.box_min = {e->box_min[0], e->box_min[1], e->box_min[2]};
-    d.probe.box_max = {e->box_max[0], e->box_max[1], e->box_max[2]};
-    d.probe.radius = e->radius;
-    d.probe.offset_distance = e->offset_distance;
-  }
+  if (const auto& e = src.selection.environment) static_cast<ProbeBlock&>(d.probe) = e->block;
   cube::Chain probe_distance;
   if (info.correction == CorrectionKind::depth) {
     const auto& e = src.selection.environment;
@@ -329,7 +324,7 @@ int run_render(const RenderArgs& a) {
   if (src.package) {
     // The Material block from the package's values alone, with the gloss
     // table of the environment bound here.
-    src.values.members["environment_lod"] = env.gloss_lod().components();
+    src.values.members[member(MemberId::environment_lod).name] = env.gloss_lod().components();
     std::string error;
     auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
     if (!block) return fail(error);
@@ -356,15 +351,15 @@ int run_render(const RenderArgs& a) {
   if (std::error_code ec; !a.aov.empty() && !fs::create_directories(a.aov, ec) && ec)
     return fail(fmt::format("--aov {}: {}", a.aov, ec.message()));
   OutputSet outputs;
-  auto add_image = [&](const fs::path& path, const vk::ImageRGBA& img) {
+  auto add_image = [&](const fs::path& path, const ImageRGBA& img) {
     std::string bytes;
-    return vk::encode_image(path, img, bytes, error) && outputs.add(path, bytes, error);
+    return image::encode_image(path, img, bytes, error) && outputs.add(path, bytes, error);
   };
   if (!add_image(a.output, frame.color)) return fail(error);
   if (fs::path(a.output).extension() == ".exr" && !add_image(fs::path(a.output).replace_extension(".png"), frame.color))
     return fail(error);
   if (!a.aov.empty()) {
-    vk::ImageRGBA normal = frame.normal, mask = frame.position;
+    ImageRGBA normal = frame.normal, mask = frame.position;
     for (size_t i = 0; i < normal.pixels.size(); ++i) {
       glm::vec3 n(normal.pixels[i]);
       float len = glm::length(n);

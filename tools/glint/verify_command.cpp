@@ -14,7 +14,7 @@
 #include "glint/compiler/reflection.hpp"
 #include "glint/compiler/variant_compiler.hpp"
 #include "glint/gl/gl_renderer.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/image/rgba_file.hpp"
 #include "glint/runtime/verify.hpp"
 #include "glint/runtime/verify_scene.hpp"
 
@@ -102,7 +102,7 @@ int run_verify(const VerifyArgs& a) {
       }
       vk::Draw d = scene.draw(vs, fs, reflect_variant(vs, fs), vk::material_values(*owner[v.key]));
       vk::Comparison c;
-      vk::ImageRGBA heat;
+      ImageRGBA heat;
       try {
         vk::Frame frame = vk::render(*ctx, d);
         if (on_gl) {
@@ -130,7 +130,7 @@ int run_verify(const VerifyArgs& a) {
       const double tol = vk::tolerance_for(v.features.precision).abs;
       for (auto& p : heat.pixels) p = glm::vec4(glm::vec3(float(p.x / tol)), 1.0f);
       std::string error, base = fmt::format("{}/{}.{}", a.heatmaps, v.name, target);
-      if (!vk::write_image(base + ".heat.exr", heat, error) || !vk::write_image(base + ".heat.png", heat, error))
+      if (!image::write_image(base + ".heat.exr", heat, error) || !image::write_image(base + ".heat.png", heat, error))
         fmt::print(stderr, "glint: warning: {}\n", error);
     }
   }

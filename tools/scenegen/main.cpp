@@ -15,7 +15,7 @@
 #include <tiny_gltf.h>
 
 #include "builder.hpp"
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "png.hpp"
 
 namespace {

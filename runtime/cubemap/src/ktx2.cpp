@@ -9,9 +9,10 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <glm/gtc/packing.hpp>
 
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 
 namespace glint::cube {
 namespace {
@@ -251,7 +252,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
         }
   }
   // The layout (cube.hpp GlossLod): absent, the linear one.
-  if (auto it = own.find("glint.level_exponents"); it != own.end()) {
+  if (auto it = own.find(kKeyLevelExponents); it != own.end()) {
     std::vector<double> e;
     auto number = [&](const char* key, double fallback) {
       auto k = own.find(key);
@@ -264,7 +265,8 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
       return error = "glint.level_exponents lists " + std::to_string(e.size()) + " levels, the file has " +
                      std::to_string(c.level_count()),
              false;
-    if (!lod_from_exponents(e, number("glint.gloss_scale", 10.0), number("glint.gloss_bias", 1.0), lod, why))
+    const GlossMapping mapping{number(kKeyGlossScale, kDefaultGlossScale), number(kKeyGlossBias, kDefaultGlossBias)};
+    if (!lod_from_exponents(e, mapping, lod, why))
       return error = "glint.level_exponents: " + why, false;
     c.lod = lod;
   }
@@ -283,6 +285,13 @@ bool read_ktx2(const std::filesystem::path& path, Chain& out, std::map<std::stri
     return false;
   }
   return true;
+}
+
+void set_gloss_key_values(std::map<std::string, std::string>& kv, const GlossMapping& mapping,
+                          const std::vector<double>& exponents) {
+  kv[kKeyGlossScale] = fmt::format("{}", mapping.scale);
+  kv[kKeyGlossBias] = fmt::format("{}", mapping.bias);
+  kv[kKeyLevelExponents] = format_exponents(exponents);
 }
 
 }  // namespace glint::cube

@@ -87,7 +87,7 @@ struct GlObjects {
 
 }  // namespace
 
-vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& vertex, const std::string& fragment) {
+ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& vertex, const std::string& fragment) {
   GlObjects o;
   GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
   o.program = glCreateProgram();
@@ -153,7 +153,7 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
         glTexParameteri(GL_TEXTURE_CUBE_MAP, w, GL_CLAMP_TO_EDGE);
       if (!ctx.es()) glEnable(0x884F);  // GL_TEXTURE_CUBE_MAP_SEAMLESS (always on in ES 3)
     } else {
-      const vk::ImageRGBA* img = nullptr;
+      const ImageRGBA* img = nullptr;
       for (int t = 0; t < 4; ++t)
         if (name == fmt::format("{}_texture", kTerms[t])) img = d.textures[size_t(t)];
       if (!img) throw std::runtime_error(fmt::format("no texture for sampler {}", name));
@@ -216,7 +216,7 @@ vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& v
   glDrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, nullptr);
   check_gl("draw");
 
-  vk::ImageRGBA img{d.width, d.height, std::vector<glm::vec4>(size_t(d.width) * size_t(d.height))};
+  ImageRGBA img{d.width, d.height, std::vector<glm::vec4>(size_t(d.width) * size_t(d.height))};
   std::vector<glm::vec4> rows(img.pixels.size());
   glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_FLOAT, rows.data());
   check_gl("read-back");

@@ -16,7 +16,7 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "header_claims.hpp"
 #include "module_abi.h"
 

@@ -8,14 +8,7 @@ namespace {
 
 using json = nlohmann::json;
 
-std::vector<double> numbers(const json& j) {
-  std::vector<double> out;
-  if (j.is_number()) out.push_back(j.get<double>());
-  if (j.is_array())
-    for (const auto& x : j)
-      if (x.is_number()) out.push_back(x.get<double>());
-  return out;
-}
+using manifest::numbers;
 
 std::optional<std::vector<unsigned char>> pack(const Selection& s, const json& reflection, const Values& values,
                                                std::string& error) {
@@ -29,7 +22,7 @@ std::optional<std::vector<unsigned char>> pack(const Selection& s, const json& r
     for (const auto& b : reflection["uniform_blocks"])
       if (b.is_object() && b.value("block", std::string()) == "Material") block = &b;
   if (!block) {
-    error = "variant " + s.variant->key_hex + ": the reflection declares no Material block";
+    error = "variant " + key_hex(s.variant->key) + ": the reflection declares no Material block";
     return std::nullopt;
   }
   for (const auto& [name, v] : values.params) {
@@ -46,13 +39,13 @@ std::optional<std::vector<unsigned char>> pack(const Selection& s, const json& r
     std::vector<double> v;
     if (auto o = values.members.find(name); o != values.members.end()) {
       v = o->second;
-    } else if (name == "environment_lod") {
+    } else if (name == glint::member(MemberId::environment_lod).name) {
       if (!s.environment) {
         error = "material '" + m.name + "', member environment_lod: no environment is bound; give its gloss table "
                 "(mirror slope, g1, slope, last level) in Values::members";
         return std::nullopt;
       }
-      v = {s.environment->lod.begin(), s.environment->lod.end()};
+      v = s.environment->lod.components();
     } else if (m.uniforms.contains(name)) {
       const json& u = m.uniforms[name];
       if (u.contains("param")) {
@@ -63,7 +56,7 @@ std::optional<std::vector<unsigned char>> pack(const Selection& s, const json& r
         v = numbers(u.value("value", json()));
       }
     } else {
-      error = "material '" + m.name + "' (variant " + s.variant->key_hex + "): the reflection declares Material." +
+        error = "material '" + m.name + "' (variant " + key_hex(s.variant->key) + "): the reflection declares Material." +
               name + " and the manifest gives no value for it";
       return std::nullopt;
     }

@@ -124,19 +124,13 @@ std::map<std::string, std::string> capture_key_values(const scene::Probe& probe,
     kv["glint.content"] = "inverse distance 1/|X - C| in every channel; 0 = nothing hit";
   } else {
     kv["glint.content"] = "radiance";
-    kv["glint.gloss_scale"] = fmt::format("{}", o.filter.gloss_scale);
-    kv["glint.gloss_bias"] = fmt::format("{}", o.filter.gloss_bias);
-    kv["glint.lobe"] = o.filter.lobe == bake::LobeKind::blinn ? "blinn" : "phong";
-    kv["glint.method"] = bake::method_name(o.filter.method);
     const int size = o.face_size > 0 ? o.face_size : probe.face_size;
     std::string baked;
     for (int l : bake::baked_levels(o.filter, chain_levels(o, size)))
       baked += (baked.empty() ? "" : " ") + std::to_string(l);
     kv["glint.levels_baked"] = baked;  // the others are 2×2 box placeholders
     const int levels = chain_levels(o, size);
-    const bake::Layout layout = bake::chain_layout(o.filter, levels);
-    kv["glint.layout"] = bake::layout_name(layout.kind);
-    kv["glint.level_exponents"] = cube::format_exponents(layout.exponents);
+    kv.merge(bake::chain_key_values(o.filter, bake::chain_layout(o.filter, levels)));
   }
   return kv;
 }

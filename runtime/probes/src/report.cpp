@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "glint/probes/report.hpp"
-#include "glint/runtime/image_io.hpp"
+#include "glint/image/rgba_file.hpp"
 
 namespace glint::probes {
 namespace {
@@ -139,7 +139,7 @@ bool write_probe_report(const fs::path& dir, const ProbeReport& r, const std::st
                          k.off_proxy.rmse, k.floor_on_proxy.rmse, k.frame_ms, k.fragment_instructions);
     }
     j["views"].push_back(jv);
-    if (!vk::write_image(dir / (v.view + ".png"), side_by_side(v), error)) return false;
+    if (!image::write_image(dir / (v.view + ".png"), side_by_side(v), error)) return false;
   }
   for (const auto& t : check_targets(r))
     j["targets"].push_back({{"target", t.name}, {"passed", t.passed}, {"detail", t.detail}});

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "glint/compiler/loader.hpp"
 #include "glint/compiler/planner.hpp"
 #include "glint/runtime/verify.hpp"
 
@@ -128,16 +127,20 @@ std::vector<size_t> reaching_lights(const std::vector<scene::Light>& lights, con
 std::optional<ResolvedScene> resolve_scene(scene::Scene sc, std::vector<std::string>& errors) {
   ResolvedScene rs;
   rs.scene = std::move(sc);
-  std::set<std::string> files;
-  for (const auto& in : rs.scene.instances) files.insert(in.material.file.string());
-  for (const auto& v : rs.scene.views)
-    for (const auto& in : v.objects) files.insert(in.material.file.string());
-  DiagnosticSink sink;
-  SourceSet set = load_sources({files.begin(), files.end()}, LoadOptions{}, sink);
-  rs.library = analyze(set, sink);
-  for (const auto& d : sink.all())
-    if (d.severity == Severity::error) errors.push_back(format_diagnostic(d, &set.texts));
-  if (sink.has_errors()) return std::nullopt;
+  // load_scene analysed every bound file once; a scene assembled in code
+  // has its files analysed here, once, the same way.
+  if (!rs.scene.materials) {
+    std::set<std::string> files;
+    for (const auto& in : rs.scene.instances) files.insert(in.material.file.string());
+    for (const auto& v : rs.scene.views)
+      for (const auto& in : v.objects) files.insert(in.material.file.string());
+    rs.scene.materials = std::make_shared<const AnalyzedSources>(load_and_analyze({files.begin(), files.end()}));
+  }
+  if (!rs.scene.materials->ok()) {
+    for (const std::string& e : rs.scene.materials->formatted_errors()) errors.push_back(e);
+    return std::nullopt;
+  }
+  rs.library = rs.scene.materials->library;
   Resolver r{rs.scene, rs.library, errors};
   for (size_t i = 0; i < rs.scene.instances.size(); ++i)
     if (auto d = r.resolve(rs.scene.instances[i], fmt::format("instance '{}'", rs.scene.instances[i].name), false))
@@ -186,8 +189,7 @@ Features with_correction(Features f, CorrectionKind kind, int depth_steps, bool 
   if (f.reflection == ReflectionMode::off) return f;
   f.correction = kind;
   f.depth_steps = kind == CorrectionKind::depth ? depth_steps : 0;
-  const bool has_hit = kind == CorrectionKind::sphere || kind == CorrectionKind::box || kind == CorrectionKind::depth;
-  f.distance_blur = distance_blur && has_hit && f.reflection == ReflectionMode::blurred;
+  f.distance_blur = distance_blur && has_hit_point(kind) && f.reflection == ReflectionMode::blurred;
   return f;
 }
 

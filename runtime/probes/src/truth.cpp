@@ -7,7 +7,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 
 namespace glint::probes {
 namespace {

@@ -156,7 +156,7 @@ double hit_ratio(const Corrected& c, const glm::dvec3& C) {
   return c.at_infinity || len < 1e-6 ? 1.0 : c.t / len;
 }
 
-double distance_blur_level(double gloss, const cube::GlossLod& lod, double ratio) {
+double distance_blur_level(double gloss, const GlossLod& lod, double ratio) {
   // n = 2^(10 g + 1) and a lobe width ~ n^-1/2: a hit r times as far from P
   // as from C needs g' = g - 0.2 log2(r) for the same footprint.
   const double g = std::clamp(gloss, 0.0, 1.0) - 0.2 * std::log2(std::max(ratio, 1e-30));
@@ -230,7 +230,7 @@ glm::dvec3 shade(const Features& f, const MaterialValues& m, const Scene& scene,
   // §4 / §7: gloss g samples the level the chain's table gives it (the
   // linear layout: (1 - g)(L - 1)), trilinear; the distance blur corrects g
   // by the hit's distances from P and from C.
-  const cube::GlossLod table = scene.environment->gloss_lod();
+  const GlossLod table = scene.environment->gloss_lod();
   const double gloss = std::clamp(m.gloss, 0.0, 1.0);
   double lod = f.reflection == ReflectionMode::blurred ? table.level(gloss) : 0.0;
   if (f.distance_blur) lod = distance_blur_level(gloss, table, hit_ratio(corrected, scene.probe.center));

@@ -32,18 +32,29 @@ bool node_local(const vk::GlbNode& node, glm::dmat4& out, std::string& property,
 bool parse_material_ref(const std::string& text, const std::filesystem::path& base, MaterialRef& out,
                         std::string& problem);
 
-// Checks bound materials against the compiler front end: each file loads
-// and analyses cleanly, each name exists and is concrete. Collects the
+// Checks bound materials against the compiler front end, over every bound
+// file loaded and analysed once (load): each file compiles, each name is
+// defined in the file or what it imports and is concrete. Collects the
 // textures and probes the materials use.
 class MaterialChecker {
  public:
+  // Loads every file `refs` name (those that exist), with their imports.
+  void load(const std::vector<MaterialRef>& refs);
   // Empty result means fine; then `textures` holds the texture names the
   // material samples and `probe` the probe it reflects ("" when it does not).
-  std::string check(const MaterialRef& ref, std::vector<std::string>& textures, std::string& probe);
+  std::string check(const MaterialRef& ref, std::vector<std::string>& textures, std::string& probe) const;
+  std::shared_ptr<const AnalyzedSources> sources() const { return sources_; }
+  // The front end's errors in the files `ref` reads, formatted with their
+  // source lines (at most kMaxDetails), the first time a file is asked for:
+  // a file bound many times is explained once.
+  std::vector<std::string> details_once(const MaterialRef& ref);
+  static constexpr size_t kMaxDetails = 10;
 
  private:
-  struct File;
-  std::map<std::filesystem::path, std::shared_ptr<File>> files_;
+  // The errors in the files `index` reads.
+  std::vector<const Diagnostic*> errors_in(size_t index) const;
+  std::shared_ptr<const AnalyzedSources> sources_;
+  std::set<std::filesystem::path> explained_;
 };
 
 // Decodes an image file to linear RGBA (sRGB decoded when `srgb`).

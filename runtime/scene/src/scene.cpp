@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "glint/compiler/loader.hpp"
+#include "glint/base/files.hpp"
 #include "parts.hpp"
 
 namespace glint::scene {
@@ -60,11 +60,35 @@ struct Loader {
     problem = materials.check(out, textures, probe);
     if (!problem.empty()) {
       errors.add(label, field, problem);
+      // The front end's own messages, with their source lines, once a file.
+      for (std::string& d : materials.details_once(out)) errors.out->push_back(std::move(d));
       return false;
     }
     for (const auto& t : textures) texture_needs.push_back({field, out.name, t});
     if (!probe.empty()) probe_needs.push_back({field, out.name, probe});
     return true;
+  }
+
+  // Every material file the scene binds, loaded and analysed once before
+  // any binding is checked. The references are read leniently here; bind()
+  // reports the malformed ones at their field.
+  void load_materials(const json& root) {
+    std::vector<MaterialRef> refs;
+    auto note = [&](const json& v) {
+      MaterialRef ref;
+      std::string ignore;
+      if (v.is_string() && parse_material_ref(v.get<std::string>(), dir.empty() ? fs::path(".") : dir, ref, ignore))
+        refs.push_back(ref);
+    };
+    if (auto m = root.find("materials"); m != root.end() && m->is_object())
+      for (const auto& [key, v] : m->items()) note(v);
+    if (auto vs = root.find("views"); vs != root.end() && vs->is_array())
+      for (const auto& v : *vs)
+        if (auto objects = v.find("objects"); v.is_object() && objects != v.end() && objects->is_array())
+          for (const auto& o : *objects)
+            if (o.is_object() && o.contains("material")) note(o["material"]);
+    materials.load(refs);
+    scene.materials = materials.sources();
   }
 
   const json* array(Object& o, const std::string& key) {
@@ -420,6 +444,7 @@ std::optional<Scene> load_scene(const std::filesystem::path& file, std::vector<s
 
   std::set<std::string> gltf_materials;
   l.read_geometry(root, gltf_materials);
+  l.load_materials(*j);
   l.read_materials(root, gltf_materials, !l.scene.geometry.empty());
   if (const json* t = root.get("textures"); t && t->is_object())
     for (auto it = t->begin(); it != t->end(); ++it) l.listed_textures.insert(it.key());

@@ -11,7 +11,7 @@
 namespace glint::scene {
 
 double srgb_to_linear(double v) {
-  // IEC 61966-2-1, the inverse of vk::linear_to_srgb.
+  // IEC 61966-2-1, the inverse of image::linear_to_srgb.
   return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
 }
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <mutex>
 
-#include "glint/compiler/thread_pool.hpp"
+#include "glint/base/thread_pool.hpp"
 #include "random.hpp"
 
 namespace glint::truth {

@@ -6,7 +6,6 @@
 
 #include "glint/compiler/loader.hpp"
 #include "glint/runtime/gltf.hpp"
-#include "glint/runtime/image_io.hpp"
 
 namespace glint::vk {
 namespace {

@@ -24,7 +24,7 @@ FrameValues frame_values(const Draw& d, const glm::mat4& view_proj) {
   f.view_proj = view_proj;
   f.eye = d.eye();
   f.lights = d.lights;
-  f.environment_lod = d.environment ? d.environment->gloss_lod() : cube::GlossLod::linear(1);
+  f.environment_lod = d.environment ? d.environment->gloss_lod() : GlossLod::linear(1);
   f.probe = d.probe;
   return f;
 }

@@ -119,7 +119,7 @@ struct ImageGpu {
   Image image;
   VkSampler sampler = VK_NULL_HANDLE;
   int levels = 1;
-  cube::GlossLod lod;  // cubes: the shader's environment_lod
+  GlossLod lod;  // cubes: the shader's environment_lod
 };
 
 enum class Source { texture, environment, probe_distance };
@@ -530,7 +530,7 @@ Frame Renderer::render_frame(const FrameDesc& f) {
     r.values.eye = f.eye;
     r.values.lights = d.lights;
     const ImageGpu* env = find_image(im.cubes, d.environment.id);
-    r.values.environment_lod = env ? env->lod : cube::GlossLod::linear(1);
+    r.values.environment_lod = env ? env->lod : GlossLod::linear(1);
     r.values.probe = d.probe;
   }
   TargetGpu& target = im.target(f.width, f.height);

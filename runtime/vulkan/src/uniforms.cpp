@@ -7,7 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
-#include "glint/compiler/block_members.hpp"
+#include "glint/base/block_members.hpp"
 #include "glint/package/package.hpp"
 
 namespace glint::vk {
@@ -37,61 +37,60 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
     std::string why;
     if (!w.set(member, values, why)) error = why;
   };
+  Block b;
+  if (!parse_block(name, b)) {
+    error = fmt::format("unknown uniform block '{}'", name);
+    return w.bytes();
+  }
+  // One table names the members (glint/base/block_members.hpp).
   for (const auto& member : block["members"]) {
     const std::string full = member["name"];
     std::string n = full;
     if (n.rfind(prefix, 0) == 0) n = n.substr(prefix.size());
-    if (name == "Transform") {
-      if (n == "model") set(full, m4(frame.model));
-      else if (n == "view_proj") set(full, m4(frame.view_proj));
-      else if (n == "normal_matrix") set(full, m4(glm::transpose(glm::inverse(frame.model))));
-      else error = fmt::format("unknown Transform member '{}'", n);
-    } else if (name == "Lighting") {
-      if (n == "eye") {
-        set(full, v3(frame.eye));
-      } else if (n == "lights") {
+    const BlockMember* bm = find_member(b, n);
+    if (!bm || bm->shape == MemberShape::light_field) {
+      error = fmt::format("unknown {} member '{}'", name, n);
+      continue;
+    }
+    switch (bm->id) {
+      case MemberId::transform_model: set(full, m4(frame.model)); break;
+      case MemberId::transform_view_proj: set(full, m4(frame.view_proj)); break;
+      case MemberId::transform_normal_matrix: set(full, m4(glm::transpose(glm::inverse(frame.model)))); break;
+      case MemberId::lighting_eye: set(full, v3(frame.eye)); break;
+      case MemberId::lighting_lights: {
         const size_t count = member["array"];
         for (size_t i = 0; i < count && i < frame.lights.size(); ++i)
           for (const auto& field : member["members"]) {
             const std::string f = field["name"];
             const std::string at = fmt::format("{}[{}].{}", full, i, f);
+            const BlockMember* fm = find_member(Block::lighting, f);
             const auto& l = frame.lights[i];
-            if (f == "position") set(at, v3(l.position));
-            else if (f == "diffuse") set(at, v3(l.diffuse));
-            else if (f == "specular") set(at, v3(l.specular));
-            else error = fmt::format("unknown PointLight member '{}'", f);
+            if (!fm || fm->shape != MemberShape::light_field) error = fmt::format("unknown PointLight member '{}'", f);
+            else if (fm->id == MemberId::light_position) set(at, v3(l.position));
+            else if (fm->id == MemberId::light_diffuse) set(at, v3(l.diffuse));
+            else set(at, v3(l.specular));
           }
-      } else {
-        error = fmt::format("unknown Lighting member '{}'", n);
+        break;
       }
-    } else if (name == "Material" || name == "Probe") {
-      // One table names the members (glint/compiler/block_members.hpp).
-      const BlockMember* bm = find_member(name == "Material" ? Block::material : Block::probe, n);
-      if (!bm) {
-        error = fmt::format("unknown {} member '{}'", name, n);
-        continue;
-      }
-      const reference::ProbeValues& p = frame.probe;
-      switch (bm->id) {
-        case MemberId::ambient_color: set(full, v3(m.color[0])); break;
-        case MemberId::diffuse_color: set(full, v3(m.color[1])); break;
-        case MemberId::specular_color: set(full, v3(m.color[2])); break;
-        case MemberId::emissive_color: set(full, v3(m.color[3])); break;
-        case MemberId::ambient_intensity: set(full, {m.intensity[0]}); break;
-        case MemberId::diffuse_intensity: set(full, {m.intensity[1]}); break;
-        case MemberId::specular_intensity: set(full, {m.intensity[2]}); break;
-        case MemberId::specular_power: set(full, {m.power}); break;
-        case MemberId::reflectance: set(full, {m.reflectance}); break;
-        case MemberId::gloss: set(full, {m.gloss}); break;
-        case MemberId::environment_lod: set(full, frame.environment_lod.components()); break;
-        case MemberId::probe_center: set(full, v3(p.center)); break;
-        case MemberId::probe_offset_distance: set(full, {p.offset_distance}); break;
-        case MemberId::probe_radius: set(full, {p.radius}); break;
-        case MemberId::probe_box_min: set(full, v3(p.box_min)); break;
-        case MemberId::probe_box_max: set(full, v3(p.box_max)); break;
-      }
-    } else {
-      error = fmt::format("unknown uniform block '{}'", name);
+      case MemberId::light_position:
+      case MemberId::light_diffuse:
+      case MemberId::light_specular: break;  // fields of lights[i], set above
+      case MemberId::ambient_color: set(full, v3(m.color[0])); break;
+      case MemberId::diffuse_color: set(full, v3(m.color[1])); break;
+      case MemberId::specular_color: set(full, v3(m.color[2])); break;
+      case MemberId::emissive_color: set(full, v3(m.color[3])); break;
+      case MemberId::ambient_intensity: set(full, {m.intensity[0]}); break;
+      case MemberId::diffuse_intensity: set(full, {m.intensity[1]}); break;
+      case MemberId::specular_intensity: set(full, {m.intensity[2]}); break;
+      case MemberId::specular_power: set(full, {m.power}); break;
+      case MemberId::reflectance: set(full, {m.reflectance}); break;
+      case MemberId::gloss: set(full, {m.gloss}); break;
+      case MemberId::environment_lod: set(full, frame.environment_lod.components()); break;
+      case MemberId::probe_center:
+      case MemberId::probe_offset_distance:
+      case MemberId::probe_radius:
+      case MemberId::probe_box_min:
+      case MemberId::probe_box_max: set(full, frame.probe.value(bm->id)); break;
     }
   }
   return w.bytes();

@@ -2,7 +2,7 @@
 // eye: reading a level from a cross image or from six face files, and writing
 // a chain as per-face EXRs, as cross EXRs, or as sRGB PNG previews. Inputs
 // go through read_rgb_image, so they follow the baker's texel rule; outputs
-// go through glint::vk::write_image, so no half-written file is left behind.
+// go through glint::image::write_image, so no half-written file is left behind.
 //
 // Cross layouts (cells of S×S, faces in Vulkan order and orientation,
 // docs/method.md §7: each face is placed with s to the right and t down, which
@@ -24,9 +24,9 @@
 #include <string>
 
 #include "glint/baker/source.hpp"
-#include "glint/compiler/atomic_file.hpp"
+#include "glint/base/atomic_file.hpp"
 #include "glint/cubemap/cube.hpp"
-#include "glint/runtime/renderer.hpp"
+#include "glint/base/image.hpp"
 
 namespace glint::bake {
 
@@ -34,7 +34,7 @@ enum class CrossLayout { horizontal, vertical };
 
 // The level laid out as a cross of (4S × 3S) or (3S × 4S) pixels; texels
 // are copied bit for bit, alpha included.
-glint::vk::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout);
+glint::ImageRGBA cross_image(const cube::Level& level, CrossLayout layout);
 
 // The cross layout of a w × h image of square cells: 4:3 horizontal, 3:4
 // vertical; nothing for any other aspect.
@@ -43,7 +43,7 @@ std::optional<CrossLayout> cross_layout_of(int64_t width, int64_t height);
 // The inverse of cross_image. The image must be exactly 4S × 3S
 // (horizontal) or 3S × 4S (vertical) with S ≥ 1; otherwise the result is an
 // empty level (size 0). Unused cells are ignored.
-cube::Level level_from_cross(const glint::vk::ImageRGBA& image, CrossLayout layout);
+cube::Level level_from_cross(const glint::ImageRGBA& image, CrossLayout layout);
 
 // Reads a cross image, the layout told by its aspect: 4:3 is horizontal,
 // 3:4 vertical. Loaded texels have alpha 1; `negatives` is set to the number

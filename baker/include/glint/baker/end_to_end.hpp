@@ -36,11 +36,8 @@ struct LookupSets {
 LookupSets make_lookups(const LatLong& source, size_t per_set, uint64_t seed, double peak_degrees = 3.0,
                         size_t peak_texels = 16);
 
-// The exponent gloss g means (n = 2^(scale·g + bias)); +inf at g ≥ 1.
+// The exponent gloss g means (o.gloss); +inf at g ≥ 1, where the judge reads the mirror.
 double gloss_exponent(double gloss, const FilterOptions& o);
-// The fractional level the shader samples for gloss g in an L-level chain of
-// the linear layout: (1 − g)·(L − 1). Other layouts: Layout::level.
-double gloss_level(double gloss, int levels);
 
 // The exact convolution of the source at R with the normalised, solid-angle-
 // weighted lobe of exponent n (the mirror: the source's bilinear value at R).

@@ -1,5 +1,5 @@
 // Mip-chain filters (docs/method.md §4, §7): level ℓ ≥ 1 is level 0 convolved with
-// the normalised, solid-angle-weighted lobe of level_exponent(ℓ). Each method
+// the normalised, solid-angle-weighted lobe of level ℓ's exponent. Each method
 // trades run time for error; `glint bake --report` measures both.
 //   exact       every output texel, integrated over its footprint, against
 //               every level-0 texel, in double precision: the ground truth.
@@ -10,7 +10,8 @@
 //               coarse texel placed at its energy centroid: ~constant taps.
 //   importance  `samples` lobe-distributed directions per texel read with
 //               mip-filtered trilinear lookups (GPU Gems 3, ch. 20).
-//   vulkan      importance sampling in a Vulkan compute shader.
+//   vulkan      importance sampling in a Vulkan compute shader
+//               (glint_baker_vulkan, FilterOptions::vulkan).
 //   fit         texels solved for (least squares, CGLS) so that the shader's
 //               trilinear lookups, blends included, match the convolution
 //               (fit.hpp).
@@ -18,6 +19,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,11 +40,15 @@ inline constexpr Method kMethods[] = {Method::exact, Method::cone, Method::fast,
 const char* method_name(Method m);
 std::optional<Method> parse_method(const std::string& name);
 
+struct FilterOptions;
+struct FilterResult;
+// A method implemented outside the baker (the vulkan method).
+using FilterFunction = std::function<FilterResult(const cube::Level& level0, int levels, const FilterOptions& o)>;
+
 struct FilterOptions {
   Method method = Method::fast;
   LobeKind lobe = LobeKind::phong;
-  double gloss_scale = 10.0;
-  double gloss_bias = 1.0;
+  GlossMapping gloss;  // n = 2^(scale·g + bias)
   // cone: the lobe is cut where its weight falls below 10^-quality.
   // fast: pyramid texels are at most 1/quality of the lobe's width
   // (1/sqrt(phong_equivalent)) on level 1, finer where that is cheap; its
@@ -54,6 +60,10 @@ struct FilterOptions {
   int threads = 0;   // 0: core count; results do not depend on it
   std::string device;  // vulkan: as --device
   bool validation = false;  // vulkan: run under the Khronos validation layer (tests)
+  // vulkan: its implementation, glint_baker_vulkan's filter_vulkan
+  // (glint/baker_vulkan/filter_vulkan.hpp). Unset: the method reports that
+  // it is not available, so the baker itself links no GPU code.
+  FilterFunction vulkan;
   // fit: the convolution of the original environment at a direction, where
   // the caller has it (the lat-long source: end_to_end.hpp convolve_source).
   // The fit's targets and start for lobes narrower than kFitSourceTexels
@@ -66,7 +76,7 @@ struct FilterOptions {
   // box reduction of the level above (a placeholder no draw samples).
   std::vector<bool> level_mask;
   // The exponent of each level (lobe.hpp). Unset: the linear layout of the
-  // chain's level count under gloss_scale/gloss_bias. Set: its level count
+  // chain's level count under `gloss`. Set: its level count
   // must be the chain's.
   std::optional<Layout> layout;
   // A finer cube of the same environment, or null. Its face is level 0's
@@ -94,6 +104,9 @@ int default_samples();
 Lobe level_lobe(int level, int levels, const FilterOptions& o);
 // o.layout, or the linear layout of `levels` levels.
 Layout chain_layout(const FilterOptions& o, int levels);
+// The KTX2 key/values that record how a chain of `layout` was made: its
+// gloss table (cube::set_gloss_key_values), lobe, method and layout kind.
+std::map<std::string, std::string> chain_key_values(const FilterOptions& o, const Layout& layout);
 
 struct FilterResult {
   cube::Chain chain;
@@ -124,8 +137,6 @@ cube::Chain filter_cone(const cube::Level& level0, int levels, const FilterOptio
 cube::Chain filter_fast(const cube::Level& level0, int levels, const FilterOptions& o);
 cube::Chain filter_importance(const cube::Level& level0, int levels, const FilterOptions& o);
 cube::Chain filter_fit(const cube::Level& level0, int levels, const FilterOptions& o);
-// Vulkan compute; error set when no device or the shader fails.
-FilterResult filter_vulkan(const cube::Level& level0, int levels, const FilterOptions& o);
 
 // Exact values of chosen output texels (on o.threads workers): the
 // reference for sizes where a full exact chain is unaffordable.

@@ -39,11 +39,6 @@ struct Lobe {
   double sample_cos(double u) const;
 };
 
-// Exponent of level `level` of `levels` (§7): n = 2^(scale·g + bias),
-// g = 1 − level/(levels−1). Level 0 is the mirror (+inf), and so is an
-// exponent past double range.
-double level_exponent(int level, int levels, double scale, double bias);
-
 // Which exponent each level of a chain holds, and the shader's way back from
 // gloss to a fractional level (docs/method.md §7, docs/baking.md "Layouts").
 //   linear  level ℓ holds gloss g = 1 − ℓ/(L−1): the original layout, and
@@ -70,7 +65,7 @@ std::optional<LayoutKind> parse_layout(const std::string& name);
 struct Layout {
   LayoutKind kind = LayoutKind::linear;
   std::vector<double> exponents;  // per level; [0] = +inf (the mirror)
-  cube::GlossLod lod;             // the shader's gloss → level
+  GlossLod lod;             // the shader's gloss → level
   int levels() const { return int(exponents.size()); }
   // The fractional level the shader samples for gloss g (any real g).
   double level(double gloss) const { return lod.level(gloss); }
@@ -81,14 +76,14 @@ struct Layout {
 inline constexpr double kLayoutTexels = 1.0;
 inline constexpr int kLayoutMinFace = 2;
 
-// The linear layout of `levels` levels (level_exponent).
-Layout linear_layout(int levels, double scale, double bias);
+// The linear layout of `levels` levels (linear_level_exponent, gloss.hpp).
+Layout linear_layout(int levels, const GlossMapping& mapping);
 // The texel layout of an S² chain; `max_levels` > 0 caps the level count
 // (the chain then stops above gloss 0 and the shader clamps there).
 // `phong_equivalent` converts an exponent to the phong exponent of the same
 // width (blinn: n/4), so both lobes get the same texel rule.
-Layout texel_layout(int size, double scale, double bias, LobeKind lobe = LobeKind::phong,
+Layout texel_layout(int size, const GlossMapping& mapping, LobeKind lobe = LobeKind::phong,
                     double texels = kLayoutTexels, int max_levels = 0, int min_face = kLayoutMinFace);
-// KTX2's glint.level_exponents: cube::format_exponents / parse_exponents.
+// KTX2's glint.level_exponents: format_exponents / parse_exponents.
 
 }  // namespace glint::bake

@@ -131,8 +131,10 @@ struct SweepOptions {
   size_t lookups = 2000;
   int exact_max_size = 32;
   int threads = 0;
-  bool vulkan = true;
-  std::vector<SweepSetting> settings;  // empty: sweep_settings(vulkan)
+  // The vulkan method's implementation (FilterOptions::vulkan); unset: the
+  // sweep leaves the method out.
+  FilterFunction vulkan;
+  std::vector<SweepSetting> settings;  // empty: sweep_settings(vulkan is set)
   std::function<void(const std::string& what, size_t done, size_t total)> progress;
 };
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
 
 namespace glint::ast {
 

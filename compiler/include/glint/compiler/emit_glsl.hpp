@@ -5,22 +5,10 @@
 
 #include <string>
 
-#include "glint/compiler/features.hpp"
+#include "glint/base/bindings.hpp"
+#include "glint/base/features.hpp"
 
 namespace glint {
-
-// Binding model, the same for every target (docs/binding-model.md).
-namespace binding {
-inline constexpr int kFrameSet = 0;
-inline constexpr int kTransformBinding = 0;  // vertex: model, view_proj, normal_matrix
-inline constexpr int kLightingBinding = 1;   // fragment: eye and point lights
-inline constexpr int kProbeBinding = 2;      // fragment: the draw's probe (C, proxy), corrected variants
-inline constexpr int kMaterialSet = 1;
-inline constexpr int kMaterialBinding = 0;   // material constants and parameters
-inline constexpr int kTextureBindingBase = 1;  // + Term index: ambient..emissive
-inline constexpr int kEnvironmentBinding = 5;  // samplerCube
-inline constexpr int kProbeDistanceBinding = 6;  // samplerCube of 1/|X - C|, depth-corrected variants
-}  // namespace binding
 
 struct GlslSource {
   std::string vertex;

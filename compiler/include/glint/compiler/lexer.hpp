@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
 
 namespace glint {
 

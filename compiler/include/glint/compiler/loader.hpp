@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "glint/compiler/ast.hpp"
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
+#include "glint/base/files.hpp"
 
 namespace glint {
 
@@ -41,8 +42,5 @@ struct SourceSet {
 
 SourceSet load_sources(const std::vector<std::string>& inputs, const LoadOptions& options,
                        DiagnosticSink& sink);
-
-// Reads a whole file from disk (binary-safe).
-std::optional<std::string> read_file_bytes(const std::filesystem::path& path);
 
 }  // namespace glint

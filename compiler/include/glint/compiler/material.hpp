@@ -9,19 +9,10 @@
 
 #include <glm/vec3.hpp>
 
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
+#include "glint/base/features.hpp"
 
 namespace glint {
-
-enum class Term { ambient, diffuse, specular, emissive };
-inline constexpr Term kAllTerms[] = {Term::ambient, Term::diffuse, Term::specular, Term::emissive};
-const char* term_name(Term t);
-
-enum class SpecularModel { phong, blinn };
-const char* specular_model_name(SpecularModel m);
-
-enum class CorrectionKind { none, offset, sphere, box, depth };
-const char* correction_name(CorrectionKind c);
 
 // How a blurred reflection picks its mip level: from gloss alone (right for a
 // surface at the capture point), or corrected by the hit distance
@@ -118,10 +109,6 @@ inline constexpr PropertyRange kIntensityRange{0.0, 1e6};
 inline constexpr PropertyRange kPowerRange{0.0, 1e6};
 inline constexpr PropertyRange kUnitRange{0.0, 1.0};
 inline constexpr PropertyRange kColorRange{0.0, 1e6};
-// `depth(S)`: S refinement steps; `depth` alone means kDefaultDepthSteps.
-inline constexpr int kMaxDepthSteps = 16;
-inline constexpr int kDefaultDepthSteps = 4;
-
 // Default specular exponent: the original's listings use 16.
 inline constexpr double kDefaultSpecularPower = 16.0;
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/compiler/features.hpp"
+#include "glint/base/features.hpp"
 #include "glint/compiler/material.hpp"
 
 namespace glint {

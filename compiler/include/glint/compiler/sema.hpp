@@ -24,6 +24,25 @@ struct Library {
 
 Library analyze(const SourceSet& sources, DiagnosticSink& sink);
 
+// Material files loaded (with their imports) and analysed together, once,
+// with everything the front end said about them: what a scene build hands
+// to its input key, its binding checks and its resolver, so no file is
+// parsed twice.
+struct AnalyzedSources {
+  SourceSet sources;
+  Library library;
+  std::vector<Diagnostic> diagnostics;  // errors and warnings, in the order reported
+  bool ok() const;
+  // Each error as format_diagnostic writes it (`file:line:col: error: ...`
+  // with the line quoted).
+  std::vector<std::string> formatted_errors() const;
+  // The index in sources.paths of a canonical path, or -1.
+  int file_index(const std::filesystem::path& canonical) const;
+  // The files `index` reads: itself and everything it imports, transitively.
+  std::vector<size_t> closure(size_t index) const;
+};
+AnalyzedSources load_and_analyze(const std::vector<std::string>& files, const LoadOptions& options = {});
+
 // Convenience for tests and tools: one in-memory file, no imports.
 Library analyze_source(std::string_view file, std::string_view text, DiagnosticSink& sink);
 

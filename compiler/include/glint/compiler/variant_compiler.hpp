@@ -13,14 +13,14 @@
 
 #include "glint/compiler/cache.hpp"
 #include "glint/compiler/cross_compile.hpp"
-#include "glint/compiler/diagnostics.hpp"
+#include "glint/base/diagnostics.hpp"
 #include "glint/compiler/planner.hpp"
 
 namespace glint {
 
 struct CompileOptions {
   OptLevel opt = OptLevel::performance;
-  std::vector<Target> targets{std::begin(kAllTargets), std::end(kAllTargets)};
+  std::vector<Target> targets = all_targets();
 };
 
 // Everything one variant produces. Blob names: "<target>.<stage>" for

@@ -13,6 +13,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "glint/base/gloss.hpp"
+
 namespace glint::cube {
 
 // Layer order +X, -X, +Y, -Y, +Z, -Z (Vulkan / OpenGL).
@@ -67,36 +69,6 @@ struct Level {
     return faces[size_t(face)][size_t(j) * size_t(size) + size_t(i)];
   }
 };
-
-// How a shader turns gloss g into the fractional level it samples
-// (docs/method.md §7, docs/baking.md "Layouts"):
-//   level = clamp(1 + (g1 − g)·(g > g1 ? mirror_slope : slope), 0, last)
-// g1 is the gloss level 1 holds, mirror_slope = 1/(1 − g1) blends the mirror
-// (level 0, gloss 1) with level 1, and slope is levels per unit gloss below
-// g1 (log2 n falls by scale/slope per level). The linear layout of L levels
-// is (L − 1, 1 − 1/(L − 1), L − 1, L − 1): level = (1 − g)(L − 1). The
-// shader's `environment_lod` holds (mirror_slope, g1, slope, last).
-struct GlossLod {
-  double mirror_slope = 0.0, gloss1 = 1.0, slope = 0.0, last = 0.0;
-  double level(double gloss) const;
-  // The inverse on [0, last]: the gloss the shader maps to `level` (1 at
-  // level 0, the mirror).
-  double gloss(double level) const;
-  // The four numbers as `environment_lod` holds them, x y z w.
-  std::vector<double> components() const { return {mirror_slope, gloss1, slope, last}; }
-  static GlossLod linear(int levels);
-};
-
-// The GlossLod of a chain whose level exponents are `exponents` ([0] = +inf,
-// the mirror; n = 2^(scale·g + bias)): the linear layout's, or one with a
-// constant ratio between levels 1..L−1. False (error set) for any other.
-bool lod_from_exponents(const std::vector<double>& exponents, double scale, double bias, GlossLod& out,
-                        std::string& error);
-
-// KTX2's glint.level_exponents: the exponents, space-separated, "inf" for the
-// mirror, each exact to double precision (%.17g); and back.
-std::string format_exponents(const std::vector<double>& exponents);
-bool parse_exponents(const std::string& text, std::vector<double>& exponents);
 
 struct Chain {
   std::vector<Level> levels;

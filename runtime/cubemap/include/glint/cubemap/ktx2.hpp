@@ -44,4 +44,13 @@ bool decode_ktx2(const std::string& bytes, Chain& out, std::map<std::string, std
 bool read_ktx2(const std::filesystem::path& path, Chain& out, std::map<std::string, std::string>& key_values,
                std::string& error);
 
+// The key/values that record a chain's gloss table (gloss.hpp): decode_ktx2
+// reads them into Chain::lod; a chain without them is the linear layout.
+inline constexpr const char* kKeyGlossScale = "glint.gloss_scale";
+inline constexpr const char* kKeyGlossBias = "glint.gloss_bias";
+inline constexpr const char* kKeyLevelExponents = "glint.level_exponents";
+// Sets them for a chain whose levels hold `exponents` under `mapping`.
+void set_gloss_key_values(std::map<std::string, std::string>& key_values, const GlossMapping& mapping,
+                          const std::vector<double>& exponents);
+
 }  // namespace glint::cube

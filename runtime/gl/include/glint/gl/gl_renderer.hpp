@@ -35,6 +35,6 @@ class Context {
 // the GL shader pair; the uniform layout comes from `d.reflection` (std140,
 // identical to the SPIR-V's). Returns the colour image, row 0 at the top
 // like the Vulkan frame. Throws std::runtime_error on GL errors.
-vk::ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& vertex, const std::string& fragment);
+ImageRGBA render(const Context& ctx, const vk::Draw& d, const std::string& vertex, const std::string& fragment);
 
 }  // namespace glint::gl

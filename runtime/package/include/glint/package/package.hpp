@@ -17,98 +17,29 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/base/features.hpp"
+#include "glint/base/hash.hpp"
+#include "glint/base/manifest.hpp"
+
 namespace glint::package {
 
 // The manifest format this library reads (docs/binding-model.md).
-inline constexpr int kFormatVersion = 2;
+inline constexpr int kFormatVersion = manifest::kFormatVersion;
 
-struct ModuleFile {
-  std::string file;  // relative to the package directory
-  std::string hash;  // content hash the bytes must match
-  size_t size = 0;
-};
-
-// One compiled variant: its feature values, its modules per target and stage,
-// its reflection file, and the resources it binds.
-struct Variant {
-  uint64_t key = 0;
-  std::string key_hex;  // as the manifest spells it
-  std::string name;
-  int lights = 0;
-  std::string precision;   // "full" or "relaxed"
-  std::string reflection;  // "off", "mirror" or "blurred"
-  std::string correction;  // "none", "offset", "sphere", "box", "depth"
-  std::string canonical;   // Features::canonical(); the key is XXH3-64 of "glint.variant.v1|" + canonical
-  nlohmann::json features;                                   // the manifest's whole feature record
-  nlohmann::json resources;                                  // {"blocks": [...], "samplers": [...]}
-  std::map<std::string, std::map<std::string, ModuleFile>> targets;  // target id → stage → file
-  ModuleFile reflection_file;
-};
-
-// A texture a material samples: the shipped file (empty when the package was
-// built without a scene, which binds textures), its colour space and sampler.
-struct TextureDescriptor {
-  std::string term;         // "ambient", "diffuse", "specular" or "emissive"
-  std::string name;         // texture("NAME") in the material
-  std::string sampler;      // the shader's sampler name, e.g. "diffuse_texture"
-  std::string file;         // relative to the package directory; "" if not shipped
-  std::string hash;         // content hash of the shipped file
-  std::string color_space;  // "srgb" or "linear" ("" if not shipped: the scene binding it says)
-  std::string wrap;         // "repeat"
-  std::string filter;       // "linear"
-  bool mipmaps = false;
-  int width = 0, height = 0;  // 0 when not shipped
-};
-
-// The reflection environment of a probe: the cube file and how to sample it.
-struct EnvironmentDescriptor {
-  std::string probe;
-  std::string file;           // relative to the package directory; "" if not shipped
-  std::string file_hash;      // content hash (XXH3-128) of the file
-  std::string distance_file;  // inverse-distance cube for depth corrections, or ""
-  std::string distance_hash;
-  std::string format;         // "rgba16f" or "rgba32f"
-  int face_size = 0;
-  int levels = 0;
-  std::vector<int> levels_baked;
-  double gloss_scale = 10.0, gloss_bias = 1.0;
-  // The shader's environment_lod (mirror slope, g1, slope, last level): the
-  // probe's gloss.lod, or the linear layout of `levels` when absent.
-  std::array<double, 4> lod = {0, 1, 0, 0};
-  std::string wrap = "clamp_to_edge", filter = "linear", mipmap = "linear";
-  bool seamless = true;
-  // The Probe block's values: C, the proxy and offset(d)'s distance.
-  double center[3] = {0, 0, 0}, box_min[3] = {0, 0, 0}, box_max[3] = {0, 0, 0};
-  double radius = 0.0, offset_distance = 0.0;
-};
-
-struct Param {
-  std::string name;
-  std::string type;  // "float" or "color"
-  std::vector<double> default_value;
-  double min = 0.0, max = 0.0;
-};
-
-struct Material {
-  std::string name;
-  std::string probe;       // "" when it does not reflect
-  std::string correction;  // the reflection's correction kind, "none" without one
-  // The variants' template: Features::canonical() of the folded material
-  // (l=0, p=full); a variant's key is variant_key() of it with the draw's
-  // light count (0 when unlit) and precision substituted.
-  std::string canonical;
-  bool lit = false;
-  std::vector<Param> params;
-  nlohmann::json uniforms;  // the manifest's uniform record (values padded to their type)
-  std::vector<TextureDescriptor> textures;
-  std::vector<std::string> variant_keys;  // hex keys
-};
-
-// One draw of the scene the package was built for.
-struct Draw {
-  std::string name, material, key_hex, precision, probe;
-  int lights = 0;
-};
+// The manifest's records (glint/base/manifest.hpp), shared with the writer:
+// a module or reflection file; a compiled variant (features, modules per
+// target and stage, reflection file, resources); a texture a material
+// samples; a probe's environment (the cube file, its gloss table, sampler
+// and Probe block); a material parameter; a material (uniform record,
+// textures, reflection, variant template and keys); one draw of the scene
+// the package was built for.
+using ModuleFile = manifest::FileRef;
+using Variant = manifest::VariantRecord;
+using TextureDescriptor = manifest::TextureRecord;
+using EnvironmentDescriptor = manifest::ProbeRecord;
+using Param = manifest::ParamRecord;
+using Material = manifest::MaterialRecord;
+using Draw = manifest::DrawRecord;
 
 // What a draw asks for.
 struct Query {
@@ -121,11 +52,9 @@ struct Query {
 std::string describe_variant(std::string_view key_hex, int lights, std::string_view precision,
                              std::string_view correction);
 
-// The variant key (16 hex digits) of a canonical feature string.
-std::string variant_key(std::string_view canonical);
-
-// A file's content hash as the manifest spells it (XXH3-128, 32 hex digits).
-std::string content_hash(std::string_view bytes);
+// The variant key (16 hex digits) of a canonical feature string
+// (Features::variant_key).
+inline std::string variant_key(std::string_view canonical) { return key_hex(Features::variant_key(canonical)); }
 
 // The variant a query selected, with what it binds.
 struct Selection {
@@ -154,7 +83,7 @@ class Package {
   const std::vector<Draw>& draws() const { return draws_; }  // empty unless built from a scene
   const std::vector<std::string>& targets() const { return targets_; }
   const Material* find_material(std::string_view name) const;
-  const Variant* find_variant(std::string_view key_hex) const;
+  const Variant* find_variant(uint64_t key) const;
   std::optional<EnvironmentDescriptor> environment(std::string_view probe) const;
 
   // The variant of `material` for `query`, or nothing with an error naming

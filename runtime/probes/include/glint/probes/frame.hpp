@@ -9,7 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "glint/cubemap/image.hpp"
+#include "glint/base/image.hpp"
 #include "glint/probes/scene_setup.hpp"
 #include "glint/probes/variants.hpp"
 #include "glint/runtime/context.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "glint/compiler/features.hpp"
+#include "glint/base/features.hpp"
 #include "glint/compiler/sema.hpp"
 #include "glint/reference/shading.hpp"
 #include "glint/scene/scene.hpp"

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/compiler/cache.hpp"
-#include "glint/compiler/features.hpp"
+#include "glint/base/features.hpp"
 #include "glint/compiler/shader_tools.hpp"
 
 namespace glint::probes {

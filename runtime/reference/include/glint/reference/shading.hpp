@@ -13,7 +13,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "glint/compiler/features.hpp"
+#include "glint/base/block_members.hpp"
+#include "glint/base/features.hpp"
 #include "glint/cubemap/cube.hpp"
 
 namespace glint::reference {
@@ -39,11 +40,12 @@ struct MaterialValues {
 // capture point C, the proxy the corrections intersect, offset(d)'s distance,
 // and for `depth` the captured inverse distance 1/|X - C| per direction (0
 // where nothing was hit: the sky through a window).
-struct ProbeValues {
-  glm::dvec3 center{0.0};                      // C
-  glm::dvec3 box_min{-1.0}, box_max{1.0};      // box and depth proxies
-  double radius = 1.0;                         // sphere proxy
-  double offset_distance = 1.0;                // d of offset(d)
+// The Probe block's values (block_members.hpp) and the inverse-distance
+// cube the depth correction reads. Unset, the proxy is the unit box and
+// sphere around the origin.
+struct ProbeValues : ProbeBlock {
+  ProbeValues() : ProbeBlock{glm::dvec3(0.0), glm::dvec3(-1.0), glm::dvec3(1.0), 1.0, 1.0} {}
+  explicit ProbeValues(const ProbeBlock& block) : ProbeBlock(block) {}
   const cube::Chain* inverse_distance = nullptr;  // depth; level 0 is read, channel r
 };
 
@@ -106,9 +108,9 @@ Corrected correct(const Features& f, const glm::dvec3& P, const glm::dvec3& R, c
 // g' = g - 0.2 log2(ratio), level = lod.level(g') (cube.hpp GlossLod; the
 // linear layout: clamp((1 - g')(L - 1), 0, L - 1)).
 double hit_ratio(const Corrected& c, const glm::dvec3& C);
-double distance_blur_level(double gloss, const cube::GlossLod& lod, double ratio);
+double distance_blur_level(double gloss, const GlossLod& lod, double ratio);
 inline double distance_blur_level(double gloss, int levels, double ratio) {
-  return distance_blur_level(gloss, cube::GlossLod::linear(levels), ratio);
+  return distance_blur_level(gloss, GlossLod::linear(levels), ratio);
 }
 
 // x^n with pow(0, 0) = 1 and n <= 0 giving 1 (docs/shading.md).

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +16,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "glint/cubemap/image.hpp"
+#include "glint/base/image.hpp"
+#include "glint/compiler/sema.hpp"
 #include "glint/runtime/mesh.hpp"
 
 namespace glint::scene {
@@ -93,6 +95,10 @@ struct Scene {
   std::vector<View> views;
   std::map<std::string, Texture> textures;
   Policy policy;
+  // Every material file the scene binds, with its imports, loaded and
+  // analysed once: the resolver, the build's input key and its depfile read
+  // this instead of parsing the files again.
+  std::shared_ptr<const AnalyzedSources> materials;
 
   const Probe* find_probe(const std::string& name) const;
   const View* find_view(const std::string& name) const;

@@ -52,4 +52,12 @@ struct GlbModel {
 // return false with `error` naming the file.
 bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error);
 
+// Loads a glTF 2.0 binary (.glb): every triangle primitive of every mesh,
+// through tinygltf, or through libdraco when the file requires
+// KHR_draco_mesh_compression; positions, normals (accumulated face normals
+// when absent) and UVs (zero when absent), merged into one mesh. Node
+// transforms are not applied; scenes read the same file through read_glb,
+// which keeps the primitives and the node hierarchy apart.
+bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error);
+
 }  // namespace glint::vk

@@ -15,7 +15,7 @@
 
 #include "glint/compiler/shader_tools.hpp"
 #include "glint/cubemap/cube.hpp"
-#include "glint/cubemap/image.hpp"
+#include "glint/base/image.hpp"
 #include "glint/reference/shading.hpp"
 #include "glint/runtime/context.hpp"
 #include "glint/runtime/mesh.hpp"

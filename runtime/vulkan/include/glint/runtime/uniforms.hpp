@@ -19,7 +19,7 @@ struct FrameValues {
   glm::mat4 view_proj{1.0f};
   glm::dvec3 eye{0.0};
   std::vector<reference::PointLight> lights;
-  cube::GlossLod environment_lod = cube::GlossLod::linear(1);  // the bound environment's (cube.hpp)
+  GlossLod environment_lod = GlossLod::linear(1);  // the bound environment's (cube.hpp)
   reference::ProbeValues probe;  // the Probe block (docs/binding-model.md)
 };
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "glint/compiler/features.hpp"
+#include "glint/base/features.hpp"
 #include "glint/compiler/material.hpp"
 #include "glint/runtime/renderer.hpp"
 

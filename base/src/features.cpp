@@ -1,0 +1,158 @@
+#include "glint/base/features.hpp"
+
+#include <cstdio>
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
+namespace glint {
+
+const char* term_name(Term t) {
+  switch (t) {
+    case Term::ambient: return "ambient";
+    case Term::diffuse: return "diffuse";
+    case Term::specular: return "specular";
+    case Term::emissive: return "emissive";
+  }
+  return "?";
+}
+const char* specular_model_name(SpecularModel m) { return m == SpecularModel::phong ? "phong" : "blinn"; }
+const char* correction_name(CorrectionKind c) {
+  switch (c) {
+    case CorrectionKind::none: return "none";
+    case CorrectionKind::offset: return "offset";
+    case CorrectionKind::sphere: return "sphere";
+    case CorrectionKind::box: return "box";
+    case CorrectionKind::depth: return "depth";
+  }
+  return "none";
+}
+bool has_hit_point(CorrectionKind c) {
+  return c == CorrectionKind::sphere || c == CorrectionKind::box || c == CorrectionKind::depth;
+}
+
+const char* reflection_mode_name(ReflectionMode m) {
+  return m == ReflectionMode::off ? "off" : m == ReflectionMode::mirror ? "mirror" : "blurred";
+}
+const char* precision_name(Precision p) { return p == Precision::full ? "full" : "relaxed"; }
+
+bool Features::consistent(int max_lights) const {
+  for (size_t i = 0; i < 4; ++i)
+    if (textured[i] && !term[i]) return false;
+  if (!has(Term::specular) && model != SpecularModel::phong) return false;
+  if (reflection == ReflectionMode::off && correction != CorrectionKind::none) return false;
+  if (correction != CorrectionKind::depth && depth_steps != 0) return false;
+  if (depth_steps < 0 || depth_steps > kMaxDepthSteps) return false;
+  // The distance-aware level needs a blur to correct and a hit point.
+  if (distance_blur && (reflection != ReflectionMode::blurred || !has_hit_point(correction))) return false;
+  if (lit() ? (lights < 1 || lights > max_lights) : lights != 0) return false;
+  // A variant that outputs nothing is not a shader anyone draws.
+  if (!term[0] && !term[1] && !term[2] && !term[3] && reflection == ReflectionMode::off) return false;
+  return true;
+}
+
+namespace {
+// "depth4" for depth; the plain kind name otherwise.
+std::string correction_spelling(const Features& f) {
+  std::string s = correction_name(f.correction);
+  if (f.correction == CorrectionKind::depth) s += std::to_string(f.depth_steps);
+  return s;
+}
+char digit(bool b) { return b ? '1' : '0'; }
+}  // namespace
+
+std::string Features::canonical() const {
+  std::string s = {'a', digit(term[0]), 'd', digit(term[1]), 's', digit(term[2]), 'e', digit(term[3]), '|', 't',
+                   digit(textured[0]), digit(textured[1]), digit(textured[2]), digit(textured[3])};
+  s += std::string("|m=") + specular_model_name(model) + "|r=" + reflection_mode_name(reflection) +
+       "|c=" + correction_spelling(*this) + "|l=" + std::to_string(lights) + "|p=" + precision_name(precision);
+  // New axes append only when not at their default, so older keys stay.
+  if (distance_blur) s += "|b=distance";
+  return s;
+}
+
+uint64_t Features::variant_key(std::string_view canonical) {
+  const std::string s = "glint.variant.v1|" + std::string(canonical);
+  return XXH3_64bits(s.data(), s.size());
+}
+
+std::string Features::name() const {
+  std::string out;
+  auto add = [&](const std::string& part) {
+    if (!out.empty()) out += '.';
+    out += part;
+  };
+  static const char* short_names[] = {"amb", "dif", "spec", "emi"};
+  for (size_t i = 0; i < 4; ++i) {
+    if (!term[i]) continue;
+    std::string part = short_names[i];
+    if (i == 2) part += std::string("-") + specular_model_name(model);
+    if (textured[i]) part += "-tex";
+    add(part);
+  }
+  if (reflection != ReflectionMode::off) {
+    std::string part = reflection == ReflectionMode::mirror ? "refl-mirror" : "refl-blur";
+    if (correction != CorrectionKind::none) part += "-" + correction_spelling(*this);
+    if (distance_blur) part += "-dist";
+    add(part);
+  }
+  if (lights > 0) add("l" + std::to_string(lights));
+  add(precision == Precision::full ? "fp32" : "relaxed");
+  return out;
+}
+
+std::string key_hex(uint64_t key) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(key));
+  return buf;
+}
+
+std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision) {
+  std::string out;
+  size_t start = 0;
+  while (start <= canonical.size()) {
+    size_t bar = canonical.find('|', start);
+    if (bar == std::string_view::npos) bar = canonical.size();
+    std::string field(canonical.substr(start, bar - start));
+    if (field.rfind("l=", 0) == 0) field = "l=" + std::to_string(lights);
+    if (field.rfind("p=", 0) == 0) field = "p=" + std::string(precision);
+    if (!out.empty()) out += '|';
+    out += field;
+    start = bar + 1;
+  }
+  return out;
+}
+
+uint64_t for_each_feature_point(int max_lights, const std::function<void(const Features&)>& fn) {
+  uint64_t n = 0;
+  Features f;
+  for (unsigned terms = 0; terms < 16; ++terms)
+    for (unsigned tex = 0; tex < 16; ++tex)
+      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
+        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
+          // Steps are enumerated for depth only: none, offset, sphere, box,
+          // depth(0..16) is one axis of 21 points.
+          for (int corr_point = 0; corr_point < 4 + kMaxDepthSteps + 1; ++corr_point)
+            for (bool dist : {false, true})
+              for (int lights = 0; lights <= max_lights; ++lights)
+                for (auto prec : {Precision::full, Precision::relaxed}) {
+                  for (size_t i = 0; i < 4; ++i) {
+                    f.term[i] = (terms >> i) & 1u;
+                    f.textured[i] = (tex >> i) & 1u;
+                  }
+                  f.model = model;
+                  f.reflection = refl;
+                  static constexpr CorrectionKind kinds[] = {CorrectionKind::none, CorrectionKind::offset,
+                                                             CorrectionKind::sphere, CorrectionKind::box};
+                  f.correction = corr_point < 4 ? kinds[corr_point] : CorrectionKind::depth;
+                  f.depth_steps = corr_point < 4 ? 0 : corr_point - 4;
+                  f.distance_blur = dist;
+                  f.lights = lights;
+                  f.precision = prec;
+                  ++n;
+                  fn(f);
+                }
+  return n;
+}
+
+}  // namespace glint
