@@ -25,6 +25,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(GlintTargets)
 include(GlintDependencies)
+include(GlintLayers)
 
 add_subdirectory(base)
 add_subdirectory(compiler)
@@ -35,6 +36,9 @@ add_subdirectory(tools/scenegen)
 # cmake --install: the glint executable, the libraries, headers and the
 # relocatable CMake package (docs/integration.md).
 include(GlintInstall)
+# Every link points down a layer (cmake/GlintLayers.cmake); tests/CMakeLists
+# checks the includes too.
+glint_check_layering()
 
 if(GLINT_BUILD_TESTS)
   enable_testing()

@@ -111,3 +111,14 @@ add_subdirectory(install)
 
 glint_test(test_build test_build.cpp)
 target_link_libraries(test_build PRIVATE glint_scene_build glint_baker)
+
+# Layering (cmake/GlintLayers.cmake): configure refuses an upward link; this
+# checks every glint include of every library's sources, and that the check
+# does fail on an upward include (the fixture, read as the baker's).
+add_test(NAME layering_includes COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
+add_test(NAME layering_refuses_an_upward_include COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DEXTRA_FILE=${CMAKE_CURRENT_SOURCE_DIR}/layering/upward_include.hpp -DEXTRA_LIBRARY=glint_baker
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
+set_tests_properties(layering_refuses_an_upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "upward_include.hpp \\(glint_baker, layer 2\\) includes glint/probes")

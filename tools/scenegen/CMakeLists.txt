@@ -2,4 +2,4 @@
 # textures (docs/scene.md). Regenerate with `glint-scenegen scenes`.
 add_executable(glint-scenegen main.cpp builder.cpp png.cpp)
 glint_target_defaults(glint-scenegen)
-target_link_libraries(glint-scenegen PRIVATE glint_compiler TinyGLTF::TinyGLTF)  # write discipline (atomic_file.hpp)
+target_link_libraries(glint-scenegen PRIVATE glint_base TinyGLTF::TinyGLTF)  # write discipline (atomic_file.hpp)
