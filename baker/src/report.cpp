@@ -145,25 +145,32 @@ constexpr double kPanelW = 520, kPanelH = 380;
 constexpr double kLeft = 72, kRight = 24, kTop = 34, kBottom = 70;
 constexpr double kHeader = 92;
 
-// `front`: pareto_front(runs); `on_front`: the same as flags per run.
-void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Group& g,
-                const std::vector<size_t>& front, const std::vector<bool>& on_front,
-                const std::vector<std::string>& methods, double ox, double oy) {
-  auto o = std::back_inserter(out);
-  const double px = ox + kLeft, py = oy + kTop;
-  const double pw = kPanelW - kLeft - kRight, ph = kPanelH - kTop - kBottom;
-
-  // Ranges over what can go on a log axis; the 1 % guide always shows.
-  double tmin = HUGE_VAL, tmax = -HUGE_VAL, emin = 0.01, emax = 0.01;
+// A panel's plot area and its log axes: ranges over what can go on a log
+// axis (the 1 % guide always shows), each layout's floor, and what could not
+// be placed.
+struct PanelScale {
+  double px = 0, py = 0, pw = 0, ph = 0;
+  Decades xd, yd;
   bool zero_error = false, zero_time = false;
   size_t unplotted = 0;
-  // Each layout's floor, from its first run (every run of a layout shares it).
-  std::vector<std::pair<std::string, double>> floors;
+  std::vector<std::pair<std::string, double>> floors;  // per layout, from its first run
+  double X(double t) const { return t > 0 ? px + (std::log10(t) - xd.lo) / (xd.hi - xd.lo) * pw : px; }
+  double Y(double e) const { return e > 0 ? py + ph - (std::log10(e) - yd.lo) / (yd.hi - yd.lo) * ph : py + ph; }
+};
+
+PanelScale panel_scale(const std::vector<ReportRun>& runs, const Group& g, double ox, double oy) {
+  PanelScale sc;
+  sc.px = ox + kLeft;
+  sc.py = oy + kTop;
+  sc.pw = kPanelW - kLeft - kRight;
+  sc.ph = kPanelH - kTop - kBottom;
+  double tmin = HUGE_VAL, tmax = -HUGE_VAL, emin = 0.01, emax = 0.01;
+  // Every run of a layout shares its floor.
   for (size_t k : g.runs) {
     const double f = floor_error(runs[k]);
-    if (std::none_of(floors.begin(), floors.end(), [&](const auto& p) { return p.first == runs[k].layout; }) &&
+    if (std::none_of(sc.floors.begin(), sc.floors.end(), [&](const auto& p) { return p.first == runs[k].layout; }) &&
         std::isfinite(f) && f > 0) {
-      floors.emplace_back(runs[k].layout, f);
+      sc.floors.emplace_back(runs[k].layout, f);
       emin = std::min(emin, f);
       emax = std::max(emax, f);
     }
@@ -171,91 +178,100 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
   for (size_t k : g.runs) {
     const ReportRun& r = runs[k];
     if (!finite_run(r) || headline_error(r) < 0) {
-      ++unplotted;
+      ++sc.unplotted;
       continue;
     }
     if (r.seconds > 0) {
       tmin = std::min(tmin, r.seconds);
       tmax = std::max(tmax, r.seconds);
     } else {
-      zero_time = true;
+      sc.zero_time = true;
     }
     if (headline_error(r) > 0) {
       emin = std::min(emin, headline_error(r));
       emax = std::max(emax, headline_error(r));
     } else {
-      zero_error = true;
+      sc.zero_error = true;
     }
   }
   if (tmin > tmax) tmin = tmax = 1.0;
-  Decades xd = decades(tmin, tmax), yd = decades(emin, emax);
+  sc.xd = decades(tmin, tmax);
+  sc.yd = decades(emin, emax);
   // Clamped points get a decade of their own, so they never sit on a real one.
-  if (zero_time) --xd.lo;
-  if (zero_error) --yd.lo;
-  auto X = [&](double t) { return t > 0 ? px + (std::log10(t) - xd.lo) / (xd.hi - xd.lo) * pw : px; };
-  auto Y = [&](double e) { return e > 0 ? py + ph - (std::log10(e) - yd.lo) / (yd.hi - yd.lo) * ph : py + ph; };
+  if (sc.zero_time) --sc.xd.lo;
+  if (sc.zero_error) --sc.yd.lo;
+  return sc;
+}
 
-  fmt::format_to(o, R"(<g class="panel">)"
-                    "\n");
-  fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" font-size="13" font-weight="bold">{}, {}² faces</text>)"
-                    "\n",
-                 px, oy + 20, xml_escape(g.map), g.size);
-  fmt::format_to(o, R"(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#444"/>)"
-                    "\n",
-                 px, py, pw, ph);
-
-  // Decade grid, labels (thinned when there are many decades) and minor ticks.
-  auto axis = [&](Decades d, bool horizontal) {
-    const int span = d.hi - d.lo, every = std::max(1, (span + 7) / 8);
-    for (int k = d.lo; k <= d.hi; ++k) {
-      const double v = std::pow(10.0, k);
+// Decade grid, labels (thinned when there are many decades) and minor ticks
+// of one axis.
+void draw_axis(std::string& out, const PanelScale& sc, Decades d, bool horizontal) {
+  auto o = std::back_inserter(out);
+  const double px = sc.px, py = sc.py, pw = sc.pw, ph = sc.ph;
+  const int span = d.hi - d.lo, every = std::max(1, (span + 7) / 8);
+  for (int k = d.lo; k <= d.hi; ++k) {
+    const double v = std::pow(10.0, k);
+    if (horizontal) {
+      const double x = sc.X(v);
+      fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{1:.2f}" x2="{0:.2f}" y2="{2:.2f}" stroke="#ddd"/>)"
+                        "\n",
+                     x, py, py + ph);
+      if ((k - d.lo) % every == 0)
+        fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="middle">{}</text>)"
+                          "\n",
+                       x, py + ph + 18, superscript(k));
+    } else {
+      const double y = sc.Y(v);
+      fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#ddd"/>)"
+                        "\n",
+                     px, px + pw, y);
+      if ((k - d.lo) % every == 0)
+        fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="end">{}</text>)"
+                          "\n",
+                       px - 6, y + 4, superscript(k));
+    }
+    if (span > 6 || k == d.hi) continue;
+    for (int m = 2; m <= 9; ++m) {
       if (horizontal) {
-        const double x = X(v);
-        fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{1:.2f}" x2="{0:.2f}" y2="{2:.2f}" stroke="#ddd"/>)"
+        const double x = sc.X(m * v);
+        fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{1:.2f}" x2="{0:.2f}" y2="{2:.2f}" stroke="#444"/>)"
                           "\n",
-                       x, py, py + ph);
-        if ((k - d.lo) % every == 0)
-          fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="middle">{}</text>)"
-                            "\n",
-                         x, py + ph + 18, superscript(k));
+                       x, py + ph, py + ph - 4);
       } else {
-        const double y = Y(v);
-        fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#ddd"/>)"
+        const double y = sc.Y(m * v);
+        fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#444"/>)"
                           "\n",
-                       px, px + pw, y);
-        if ((k - d.lo) % every == 0)
-          fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="end">{}</text>)"
-                            "\n",
-                         px - 6, y + 4, superscript(k));
-      }
-      if (span > 6 || k == d.hi) continue;
-      for (int m = 2; m <= 9; ++m) {
-        if (horizontal) {
-          const double x = X(m * v);
-          fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{1:.2f}" x2="{0:.2f}" y2="{2:.2f}" stroke="#444"/>)"
-                            "\n",
-                         x, py + ph, py + ph - 4);
-        } else {
-          const double y = Y(m * v);
-          fmt::format_to(o, R"(<line x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#444"/>)"
-                            "\n",
-                         px, px + 4, y);
-        }
+                       px, px + 4, y);
       }
     }
-  };
-  axis(xd, true);
-  axis(yd, false);
+  }
+}
+
+// The frame, both axes and their titles.
+void draw_frame(std::string& out, const PanelScale& sc, const Group& g, double ox, double oy) {
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" font-size="13" font-weight="bold">{}, {}² faces</text>)"
+                    "\n",
+                 sc.px, oy + 20, xml_escape(g.map), g.size);
+  fmt::format_to(o, R"(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="none" stroke="#444"/>)"
+                    "\n",
+                 sc.px, sc.py, sc.pw, sc.ph);
+  draw_axis(out, sc, sc.xd, true);
+  draw_axis(out, sc, sc.yd, false);
   fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="middle">run time (s)</text>)"
                     "\n",
-                 px + pw / 2, py + ph + 36);
+                 sc.px + sc.pw / 2, sc.py + sc.ph + 36);
   fmt::format_to(o,
                  R"svg(<text x="{0:.2f}" y="{1:.2f}" text-anchor="middle" transform="rotate(-90 {0:.2f} {1:.2f})">)svg"
                  "worst band relative RMSE</text>\n",
-                 ox + 18, py + ph / 2);
+                 ox + 18, sc.py + sc.ph / 2);
+}
 
-  // The 1 % guide.
-  const double y1 = Y(0.01);
+// The 1 % guide, and the floors: what each layout loses whatever the baker does.
+void draw_guides(std::string& out, const PanelScale& sc) {
+  auto o = std::back_inserter(out);
+  const double px = sc.px, pw = sc.pw;
+  const double y1 = sc.Y(0.01);
   fmt::format_to(o,
                  R"(<line class="guide" x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#888" )"
                  R"(stroke-dasharray="6 4"/>)"
@@ -264,10 +280,8 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
   fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" text-anchor="end" fill="#666" font-size="11">1 % error</text>)"
                     "\n",
                  px + pw - 4, y1 - 4);
-
-  // The floors: what each layout loses whatever the baker does.
-  for (size_t n = 0; n < floors.size(); ++n) {
-    const double y = Y(floors[n].second);
+  for (size_t n = 0; n < sc.floors.size(); ++n) {
+    const double y = sc.Y(sc.floors[n].second);
     fmt::format_to(o,
                    R"(<line class="floor" x1="{0:.2f}" y1="{2:.2f}" x2="{1:.2f}" y2="{2:.2f}" stroke="#b00" )"
                    R"(stroke-width="1.2" stroke-dasharray="{3}"/>)"
@@ -275,34 +289,41 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
                    px, px + pw, y, n == 0 ? "none" : "2 3");
     fmt::format_to(o, R"(<text x="{:.2f}" y="{:.2f}" fill="#b00" font-size="11">floor ({})</text>)"
                       "\n",
-                   px + 4 + 90 * double(n), y - 4, xml_escape(floors[n].first));
+                   px + 4 + 90 * double(n), y - 4, xml_escape(sc.floors[n].first));
   }
+}
 
-  // The front as the boundary of what it attains: flat to the next point's
-  // time, then down to its error.
+// The front as the boundary of what it attains: flat to the next point's
+// time, then down to its error.
+void draw_front(std::string& out, const PanelScale& sc, const std::vector<ReportRun>& runs, const Group& g,
+                const std::vector<size_t>& front) {
   std::vector<size_t> on;
   for (size_t k : front)
     if (std::find(g.runs.begin(), g.runs.end(), k) != g.runs.end()) on.push_back(k);
-  if (!on.empty()) {
-    std::string pts;
-    for (size_t n = 0; n < on.size(); ++n) {
-      const double x = X(runs[on[n]].seconds), y = Y(headline_error(runs[on[n]]));
-      if (n > 0) pts += fmt::format(" {:.2f},{:.2f}", x, Y(headline_error(runs[on[n - 1]])));
-      pts += fmt::format("{}{:.2f},{:.2f}", n ? " " : "", x, y);
-    }
-    fmt::format_to(o, R"(<polyline class="pareto-front" points="{}" fill="none" stroke="#000" stroke-width="1.5"/>)"
-                      "\n",
-                   pts);
+  if (on.empty()) return;
+  std::string pts;
+  for (size_t n = 0; n < on.size(); ++n) {
+    const double x = sc.X(runs[on[n]].seconds), y = sc.Y(headline_error(runs[on[n]]));
+    if (n > 0) pts += fmt::format(" {:.2f},{:.2f}", x, sc.Y(headline_error(runs[on[n - 1]])));
+    pts += fmt::format("{}{:.2f},{:.2f}", n ? " " : "", x, y);
   }
+  fmt::format_to(std::back_inserter(out),
+                 R"(<polyline class="pareto-front" points="{}" fill="none" stroke="#000" stroke-width="1.5"/>)"
+                 "\n",
+                 pts);
+}
 
+void draw_markers(std::string& out, const PanelScale& sc, const std::vector<ReportRun>& runs, const Group& g,
+                  const std::vector<bool>& on_front, const std::vector<std::string>& methods) {
   for (size_t k : g.runs) {
     const ReportRun& r = runs[k];
     if (!finite_run(r) || headline_error(r) < 0) continue;
-    const double x = X(r.seconds), y = Y(headline_error(r));
+    const double x = sc.X(r.seconds), y = sc.Y(headline_error(r));
     if (on_front[k])
-      fmt::format_to(o, R"(<circle class="front-ring" cx="{:.2f}" cy="{:.2f}" r="9" fill="none" stroke="#000" )"
-                        R"(stroke-width="1.5"/>)"
-                        "\n",
+      fmt::format_to(std::back_inserter(out),
+                     R"(<circle class="front-ring" cx="{:.2f}" cy="{:.2f}" r="9" fill="none" stroke="#000" )"
+                     R"(stroke-width="1.5"/>)"
+                     "\n",
                      x, y);
     const std::string tip =
         fmt::format("<title>{} {}, {} layout: {:.3g} s, worst band {:.3g} % (floor {:.3g} %){}</title>",
@@ -310,15 +331,31 @@ void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Grou
                     100 * headline_error(r), 100 * floor_error(r), on_front[k] ? " (Pareto front)" : "");
     out += marker(style_of(r.method, methods), x, y, 5, "marker", tip, r.layout == kTexel) + "\n";
   }
+}
 
+void draw_notes(std::string& out, const PanelScale& sc) {
   std::vector<std::string> notes;
-  if (zero_error) notes.push_back("on the bottom edge: error 0");
-  if (zero_time) notes.push_back("on the left edge: time 0");
-  if (unplotted) notes.push_back(fmt::format("{} run(s) without a finite error not drawn", unplotted));
+  if (sc.zero_error) notes.push_back("on the bottom edge: error 0");
+  if (sc.zero_time) notes.push_back("on the left edge: time 0");
+  if (sc.unplotted) notes.push_back(fmt::format("{} run(s) without a finite error not drawn", sc.unplotted));
   for (size_t n = 0; n < notes.size(); ++n)
-    fmt::format_to(o, R"(<text class="note" x="{:.2f}" y="{:.2f}" font-size="10" fill="#444">{}</text>)"
-                      "\n",
-                   px, py + ph + 52 + 12 * double(n), xml_escape(notes[n]));
+    fmt::format_to(std::back_inserter(out),
+                   R"(<text class="note" x="{:.2f}" y="{:.2f}" font-size="10" fill="#444">{}</text>)"
+                   "\n",
+                   sc.px, sc.py + sc.ph + 52 + 12 * double(n), xml_escape(notes[n]));
+}
+
+// `front`: pareto_front(runs); `on_front`: the same as flags per run.
+void draw_panel(std::string& out, const std::vector<ReportRun>& runs, const Group& g,
+                const std::vector<size_t>& front, const std::vector<bool>& on_front,
+                const std::vector<std::string>& methods, double ox, double oy) {
+  const PanelScale sc = panel_scale(runs, g, ox, oy);
+  out += "<g class=\"panel\">\n";
+  draw_frame(out, sc, g, ox, oy);
+  draw_guides(out, sc);
+  draw_front(out, sc, runs, g, front);
+  draw_markers(out, sc, runs, g, on_front, methods);
+  draw_notes(out, sc);
   out += "</g>\n";
 }
 

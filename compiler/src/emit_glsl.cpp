@@ -240,18 +240,31 @@ std::string vertex_shader(const Features& f) {
   return w.out;
 }
 
-std::string fragment_shader(const Features& f) {
-  const bool relaxed = f.precision == Precision::relaxed;
-  // Colour math is mediump (RelaxedPrecision) in relaxed variants; positions,
-  // normals and directions stay highp.
-  const std::string cp = relaxed ? "mediump " : "";
-  const bool local = f.has_local();
-  const bool reflection = f.reflection != ReflectionMode::off;
-  // Reflection always reads k (the table's `reflectance` row): without local
-  // terms the result is k * env (k = 1 for a folded mirror), with them
-  // mix(local, env, k).
+// How a fragment shader writes colour math: mediump (RelaxedPrecision) in
+// relaxed variants, with every colour kept inside fp16's finite range;
+// positions, normals and directions stay highp.
+struct ColourMath {
+  const Features& f;
+  bool relaxed = f.precision == Precision::relaxed;
+  std::string cp = relaxed ? "mediump " : "";
+  // A term's colour: texture(...) * factor, or the factor.
+  std::string color_of(Term t) const {
+    const char* n = kTermNames[size_t(t)];
+    return f.is_textured(t) ? fmt::format("texture({}_texture, v_uv).rgb * material.{}_color", n, n)
+                            : fmt::format("material.{}_color", n);
+  }
+  std::string limit(const std::string& e) const { return relaxed ? fmt::format("clamp_half({})", e) : e; }
+  // c_sum += term, kept inside fp16's range after every addition in relaxed
+  // variants (the sum of in-range terms can still overflow).
+  void accumulate(Writer& w, const std::string& indent, const std::string& term) const {
+    w.out += relaxed ? fmt::format("{}c_sum = clamp_half(c_sum + {});\n", indent, term)
+                     : fmt::format("{}c_sum += {};\n", indent, term);
+  }
+};
 
-  Writer w;
+// Inputs, blocks, samplers and helper functions of a fragment shader.
+void fragment_declarations(Writer& w, const Features& f, const ColourMath& cm) {
+  const std::string& cp = cm.cp;
   w.line("#version 450");
   w.line("// glint variant {} ({})", f.name(), key_hex(f.key()));
   w.line("");
@@ -279,7 +292,7 @@ std::string fragment_shader(const Features& f) {
     if (f.is_textured(t))
       w.line("layout(set = {}, binding = {}) uniform {}sampler2D {}_texture;", binding::kMaterialSet,
              binding::kTextureBindingBase + int(t), cp, kTermNames[size_t(t)]);
-  if (reflection)
+  if (f.reflection != ReflectionMode::off)
     w.line("layout(set = {}, binding = {}) uniform samplerCube environment;", binding::kMaterialSet,
            binding::kEnvironmentBinding);
   if (f.correction == CorrectionKind::depth)
@@ -287,27 +300,96 @@ std::string fragment_shader(const Features& f) {
            binding::kMaterialSet, binding::kProbeDistanceBinding);
   w.line("");
   w.out += kSafeMath;
-  if (relaxed) {
+  if (cm.relaxed) {
     w.line("");
     w.line("// Relaxed precision: keep every colour inside fp16's finite range.");
     w.line("mediump vec3 clamp_half(vec3 c) {{ return clamp(c, vec3(0.0), vec3(65504.0)); }}");
   }
   w.out += correction_functions(f);
   w.line("");
-  // term colour: texture(...) * factor, or the factor.
-  auto color_of = [&](Term t) {
-    const char* n = kTermNames[size_t(t)];
-    return f.is_textured(t) ? fmt::format("texture({}_texture, v_uv).rgb * material.{}_color", n, n)
-                            : fmt::format("material.{}_color", n);
-  };
-  auto limit = [&](const std::string& e) { return relaxed ? fmt::format("clamp_half({})", e) : e; };
-  // c_sum += term, kept inside fp16's range after every addition in relaxed
-  // variants (the sum of in-range terms can still overflow).
-  auto accumulate = [&](const std::string& indent, const std::string& term) {
-    w.out += relaxed ? fmt::format("{}c_sum = clamp_half(c_sum + {});\n", indent, term)
-                     : fmt::format("{}c_sum += {};\n", indent, term);
-  };
+}
 
+// main's local colour (method §1): the four terms and their combination.
+void local_terms(Writer& w, const Features& f, const ColourMath& cm) {
+  const std::string& cp = cm.cp;
+  // The running sum stays highp: SPIRV-Cross 2021 emits broken ES code
+  // for a mediump loop-carried value (undeclared hp_copy_* temporaries).
+  w.line("    vec3 c_sum = vec3(0.0);");
+  if (f.has(Term::ambient))
+    cm.accumulate(w, "    ", cm.limit(fmt::format("{} * material.ambient_intensity", cm.color_of(Term::ambient))));
+  if (f.lit()) {
+    if (f.has(Term::diffuse))
+      w.line("    {}vec3 c_diffuse = {};", cp,
+             cm.limit(fmt::format("{} * material.diffuse_intensity", cm.color_of(Term::diffuse))));
+    if (f.has(Term::specular)) {
+      w.line("    {}vec3 c_specular = {};", cp,
+             cm.limit(fmt::format("{} * material.specular_intensity", cm.color_of(Term::specular))));
+      if (f.model == SpecularModel::phong) w.line("    vec3 R_view = reflect(-V, N);  // R = -V + 2(N.V)N");
+    }
+    w.line("    for (int i = 0; i < {}; ++i) {{", f.lights);
+    w.line("        vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);");
+    if (f.has(Term::diffuse))
+      cm.accumulate(w, "        ", cm.limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)"));
+    if (f.has(Term::specular)) {
+      // docs/method.md §1: max(R.L, 0)^n, and 0 for a light behind the surface.
+      if (f.model == SpecularModel::phong) {
+        w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(R_view, L), 0.0), material.specular_power) : 0.0;");
+      } else {
+        w.line("        vec3 H = safe_normalize(L + V, L);");
+        w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(N, H), 0.0), material.specular_power) : 0.0;");
+      }
+      cm.accumulate(w, "        ", cm.limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
+    }
+    w.line("    }}");
+  }
+  if (f.has(Term::emissive))
+    w.line("    {}vec3 c_local = max({}, c_sum);", cp, cm.limit(cm.color_of(Term::emissive)));
+  else
+    w.line("    {}vec3 c_local = c_sum;", cp);
+}
+
+// main's environment colour (method §2–§5): the mirror direction, its
+// correction, the level gloss selects, and the mix with the local colour.
+// Reflection always reads k (the table's `reflectance` row): without local
+// terms the result is k * env (k = 1 for a folded mirror), with them
+// mix(local, env, k).
+void reflection_term(Writer& w, const Features& f, const ColourMath& cm) {
+  const std::string& cp = cm.cp;
+  w.line("    vec3 I = -V;  // normalize(P - E)");
+  w.line("    vec3 R = I - 2.0 * dot(N, I) * N;");
+  if (f.distance_blur) {
+    w.line("    float ratio;  // |X - P| / |X - C|");
+    w.line("    R = correct_reflection(P, R, ratio);");
+  } else if (f.correction != CorrectionKind::none) {
+    w.line("    R = correct_reflection(P, R);");
+  }
+  if (f.reflection == ReflectionMode::blurred) {
+    // docs/method.md §7: the inverse of the environment's level table,
+    // level = 1 + (g1 - g)·(g > g1 ? mirror slope : slope), clamped to the
+    // chain (environment_lod = (mirror slope, g1, slope, last level)).
+    if (f.distance_blur) {
+      // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
+      // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
+      w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
+    } else {
+      w.line("    float g = clamp(material.gloss, 0.0, 1.0);");
+    }
+    w.line("    vec4 lod = material.environment_lod;");
+    w.line("    float level = clamp(1.0 + (lod.y - g) * (g > lod.y ? lod.x : lod.z), 0.0, lod.w);");
+  } else {
+    w.line("    float level = 0.0;  // mirror: gloss 1 samples level 0");
+  }
+  w.line("    {}vec3 c_env = {};", cp, cm.limit("textureLod(environment, R, level).rgb"));
+  if (f.has_local())
+    w.line("    {}vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));", cp);
+  else
+    w.line("    {}vec3 c = c_env * clamp(material.reflectance, 0.0, 1.0);", cp);
+}
+
+std::string fragment_shader(const Features& f) {
+  const ColourMath cm{f};
+  Writer w;
+  fragment_declarations(w, f, cm);
   w.line("void main() {{");
   if (f.needs_position()) w.line("    vec3 P = v_position;");
   if (f.needs_normal()) {
@@ -322,74 +404,12 @@ std::string fragment_shader(const Features& f) {
       w.line("    vec3 N = safe_normalize(v_normal, vec3(0.0, 1.0, 0.0));");
     }
   }
-  if (local) {
-    // The running sum stays highp: SPIRV-Cross 2021 emits broken ES code
-    // for a mediump loop-carried value (undeclared hp_copy_* temporaries).
-    w.line("    vec3 c_sum = vec3(0.0);");
-    if (f.has(Term::ambient))
-      accumulate("    ", limit(fmt::format("{} * material.ambient_intensity", color_of(Term::ambient))));
-    if (f.lit()) {
-      if (f.has(Term::diffuse))
-        w.line("    {}vec3 c_diffuse = {};", cp, limit(fmt::format("{} * material.diffuse_intensity", color_of(Term::diffuse))));
-      if (f.has(Term::specular)) {
-        w.line("    {}vec3 c_specular = {};", cp, limit(fmt::format("{} * material.specular_intensity", color_of(Term::specular))));
-        if (f.model == SpecularModel::phong) w.line("    vec3 R_view = reflect(-V, N);  // R = -V + 2(N.V)N");
-      }
-      w.line("    for (int i = 0; i < {}; ++i) {{", f.lights);
-      w.line("        vec3 L = safe_normalize(lighting.lights[i].position.xyz - P, N);");
-      if (f.has(Term::diffuse))
-        accumulate("        ", limit("c_diffuse * lighting.lights[i].diffuse.rgb * max(dot(N, L), 0.0)"));
-      if (f.has(Term::specular)) {
-        // docs/method.md §1: max(R.L, 0)^n, and 0 for a light behind the surface.
-        if (f.model == SpecularModel::phong) {
-          w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(R_view, L), 0.0), material.specular_power) : 0.0;");
-        } else {
-          w.line("        vec3 H = safe_normalize(L + V, L);");
-          w.line("        float lobe = dot(N, L) > 0.0 ? safe_pow(max(dot(N, H), 0.0), material.specular_power) : 0.0;");
-        }
-        accumulate("        ", limit("c_specular * lighting.lights[i].specular.rgb * lobe"));
-      }
-      w.line("    }}");
-    }
-    if (f.has(Term::emissive))
-      w.line("    {}vec3 c_local = max({}, c_sum);", cp, limit(color_of(Term::emissive)));
-    else
-      w.line("    {}vec3 c_local = c_sum;", cp);
-  }
-  if (reflection) {
-    w.line("    vec3 I = -V;  // normalize(P - E)");
-    w.line("    vec3 R = I - 2.0 * dot(N, I) * N;");
-    if (f.distance_blur) {
-      w.line("    float ratio;  // |X - P| / |X - C|");
-      w.line("    R = correct_reflection(P, R, ratio);");
-    } else if (f.correction != CorrectionKind::none) {
-      w.line("    R = correct_reflection(P, R);");
-    }
-    if (f.reflection == ReflectionMode::blurred) {
-      // docs/method.md §7: the inverse of the environment's level table,
-      // level = 1 + (g1 - g)·(g > g1 ? mirror slope : slope), clamped to the
-      // chain (environment_lod = (mirror slope, g1, slope, last level)).
-      if (f.distance_blur) {
-        // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
-        // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
-        w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
-      } else {
-        w.line("    float g = clamp(material.gloss, 0.0, 1.0);");
-      }
-      w.line("    vec4 lod = material.environment_lod;");
-      w.line("    float level = clamp(1.0 + (lod.y - g) * (g > lod.y ? lod.x : lod.z), 0.0, lod.w);");
-    } else {
-      w.line("    float level = 0.0;  // mirror: gloss 1 samples level 0");
-    }
-    w.line("    {}vec3 c_env = {};", cp, limit("textureLod(environment, R, level).rgb"));
-    if (local)
-      w.line("    {}vec3 c = mix(c_local, c_env, clamp(material.reflectance, 0.0, 1.0));", cp);
-    else
-      w.line("    {}vec3 c = c_env * clamp(material.reflectance, 0.0, 1.0);", cp);
-  } else {
-    w.line("    {}vec3 c = c_local;", cp);
-  }
-  w.line("    out_color = vec4({}, 1.0);", limit("c"));
+  if (f.has_local()) local_terms(w, f, cm);
+  if (f.reflection != ReflectionMode::off)
+    reflection_term(w, f, cm);
+  else
+    w.line("    {}vec3 c = c_local;", cm.cp);
+  w.line("    out_color = vec4({}, 1.0);", cm.limit("c"));
   w.line("}}");
   return w.out;
 }

@@ -217,58 +217,52 @@ int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, Pa
   return kExitOk;
 }
 
-int run_render(const RenderArgs& a) {
-  vk::Draw d;
-  if (int rc = setup_view(a, d)) return rc;
-  // The material: compiled here from FILE:NAME, or taken from a package.
-  Material m;
-  Features f;
-  Variant v;
-  VariantInfo info;
-  PackageSource src;
-  if (!a.package.empty()) {
-    if (int rc = prepare_from_package(a, d, info, src)) return rc;
-  } else {
-    if (a.light_count >= 0) return fail("--lights selects a package's variant: use --light x,y,z,r,g,b without --package");
-    auto colon = a.material.rfind(':');
-    if (colon == std::string::npos) return fail("--material expects FILE.glint:NAME (or NAME with --package)");
-    auto lib = load_library({a.material.substr(0, colon)});
-    if (!lib) return kExitUserError;
-    const Material* found = lib->find(a.material.substr(colon + 1));
-    if (!found)
-      return fail(fmt::format("no material '{}' in {}", a.material.substr(colon + 1), a.material.substr(0, colon)));
-    m = *found;
-    for (const auto& p : a.params) {
-      std::string error;
-      if (!apply_param(m, p, error)) return fail(error);
-    }
-    f = fold_material(m);
-    if (f.lit() && d.lights.empty()) d.lights = default_lights(1);
-    f.lights = f.lit() ? int(d.lights.size()) : 0;
-    f.precision = a.precision == "relaxed" ? Precision::relaxed : Precision::full;
-    if (!f.consistent(16)) return fail(fmt::format("material '{}' draws nothing: every term folds away", m.name));
-    // compile the variant
-    BuildStats stats;
-    std::string log;
-    v = Variant{f.key(), f.name(), f};
-    VariantArtifacts art = compile_variant(v, CompileOptions{OptLevel::performance, {Target::spirv}}, stats, log);
-    if (!art.ok)
-      return fmt::print(stderr, "glint: error: internal compiler error in variant {}: {}\n", v.name, log), kExitInternal;
-    d.vertex = bytes_to_words(art.blobs.at("spv.vert"));
-    d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
-    d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
-    d.material = vk::material_values(m);
-    info = {key_hex(v.key), v.name, f.correction};
-  }
-  // mesh and environment
-  vk::Mesh mesh;
-  if (!vk::make_named_mesh(a.mesh, mesh)) {
+// FILE:NAME: the material compiled here into its SPIR-V variant.
+int prepare_from_source(const RenderArgs& a, vk::Draw& d, Material& m, Features& f, VariantInfo& info) {
+  if (a.light_count >= 0) return fail("--lights selects a package's variant: use --light x,y,z,r,g,b without --package");
+  auto colon = a.material.rfind(':');
+  if (colon == std::string::npos) return fail("--material expects FILE.glint:NAME (or NAME with --package)");
+  auto lib = load_library({a.material.substr(0, colon)});
+  if (!lib) return kExitUserError;
+  const Material* found = lib->find(a.material.substr(colon + 1));
+  if (!found)
+    return fail(fmt::format("no material '{}' in {}", a.material.substr(colon + 1), a.material.substr(0, colon)));
+  m = *found;
+  for (const auto& p : a.params) {
     std::string error;
-    if (fs::path(a.mesh).extension() != ".glb") return fail(fmt::format("--mesh '{}': expected sphere, plane, box, torus or FILE.glb", a.mesh));
-    if (!vk::load_glb(a.mesh, mesh, error)) return fail(error);
+    if (!apply_param(m, p, error)) return fail(error);
   }
-  cube::Chain env;
-  std::string env_source = "pattern (glint::cube::make_test_pattern 64, 7 levels)";
+  f = fold_material(m);
+  if (f.lit() && d.lights.empty()) d.lights = default_lights(1);
+  f.lights = f.lit() ? int(d.lights.size()) : 0;
+  f.precision = a.precision == "relaxed" ? Precision::relaxed : Precision::full;
+  if (!f.consistent(16)) return fail(fmt::format("material '{}' draws nothing: every term folds away", m.name));
+  BuildStats stats;
+  std::string log;
+  const Variant v{f.key(), f.name(), f};
+  VariantArtifacts art = compile_variant(v, CompileOptions{OptLevel::performance, {Target::spirv}}, stats, log);
+  if (!art.ok)
+    return fmt::print(stderr, "glint: error: internal compiler error in variant {}: {}\n", v.name, log), kExitInternal;
+  d.vertex = bytes_to_words(art.blobs.at("spv.vert"));
+  d.fragment = bytes_to_words(art.blobs.at("spv.frag"));
+  d.reflection = nlohmann::json::parse(art.blobs.at("reflection.json"));
+  d.material = vk::material_values(m);
+  info = {key_hex(v.key), v.name, f.correction};
+  return kExitOk;
+}
+
+int load_mesh(const RenderArgs& a, vk::Mesh& mesh) {
+  if (vk::make_named_mesh(a.mesh, mesh)) return kExitOk;
+  std::string error;
+  if (fs::path(a.mesh).extension() != ".glb")
+    return fail(fmt::format("--mesh '{}': expected sphere, plane, box, torus or FILE.glb", a.mesh));
+  if (!vk::load_glb(a.mesh, mesh, error)) return fail(error);
+  return kExitOk;
+}
+
+// --env: the test pattern, a KTX2 file, or the probe a scene package ships.
+int load_environment(const RenderArgs& a, const PackageSource& src, cube::Chain& env, std::string& env_source) {
+  env_source = "pattern (glint::cube::make_test_pattern 64, 7 levels)";
   if (a.env == "pattern") {
     env = cube::make_test_pattern(64, 7);
   } else if (a.env == "package") {
@@ -292,60 +286,79 @@ int run_render(const RenderArgs& a) {
   } else {
     return fail(fmt::format("--env '{}': expected pattern or FILE.ktx2 (or package with --package)", a.env));
   }
-  d.mesh = &mesh;
-  // The probe is scene data; without a scene, render uses the verification
-  // probe (the bathroom box) captured at the camera target, and for `depth`
-  // the inverse-distance cube of that box. A scene package's probe gives its
-  // own block values.
+  return kExitOk;
+}
+
+// The probe is scene data; without a scene, render uses the verification
+// probe (the bathroom box) captured at the camera target, and for `depth`
+// the inverse-distance cube of that box. A scene package's probe gives its
+// own block values and distance cube.
+int bind_probe(const RenderArgs& a, const VariantInfo& info, const PackageSource& src, vk::Draw& d,
+               cube::Chain& probe_distance) {
   d.probe = vk::bathroom_probe();
   d.probe.center = d.camera.target;
   if (const auto& e = src.selection.environment) static_cast<ProbeBlock&>(d.probe) = e->block;
-  cube::Chain probe_distance;
-  if (info.correction == CorrectionKind::depth) {
-    const auto& e = src.selection.environment;
-    if (e && !e->distance_file.empty()) {
-      // The probe's own inverse-distance cube, as the package ships it.
-      std::string error;
-      std::map<std::string, std::string> kv;
-      const auto bytes = src.package->read_file(e->distance_file, e->distance_hash, error);
-      if (!bytes) return fail(error);
-      if (!cube::decode_ktx2(*bytes, probe_distance, kv, error))
-        return fail((fs::path(a.package) / e->distance_file).string() + ": " + error);
-    } else {
-      probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
-    }
-    d.probe.inverse_distance = &probe_distance;
-  }
-  d.environment = &env;
-  d.aovs = !a.aov.empty();
-  vk::VerificationScene textures;
-  for (size_t t = 0; t < 4; ++t)
-    d.textures[t] = src.textures[t].pixels.empty() ? &textures.textures[t] : &src.textures[t];
-  if (src.package) {
-    // The Material block from the package's values alone, with the gloss
-    // table of the environment bound here.
-    src.values.members[member(MemberId::environment_lod).name] = env.gloss_lod().components();
+  if (info.correction != CorrectionKind::depth) return kExitOk;
+  const auto& e = src.selection.environment;
+  if (e && !e->distance_file.empty()) {
     std::string error;
-    auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
-    if (!block) return fail(error);
-    d.material_block = std::move(*block);
+    std::map<std::string, std::string> kv;
+    const auto bytes = src.package->read_file(e->distance_file, e->distance_hash, error);
+    if (!bytes) return fail(error);
+    if (!cube::decode_ktx2(*bytes, probe_distance, kv, error))
+      return fail((fs::path(a.package) / e->distance_file).string() + ": " + error);
+  } else {
+    probe_distance = vk::box_inverse_distance(d.probe.box_min, d.probe.box_max, d.probe.center, 64);
   }
-  // render
-  auto ctx = open_vulkan(a.device, a.debug);
-  if (!ctx) return kExitUserError;
-  vk::Frame frame;
-  try {
-    frame = vk::render(*ctx, d);
-  } catch (const std::exception& e) {
-    return fail(e.what());
+  d.probe.inverse_distance = &probe_distance;
+  return kExitOk;
+}
+
+// params.json: every value the shading used (docs/cli.md).
+nlohmann::ordered_json params_json(const vk::Draw& d, const Material& m, const Features& f, const VariantInfo& info,
+                                   const cube::Chain& env, const std::string& env_source) {
+  nlohmann::ordered_json p;
+  p["schema"] = "glint.params.v1";
+  p["material"] = m.name;
+  p["variant"] = {{"key", info.key_hex}, {"name", info.name}};
+  nlohmann::ordered_json terms;
+  const char* names[] = {"ambient", "diffuse", "specular", "emissive"};
+  for (int t = 0; t < 4; ++t) {
+    nlohmann::ordered_json tj;
+    tj["on"] = f.term[size_t(t)];
+    tj["color"] = vec(d.material.color[size_t(t)]);
+    if (t < 3) tj["intensity"] = d.material.intensity[size_t(t)];
+    if (f.textured[size_t(t)]) tj["texture"] = "procedural (glint::vk::procedural_texture, see docs/cli.md)";
+    terms[names[t]] = tj;
   }
-  for (const auto& msg : ctx->validation_messages()) fmt::print(stderr, "glint: {}\n", msg);
-  if (!ctx->validation_messages().empty()) return kExitInternal;
-  for (const auto& p : frame.color.pixels)
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      return fail("the render has non-finite pixels: an input exceeds fp32 range (intensities, light colours)");
-  // write: every output as one set (OutputSet): a failure part-way (a full
-  // disk) leaves none of them.
+  p["terms"] = terms;
+  p["specular"] = {{"power", d.material.power}, {"model", specular_model_name(f.model)}};
+  p["reflection"] = {{"mode", reflection_mode_name(f.reflection)},
+                     {"reflectance", d.material.reflectance},
+                     {"gloss", d.material.gloss},
+                     {"levels", env.level_count()},
+                     {"correction", correction_name(f.correction)},
+                     {"depth_steps", f.depth_steps},
+                     {"blur", f.distance_blur ? "distance" : "gloss"},
+                     {"probe_center", vec(d.probe.center)},
+                     {"sphere_radius", d.probe.radius},
+                     {"box_min", vec(d.probe.box_min)},
+                     {"box_max", vec(d.probe.box_max)},
+                     {"offset_distance", d.probe.offset_distance},
+                     {"environment", env_source}};
+  nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+  for (const auto& l : d.lights)
+    lights.push_back({{"position", vec(l.position)}, {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
+  p["lights"] = lights;
+  p["eye"] = vec(d.camera.eye);
+  p["precision"] = precision_name(f.precision);
+  p["size"] = {d.width, d.height};
+  return p;
+}
+
+// Every output as one set (OutputSet): a failure part-way (a full disk)
+// leaves none of them.
+int write_outputs(const RenderArgs& a, const vk::Frame& frame, const nlohmann::ordered_json* params) {
   std::string error;
   if (std::error_code ec; fs::path(a.output).has_parent_path()) fs::create_directories(fs::path(a.output).parent_path(), ec);
   if (std::error_code ec; !a.aov.empty() && !fs::create_directories(a.aov, ec) && ec)
@@ -367,48 +380,61 @@ int run_render(const RenderArgs& a) {
       float c = frame.position.pixels[i].w;
       mask.pixels[i] = glm::vec4(c, c, c, 1.0f);
     }
-    for (auto& [name, img] : {std::pair{"position.exr", &frame.position}, std::pair{"normal.exr", &normal},
-                              std::pair{"mask.exr", &mask}, std::pair{"uv.exr", &frame.uv}})
+    using Named = std::pair<const char*, const ImageRGBA*>;
+    for (const auto& [name, img] : {Named{"position.exr", &frame.position}, Named{"normal.exr", &normal},
+                                    Named{"mask.exr", &mask}, Named{"uv.exr", &frame.uv}})
       if (!add_image(fs::path(a.aov) / name, *img)) return fail(error);
-    nlohmann::ordered_json p;
-    p["schema"] = "glint.params.v1";
-    p["material"] = m.name;
-    p["variant"] = {{"key", info.key_hex}, {"name", info.name}};
-    nlohmann::ordered_json terms;
-    const char* names[] = {"ambient", "diffuse", "specular", "emissive"};
-    for (int t = 0; t < 4; ++t) {
-      nlohmann::ordered_json tj;
-      tj["on"] = f.term[size_t(t)];
-      tj["color"] = vec(d.material.color[size_t(t)]);
-      if (t < 3) tj["intensity"] = d.material.intensity[size_t(t)];
-      if (f.textured[size_t(t)]) tj["texture"] = "procedural (glint::vk::procedural_texture, see docs/cli.md)";
-      terms[names[t]] = tj;
-    }
-    p["terms"] = terms;
-    p["specular"] = {{"power", d.material.power}, {"model", specular_model_name(f.model)}};
-    p["reflection"] = {{"mode", reflection_mode_name(f.reflection)},
-                       {"reflectance", d.material.reflectance},
-                       {"gloss", d.material.gloss},
-                       {"levels", env.level_count()},
-                       {"correction", correction_name(f.correction)},
-                       {"depth_steps", f.depth_steps},
-                       {"blur", f.distance_blur ? "distance" : "gloss"},
-                       {"probe_center", vec(d.probe.center)},
-                       {"sphere_radius", d.probe.radius},
-                       {"box_min", vec(d.probe.box_min)},
-                       {"box_max", vec(d.probe.box_max)},
-                       {"offset_distance", d.probe.offset_distance},
-                       {"environment", env_source}};
-    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
-    for (const auto& l : d.lights) lights.push_back({{"position", vec(l.position)}, {"diffuse", vec(l.diffuse)}, {"specular", vec(l.specular)}});
-    p["lights"] = lights;
-    p["eye"] = vec(d.camera.eye);
-    p["precision"] = precision_name(f.precision);
-    p["size"] = {d.width, d.height};
-    if (!outputs.add(fs::path(a.aov) / "params.json", p.dump(2) + "\n", error)) return fail(error);
+    if (params && !outputs.add(fs::path(a.aov) / "params.json", params->dump(2) + "\n", error)) return fail(error);
   }
   if (!outputs.commit(error)) return fail(error);
   return kExitOk;
+}
+
+int run_render(const RenderArgs& a) {
+  vk::Draw d;
+  if (int rc = setup_view(a, d)) return rc;
+  // The material: compiled here from FILE:NAME, or taken from a package.
+  Material m;
+  Features f;
+  VariantInfo info;
+  PackageSource src;
+  if (int rc = a.package.empty() ? prepare_from_source(a, d, m, f, info) : prepare_from_package(a, d, info, src)) return rc;
+  vk::Mesh mesh;
+  if (int rc = load_mesh(a, mesh)) return rc;
+  cube::Chain env, probe_distance;
+  std::string env_source;
+  if (int rc = load_environment(a, src, env, env_source)) return rc;
+  d.mesh = &mesh;
+  if (int rc = bind_probe(a, info, src, d, probe_distance)) return rc;
+  d.environment = &env;
+  d.aovs = !a.aov.empty();
+  vk::VerificationScene textures;
+  for (size_t t = 0; t < 4; ++t)
+    d.textures[t] = src.textures[t].pixels.empty() ? &textures.textures[t] : &src.textures[t];
+  if (src.package) {
+    // The Material block from the package's values alone, with the gloss
+    // table of the environment bound here.
+    src.values.members[member(MemberId::environment_lod).name] = env.gloss_lod().components();
+    std::string error;
+    auto block = package::pack_material_block(*src.package, src.selection, d.reflection, src.values, error);
+    if (!block) return fail(error);
+    d.material_block = std::move(*block);
+  }
+  auto ctx = open_vulkan(a.device, a.debug);
+  if (!ctx) return kExitUserError;
+  vk::Frame frame;
+  try {
+    frame = vk::render(*ctx, d);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  for (const auto& msg : ctx->validation_messages()) fmt::print(stderr, "glint: {}\n", msg);
+  if (!ctx->validation_messages().empty()) return kExitInternal;
+  for (const auto& p : frame.color.pixels)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      return fail("the render has non-finite pixels: an input exceeds fp32 range (intensities, light colours)");
+  const nlohmann::ordered_json params = params_json(d, m, f, info, env, env_source);
+  return write_outputs(a, frame, a.aov.empty() ? nullptr : &params);
 }
 
 }  // namespace

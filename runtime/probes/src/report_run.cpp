@@ -137,13 +137,25 @@ const KindResult* ViewResult::find(const std::string& label) const {
   return nullptr;
 }
 
-bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const ReportOptions& o, ProbeReport& out,
-                      std::string& error) {
-  auto progress = [&](const std::string& stage, size_t done, size_t total) {
-    if (o.progress) o.progress(stage, done, total);
-  };
-  out.device = ctx.device_name();
-  out.scene = rs.scene.file.string();
+namespace {
+
+// One view of the run: its draws and which of them the report measures.
+struct ViewPlan {
+  const scene::View* view;
+  std::vector<SceneDraw> draws;
+  std::vector<bool> subject;
+  bool blurred = false;
+};
+
+// What the run draws: each view's plan, every variant any frame uses and the
+// probes the views reflect.
+struct RunPlan {
+  std::vector<ViewPlan> views;
+  std::vector<Features> features;
+  std::set<const scene::Probe*> probes;
+};
+
+bool plan_run(const ResolvedScene& rs, const ReportOptions& o, RunPlan& plan, std::string& error) {
   std::vector<const scene::View*> views;
   for (const auto& name : o.views) {
     const scene::View* v = rs.scene.find_view(name);
@@ -153,17 +165,7 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
   if (o.views.empty())
     for (const auto& v : rs.scene.views) views.push_back(&v);
   if (views.empty()) return error = fmt::format("{}: the scene has no views", rs.scene.file.string()), false;
-
-  // Every variant the run draws with, compiled once up front.
-  struct ViewPlan {
-    const scene::View* view;
-    std::vector<SceneDraw> draws;
-    std::vector<bool> subject;
-    bool blurred = false;
-  };
-  std::vector<ViewPlan> plans;
-  std::vector<Features> features = capture_variants(rs, o.capture.bounces);
-  std::set<const scene::Probe*> probes;
+  plan.features = capture_variants(rs, o.capture.bounces);
   for (const scene::View* v : views) {
     ViewPlan p{v, view_draws(rs, *v), {}, false};
     const std::set<std::string> names(v->subjects.begin(), v->subjects.end());
@@ -171,25 +173,144 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
       const bool s = d.is_view_object || names.count(d.instance->name) || (names.empty() && d.reflective());
       p.subject.push_back(s && d.reflective());
       if (s && d.features.reflection == ReflectionMode::blurred) p.blurred = true;
-      if (d.reflective() && d.probe) probes.insert(d.probe);
-      features.push_back(d.features);
+      if (d.reflective() && d.probe) plan.probes.insert(d.probe);
+      plan.features.push_back(d.features);
       if (s && d.reflective())
         for (const auto& k : report_kinds(true, o.depth_steps))
-          features.push_back(with_correction(d.features, k.kind, k.depth_steps, k.distance_blur));
+          plan.features.push_back(with_correction(d.features, k.kind, k.depth_steps, k.distance_blur));
     }
     if (std::none_of(p.subject.begin(), p.subject.end(), [](bool b) { return b; }))
       return error = fmt::format("{}: view '{}' has no reflective subject to measure", rs.scene.file.string(), v->name),
              false;
-    plans.push_back(std::move(p));
+    plan.views.push_back(std::move(p));
   }
+  return true;
+}
+
+// A view's draw list, its subjects drawn with `kind` (their own features
+// when unset).
+std::vector<DrawItem> items_for(const ViewPlan& p, const VariantSet& variants,
+                                const std::map<const scene::Probe*, Capture>& captures,
+                                const std::optional<KindSpec>& kind) {
+  std::vector<DrawItem> items;
+  for (size_t i = 0; i < p.draws.size(); ++i) {
+    const SceneDraw& d = p.draws[i];
+    DrawItem it;
+    it.draw = &d;
+    Features f = d.features;
+    if (kind && p.subject[i]) f = with_correction(f, kind->kind, kind->depth_steps, kind->distance_blur);
+    it.variant = &variants.at(f);
+    if (d.reflective() && d.probe) {
+      const Capture& c = captures.at(d.probe);
+      it.environment = &c.environment;
+      it.probe = probe_values(*d.probe);
+      it.probe.inverse_distance = &c.inverse_distance;
+    }
+    items.push_back(it);
+  }
+  return items;
+}
+
+// The masks and references a view's kinds are measured with.
+struct ViewReference {
+  std::vector<uint8_t> mask, on_mask, off_mask;
+};
+
+// One correction kind of a view, drawn and measured against the truth and
+// the floor (its frame time the median of the repeats).
+KindResult measure_kind(FrameRenderer& renderer, const ViewPlan& p, const std::vector<DrawItem>& items,
+                        const FrameView& fv, const ReportOptions& o, const ViewResult& vr, const ViewReference& ref,
+                        const KindSpec& k) {
+  KindResult kr;
+  kr.spec = k;
+  std::vector<double> times;
+  for (int r = 0; r < std::max(1, o.timing_repeats); ++r) {
+    SceneFrame f = renderer.render(items, fv);
+    times.push_back(f.seconds);
+    if (r == 0) kr.image = std::move(f.color);
+  }
+  std::sort(times.begin(), times.end());
+  kr.frame_ms = 1e3 * times[times.size() / 2];
+  kr.error = error_stats(kr.image, vr.truth, ref.mask);
+  kr.against_floor = error_stats(kr.image, vr.floor_image, ref.mask);
+  kr.on_proxy = error_stats(kr.image, vr.truth, ref.on_mask);
+  kr.off_proxy = error_stats(kr.image, vr.truth, ref.off_mask);
+  kr.floor_on_proxy = error_stats(kr.image, vr.floor_image, ref.on_mask);
+  kr.heat = heat_map(kr.image, vr.truth, ref.mask);
+  for (size_t i = 0; i < p.draws.size(); ++i)
+    if (p.subject[i]) {
+      kr.fragment_instructions = items[i].variant->fragment_instructions;
+      break;
+    }
+  return kr;
+}
+
+// A view: its truth, the floor (the exact-direction lookup), and every kind.
+ViewResult measure_view(FrameRenderer& renderer, const SceneTracer& tracer, const ViewPlan& p,
+                        const VariantSet& variants, const std::map<const scene::Probe*, Capture>& captures,
+                        const ReportOptions& o) {
+  const scene::View& v = *p.view;
+  const vk::Camera cam{v.eye, v.target, v.up, v.fov_degrees};
+  FrameView fv;
+  fv.width = std::max(1, int(std::lround(v.width * o.view_scale)));
+  fv.height = std::max(1, int(std::lround(v.height * o.view_scale)));
+  fv.view_proj = cam.view_proj(fv.width, fv.height);
+  fv.eye = v.eye;
+  ViewResult vr;
+  vr.view = v.name;
+  vr.blurred = p.blurred;
+  for (size_t i = 0; i < p.draws.size(); ++i)
+    if (p.subject[i]) vr.subjects.push_back(p.draws[i].instance->name);
+  const std::vector<DrawItem> own = items_for(p, variants, captures, std::nullopt);
+  FrameView aov_view = fv;
+  aov_view.aovs = true;
+  const SceneFrame aovs = renderer.render(own, aov_view);
+  ViewReference ref;
+  ref.mask = subject_mask(aovs, p.subject);
+  if (o.progress) o.progress("truth " + v.name, 0, 1);
+  const TruthImage truth = render_truth(tracer, own, aovs, fv, o.truth);
+  vr.truth = truth.color;
+  vr.samples = p.blurred ? o.truth.samples : 0;
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < ref.mask.size(); ++i)
+    if (ref.mask[i]) {
+      const glm::vec4 e = truth.std_error.pixels[i];
+      sum += double(e.x * e.x + e.y * e.y + e.z * e.z) / 3.0;
+      ++n;
+    }
+  vr.truth_std_error = n ? std::sqrt(sum / double(n)) : 0.0;
+  vr.floor_image = render_floor(own, aovs, truth, fv);
+  vr.floor = error_stats(vr.floor_image, vr.truth, ref.mask);
+  std::tie(ref.on_mask, ref.off_mask) = split_by_proxy(ref.mask, own, aovs, truth);
+  vr.on_proxy_pixels = size_t(std::count(ref.on_mask.begin(), ref.on_mask.end(), uint8_t(1)));
+  vr.off_proxy_pixels = size_t(std::count(ref.off_mask.begin(), ref.off_mask.end(), uint8_t(1)));
+  vr.floor_off_proxy = error_stats(vr.floor_image, vr.truth, ref.off_mask);
+  vr.texel_bound = texel_variation(own, aovs, truth, ref.on_mask);
+  for (const KindSpec& k : report_kinds(p.blurred, o.depth_steps))
+    vr.kinds.push_back(measure_kind(renderer, p, items_for(p, variants, captures, k), fv, o, vr, ref, k));
+  return vr;
+}
+
+}  // namespace
+
+bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const ReportOptions& o, ProbeReport& out,
+                      std::string& error) {
+  auto progress = [&](const std::string& stage, size_t done, size_t total) {
+    if (o.progress) o.progress(stage, done, total);
+  };
+  out.device = ctx.device_name();
+  out.scene = rs.scene.file.string();
+  RunPlan plan;
+  if (!plan_run(rs, o, plan, error)) return false;
+  // Every variant the run draws with, compiled once up front.
   VariantSet variants;
   progress("compile", 0, 1);
-  if (!variants.build(features, o.cache, o.threads, error)) return false;
+  if (!variants.build(plan.features, o.cache, o.threads, error)) return false;
   progress("compile", 1, 1);
-
   FrameRenderer renderer(ctx);
   std::map<const scene::Probe*, Capture> captures;
-  for (const scene::Probe* p : probes) {
+  for (const scene::Probe* p : plan.probes) {
     CaptureOptions co = o.capture;
     co.progress = o.progress;
     Capture c = capture_probe(renderer, rs, variants, *p, co);
@@ -200,96 +321,11 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
     captures.emplace(p, std::move(c));
   }
   SceneTracer tracer(rs);
-
-  size_t view_index = 0;
-  for (const ViewPlan& p : plans) {
-    progress("views", view_index++, plans.size());
-    const scene::View& v = *p.view;
-    vk::Camera cam{v.eye, v.target, v.up, v.fov_degrees};
-    FrameView fv;
-    fv.width = std::max(1, int(std::lround(v.width * o.view_scale)));
-    fv.height = std::max(1, int(std::lround(v.height * o.view_scale)));
-    fv.view_proj = cam.view_proj(fv.width, fv.height);
-    fv.eye = v.eye;
-    auto items_for = [&](const std::optional<KindSpec>& kind) {
-      std::vector<DrawItem> items;
-      for (size_t i = 0; i < p.draws.size(); ++i) {
-        const SceneDraw& d = p.draws[i];
-        DrawItem it;
-        it.draw = &d;
-        Features f = d.features;
-        if (kind && p.subject[i]) f = with_correction(f, kind->kind, kind->depth_steps, kind->distance_blur);
-        it.variant = &variants.at(f);
-        if (d.reflective() && d.probe) {
-          const Capture& c = captures.at(d.probe);
-          it.environment = &c.environment;
-          it.probe = probe_values(*d.probe);
-          it.probe.inverse_distance = &c.inverse_distance;
-        }
-        items.push_back(it);
-      }
-      return items;
-    };
-    ViewResult vr;
-    vr.view = v.name;
-    vr.blurred = p.blurred;
-    for (size_t i = 0; i < p.draws.size(); ++i)
-      if (p.subject[i]) vr.subjects.push_back(p.draws[i].instance->name);
-    const std::vector<DrawItem> own = items_for(std::nullopt);
-    FrameView aov_view = fv;
-    aov_view.aovs = true;
-    const SceneFrame aovs = renderer.render(own, aov_view);
-    const std::vector<uint8_t> mask = subject_mask(aovs, p.subject);
-    progress("truth " + v.name, 0, 1);
-    const TruthImage truth = render_truth(tracer, own, aovs, fv, o.truth);
-    vr.truth = truth.color;
-    vr.samples = p.blurred ? o.truth.samples : 0;
-    {
-      double sum = 0.0;
-      size_t n = 0;
-      for (size_t i = 0; i < mask.size(); ++i)
-        if (mask[i]) {
-          const glm::vec4 e = truth.std_error.pixels[i];
-          sum += double(e.x * e.x + e.y * e.y + e.z * e.z) / 3.0;
-          ++n;
-        }
-      vr.truth_std_error = n ? std::sqrt(sum / double(n)) : 0.0;
-    }
-    vr.floor_image = render_floor(own, aovs, truth, fv);
-    vr.floor = error_stats(vr.floor_image, vr.truth, mask);
-    const auto [on_mask, off_mask] = split_by_proxy(mask, own, aovs, truth);
-    vr.on_proxy_pixels = size_t(std::count(on_mask.begin(), on_mask.end(), uint8_t(1)));
-    vr.off_proxy_pixels = size_t(std::count(off_mask.begin(), off_mask.end(), uint8_t(1)));
-    vr.floor_off_proxy = error_stats(vr.floor_image, vr.truth, off_mask);
-    vr.texel_bound = texel_variation(own, aovs, truth, on_mask);
-    for (const KindSpec& k : report_kinds(p.blurred, o.depth_steps)) {
-      const std::vector<DrawItem> items = items_for(k);
-      KindResult kr;
-      kr.spec = k;
-      std::vector<double> times;
-      for (int r = 0; r < std::max(1, o.timing_repeats); ++r) {
-        SceneFrame f = renderer.render(items, fv);
-        times.push_back(f.seconds);
-        if (r == 0) kr.image = std::move(f.color);
-      }
-      std::sort(times.begin(), times.end());
-      kr.frame_ms = 1e3 * times[times.size() / 2];
-      kr.error = error_stats(kr.image, vr.truth, mask);
-      kr.against_floor = error_stats(kr.image, vr.floor_image, mask);
-      kr.on_proxy = error_stats(kr.image, vr.truth, on_mask);
-      kr.off_proxy = error_stats(kr.image, vr.truth, off_mask);
-      kr.floor_on_proxy = error_stats(kr.image, vr.floor_image, on_mask);
-      kr.heat = heat_map(kr.image, vr.truth, mask);
-      for (size_t i = 0; i < p.draws.size(); ++i)
-        if (p.subject[i]) {
-          kr.fragment_instructions = items[i].variant->fragment_instructions;
-          break;
-        }
-      vr.kinds.push_back(std::move(kr));
-    }
-    out.views.push_back(std::move(vr));
+  for (size_t i = 0; i < plan.views.size(); ++i) {
+    progress("views", i, plan.views.size());
+    out.views.push_back(measure_view(renderer, tracer, plan.views[i], variants, captures, o));
   }
-  progress("views", plans.size(), plans.size());
+  progress("views", plan.views.size(), plan.views.size());
   return true;
 }
 

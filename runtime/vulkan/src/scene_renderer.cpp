@@ -188,6 +188,14 @@ struct Renderer::Impl {
   }
   TargetGpu& target(int w, int h);
   VkPipeline pipeline(ProgramGpu& p, Kind kind);
+  // render_frame's steps: resolve the draws' handles, size the per-frame
+  // pool and uniform buffer, write the descriptor sets, record the passes.
+  struct Resolved;
+  struct FramePlan;
+  std::vector<Resolved> resolve(const FrameDesc& f);
+  void reserve(const FramePlan& plan);
+  void write_descriptors(const FrameDesc& f, FramePlan& plan);
+  void record(VkCommandBuffer cb, const FramePlan& plan, const TargetGpu& target, uint32_t w, uint32_t h) const;
   ImageGpu make_image_gpu(const std::vector<const std::vector<glm::vec4>*>& slices, uint32_t w, uint32_t h,
                           uint32_t levels, uint32_t layers, bool cube);
 };
@@ -485,23 +493,25 @@ TargetGpu& Renderer::Impl::target(int w, int h) {
   return targets.emplace(std::pair{w, h}, std::move(t)).first->second;
 }
 
-Frame Renderer::render_frame(const FrameDesc& f) {
-  Impl& im = *impl_;
-  check_target(im.ctx, f.width, f.height);
-  const uint32_t w = uint32_t(f.width), h = uint32_t(f.height);
-  VkDevice dev = im.ctx.device();
-  if (f.aovs && !im.aov_program) {
-    const auto& [aov_vs, aov_fs] = aov_shaders();
-    im.aov_program = program(aov_vs, aov_fs, reflect_variant(aov_vs, aov_fs));
-  }
+// One draw of a frame with its handles resolved and its uniform values.
+struct Renderer::Impl::Resolved {
+  const MeshGpu* mesh = nullptr;
+  ProgramGpu* program = nullptr;
+  std::vector<const ImageGpu*> images;  // per sampler slot
+  FrameValues values;
+};
 
-  // Resolve every handle before anything is recorded.
-  struct Resolved {
-    const MeshGpu* mesh = nullptr;
-    ProgramGpu* program = nullptr;
-    std::vector<const ImageGpu*> images;  // per sampler slot
-    FrameValues values;
-  };
+// What a frame binds: a program per pass and draw (the shaded pass, then
+// the AOV pass), and the descriptor sets written for them.
+struct Renderer::Impl::FramePlan {
+  std::vector<Resolved> draws;
+  ProgramGpu* aov = nullptr;
+  int kinds = 1;
+  std::array<std::vector<std::vector<VkDescriptorSet>>, kKinds> sets;
+  ProgramGpu& program(Kind k, size_t i) const { return k == kShaded ? *draws[i].program : *aov; }
+};
+
+std::vector<Renderer::Impl::Resolved> Renderer::Impl::resolve(const FrameDesc& f) {
   std::vector<Resolved> draws(f.draws.size());
   auto find_image = [](const std::unordered_map<uint32_t, ImageGpu>& map, uint32_t id) -> const ImageGpu* {
     auto it = map.find(id);
@@ -510,17 +520,17 @@ Frame Renderer::render_frame(const FrameDesc& f) {
   for (size_t i = 0; i < f.draws.size(); ++i) {
     const FrameDraw& d = f.draws[i];
     Resolved& r = draws[i];
-    auto mesh = im.meshes.find(d.mesh.id);
-    if (mesh == im.meshes.end()) throw std::runtime_error(fmt::format("render_frame: draw {} has no mesh", i));
+    auto mesh = meshes.find(d.mesh.id);
+    if (mesh == meshes.end()) throw std::runtime_error(fmt::format("render_frame: draw {} has no mesh", i));
     r.mesh = &mesh->second;
-    r.program = &im.program_of(d.program, i);
+    r.program = &program_of(d.program, i);
     for (const SamplerSlot& s : r.program->samplers) {
       const ImageGpu* img = nullptr;
       if (s.source == Source::texture) {
-        img = find_image(im.textures, d.textures[size_t(s.term)].id);
+        img = find_image(textures, d.textures[size_t(s.term)].id);
         if (!img) throw std::runtime_error(fmt::format("the variant samples {} but no texture was given", s.name));
       } else {
-        img = find_image(im.cubes, (s.source == Source::environment ? d.environment : d.probe_distance).id);
+        img = find_image(cubes, (s.source == Source::environment ? d.environment : d.probe_distance).id);
         if (!img) throw std::runtime_error(fmt::format("the variant samples {} but none was given", s.name));
       }
       r.images.push_back(img);
@@ -529,70 +539,75 @@ Frame Renderer::render_frame(const FrameDesc& f) {
     r.values.view_proj = f.view_proj;
     r.values.eye = f.eye;
     r.values.lights = d.lights;
-    const ImageGpu* env = find_image(im.cubes, d.environment.id);
+    const ImageGpu* env = find_image(cubes, d.environment.id);
     r.values.environment_lod = env ? env->lod : GlossLod::linear(1);
     r.values.probe = d.probe;
   }
-  TargetGpu& target = im.target(f.width, f.height);
-  ProgramGpu* aov = f.aovs ? im.programs[im.aov_program.id - 1].get() : nullptr;
-  const int kinds = f.aovs ? 2 : 1;
-  auto program_for = [&](Kind k, size_t i) -> ProgramGpu& { return k == kShaded ? *draws[i].program : *aov; };
+  return draws;
+}
 
-  // Size the frame's descriptor pool and uniform buffer.
+void Renderer::Impl::reserve(const FramePlan& plan) {
+  VkDevice dev = ctx.device();
   uint32_t need_sets = 0, need_ubos = 0, need_samplers = 0;
   VkDeviceSize need_bytes = 0;
-  for (int k = 0; k < kinds; ++k)
-    for (size_t i = 0; i < draws.size(); ++i) {
-      const ProgramGpu& p = program_for(Kind(k), i);
+  for (int k = 0; k < plan.kinds; ++k)
+    for (size_t i = 0; i < plan.draws.size(); ++i) {
+      const ProgramGpu& p = plan.program(Kind(k), i);
       need_sets += uint32_t(p.set_layouts.size());
       need_ubos += uint32_t(p.blocks.size());
       need_samplers += uint32_t(p.samplers.size());
-      for (const auto& b : p.blocks) need_bytes += align_up(b.size, im.ubo_alignment);
+      for (const auto& b : p.blocks) need_bytes += align_up(b.size, ubo_alignment);
     }
-  if (!im.pool || need_sets > im.pool_sets || need_ubos > im.pool_ubos || need_samplers > im.pool_samplers) {
-    if (im.pool) ++im.stats.descriptor_pool_grows;
-    im.pool_owner.reset();
-    im.pool_sets = std::max({need_sets, 2 * im.pool_sets, 16u});
-    im.pool_ubos = std::max({need_ubos, 2 * im.pool_ubos, 16u});
-    im.pool_samplers = std::max({need_samplers, 2 * im.pool_samplers, 16u});
-    im.pool_owner = std::make_unique<Owner>(im.ctx);
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, im.pool_ubos},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, im.pool_samplers}};
+  if (!pool || need_sets > pool_sets || need_ubos > pool_ubos || need_samplers > pool_samplers) {
+    if (pool) ++stats.descriptor_pool_grows;
+    pool_owner.reset();
+    pool_sets = std::max({need_sets, 2 * pool_sets, 16u});
+    pool_ubos = std::max({need_ubos, 2 * pool_ubos, 16u});
+    pool_samplers = std::max({need_samplers, 2 * pool_samplers, 16u});
+    pool_owner = std::make_unique<Owner>(ctx);
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, pool_ubos},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, pool_samplers}};
     VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pi.maxSets = im.pool_sets;
+    pi.maxSets = pool_sets;
     pi.poolSizeCount = 2;
     pi.pPoolSizes = sizes;
-    check(vkCreateDescriptorPool(dev, &pi, nullptr, &im.pool), "vkCreateDescriptorPool");
-    VkDescriptorPool pool = im.pool;
-    im.pool_owner->defer([dev, pool] { vkDestroyDescriptorPool(dev, pool, nullptr); });
+    check(vkCreateDescriptorPool(dev, &pi, nullptr, &pool), "vkCreateDescriptorPool");
+    VkDescriptorPool created = pool;
+    pool_owner->defer([dev, created] { vkDestroyDescriptorPool(dev, created, nullptr); });
   } else {
-    check(vkResetDescriptorPool(dev, im.pool, 0), "vkResetDescriptorPool");
+    check(vkResetDescriptorPool(dev, pool, 0), "vkResetDescriptorPool");
   }
-  if (!im.ubo.buffer || need_bytes > im.ubo.size) {
-    if (im.ubo.buffer) ++im.stats.uniform_buffer_grows;
-    im.ubo_owner.reset();
-    im.ubo_owner = std::make_unique<Owner>(im.ctx);
-    im.ubo = make_buffer(*im.ubo_owner, std::max<VkDeviceSize>(need_bytes, 2 * im.ubo.size), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                         nullptr, true);
+  if (!ubo.buffer || need_bytes > ubo.size) {
+    if (ubo.buffer) ++stats.uniform_buffer_grows;
+    ubo_owner.reset();
+    ubo_owner = std::make_unique<Owner>(ctx);
+    ubo = make_buffer(*ubo_owner, std::max<VkDeviceSize>(need_bytes, 2 * ubo.size), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                      nullptr, true);
   }
+}
 
-  // Descriptor sets per draw per pass, uniform values through the reflection's offsets.
-  std::array<std::vector<std::vector<VkDescriptorSet>>, kKinds> sets;
+void Renderer::Impl::write_descriptors(const FrameDesc& f, FramePlan& plan) {
+  VkDevice dev = ctx.device();
   std::vector<VkDescriptorBufferInfo> buffer_infos;
   std::vector<VkDescriptorImageInfo> image_infos;
-  buffer_infos.reserve(need_ubos);
-  image_infos.reserve(need_samplers);
+  size_t ubos = 0, samplers = 0;
+  for (int k = 0; k < plan.kinds; ++k)
+    for (size_t i = 0; i < plan.draws.size(); ++i)
+      ubos += plan.program(Kind(k), i).blocks.size(), samplers += plan.program(Kind(k), i).samplers.size();
+  // Reserved up front: the writes point into these vectors.
+  buffer_infos.reserve(ubos);
+  image_infos.reserve(samplers);
   std::vector<VkWriteDescriptorSet> writes;
   VkDeviceSize offset = 0;
-  for (int k = 0; k < kinds; ++k) {
-    sets[size_t(k)].resize(draws.size());
-    for (size_t i = 0; i < draws.size(); ++i) {
-      const ProgramGpu& p = program_for(Kind(k), i);
-      auto& ds = sets[size_t(k)][i];
+  for (int k = 0; k < plan.kinds; ++k) {
+    plan.sets[size_t(k)].resize(plan.draws.size());
+    for (size_t i = 0; i < plan.draws.size(); ++i) {
+      const ProgramGpu& p = plan.program(Kind(k), i);
+      auto& ds = plan.sets[size_t(k)][i];
       ds.resize(p.set_layouts.size());
       if (!ds.empty()) {
         VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        ai.descriptorPool = im.pool;
+        ai.descriptorPool = pool;
         ai.descriptorSetCount = uint32_t(ds.size());
         ai.pSetLayouts = p.set_layouts.data();
         check(vkAllocateDescriptorSets(dev, &ai, ds.data()), "vkAllocateDescriptorSets");
@@ -602,14 +617,14 @@ Frame Renderer::render_frame(const FrameDesc& f) {
         const auto& pre = f.draws[i].material_block;
         std::vector<unsigned char> bytes = pre && b.block["block"] == "Material"
                                                ? *pre
-                                               : fill_block(b.block, draws[i].values, f.draws[i].material, error);
+                                               : fill_block(b.block, plan.draws[i].values, f.draws[i].material, error);
         if (!error.empty()) throw std::runtime_error(error);
         if (bytes.size() != b.size)
           throw std::runtime_error(fmt::format("{} block: {} bytes given, the program declares {}",
                                                b.block["block"].get<std::string>(), bytes.size(), b.size));
-        std::memcpy(static_cast<unsigned char*>(im.ubo.mapped) + offset, bytes.data(), bytes.size());
-        buffer_infos.push_back({im.ubo.buffer, offset, b.size});
-        offset += align_up(b.size, im.ubo_alignment);
+        std::memcpy(static_cast<unsigned char*>(ubo.mapped) + offset, bytes.data(), bytes.size());
+        buffer_infos.push_back({ubo.buffer, offset, b.size});
+        offset += align_up(b.size, ubo_alignment);
         VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         wr.dstSet = ds[b.set];
         wr.dstBinding = b.binding;
@@ -619,7 +634,7 @@ Frame Renderer::render_frame(const FrameDesc& f) {
         writes.push_back(wr);
       }
       for (size_t s = 0; s < p.samplers.size(); ++s) {
-        const ImageGpu& img = *draws[i].images[s];
+        const ImageGpu& img = *plan.draws[i].images[s];
         image_infos.push_back({img.sampler, img.image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
         VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         wr.dstSet = ds[p.samplers[s].set];
@@ -632,63 +647,83 @@ Frame Renderer::render_frame(const FrameDesc& f) {
     }
   }
   if (!writes.empty()) vkUpdateDescriptorSets(dev, uint32_t(writes.size()), writes.data(), 0, nullptr);
-  for (int k = 0; k < kinds; ++k)
-    for (size_t i = 0; i < draws.size(); ++i) im.pipeline(program_for(Kind(k), i), Kind(k));
+}
 
-  im.ctx.submit_and_wait([&](VkCommandBuffer cb) {
-    for (int k = 0; k < kinds; ++k) {
-      const uint32_t colors = kColorCount[k];
-      std::vector<VkClearValue> clears(colors + 1);
-      for (uint32_t c = 0; c < colors; ++c) clears[c].color = {{0, 0, 0, 0}};
-      clears[colors].depthStencil = {1.0f, 0};
-      VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-      bi.renderPass = im.passes[size_t(k)];
-      bi.framebuffer = target.framebuffers[size_t(k)];
-      bi.renderArea = {{0, 0}, {w, h}};
-      bi.clearValueCount = uint32_t(clears.size());
-      bi.pClearValues = clears.data();
-      vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
-      const VkViewport viewport{0, 0, float(w), float(h), 0, 1};
-      const VkRect2D scissor{{0, 0}, {w, h}};
-      vkCmdSetViewport(cb, 0, 1, &viewport);
-      vkCmdSetScissor(cb, 0, 1, &scissor);
-      VkPipeline bound = VK_NULL_HANDLE;
-      for (size_t i = 0; i < draws.size(); ++i) {
-        ProgramGpu& p = program_for(Kind(k), i);
-        VkPipeline pipe = p.pipelines[size_t(k)];
-        if (pipe != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipe);
-        const auto& ds = sets[size_t(k)][i];
-        if (!ds.empty())
-          vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, uint32_t(ds.size()), ds.data(), 0,
-                                  nullptr);
-        if (p.draw_index) {
-          const uint32_t index = uint32_t(i);
-          vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4, &index);
-        }
-        const MeshGpu& m = *draws[i].mesh;
-        for (uint32_t b = 0; b < p.vertex_attrs.size(); ++b) {
-          const VkDeviceSize zero = 0;
-          vkCmdBindVertexBuffers(cb, b, 1, &m.attr[p.vertex_attrs[b]].buffer, &zero);
-        }
-        vkCmdBindIndexBuffer(cb, m.index.buffer, 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cb, m.index_count, 1, 0, 0, 0);
+void Renderer::Impl::record(VkCommandBuffer cb, const FramePlan& plan, const TargetGpu& target, uint32_t w,
+                            uint32_t h) const {
+  for (int k = 0; k < plan.kinds; ++k) {
+    const uint32_t colors = kColorCount[k];
+    std::vector<VkClearValue> clears(colors + 1);
+    for (uint32_t c = 0; c < colors; ++c) clears[c].color = {{0, 0, 0, 0}};
+    clears[colors].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    bi.renderPass = passes[size_t(k)];
+    bi.framebuffer = target.framebuffers[size_t(k)];
+    bi.renderArea = {{0, 0}, {w, h}};
+    bi.clearValueCount = uint32_t(clears.size());
+    bi.pClearValues = clears.data();
+    vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport viewport{0, 0, float(w), float(h), 0, 1};
+    const VkRect2D scissor{{0, 0}, {w, h}};
+    vkCmdSetViewport(cb, 0, 1, &viewport);
+    vkCmdSetScissor(cb, 0, 1, &scissor);
+    VkPipeline bound = VK_NULL_HANDLE;
+    for (size_t i = 0; i < plan.draws.size(); ++i) {
+      ProgramGpu& p = plan.program(Kind(k), i);
+      VkPipeline pipe = p.pipelines[size_t(k)];
+      if (pipe != bound) vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipe);
+      const auto& ds = plan.sets[size_t(k)][i];
+      if (!ds.empty())
+        vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, uint32_t(ds.size()), ds.data(), 0,
+                                nullptr);
+      if (p.draw_index) {
+        const uint32_t index = uint32_t(i);
+        vkCmdPushConstants(cb, p.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4, &index);
       }
-      vkCmdEndRenderPass(cb);
-      for (uint32_t c = 0; c < colors; ++c) {
-        VkBufferImageCopy r{};
-        r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        r.imageExtent = {w, h, 1};
-        vkCmdCopyImageToBuffer(cb, target.colors[size_t(k)][c].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               target.readback[size_t(k)][c].buffer, 1, &r);
+      const MeshGpu& m = *plan.draws[i].mesh;
+      for (uint32_t b = 0; b < p.vertex_attrs.size(); ++b) {
+        const VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(cb, b, 1, &m.attr[p.vertex_attrs[b]].buffer, &zero);
       }
+      vkCmdBindIndexBuffer(cb, m.index.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cb, m.index_count, 1, 0, 0, 0);
     }
-    // Make the copies visible to the host reads below (a fence alone does not).
-    VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0,
-                         nullptr);
-  });
+    vkCmdEndRenderPass(cb);
+    for (uint32_t c = 0; c < colors; ++c) {
+      VkBufferImageCopy r{};
+      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      r.imageExtent = {w, h, 1};
+      vkCmdCopyImageToBuffer(cb, target.colors[size_t(k)][c].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                             target.readback[size_t(k)][c].buffer, 1, &r);
+    }
+  }
+  // Make the copies visible to the host reads below (a fence alone does not).
+  VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0,
+                       nullptr);
+}
+
+Frame Renderer::render_frame(const FrameDesc& f) {
+  Impl& im = *impl_;
+  check_target(im.ctx, f.width, f.height);
+  const uint32_t w = uint32_t(f.width), h = uint32_t(f.height);
+  if (f.aovs && !im.aov_program) {
+    const auto& [aov_vs, aov_fs] = aov_shaders();
+    im.aov_program = program(aov_vs, aov_fs, reflect_variant(aov_vs, aov_fs));
+  }
+  // Every handle resolved and every resource sized before anything is recorded.
+  Impl::FramePlan plan;
+  plan.draws = im.resolve(f);
+  plan.aov = f.aovs ? im.programs[im.aov_program.id - 1].get() : nullptr;
+  plan.kinds = f.aovs ? 2 : 1;
+  TargetGpu& target = im.target(f.width, f.height);
+  im.reserve(plan);
+  im.write_descriptors(f, plan);
+  for (int k = 0; k < plan.kinds; ++k)
+    for (size_t i = 0; i < plan.draws.size(); ++i) im.pipeline(plan.program(Kind(k), i), Kind(k));
+  im.ctx.submit_and_wait([&](VkCommandBuffer cb) { im.record(cb, plan, target, w, h); });
 
   auto read = [&](const Buffer& b) {
     ImageRGBA img{f.width, f.height, std::vector<glm::vec4>(size_t(w) * size_t(h))};
@@ -703,7 +738,7 @@ Frame Renderer::render_frame(const FrameDesc& f) {
     out.uv = read(target.readback[kAov][2]);
   }
   ++im.stats.frames;
-  im.stats.draws += draws.size();
+  im.stats.draws += plan.draws.size();
   return out;
 }
 
