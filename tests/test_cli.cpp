@@ -182,6 +182,19 @@ TEST(Cli, JobsThatIsNotANumberSaysSo) {
   EXPECT_NE(r.output.find("999 worker threads is outside 0..256"), std::string::npos) << r.output;
 }
 
+// Every command that runs threads takes -j/--jobs (and --threads, its older
+// spelling) with the same check.
+TEST(Cli, EveryThreadedCommandTakesJobs) {
+  for (const char* command : {"compile", "bake", "capture", "probes", "build"}) {
+    const auto help = run_glint(std::string(command) + " --help");
+    EXPECT_NE(help.output.find("-j,--jobs,--threads"), std::string::npos) << command << ": " << help.output;
+    const auto bad = run_glint(std::string(command) + " -j abc");
+    EXPECT_EQ(bad.exit_code, 2) << command;
+    EXPECT_NE(bad.output.find("'abc' is not a whole number of worker threads"), std::string::npos)
+        << command << ": " << bad.output;
+  }
+}
+
 TEST(Cli, EmptyOrNonNumericLightsSaySo) {
   auto lamp = shell_quote((source_dir() / "materials/lighting.glint").string());
   for (const std::string v : {"''", "x", "1,,2", "1.5"}) {

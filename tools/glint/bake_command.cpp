@@ -222,7 +222,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--samples", a->samples, "importance, vulkan: lobe samples per texel (default 256)");
   c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
       ->check(CLI::IsMember({"phong", "blinn"}));
-  c->add_option("--threads", a->threads, "Worker threads (0: core count); output does not depend on it");
+  add_jobs_option(c, a->threads);
   c->add_option("--gloss-scale", a->gloss.scale, "n = 2^(scale * gloss + bias)");
   c->add_option("--gloss-bias", a->gloss.bias, "n = 2^(scale * gloss + bias)");
   c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")

@@ -184,7 +184,7 @@ Runner add_build_command(CLI::App& app) {
   c->add_option("--library", a->library,
                 "The .glint files of the full library (--compare-full; default: every .glint beside the scene's "
                 "materials)");
-  c->add_option("--threads", a->threads, "Worker threads (0: core count)");
+  add_jobs_option(c, a->threads);
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("--no-cache", a->no_cache, "Neither read nor write the cache");
   c->add_option("--depfile", a->depfile,

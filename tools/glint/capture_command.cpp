@@ -117,7 +117,7 @@ Runner add_capture_command(CLI::App& app) {
       ->check(CLI::IsMember(kBakeMethods));
   c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--preview", a->preview, "Also write sRGB PNG previews of every level to DIR");
-  c->add_option("--threads", a->threads, "Worker threads (0: core count)");
+  add_jobs_option(c, a->threads);
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_capture(*a); };

@@ -1,6 +1,7 @@
 #include "cli_common.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -80,6 +81,31 @@ cube::Ktx2Format choose_cube_format(const std::string& option, const cube::Chain
                "--format rgba16f; --format auto or rgba32f keeps them\n",
                what, range.clipped, cube::kHalfMax, range.max_abs);
   return cube::Ktx2Format::rgba16f;
+}
+
+namespace {
+
+// -j N: a whole number of threads in 0..256 (0: core count). CLI11's range
+// check alone calls 'abc' out of range.
+CLI::Validator jobs_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        int n = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
+        if (s.empty() || ec == std::errc::invalid_argument || end != s.data() + s.size())
+          return fmt::format("'{}' is not a whole number of worker threads", s);
+        if (ec != std::errc{} || n < 0 || n > 256)
+          return fmt::format("{} worker threads is outside 0..256 (0: one per core)", s);
+        return "";
+      },
+      "0..256");
+}
+
+}  // namespace
+
+CLI::Option* add_jobs_option(CLI::App* command, int& jobs) {
+  return command->add_option("-j,--jobs,--threads", jobs, "Worker threads (0: one per core); output does not depend on it")
+      ->check(jobs_validator());
 }
 
 }  // namespace glint::cli

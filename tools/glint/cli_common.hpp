@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <glm/vec3.hpp>
 
 #include "glint/compiler/sema.hpp"
@@ -24,6 +25,11 @@ std::optional<Library> load_library(const std::vector<std::string>& files, Sourc
 // the fp32 range (magnitude above 1e30), an empty component, or for
 // parse_vec3 the wrong count.
 bool parse_vec3(const std::string& s, glm::dvec3& out, std::string* why = nullptr);
+
+// -j/--jobs N (and its older spelling --threads): worker threads, a whole
+// number in 0..256, 0 for one per core. Every command that runs threads
+// takes it the same way; no output depends on it.
+CLI::Option* add_jobs_option(CLI::App* command, int& jobs);
 bool parse_numbers(const std::string& s, std::vector<double>& out, std::string* why = nullptr);
 
 // Vulkan context or a printed error (naming the package to install).

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/base/atomic_file.hpp"
@@ -239,21 +240,6 @@ int run_compile(const CompileArgs& a) {
   return kExitOk;
 }
 
-// -j N: a whole number of threads in 0..256 (0: core count). CLI11's range
-// check alone calls 'abc' out of range.
-CLI::Validator jobs_validator() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        int n = 0;
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
-        if (s.empty() || ec == std::errc::invalid_argument || end != s.data() + s.size())
-          return fmt::format("'{}' is not a whole number of worker threads", s);
-        if (ec != std::errc{} || n < 0 || n > 256)
-          return fmt::format("{} worker threads is outside 0..256 (0: one per core)", s);
-        return "";
-      },
-      "0..256");
-}
 
 }  // namespace
 
@@ -263,7 +249,7 @@ Runner add_compile_command(CLI::App& app) {
   c->add_option("inputs", args->inputs, "Material files (.glint)")->required();
   c->add_option("-o,--output", args->output, "Output package directory");
   c->add_flag("--list", args->list, "Print the permutation funnel per material (space -> valid -> selected)");
-  c->add_option("-j,--jobs", args->jobs, "Worker threads (default: core count)")->check(jobs_validator());
+  add_jobs_option(c, args->jobs);
   c->add_option("-O", args->opt, "spirv-opt level: perf (default), s (size) or 0 (none)")
       ->check(CLI::IsMember({"perf", "s", "0"}));
   c->add_option("--cache", args->cache_dir, "Cache directory (default: $GLINT_CACHE_DIR or ~/.cache/glint)");

@@ -97,7 +97,7 @@ Runner add_probes_command(CLI::App& app) {
   c->add_option("--repeats", a->repeats, "Frames timed per view and kind; the median is reported (default 5)");
   c->add_option("--depth-steps", a->depth_steps, "Secant steps of the depth correction (default 4)");
   c->add_option("--size", a->size, "Probe face size (default: each probe's)");
-  c->add_option("--threads", a->threads, "Worker threads (0: core count)");
+  add_jobs_option(c, a->threads);
   c->add_option("--update-doc", a->update_doc, "Also replace the marked section of this markdown file");
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("-q,--quiet", a->quiet, "No progress or table");
