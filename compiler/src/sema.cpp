@@ -749,6 +749,13 @@ std::vector<size_t> AnalyzedSources::closure(size_t index) const {
   return out;
 }
 
+std::map<std::filesystem::path, std::string_view> AnalyzedSources::texts_by_path() const {
+  std::map<std::filesystem::path, std::string_view> out;
+  for (size_t i = 0; i < sources.paths.size() && i < sources.files.size(); ++i)
+    if (const std::string* text = sources.texts.find(sources.files[i].name)) out.emplace(sources.paths[i], *text);
+  return out;
+}
+
 AnalyzedSources load_and_analyze(const std::vector<std::string>& files, const LoadOptions& options) {
   AnalyzedSources a;
   DiagnosticSink sink;

@@ -21,7 +21,8 @@ std::vector<fs::path> scene_input_files(const scene::Scene& s) {
   return {files.begin(), files.end()};
 }
 
-InputKey input_key(std::vector<fs::path> files, const fs::path& base, const std::string& options) {
+InputKey input_key(std::vector<fs::path> files, const fs::path& base, const std::string& options,
+                   const std::map<fs::path, std::string_view>& known) {
   for (auto& f : files) f = fs::absolute(f).lexically_normal();
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
@@ -35,8 +36,13 @@ InputKey input_key(std::vector<fs::path> files, const fs::path& base, const std:
   h.add(variant_cache_key(Variant{0, "fingerprint", Features{}}, CompileOptions{}));
   InputKey out;
   for (const auto& f : files) {
+    h.add(f.lexically_relative(base).generic_string());
+    if (auto k = known.find(f); k != known.end()) {
+      h.add("present").add(k->second);
+      continue;
+    }
     const auto bytes = read_file_bytes(f);
-    h.add(f.lexically_relative(base).generic_string()).add(bytes ? "present" : "missing").add(bytes ? *bytes : "");
+    h.add(bytes ? "present" : "missing").add(bytes ? *bytes : "");
   }
   out.files = std::move(files);
   out.content = h.hex();

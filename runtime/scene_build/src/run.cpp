@@ -113,7 +113,8 @@ std::optional<LoadedScene> load(Run& run) {
     return std::nullopt;
   }
   const fs::path base = scene_dir(run.rq);
-  InputKey key = input_key(scene_input_files(rs->scene), base, options_text(run.rq));
+  InputKey key = input_key(scene_input_files(rs->scene), base, options_text(run.rq),
+                           rs->scene.materials ? rs->scene.materials->texts_by_path() : std::map<fs::path, std::string_view>{});
   run.out.inputs = key.files;
   return LoadedScene{std::move(*rs), std::move(key)};
 }

@@ -2,6 +2,7 @@
 // names, types and constant ranges, and produces the resolved Material model.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct AnalyzedSources {
   int file_index(const std::filesystem::path& canonical) const;
   // The files `index` reads: itself and everything it imports, transitively.
   std::vector<size_t> closure(size_t index) const;
+  // The bytes the loader read for each file, by canonical path: what an
+  // input key hashes, so no file is read twice.
+  std::map<std::filesystem::path, std::string_view> texts_by_path() const;
 };
 AnalyzedSources load_and_analyze(const std::vector<std::string>& files, const LoadOptions& options = {});
 

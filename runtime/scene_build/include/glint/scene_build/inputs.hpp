@@ -8,8 +8,10 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +33,11 @@ std::vector<std::filesystem::path> scene_input_files(const scene::Scene& s);
 // The key over `files` (a file that cannot be read counts as missing), each
 // named relative to `base` (the scene file's directory), so the key does not
 // depend on where the tree lies.
+// `known` gives bytes already read (the material sources as the loader read
+// them), which are hashed instead of reading the file again.
 InputKey input_key(std::vector<std::filesystem::path> files, const std::filesystem::path& base,
-                   const std::string& options);
+                   const std::string& options,
+                   const std::map<std::filesystem::path, std::string_view>& known = {});
 
 // report.json's "inputs": the key and the files relative to `base`; and the
 // files back (absolute) from such a record, or nothing when it is malformed.
