@@ -45,6 +45,7 @@
 #include <glm/geometric.hpp>
 
 #include "filter_common.hpp"
+#include "glint/base/basis.hpp"
 #include "glint/baker/filter.hpp"
 #include "glint/baker/pyramid.hpp"
 
@@ -65,14 +66,6 @@ double radical_inverse2(uint32_t k) {
   return double(k >> 8) * 0x1p-24;
 }
 
-// Duff et al. 2017, "Building an orthonormal basis, revisited".
-void basis(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
-  const double sign = std::copysign(1.0, n.z);
-  const double a = -1.0 / (sign + n.z);
-  const double c = n.x * n.y * a;
-  t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
 
 }  // namespace
 
@@ -103,7 +96,7 @@ cube::Chain filter_importance(const cube::Level& level0, int levels, const Filte
       const double sin_t = std::sqrt(std::max(0.0, 1.0 - c * c));
       const double phi = 2.0 * std::numbers::pi * radical_inverse2(uk);
       glm::dvec3 tx, bx;
-      basis(r, tx, bx);
+      orthonormal_basis(r, tx, bx);
       const glm::dvec3 w = sin_t * std::cos(phi) * tx + sin_t * std::sin(phi) * bx + c * r;
       const double log2_pdf = (log_pdf1 + lobe.log_weight(c)) / std::numbers::ln2;
       const double lod = std::clamp(0.5 * (-log2_n - log2_pdf - log2_omega_p) + 1.0, 0.0, lod_max);

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "glint/base/basis.hpp"
 #include "glint/truth/raytracer.hpp"
 #include "random.hpp"
 
@@ -24,15 +25,6 @@ glm::dvec3 unit_or_throw(const glm::dvec3& v, const char* name) {
   return v / len;
 }
 
-// Orthonormal basis (t, b, n) for a unit n: Duff et al., "Building an
-// Orthonormal Basis, Revisited" (JCGT 2017); exact at n = ±Z as well.
-void basis(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
-  const double sign = std::copysign(1.0, n.z);
-  const double a = -1.0 / (sign + n.z);
-  const double c = n.x * n.y * a;
-  t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
 
 }  // namespace
 
@@ -54,7 +46,7 @@ LobeEstimate integrate_lobe(const glm::dvec3& R, const glm::dvec3& normal, doubl
   }
 
   glm::dvec3 t, b;
-  basis(r, t, b);
+  orthonormal_basis(r, t, b);
   detail::Pcg32 rng(seed);
   const double exponent = 1.0 / (n + 1.0);
   // Welford's running mean and sum of squared deviations, per channel.
