@@ -36,6 +36,24 @@ const char* reflection_mode_name(ReflectionMode m) {
 }
 const char* precision_name(Precision p) { return p == Precision::full ? "full" : "relaxed"; }
 
+namespace {
+template <class E, size_t N>
+bool parse_name(std::string_view text, const E (&values)[N], const char* (*name)(E), E& out) {
+  for (E v : values)
+    if (text == name(v)) return out = v, true;
+  return false;
+}
+}  // namespace
+
+bool parse_specular_model(std::string_view n, SpecularModel& out) {
+  return parse_name(n, kAllSpecularModels, specular_model_name, out);
+}
+bool parse_correction(std::string_view n, CorrectionKind& out) { return parse_name(n, kAllCorrections, correction_name, out); }
+bool parse_reflection_mode(std::string_view n, ReflectionMode& out) {
+  return parse_name(n, kAllReflectionModes, reflection_mode_name, out);
+}
+bool parse_precision(std::string_view n, Precision& out) { return parse_name(n, kAllPrecisions, precision_name, out); }
+
 bool Features::consistent(int max_lights) const {
   for (size_t i = 0; i < 4; ++i)
     if (textured[i] && !term[i]) return false;
@@ -128,23 +146,21 @@ uint64_t for_each_feature_point(int max_lights, const std::function<void(const F
   Features f;
   for (unsigned terms = 0; terms < 16; ++terms)
     for (unsigned tex = 0; tex < 16; ++tex)
-      for (auto model : {SpecularModel::phong, SpecularModel::blinn})
-        for (auto refl : {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred})
+      for (auto model : kAllSpecularModels)
+        for (auto refl : kAllReflectionModes)
           // Steps are enumerated for depth only: none, offset, sphere, box,
           // depth(0..16) is one axis of 21 points.
           for (int corr_point = 0; corr_point < 4 + kMaxDepthSteps + 1; ++corr_point)
             for (bool dist : {false, true})
               for (int lights = 0; lights <= max_lights; ++lights)
-                for (auto prec : {Precision::full, Precision::relaxed}) {
+                for (auto prec : kAllPrecisions) {
                   for (size_t i = 0; i < 4; ++i) {
                     f.term[i] = (terms >> i) & 1u;
                     f.textured[i] = (tex >> i) & 1u;
                   }
                   f.model = model;
                   f.reflection = refl;
-                  static constexpr CorrectionKind kinds[] = {CorrectionKind::none, CorrectionKind::offset,
-                                                             CorrectionKind::sphere, CorrectionKind::box};
-                  f.correction = corr_point < 4 ? kinds[corr_point] : CorrectionKind::depth;
+                  f.correction = corr_point < 4 ? kAllCorrections[corr_point] : CorrectionKind::depth;
                   f.depth_steps = corr_point < 4 ? 0 : corr_point - 4;
                   f.distance_blur = dist;
                   f.lights = lights;

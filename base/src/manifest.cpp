@@ -26,19 +26,6 @@ const json& member_of(const json& j, const char* key) {
   return j.is_object() && j.contains(key) ? j[key] : kNull;
 }
 
-template <class E, size_t N>
-bool parse_name(const std::string& text, const E (&values)[N], const char* (*name)(E), E& out) {
-  for (E v : values)
-    if (text == name(v)) return out = v, true;
-  return false;
-}
-
-constexpr SpecularModel kModels[] = {SpecularModel::phong, SpecularModel::blinn};
-constexpr ReflectionMode kModes[] = {ReflectionMode::off, ReflectionMode::mirror, ReflectionMode::blurred};
-constexpr CorrectionKind kKinds[] = {CorrectionKind::none, CorrectionKind::offset, CorrectionKind::sphere,
-                                     CorrectionKind::box, CorrectionKind::depth};
-constexpr Precision kPrecisions[] = {Precision::full, Precision::relaxed};
-
 uint64_t key_of(const std::string& hex) { return std::strtoull(hex.c_str(), nullptr, 16); }
 
 }  // namespace
@@ -108,10 +95,10 @@ bool features_from_json(const json& j, Features& out) {
     f.term[size_t(t)] = boolean_field(j, term_name(t));
     f.textured[size_t(t)] = boolean_field(member_of(j, "textured"), term_name(t));
   }
-  bool ok = parse_name(string_field(j, "specular_model", "phong"), kModels, specular_model_name, f.model) &&
-            parse_name(string_field(j, "reflection", "off"), kModes, reflection_mode_name, f.reflection) &&
-            parse_name(string_field(j, "correction", "none"), kKinds, correction_name, f.correction) &&
-            parse_name(string_field(j, "precision", "full"), kPrecisions, precision_name, f.precision);
+  bool ok = parse_specular_model(string_field(j, "specular_model", "phong"), f.model) &&
+            parse_reflection_mode(string_field(j, "reflection", "off"), f.reflection) &&
+            parse_correction(string_field(j, "correction", "none"), f.correction) &&
+            parse_precision(string_field(j, "precision", "full"), f.precision);
   f.depth_steps = int_field(j, "depth_steps");
   f.distance_blur = boolean_field(j, "distance_blur");
   f.lights = int_field(j, "lights");
@@ -225,7 +212,7 @@ MaterialRecord material_from_json(const json& j) {
   if (const json& r = member_of(j, "reflection"); r.is_object()) {
     ReflectionRecord rr;
     rr.probe = string_field(r, "probe", string_field(j, "probe"));
-    if (!parse_name(string_field(r, "correction", "none"), kKinds, correction_name, rr.correction))
+    if (!parse_correction(string_field(r, "correction", "none"), rr.correction))
       rr.correction = CorrectionKind::none;
     rr.depth_steps = int_field(r, "depth_steps");
     rr.blur = string_field(r, "blur", rr.blur);
@@ -300,7 +287,7 @@ DrawRecord draw_from_json(const json& j) {
   d.material = string_field(j, "material");
   d.key = key_of(string_field(j, "variant"));
   d.lights = int_field(j, "lights");
-  if (!parse_name(string_field(j, "precision", "full"), kPrecisions, precision_name, d.precision))
+  if (!parse_precision(string_field(j, "precision", "full"), d.precision))
     d.precision = Precision::full;
   d.probe = string_field(j, "probe");
   return d;

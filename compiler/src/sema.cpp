@@ -644,17 +644,11 @@ class Analyzer {
     c.loc = p.value.loc;
     const ast::Expr& e = p.value;
     if (e.kind == ast::ExprKind::identifier) {
-      static const std::pair<const char*, CorrectionKind> kinds[] = {{"none", CorrectionKind::none},
-                                                                     {"offset", CorrectionKind::offset},
-                                                                     {"sphere", CorrectionKind::sphere},
-                                                                     {"box", CorrectionKind::box},
-                                                                     {"depth", CorrectionKind::depth}};
-      for (const auto& [name, kind] : kinds)
-        if (e.text == name) {
-          c.kind = kind;
-          if (kind == CorrectionKind::depth) c.depth_steps = kDefaultDepthSteps;
-          return c;
-        }
+      if (CorrectionKind kind; parse_correction(e.text, kind)) {
+        c.kind = kind;
+        if (kind == CorrectionKind::depth) c.depth_steps = kDefaultDepthSteps;
+        return c;
+      }
     }
     if (e.kind == ast::ExprKind::call && e.text == "depth") {
       if (e.args.size() != 1) {

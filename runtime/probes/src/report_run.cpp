@@ -88,11 +88,9 @@ ImageRGBA heat_map(const ImageRGBA& a, const ImageRGBA& b, const std::vector<uin
 }  // namespace
 
 std::vector<KindSpec> report_kinds(bool blurred, int depth_steps) {
-  std::vector<KindSpec> k = {{"none", CorrectionKind::none, 0, false},
-                             {"offset", CorrectionKind::offset, 0, false},
-                             {"sphere", CorrectionKind::sphere, 0, false},
-                             {"box", CorrectionKind::box, 0, false},
-                             {"depth", CorrectionKind::depth, depth_steps, false}};
+  std::vector<KindSpec> k;
+  for (CorrectionKind c : kAllCorrections)
+    k.push_back({correction_name(c), c, c == CorrectionKind::depth ? depth_steps : 0, false});
   if (blurred) {
     k.push_back({"box+blur", CorrectionKind::box, 0, true});
     k.push_back({"depth+blur", CorrectionKind::depth, depth_steps, true});

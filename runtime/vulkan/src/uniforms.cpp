@@ -52,6 +52,11 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
       error = fmt::format("unknown {} member '{}'", name, n);
       continue;
     }
+    // The Probe block's values come from the probe, member by member.
+    if (bm->block == Block::probe) {
+      set(full, frame.probe.value(bm->id));
+      continue;
+    }
     switch (bm->id) {
       case MemberId::transform_model: set(full, m4(frame.model)); break;
       case MemberId::transform_view_proj: set(full, m4(frame.view_proj)); break;
@@ -86,11 +91,7 @@ std::vector<unsigned char> fill_block(const json& block, const FrameValues& fram
       case MemberId::reflectance: set(full, {m.reflectance}); break;
       case MemberId::gloss: set(full, {m.gloss}); break;
       case MemberId::environment_lod: set(full, frame.environment_lod.components()); break;
-      case MemberId::probe_center:
-      case MemberId::probe_offset_distance:
-      case MemberId::probe_radius:
-      case MemberId::probe_box_min:
-      case MemberId::probe_box_max: set(full, frame.probe.value(bm->id)); break;
+      default: break;  // the Probe block's, above
     }
   }
   return w.bytes();

@@ -18,18 +18,34 @@ inline constexpr Term kAllTerms[] = {Term::ambient, Term::diffuse, Term::specula
 const char* term_name(Term t);
 
 enum class SpecularModel { phong, blinn };
+inline constexpr SpecularModel kAllSpecularModels[] = {SpecularModel::phong, SpecularModel::blinn};
 const char* specular_model_name(SpecularModel m);
 
+// Every correction kind, in the order the language, the manifest and the
+// probes report list them: a new kind is a value here, its name, and its
+// code in the emitter and the CPU reference.
 enum class CorrectionKind { none, offset, sphere, box, depth };
+inline constexpr CorrectionKind kAllCorrections[] = {CorrectionKind::none, CorrectionKind::offset,
+                                                     CorrectionKind::sphere, CorrectionKind::box,
+                                                     CorrectionKind::depth};
 const char* correction_name(CorrectionKind c);
 // sphere, box and depth find the point the reflected ray hits (so the
 // distance-aware blur can use its distance); none and offset do not.
 bool has_hit_point(CorrectionKind c);
 
 enum class ReflectionMode { off, mirror, blurred };
+inline constexpr ReflectionMode kAllReflectionModes[] = {ReflectionMode::off, ReflectionMode::mirror,
+                                                         ReflectionMode::blurred};
 enum class Precision { full, relaxed };
+inline constexpr Precision kAllPrecisions[] = {Precision::full, Precision::relaxed};
 const char* reflection_mode_name(ReflectionMode m);
 const char* precision_name(Precision p);
+
+// Each axis value back from its name; false for a name that is none.
+bool parse_specular_model(std::string_view name, SpecularModel& out);
+bool parse_correction(std::string_view name, CorrectionKind& out);
+bool parse_reflection_mode(std::string_view name, ReflectionMode& out);
+bool parse_precision(std::string_view name, Precision& out);
 
 inline constexpr int kDefaultMaxLights = 4;
 // `depth(S)`: S refinement steps; `depth` alone means kDefaultDepthSteps.
