@@ -122,3 +122,10 @@ add_test(NAME layering_refuses_an_upward_include COMMAND ${CMAKE_COMMAND} -DSOUR
          -P ${PROJECT_SOURCE_DIR}/cmake/check_includes.cmake)
 set_tests_properties(layering_refuses_an_upward_include PROPERTIES
                      PASS_REGULAR_EXPRESSION "upward_include.hpp \\(glint_baker, layer 2\\) includes glint/probes")
+
+# Diagnostics as files (tests/diagnostics/README.md): every NAME.glint there
+# against NAME.glint.expected; `test_diagnostics --update` rewrites them.
+add_executable(test_diagnostics test_diagnostics.cpp)
+glint_target_defaults(test_diagnostics)
+target_link_libraries(test_diagnostics PRIVATE glint_test_support)
+add_test(NAME test_diagnostics COMMAND test_diagnostics)

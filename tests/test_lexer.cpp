@@ -1,4 +1,5 @@
-// Lexer: token kinds and positions, and its error cases.
+// Lexer: token kinds and positions, and its error counts. Each error's
+// message and place is a case in tests/diagnostics (test_diagnostics).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -48,24 +49,6 @@ TEST(Lexer, StringEscapes) {
   EXPECT_EQ(t[1].text, "a\"b.glint");
 }
 
-TEST(Lexer, UnterminatedString) {
-  DiagnosticSink sink;
-  lex("t.glint", "import \"base.glint;\nmaterial", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unterminated_string, "unterminated string", 1, 8)) << glint::test::dump(sink);
-}
-
-TEST(Lexer, UnterminatedBlockComment) {
-  DiagnosticSink sink;
-  lex("t.glint", "material a {}\n  /* never closed\n", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unterminated_comment, "'/*' has no matching '*/'", 2, 3));
-}
-
-TEST(Lexer, StrayCharacter) {
-  DiagnosticSink sink;
-  lex("t.glint", "material a {\n  $ }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character, "stray character '$'", 2, 3)) << glint::test::dump(sink);
-}
-
 TEST(Lexer, NonAsciiByteIsReportedAsByte) {
   DiagnosticSink sink;
   lex("t.glint", "a \xff\xfe b", sink);
@@ -80,12 +63,6 @@ TEST(Lexer, ByteOrderMarkAtTheStartIsSkipped) {
   EXPECT_EQ(toks[0].text, "material");
   EXPECT_EQ(toks[0].line, 1u);
   EXPECT_EQ(toks[0].column, 1u) << "the mark takes no column";
-}
-
-TEST(Lexer, ByteOrderMarkElsewhereIsStray) {
-  DiagnosticSink sink;
-  lex("t.glint", "a \xEF\xBB\xBF b", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character, "stray character U+FEFF", 1, 3)) << glint::test::dump(sink);
 }
 
 TEST(Lexer, NonAsciiLetterIsNamedAsACharacter) {
@@ -103,24 +80,6 @@ TEST(Lexer, InvalidUtf8InString) {
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_string, "not valid UTF-8", 1, 9)) << glint::test::dump(sink);
   lex("t.glint", "texture(\"alb\xc3\xa9" "do\")", sink);
   EXPECT_EQ(sink.error_count(), 1u) << "valid UTF-8 is fine";
-}
-
-TEST(Lexer, ColumnsCountCharactersNotBytes) {
-  DiagnosticSink sink;
-  lex("t.glint", "// caf\xc3\xa9\n\"\xc3\xa9\xc3\xa9\" $", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::stray_character, "'$'", 2, 6)) << glint::test::dump(sink);
-}
-
-TEST(Lexer, BadHexColour) {
-  DiagnosticSink sink;
-  lex("t.glint", "color: #12345;", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_hex_color, "'#12345'", 1, 8));
-}
-
-TEST(Lexer, MalformedNumber) {
-  DiagnosticSink sink;
-  lex("t.glint", "power: 1.5abc;", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_number, "malformed number '1.5abc'", 1, 8));
 }
 
 TEST(Lexer, RandomBytesNeverCrashAndStayBounded) {

@@ -1,4 +1,5 @@
-// Parser: tree shape, error recovery, and the whole-file errors.
+// Parser: tree shape, error recovery and the error caps. Each error's
+// message and place is a case in tests/diagnostics (test_diagnostics).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -42,12 +43,6 @@ material c { emissive { color: #ffffff; } }
   EXPECT_NEAR(f.materials[1].blocks[0].properties[0].value.args[0].number, 1.0, 1e-12);
 }
 
-TEST(Parser, MissingSemicolonPointsAtNextToken) {
-  DiagnosticSink sink;
-  parse_file("t.glint", "material a {\n  diffuse { intensity: 1\n  color: #ffffff; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::syntax, "expected ';' after the property value", 3, 3)) << dump(sink);
-}
-
 TEST(Parser, RecoversAndReportsSeveralErrors) {
   DiagnosticSink sink;
   auto f = parse_file("t.glint", R"(material a {
@@ -61,30 +56,6 @@ material b { ambient { color: #000000; } }
   ASSERT_EQ(f.materials.size(), 2u) << "material b must survive the errors in a";
   EXPECT_EQ(f.materials[1].name, "b");
   EXPECT_EQ(f.materials[0].blocks[0].properties.size(), 1u) << "intensity after the bad colour is kept";
-}
-
-TEST(Parser, UnclosedMaterial) {
-  DiagnosticSink sink;
-  parse_file("t.glint", "material a {\n  diffuse { color: #ffffff; }\n", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::syntax, "expected '}' to close material 'a'")) << dump(sink);
-}
-
-TEST(Parser, TopLevelJunk) {
-  DiagnosticSink sink;
-  parse_file("t.glint", "diffuse { }\nmaterial a { }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::syntax, "expected 'material' or 'import' at top level", 1, 1));
-}
-
-TEST(Parser, EmptyFile) {
-  DiagnosticSink sink;
-  parse_file("empty.glint", "", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::empty_file, "empty file", 1, 1));
-}
-
-TEST(Parser, CommentsOnlyIsEmpty) {
-  DiagnosticSink sink;
-  parse_file("c.glint", "// nothing here\n/* at all */\n", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::empty_file, "no material or import"));
 }
 
 TEST(Parser, NulBytesMeanBinary) {

@@ -1,5 +1,6 @@
-// Semantic analysis: every user error has a specific message at the right
-// place; inheritance and imports resolve as documented.
+// Semantic analysis: values, inheritance and imports resolve as documented,
+// and the error behaviour beyond one message (counts, limits, roots). The
+// errors' messages and places are cases in tests/diagnostics (test_diagnostics).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -93,89 +94,10 @@ TEST(Sema, TextureTimesFactor) {
   EXPECT_EQ(m->ambient.color.constant, glm::dvec3(1.0));
 }
 
-TEST(Sema, UnknownPropertyWithSuggestion) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { intensty: 1; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_property, "unknown property 'intensty' in 'diffuse' block; did you mean 'intensity'?", 2, 13)) << dump(sink);
-}
-
-TEST(Sema, UnknownBlock) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  difuse { color: #ffffff; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_block, "unknown block 'difuse'", 2, 3)) << dump(sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_block, "did you mean 'diffuse'?"));
-}
-
-TEST(Sema, UnknownBaseMaterial) {
-  DiagnosticSink sink;
-  analyze_text("material base {ambient{}}\nmaterial m : bsae { }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "unknown base material 'bsae'; did you mean 'base'?", 2, 14)) << dump(sink);
-}
-
-TEST(Sema, UnknownParameter) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  param wear: float = 0.5;\n  reflect { gloss: waer; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_name, "unknown parameter 'waer'; did you mean 'wear'?", 3, 20)) << dump(sink);
-}
-
-TEST(Sema, WrongTypeColourGivenNumber) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { color: 0.5; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'color' expects a colour", 2, 20)) << dump(sink);
-}
-
-TEST(Sema, WrongTypeNumberGivenColour) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { intensity: #ff0000; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'intensity' expects a number or float parameter, got a colour", 2, 24)) << dump(sink);
-}
-
-TEST(Sema, WrongTypeParameter) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  param tint: color = #ffffff;\n  specular { power: tint; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'power' expects a number but parameter 'tint' is a colour", 3, 21)) << dump(sink);
-}
-
 TEST(Sema, WrongTypeProbe) {
   DiagnosticSink sink;
   analyze_text("material m {\n  reflect { probe: 3; }\n}", sink);
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'probe' expects a string", 2, 20)) << dump(sink);
-}
-
-TEST(Sema, BadEnumModel) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  specular { model: cook_torrance; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "'model' must be phong or blinn, got 'cook_torrance'", 2, 21)) << dump(sink);
-}
-
-TEST(Sema, GlossOutOfRange) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { gloss: 1.5; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'gloss' 1.5 is out of range [0, 1]", 2, 20)) << dump(sink);
-}
-
-TEST(Sema, NegativePowerOutOfRange) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  specular { power: -2; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'power' -2 is out of range [0, 1000000]", 2, 21)) << dump(sink);
-}
-
-TEST(Sema, NegativeReflectanceOutOfRange) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { reflectance: -0.1; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'reflectance' -0.1 is out of range [0, 1]", 2, 26)) << dump(sink);
-}
-
-TEST(Sema, ParameterRangeWiderThanProperty) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  param g: float = 0.5 in [0, 2];\n  reflect { gloss: g; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "parameter 'g' has range [0, 2], wider than 'gloss''s [0, 1]", 3, 20)) << dump(sink);
-}
-
-TEST(Sema, ParameterDefaultOutsideItsRange) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  param g: float = 3 in [0, 1];\n  reflect { gloss: g; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "default 3 of parameter 'g' is outside its range [0, 1]", 2, 20)) << dump(sink);
 }
 
 TEST(Sema, CorrectionKinds) {
@@ -200,37 +122,6 @@ TEST(Sema, CorrectionKinds) {
   }
 }
 
-TEST(Sema, DepthStepsOutOfRange) {
-  for (const char* bad : {"17", "-1", "2.5"}) {
-    DiagnosticSink sink;
-    analyze_text(fmt::format("material m {{\n  reflect {{ correction: depth({}); }}\n}}", bad), sink);
-    EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "must be an integer in [0, 16]", 2, 31)) << bad << dump(sink);
-  }
-  DiagnosticSink sink;
-  analyze_text("material m { reflect { correction: depth(1, 2); } }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "depth() takes one integer")) << dump(sink);
-}
-
-// The proxy moved to the scene's probe: the old argument forms are errors
-// that say where it went.
-TEST(Sema, OldProxyArgumentsAreE312) {
-  for (const char* old : {"sphere(2.5)", "box(vec3(-1, 0, -1), vec3(1, 2, 1))", "offset(2)"}) {
-    DiagnosticSink sink;
-    analyze_text(fmt::format("material m {{\n  reflect {{ correction: {}; }}\n}}", old), sink);
-    EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "now belongs to the scene's probe (docs/scene.md)", 2, 25))
-        << old << dump(sink);
-  }
-  DiagnosticSink sink;
-  analyze_text("material m { reflect { correction: sphere(2.5); } }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "write 'correction: sphere;'")) << dump(sink);
-}
-
-TEST(Sema, UnknownCorrectionListsTheKinds) {
-  DiagnosticSink sink;
-  analyze_text("material m { reflect { correction: cube; } }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "must be none, offset, sphere, box, depth or depth(steps)")) << dump(sink);
-}
-
 TEST(Sema, BlurModes) {
   DiagnosticSink sink;
   auto lib = analyze_text("material m { reflect { gloss: 0.5; correction: box; blur: distance; } }\n"
@@ -244,55 +135,6 @@ TEST(Sema, BlurModes) {
   EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "'blur' must be gloss or distance, got 'sharp'")) << dump(bad);
   EXPECT_TRUE(has_diagnostic(bad, DiagCode::bad_enum, "needs a hit point: use correction sphere, box or depth (got offset)"))
       << dump(bad);
-}
-
-TEST(Sema, DuplicateMaterial) {
-  DiagnosticSink sink;
-  analyze_text("material m { ambient {} }\nmaterial m { diffuse {} }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_material, "duplicate material 'm'; first defined at test.glint:1:10", 2, 10)) << dump(sink);
-}
-
-TEST(Sema, DuplicateProperty) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { intensity: 1; intensity: 2; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_property, "duplicate property 'intensity' in 'diffuse' block", 2, 27)) << dump(sink);
-}
-
-TEST(Sema, DuplicateBlock) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { }\n  diffuse { }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_property, "duplicate 'diffuse' block in material 'm'", 3, 3)) << dump(sink);
-}
-
-TEST(Sema, DuplicateParam) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  param a: float = 1;\n  param a: float = 2;\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::duplicate_param, "duplicate parameter 'a' in material 'm'", 3, 9)) << dump(sink);
-}
-
-TEST(Sema, CyclicInheritance) {
-  DiagnosticSink sink;
-  analyze_text("material a : c { }\nmaterial b : a { }\nmaterial c : b { }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_inheritance, "cyclic inheritance: a : c : b : a", 1, 10)) << dump(sink);
-}
-
-TEST(Sema, SelfInheritance) {
-  DiagnosticSink sink;
-  analyze_text("material a : a { }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_inheritance, "a : a")) << dump(sink);
-}
-
-TEST(Sema, SeveralErrorsInOneRun) {
-  DiagnosticSink sink;
-  analyze_text(R"(material m {
-  diffuse { colour: #ffffff; }
-  reflect { gloss: 2; }
-  specular { model: metal; }
-})", sink);
-  EXPECT_GE(sink.error_count(), 3u) << dump(sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_property, "colour"));
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'gloss' 2"));
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::bad_enum, "'metal'"));
 }
 
 TEST(Sema, InheritedErrorReportedOnce) {
@@ -313,34 +155,6 @@ TEST(Imports, ResolveRelativeToImportingFile) {
   EXPECT_EQ(lib.build_names, std::vector<std::string>{"m"}) << "imported-only files are not built";
 }
 
-TEST(Imports, BaseMustBeImported) {
-  TempDir dir;
-  auto a = dir.write("a.glint", "material base { ambient {} }");
-  auto b = dir.write("b.glint", "material m : base { }");
-  DiagnosticSink sink;
-  analyze_files({a.string(), b.string()}, sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "which this file does not import", 1, 14)) << dump(sink);
-}
-
-TEST(Imports, CycleIsAnError) {
-  TempDir dir;
-  auto a = dir.write("a.glint", "import \"b.glint\";\nmaterial x { ambient {} }");
-  dir.write("b.glint", "import \"a.glint\";\nmaterial y { ambient {} }");
-  DiagnosticSink sink;
-  analyze_files({a.string()}, sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_import, "cyclic import: ", 1, 8)) << dump(sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::cyclic_import, "a.glint -> ")) << dump(sink);
-}
-
-TEST(Imports, MayNotEscapeRoot) {
-  TempDir dir;
-  dir.write("outside.glint", "material o { ambient {} }");
-  auto m = dir.write("tree/m.glint", "import \"../outside.glint\";\nmaterial m { ambient {} }");
-  DiagnosticSink sink;
-  analyze_files({m.string()}, sink, (dir.path() / "tree").string());
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::import_escapes_root, "leaves the source tree", 1, 8)) << dump(sink);
-}
-
 TEST(Imports, DefaultRootIsTheInputsDirectory) {
   TempDir dir;
   dir.write("outside.glint", "material o { ambient {} }");
@@ -348,14 +162,6 @@ TEST(Imports, DefaultRootIsTheInputsDirectory) {
   DiagnosticSink sink;
   analyze_files({m.string()}, sink);
   EXPECT_TRUE(has_diagnostic(sink, DiagCode::import_escapes_root, "'../outside.glint'")) << dump(sink);
-}
-
-TEST(Imports, MissingImport) {
-  TempDir dir;
-  auto m = dir.write("m.glint", "import \"nope.glint\";\nmaterial m { ambient {} }");
-  DiagnosticSink sink;
-  analyze_files({m.string()}, sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::file_not_found, "imported file", 1, 8)) << dump(sink);
 }
 
 TEST(Imports, MissingInputFile) {
@@ -388,19 +194,6 @@ TEST(Sema, RandomGarbageNeverCrashes) {
     analyze_text(junk, sink);
     EXPECT_TRUE(sink.has_errors()) << "garbage must not analyse cleanly";
   }
-}
-
-TEST(Sema, ComponentOutOfRangePointsAtTheComponent) {
-  DiagnosticSink sink;
-  analyze_text("material m {\n  diffuse { color: rgb(1, -0.5, 0); }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::out_of_range, "'color' component -0.5 is out of range", 2, 27)) << dump(sink);
-}
-
-TEST(Sema, SuggestionNeverNamesTheMaterialItself) {
-  DiagnosticSink sink;
-  analyze_text("material m : o { }", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_material, "unknown base material 'o'")) << dump(sink);
-  EXPECT_FALSE(has_diagnostic(sink, DiagCode::unknown_material, "did you mean 'm'")) << dump(sink);
 }
 
 // Resource limits (docs/language.md, Limits): generated chains at and past
