@@ -129,3 +129,8 @@ add_executable(test_diagnostics test_diagnostics.cpp)
 glint_target_defaults(test_diagnostics)
 target_link_libraries(test_diagnostics PRIVATE glint_test_support)
 add_test(NAME test_diagnostics COMMAND test_diagnostics)
+
+# Hostile input (docs/reliability.md): names, nesting, external references,
+# devices and FIFOs, tampered packages, maximums.
+glint_test(test_hostile test_hostile.cpp)
+target_link_libraries(test_hostile PRIVATE glint_scene)

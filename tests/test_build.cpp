@@ -176,23 +176,7 @@ std::map<std::string, FileState> snapshot(const fs::path& dir) {
   return out;
 }
 
-// A copy of the bathroom scene whose paths are absolute, so it can live in a
-// temporary directory (with `edit` applied to its JSON).
-fs::path scene_copy(const fs::path& dir, const std::function<void(json&)>& edit) {
-  json j = json::parse(test::read_text(scene_file()));
-  const fs::path src = test::source_dir() / "scenes";
-  j["geometry"] = (src / j["geometry"].get<std::string>()).lexically_normal().string();
-  for (auto& [k, t] : j["textures"].items()) t["file"] = (src / t["file"].get<std::string>()).lexically_normal().string();
-  auto fix = [&](json& m) { m = (src / m.get<std::string>()).lexically_normal().string(); };
-  for (auto& [k, m] : j["materials"].items()) fix(m);
-  for (auto& v : j["views"])
-    if (v.contains("objects"))
-      for (auto& o : v["objects"]) fix(o["material"]);
-  edit(j);
-  const fs::path p = dir / "bathroom.scene.json";
-  std::ofstream(p) << j.dump(2);
-  return p;
-}
+fs::path scene_copy(const fs::path& dir, const std::function<void(json&)>& edit) { return test::bathroom_copy(dir, edit); }
 
 class BathroomBuild : public ::testing::Test {
  protected:

@@ -171,4 +171,23 @@ std::string delete_variant(const std::filesystem::path& dir, const std::string& 
   return key;
 }
 
+std::filesystem::path bathroom_copy(const std::filesystem::path& dir,
+                                    const std::function<void(nlohmann::json&)>& edit) {
+  namespace fs = std::filesystem;
+  nlohmann::json j = nlohmann::json::parse(read_text(source_dir() / "scenes/bathroom.scene.json"));
+  const fs::path src = source_dir() / "scenes";
+  j["geometry"] = (src / j["geometry"].get<std::string>()).lexically_normal().string();
+  for (auto& [k, t] : j["textures"].items()) t["file"] = (src / t["file"].get<std::string>()).lexically_normal().string();
+  auto fix = [&](nlohmann::json& m) { m = (src / m.get<std::string>()).lexically_normal().string(); };
+  for (auto& [k, m] : j["materials"].items()) fix(m);
+  for (auto& v : j["views"])
+    if (v.contains("objects"))
+      for (auto& o : v["objects"]) fix(o["material"]);
+  edit(j);
+  const fs::path p = dir / "bathroom.scene.json";
+  fs::create_directories(dir);
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
 }  // namespace glint::test

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "glint/compiler/variant_compiler.hpp"
 
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 namespace glint::test {
 
@@ -64,6 +67,12 @@ SampleBuild build_samples(const SceneFilter& filter = {}, const BuildOptions& op
 // not, four reflection set-ups, with the specular model, light count and
 // precision rotating. ~100 consistent variants, every axis value covered.
 std::vector<Features> feature_sweep();
+
+// A copy of the bathroom scene (scenes/bathroom.scene.json) in `dir` whose
+// paths are absolute, so it can live anywhere, with `edit` applied to its
+// JSON. Returns the new scene file.
+std::filesystem::path bathroom_copy(const std::filesystem::path& dir,
+                                    const std::function<void(nlohmann::json&)>& edit);
 
 // Deletes a material's only variant from the package in `dir` (its manifest
 // entries and its fragment modules), as a broken or stale package would

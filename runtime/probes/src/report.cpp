@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/base/atomic_file.hpp"
+#include "glint/base/names.hpp"
 #include "glint/probes/report.hpp"
 #include "glint/image/rgba_file.hpp"
 
@@ -139,7 +140,7 @@ bool write_probe_report(const fs::path& dir, const ProbeReport& r, const std::st
                          k.off_proxy.rmse, k.floor_on_proxy.rmse, k.frame_ms, k.fragment_instructions);
     }
     j["views"].push_back(jv);
-    if (!image::write_image(dir / (v.view + ".png"), side_by_side(v), error)) return false;
+    if (!image::write_image(under(dir, output_path({v.view + ".png"})), side_by_side(v), error)) return false;
   }
   for (const auto& t : check_targets(r))
     j["targets"].push_back({{"target", t.name}, {"passed", t.passed}, {"detail", t.detail}});

@@ -11,6 +11,7 @@
 #include <glm/vector_relational.hpp>
 
 #include "glint/base/files.hpp"
+#include "glint/base/names.hpp"
 #include "parts.hpp"
 
 namespace glint::scene {
@@ -89,6 +90,13 @@ struct Loader {
             if (o.is_object() && o.contains("material")) note(o["material"]);
     materials.load(refs);
     scene.materials = materials.sources();
+  }
+
+  // A name that becomes part of file names (views, probes): required, and
+  // checked against the one rule (glint/base/names.hpp) at its field.
+  void file_name(Object& o, std::string& out) {
+    if (!o.string("name", out, true)) return;
+    if (const std::string problem = name_problem(out); !problem.empty()) o.error(o.field("name"), problem);
   }
 
   const json* array(Object& o, const std::string& key) {
@@ -217,7 +225,7 @@ struct Loader {
       Object o((*a)[i], index_path("probes", i), label, errors);
       if (!o.ok()) continue;
       Probe p;
-      o.string("name", p.name, true);
+      file_name(o, p.name);
       const bool have_center = o.vec3("center", p.center, true);
       const json* box = o.get("box");
       const json* sphere = o.get("sphere");
@@ -318,7 +326,7 @@ struct Loader {
       Object o((*a)[i], index_path("views", i), label, errors);
       if (!o.ok()) continue;
       View v;
-      o.string("name", v.name, true);
+      file_name(o, v.name);
       const bool eye = o.vec3("eye", v.eye, true), target = o.vec3("target", v.target, true);
       const bool up = o.vec3("up", v.up) || !o.get("up");
       if (eye && target && glm::length(v.target - v.eye) < 1e-9)

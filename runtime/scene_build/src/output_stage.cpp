@@ -10,6 +10,7 @@
 #include "glint/base/hash.hpp"
 #include "glint/compiler/package.hpp"
 #include "glint/scene_build/report.hpp"
+#include "out_paths.hpp"
 #include "stages.hpp"
 
 namespace fs = std::filesystem;
@@ -31,11 +32,6 @@ json figures_json(const PackageFigures& f) {
               {"spirv_instructions", f.spirv_instructions}};
 }
 
-std::string probe_file(const ProbePlan& pp) { return fmt::format("probes/{}.ktx2", pp.name); }
-std::string distance_file(const ProbePlan& pp) { return fmt::format("probes/{}-distance.ktx2", pp.name); }
-std::string preview_file(const ProbePlan& pp, int level) {
-  return fmt::format("report/probes/{}/level{}.png", pp.name, level);
-}
 
 // The probe's manifest record: its files (relative to the package), its
 // gloss table and its Probe block.
@@ -43,10 +39,10 @@ manifest::ProbeRecord probe_record(const ProbeOutput& p, const PlanSettings& set
   const ProbePlan& pp = *p.plan;
   manifest::ProbeRecord r;
   r.name = pp.name;
-  r.file = "../" + probe_file(pp);
+  r.file = "../" + probe_file(pp.name);
   r.file_hash = content_hash(p.env_bytes);
   if (pp.distance) {
-    r.distance_file = "../" + distance_file(pp);
+    r.distance_file = "../" + distance_file(pp.name);
     r.distance_hash = content_hash(p.distance_bytes);
   }
   r.format = p.format;
@@ -68,16 +64,16 @@ PackageScene package_scene(const Results& r, const PlanSettings& settings, Files
     ps.textures.push_back({name, t.file, t.srgb ? "srgb" : "linear", t.image.width, t.image.height});
   for (const auto& p : r.probes.probes) {
     const ProbePlan& pp = *p.plan;
-    files.emplace_back(probe_file(pp), p.env_bytes);
-    if (pp.distance) files.emplace_back(distance_file(pp), p.distance_bytes);
+    files.emplace_back(probe_file(pp.name), p.env_bytes);
+    if (pp.distance) files.emplace_back(distance_file(pp.name), p.distance_bytes);
     ps.probes.push_back(probe_record(p, settings));
-    for (int l = 0; l < pp.levels; ++l) files.emplace_back(preview_file(pp, l), p.previews[size_t(l)]);
+    for (int l = 0; l < pp.levels; ++l) files.emplace_back(preview_file(pp.name, l), p.previews[size_t(l)]);
   }
   for (const auto& d : r.plan.draws)
     ps.draws.push_back({d.label(), d.material, d.key, d.features.lights, d.features.precision, d.probe});
   for (const auto& v : r.views.views) {
-    files.emplace_back(fmt::format("views/{}.exr", v.plan->name), v.exr);
-    files.emplace_back(fmt::format("views/{}.png", v.plan->name), v.png);
+    files.emplace_back(view_file(v.plan->name, ".exr"), v.exr);
+    files.emplace_back(view_file(v.plan->name, ".png"), v.png);
   }
   return ps;
 }
@@ -97,10 +93,10 @@ json probes_json(const Results& r, const PlanSettings& settings, json& scene) {
     levels_total += size_t(pp.levels);
     levels_full += size_t(full_levels);
     json previews = json::array();
-    for (int l = 0; l < pp.levels; ++l) previews.push_back(preview_file(pp, l));
+    for (int l = 0; l < pp.levels; ++l) previews.push_back(preview_file(pp.name, l));
     probes.push_back(json{{"name", pp.name},
-                          {"file", probe_file(pp)},
-                          {"distance_file", pp.distance ? distance_file(pp) : ""},
+                          {"file", probe_file(pp.name)},
+                          {"distance_file", pp.distance ? distance_file(pp.name) : ""},
                           {"format", p.format},
                           {"face_size", pp.face_size},
                           {"full_face_size", p.full_face_size},
@@ -172,8 +168,8 @@ json report_json(const Run& run, const Results& r, const PackageFigures& scene_f
     views.push_back(json{{"name", v.plan->name},
                          {"width", v.plan->width},
                          {"height", v.plan->height},
-                         {"exr", fmt::format("views/{}.exr", v.plan->name)},
-                         {"png", fmt::format("views/{}.png", v.plan->name)}});
+                         {"exr", view_file(v.plan->name, ".exr")},
+                         {"png", view_file(v.plan->name, ".png")}});
   report["views"] = views;
   return report;
 }
@@ -269,7 +265,7 @@ bool write_outputs(Run& run, const Results& r) {
   files.emplace_back("timings.json", timings.dump(2) + "\n");
   std::string error;
   for (const auto& [rel, bytes] : files) {
-    const fs::path p = staging.path / rel;
+    const fs::path p = under(staging.path, rel);
     fs::create_directories(p.parent_path(), ec);
     if (!write_file_atomic(p, bytes, error, WriteOptions{run.rq.out / rel, false})) return run.fail(error), false;
   }

@@ -9,6 +9,7 @@
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/image/rgba_file.hpp"
 #include "glint/probes/capture.hpp"
+#include "out_paths.hpp"
 #include "stages.hpp"
 
 namespace glint::scene_build::stages {
@@ -73,7 +74,7 @@ void capture(Run& run, const LoadedScene& scene, const CompiledScene& compiled, 
 bool encode_previews(Run& run, const ProbePlan& pp, ProbeOutput& po) {
   for (int l = 0; l < pp.levels; ++l) {
     std::string png, error;
-    const std::filesystem::path shown = fmt::format("report/probes/{}/level{}.png", pp.name, l);
+    const std::filesystem::path shown = preview_file(pp.name, l);
     if (!image::encode_image(shown, bake::cross_image(po.environment.levels[size_t(l)], bake::CrossLayout::horizontal),
                              png, error))
       return run.fail(error), false;

@@ -5,6 +5,7 @@
 #include "glint/base/hash.hpp"
 #include "glint/image/rgba_file.hpp"
 #include "glint/runtime/renderer.hpp"
+#include "out_paths.hpp"
 #include "stages.hpp"
 
 namespace glint::scene_build::stages {
@@ -47,8 +48,8 @@ bool render(Run& run, const ViewPlan& vp, const std::vector<probes::SceneDraw>& 
   fv.eye = v.eye;
   const probes::SceneFrame frame = run.gpu().render(items, fv);
   std::string error;
-  if (!image::encode_image(fmt::format("views/{}.exr", vp.name), frame.color, vo.exr, error) ||
-      !image::encode_image(fmt::format("views/{}.png", vp.name), frame.color, vo.png, error))
+  if (!image::encode_image(view_file(vp.name, ".exr"), frame.color, vo.exr, error) ||
+      !image::encode_image(view_file(vp.name, ".png"), frame.color, vo.png, error))
     return run.fail(error), false;
   return true;
 }

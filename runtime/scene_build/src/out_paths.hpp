@@ -1,0 +1,23 @@
+// Where the scene build puts each output under OUT, built from checked names
+// only (glint/base/names.hpp): views and probes are named by the scene, and
+// the scene loader has refused any name that could not be a file name.
+#pragma once
+
+#include <string>
+
+#include "glint/base/names.hpp"
+
+namespace glint::scene_build {
+
+inline std::string view_file(const std::string& view, const char* extension) {
+  return output_path({"views", view + extension});
+}
+inline std::string probe_file(const std::string& probe) { return output_path({"probes", probe + ".ktx2"}); }
+inline std::string distance_file(const std::string& probe) {
+  return output_path({"probes", probe + "-distance.ktx2"});
+}
+inline std::string preview_file(const std::string& probe, int level) {
+  return output_path({"report", "probes", probe, "level" + std::to_string(level) + ".png"});
+}
+
+}  // namespace glint::scene_build
