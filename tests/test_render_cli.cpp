@@ -75,7 +75,7 @@ TEST(RenderCli, BadInputsAreClearErrors) {
       {"--material " + material("metals.glint", "chrome") + " --light 1,2,3 -o " + o, "expected x,y,z,r,g,b"},
       {"--material " + material("metals.glint", "chrome") + " --env room.ktx2 -o " + o, "cannot read room.ktx2"},
       {"--material " + material("metals.glint", "chrome") + " --env room.hdr -o " + o, "expected pattern or FILE.ktx2"},
-      {"--material " + material("metals.glint", "chrome") + " --mesh /nonexistent.glb -o " + o, "not a readable glTF binary"},
+      {"--material " + material("metals.glint", "chrome") + " --mesh /nonexistent.glb -o " + o, "/nonexistent.glb: cannot read the glTF file: it does not exist"},
       {"--material " + material("metals.glint", "chrome") + " -o " + shell_quote((dir.path() / "x.tiff").string()), "unsupported image type"},
   };
   for (const auto& c : cases) {

@@ -148,9 +148,10 @@ uint64_t for_each_feature_point(int max_lights, const std::function<void(const F
     for (unsigned tex = 0; tex < 16; ++tex)
       for (auto model : kAllSpecularModels)
         for (auto refl : kAllReflectionModes)
-          // Steps are enumerated for depth only: none, offset, sphere, box,
-          // depth(0..16) is one axis of 21 points.
-          for (int corr_point = 0; corr_point < 4 + kMaxDepthSteps + 1; ++corr_point)
+          // Steps are enumerated for depth only: with none, offset, sphere
+          // and box, depth(0..16) makes one axis of 21 points.
+          for (CorrectionKind kind : kAllCorrections)
+            for (int steps = 0; steps <= (kind == CorrectionKind::depth ? kMaxDepthSteps : 0); ++steps)
             for (bool dist : {false, true})
               for (int lights = 0; lights <= max_lights; ++lights)
                 for (auto prec : kAllPrecisions) {
@@ -160,8 +161,8 @@ uint64_t for_each_feature_point(int max_lights, const std::function<void(const F
                   }
                   f.model = model;
                   f.reflection = refl;
-                  f.correction = corr_point < 4 ? kAllCorrections[corr_point] : CorrectionKind::depth;
-                  f.depth_steps = corr_point < 4 ? 0 : corr_point - 4;
+                  f.correction = kind;
+                  f.depth_steps = steps;
                   f.distance_blur = dist;
                   f.lights = lights;
                   f.precision = prec;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "glint/base/block_members.hpp"
+#include "glint/base/gloss.hpp"
 
 namespace glint {
 namespace {
@@ -370,7 +371,7 @@ void reflection_term(Writer& w, const Features& f, const ColourMath& cm) {
     if (f.distance_blur) {
       // Contact hardening: n = 2^(10g + 1) and a lobe width ~ n^-1/2 give
       // g' = g - 0.2 log2(r) for a hit r times as far from P as from C.
-      w.line("    float g = clamp(material.gloss, 0.0, 1.0) - 0.2 * log2(max(ratio, 1e-30));");
+      w.line("    float g = clamp(material.gloss, 0.0, 1.0) - {} * log2(max(ratio, 1e-30));", kDistanceBlurGlossPerOctave);
     } else {
       w.line("    float g = clamp(material.gloss, 0.0, 1.0);");
     }

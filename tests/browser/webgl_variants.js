@@ -44,7 +44,7 @@ window.glintRunVariants = function (input) {
     gl.bindBuffer(gl.ARRAY_BUFFER, vbo);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ibo);
     for (const [name, [n, offset]] of Object.entries(attributes)) {
-      const loc = gl.getAttribLocation(program, name);  // ESSL 3.00 output has no layout(location)
+      const loc = gl.getAttribLocation(program, name);  // by name, whatever layout(location) the module declares
       if (loc < 0) continue;
       gl.enableVertexAttribArray(loc);
       gl.vertexAttribPointer(loc, n, gl.FLOAT, false, 32, offset);

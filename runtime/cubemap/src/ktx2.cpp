@@ -251,7 +251,7 @@ bool decode_ktx2(const std::string& b, Chain& out, std::map<std::string, std::st
           lv.faces[size_t(face)][t][ch] = v;
         }
   }
-  // The layout (cube.hpp GlossLod): absent, the linear one.
+  // The layout (gloss.hpp GlossLod): absent, the linear one.
   if (auto it = own.find(kKeyLevelExponents); it != own.end()) {
     std::vector<double> e;
     auto number = [&](const char* key, double fallback) {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,27 @@
 
 #include "module_abi.h"
 
+// The file's bytes as OpenEXR's input stream: the reader never opens a file.
+class MemoryIStream final : public Imf::IStream {
+ public:
+  MemoryIStream(const char* name, const char* bytes, size_t size) : Imf::IStream(name), bytes_(bytes), size_(size) {}
+  bool read(char c[], int n) override {
+    if (n < 0 || uint64_t(n) > size_ - at_) throw std::runtime_error("unexpected end of file");
+    std::memcpy(c, bytes_ + at_, size_t(n));
+    at_ += uint64_t(n);
+    return at_ < size_;
+  }
+  uint64_t tellg() override { return at_; }
+  void seekg(uint64_t pos) override { at_ = std::min<uint64_t>(pos, size_); }
+
+ private:
+  const char* bytes_;
+  uint64_t size_;
+  uint64_t at_ = 0;
+};
+
 struct glint_image_reader {
+  std::unique_ptr<MemoryIStream> stream;  // outlives the file that reads it
   std::unique_ptr<Imf::InputFile> file;
   Imath::Box2i window;
   std::vector<std::string> channels;  // in the order glint sees them
@@ -65,30 +86,55 @@ std::vector<std::string> channel_order(const Imf::ChannelList& list, std::string
 // the library's own C parser, checks every attribute against its type and
 // the file's size: the C++ reader only sees headers it accepts.
 // The first message is the cause; later ones follow from it.
+// What OpenEXRCore reads from: the file's bytes, and its first message.
+struct CoreSource {
+  const char* bytes;
+  uint64_t size;
+  std::string message;
+};
+
 void record_core_error(exr_const_context_t ctxt, exr_result_t, const char* message) {
   void* user = nullptr;
-  if (exr_get_user_data(ctxt, &user) == EXR_ERR_SUCCESS && user && message && static_cast<std::string*>(user)->empty())
-    *static_cast<std::string*>(user) = message;
+  if (exr_get_user_data(ctxt, &user) == EXR_ERR_SUCCESS && user && message &&
+      static_cast<CoreSource*>(user)->message.empty())
+    static_cast<CoreSource*>(user)->message = message;
 }
 
-bool core_accepts(const char* path, std::string& problem) {
-  std::string message;
+int64_t core_read(exr_const_context_t, void* user, void* buffer, uint64_t size, uint64_t offset,
+                  exr_stream_error_func_ptr_t) {
+  const CoreSource& s = *static_cast<const CoreSource*>(user);
+  if (offset >= s.size) return 0;
+  const uint64_t n = std::min(size, s.size - offset);
+  std::memcpy(buffer, s.bytes + offset, n);
+  return int64_t(n);
+}
+
+int64_t core_size(exr_const_context_t, void* user) { return int64_t(static_cast<const CoreSource*>(user)->size); }
+
+bool core_accepts(const char* bytes, size_t size, const char* name, std::string& problem) {
+  CoreSource source{bytes, size, {}};
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
   init.error_handler_fn = record_core_error;
-  init.user_data = &message;
+  init.read_fn = core_read;
+  init.size_fn = core_size;
+  init.user_data = &source;
   exr_context_t ctxt = nullptr;
-  const exr_result_t r = exr_start_read(&ctxt, path, &init);
+  const exr_result_t r = exr_start_read(&ctxt, name, &init);
+  const std::string& message = source.message;
   exr_finish(&ctxt);
   if (r == EXR_ERR_SUCCESS) return true;
   problem = message.empty() ? exr_get_default_error_message(r) : message;
   return false;
 }
 
-glint_image_reader* open_reader(const char* path, glint_image_header* header, char* error, size_t error_size) {
+glint_image_reader* open_reader(const void* bytes, size_t size, const char* name, glint_image_header* header,
+                                char* error, size_t error_size) {
   try {
-    if (std::string problem; !core_accepts(path, problem)) return fail(error, error_size, problem), nullptr;
+    const char* data = static_cast<const char*>(bytes);
+    if (std::string problem; !core_accepts(data, size, name, problem)) return fail(error, error_size, problem), nullptr;
     auto reader = std::make_unique<glint_image_reader>();
-    reader->file = std::make_unique<Imf::InputFile>(path);
+    reader->stream = std::make_unique<MemoryIStream>(name, data, size);
+    reader->file = std::make_unique<Imf::InputFile>(*reader->stream);
     const Imf::Header& h = reader->file->header();
     reader->window = h.dataWindow();
     std::string problem;
@@ -193,7 +239,7 @@ int encode(int32_t encoding, int32_t width, int32_t height, int32_t channels, co
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const glint_image_module* glint_image_module_v1(void) {
+extern "C" __attribute__((visibility("default"))) const glint_image_module* glint_image_module_v2(void) {
   static const glint_image_module table{GLINT_IMAGE_ABI_VERSION, uint32_t(sizeof(glint_image_module)),
                                         "OpenEXR " OPENEXR_VERSION_STRING, open_reader, read_pixels, close_reader,
                                         encode};

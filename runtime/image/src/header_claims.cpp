@@ -4,20 +4,39 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
+#include <istream>
+#include <streambuf>
 #include <system_error>
 
 #include <fmt/format.h>
 
 namespace glint::image {
 
-namespace fs = std::filesystem;
-
 namespace {
+
+// The file's bytes as a seekable istream, without copying them.
+class MemoryBuffer final : public std::streambuf {
+ public:
+  explicit MemoryBuffer(std::string_view bytes) {
+    char* p = const_cast<char*>(bytes.data());  // never written: a get area only
+    setg(p, p, p + bytes.size());
+  }
+
+ protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    const off_type base = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? gptr() - eback() : egptr() - eback();
+    return seekpos(pos_type(base + off), std::ios_base::in);
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode) override {
+    if (off_type(pos) < 0 || off_type(pos) > egptr() - eback()) return pos_type(off_type(-1));
+    setg(eback(), eback() + off_type(pos), egptr());
+    return pos;
+  }
+};
 
 // The header(s) of an EXR, after its 8-byte magic and version: every
 // attribute's size must fit in the rest of the file.
-bool exr_attributes_fit(std::ifstream& in, const unsigned char* magic, uintmax_t file_size, std::string& problem) {
+bool exr_attributes_fit(std::istream& in, const unsigned char* magic, uintmax_t file_size, std::string& problem) {
   const bool multipart = (magic[5] & 0x10) != 0;  // version field bit 12
   auto read_name = [&](std::string& name) {
     name.clear();
@@ -56,7 +75,7 @@ bool exr_attributes_fit(std::ifstream& in, const unsigned char* magic, uintmax_t
 // The chunks of a PNG, after its 8-byte signature, up to IEND: each is a
 // 4-byte big-endian length, a 4-byte type, the data and a 4-byte CRC. The
 // length may not pass 2^31 - 1 (the PNG limit) nor the end of the file.
-bool png_chunks_fit(std::ifstream& in, uintmax_t file_size, std::string& problem) {
+bool png_chunks_fit(std::istream& in, uintmax_t file_size, std::string& problem) {
   for (uint64_t at = 8; at + 8 <= file_size;) {
     unsigned char b[8];
     in.seekg(std::streamoff(at));
@@ -77,17 +96,17 @@ bool png_chunks_fit(std::ifstream& in, uintmax_t file_size, std::string& problem
 
 }  // namespace
 
-bool container_claims_fit(const fs::path& path, Container& kind, std::string& problem) {
+bool container_claims_fit(std::string_view file, Container& kind, std::string& problem) {
   kind = Container::other;
-  std::ifstream in(path, std::ios::binary);
+  MemoryBuffer buffer(file);
+  std::istream in(&buffer);
   unsigned char magic[8];
   if (!in.read(reinterpret_cast<char*>(magic), 8) && in.gcount() < 4) return true;
   if (magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01) kind = Container::exr;
   static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
   if (in.gcount() == 8 && std::equal(magic, magic + 8, kPng)) kind = Container::png;
-  std::error_code ec;
-  const uintmax_t file_size = fs::file_size(path, ec);
-  if (ec || in.gcount() < 8) return true;  // the codec names an unreadable or truncated file
+  const uintmax_t file_size = file.size();
+  if (in.gcount() < 8) return true;  // the codec names a truncated file
   if (kind == Container::exr) return exr_attributes_fit(in, magic, file_size, problem);
   if (kind == Container::png) return png_chunks_fit(in, file_size, problem);
   return true;

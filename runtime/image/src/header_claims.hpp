@@ -6,8 +6,8 @@
 // nothing.
 #pragma once
 
-#include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace glint::image {
 
@@ -15,11 +15,11 @@ namespace glint::image {
 // PNG's 8-byte signature, or anything else.
 enum class Container { other, exr, png };
 
-// Sets `kind` from the file's first bytes, then: true when every EXR header
+// Sets `kind` from a file's first bytes, then: true when every EXR header
 // attribute and every PNG chunk up to IEND fits in the rest of the file (or
 // the file is neither). Otherwise false with `problem` saying which claim
 // does not. A file that ends early is left to the codec, which names it
 // better.
-bool container_claims_fit(const std::filesystem::path& path, Container& kind, std::string& problem);
+bool container_claims_fit(std::string_view file, Container& kind, std::string& problem);
 
 }  // namespace glint::image

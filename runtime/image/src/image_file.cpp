@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "glint/base/atomic_file.hpp"
+#include "glint/base/files.hpp"
 #include "header_claims.hpp"
 #include "module_abi.h"
 
@@ -157,11 +158,18 @@ ImageReader::~ImageReader() {
 }
 
 bool ImageReader::open(const fs::path& path, std::string& error) {
+  FileBytes file = read_regular_file(path, kMaxImageFileBytes);
+  if (!file.bytes) return error = fmt::format("{}: cannot read image: the file {}", path.string(), file.problem), false;
+  return open_memory(path, std::move(*file.bytes), error);
+}
+
+bool ImageReader::open_memory(const fs::path& path, std::string bytes, std::string& error) {
   if (reader_) static_cast<const glint_image_module*>(module_)->close(static_cast<glint_image_reader*>(reader_));
   reader_ = nullptr;
+  bytes_ = std::move(bytes);
   // The claims before any codec, and the module by content, not by name.
   Container kind = Container::other;
-  if (std::string problem; !container_claims_fit(path, kind, problem))
+  if (std::string problem; !container_claims_fit(bytes_, kind, problem))
     return error = fmt::format("{}: cannot read image: {}", path.string(), problem), false;
   const glint_image_module* m = kind == Container::exr ? exr_module(error) : oiio_module(error);
   if (!m) return false;
@@ -169,14 +177,12 @@ bool ImageReader::open(const fs::path& path, std::string& error) {
   path_ = path;
   glint_image_header h{};
   char message[1024] = "";
-  reader_ = m->open(path.c_str(), &h, message, sizeof message);
+  reader_ = m->open(bytes_.data(), bytes_.size(), path.c_str(), &h, message, sizeof message);
   if (!reader_) return error = fmt::format("{}: cannot read image: {}", path.string(), message), false;
   info_ = ImageInfo{h.width, h.height, h.channels, std::string(h.format, strnlen(h.format, sizeof h.format))};
   // Budgets before any pixel memory: a hostile header must fail here, in
   // microseconds, not after gigabytes are allocated (or bad_alloc).
-  std::error_code ec;
-  const uintmax_t file_bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
-  if (!check_budget(path, info_, ec ? std::optional<uintmax_t>() : std::optional<uintmax_t>(file_bytes), error)) {
+  if (!check_budget(path, info_, uintmax_t(bytes_.size()), error)) {
     m->close(static_cast<glint_image_reader*>(reader_));
     reader_ = nullptr;
     return false;

@@ -19,8 +19,8 @@
 extern "C" {
 #endif
 
-#define GLINT_IMAGE_ABI_VERSION 1u
-#define GLINT_IMAGE_ENTRY_POINT "glint_image_module_v1"
+#define GLINT_IMAGE_ABI_VERSION 2u
+#define GLINT_IMAGE_ENTRY_POINT "glint_image_module_v2"
 
 /* Encodings glint writes. */
 enum {
@@ -45,8 +45,13 @@ typedef struct glint_image_module {
   uint32_t struct_size; /* sizeof(glint_image_module) */
   const char* library;  /* "OpenImageIO 2.4.7" */
 
-  /* Opens `path` and reads its header (subimage 0, mip 0) only. */
-  glint_image_reader* (*open)(const char* path, glint_image_header* header, char* error, size_t error_size);
+  /* Reads the header (subimage 0, mip 0) of the file whose `size` bytes
+   * are at `bytes`; `name` (the file's name) only picks a format and names
+   * it in messages. The module reads those bytes alone and never opens a
+   * file, so a FIFO or device can never reach a codec; the bytes must stay
+   * valid until close. (Version 2: version 1 took a path.) */
+  glint_image_reader* (*open)(const void* bytes, size_t size, const char* name, glint_image_header* header,
+                              char* error, size_t error_size);
   /* Reads the first `channels` channels of every pixel as float, row 0
    * first, into out[width * height * channels]. */
   int (*read)(glint_image_reader* reader, int32_t channels, float* out, char* error, size_t error_size);

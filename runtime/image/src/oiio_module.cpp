@@ -17,6 +17,7 @@
 #include "module_abi.h"
 
 struct glint_image_reader {
+  std::unique_ptr<OIIO::Filesystem::IOMemReader> proxy;  // outlives the input that reads through it
   std::unique_ptr<OIIO::ImageInput> input;
 };
 
@@ -29,16 +30,25 @@ int fail(char* error, size_t size, const std::string& message) {
 
 std::string or_unknown(std::string s) { return s.empty() ? std::string("unknown error") : s; }
 
-glint_image_reader* open_reader(const char* path, glint_image_header* header, char* error, size_t error_size) {
+glint_image_reader* open_reader(const void* bytes, size_t size, const char* name, glint_image_header* header,
+                                char* error, size_t error_size) {
   try {
-    auto in = OIIO::ImageInput::open(path);
+    auto proxy = std::make_unique<OIIO::Filesystem::IOMemReader>(bytes, size);
+    auto in = OIIO::ImageInput::open(name, nullptr, proxy.get());
     if (!in) return fail(error, error_size, or_unknown(OIIO::geterror())), nullptr;
+    // A reader that cannot take its bytes from memory would open the file
+    // itself: refused, so every format reads exactly the bytes glint read.
+    if (!in->supports("ioproxy"))
+      return fail(error, error_size, std::string("OpenImageIO's ") + in->format_name() +
+                                         " reader cannot read from memory, so glint does not read this format"),
+             nullptr;
     const OIIO::ImageSpec& spec = in->spec();
     header->width = spec.width;
     header->height = spec.height;
     header->channels = spec.nchannels;
     std::snprintf(header->format, sizeof header->format, "%s", in->format_name());
     auto* reader = new glint_image_reader;
+    reader->proxy = std::move(proxy);
     reader->input = std::move(in);
     return reader;
   } catch (const std::exception& e) {
@@ -106,7 +116,7 @@ const std::string& library_name() {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const glint_image_module* glint_image_module_v1(void) {
+extern "C" __attribute__((visibility("default"))) const glint_image_module* glint_image_module_v2(void) {
   static const glint_image_module table{GLINT_IMAGE_ABI_VERSION, uint32_t(sizeof(glint_image_module)),
                                         library_name().c_str(), open_reader, read_pixels, close_reader, encode};
   return &table;

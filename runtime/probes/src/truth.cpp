@@ -44,8 +44,6 @@ reference::PixelInputs pixel_inputs(const SceneFrame& f, size_t i) {
 
 }  // namespace
 
-double gloss_exponent(double gloss, double scale, double bias) { return std::exp2(scale * gloss + bias); }
-
 SceneTracer::SceneTracer(const ResolvedScene& rs) {
   std::vector<truth::TriangleMesh> meshes;
   for (const auto& d : rs.draws) {
@@ -104,7 +102,7 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
     glm::dvec3 env = hit ? tracer.shade(P, *hit) : glm::dvec3(0.0);
     if (hit) out.hit.pixels[i] = glm::vec4(glm::vec3(hit->position), 1.0f);
     if (d.features.reflection == ReflectionMode::blurred) {
-      const double n = gloss_exponent(std::clamp(d.values.gloss, 0.0, 1.0));
+      const double n = GlossMapping{}.exponent(std::clamp(d.values.gloss, 0.0, 1.0));
       const truth::LobeEstimate e = truth::integrate_lobe(
           R, s.N, n, o.samples, o.seed * 0x9e3779b97f4a7c15ull + i,
           [&](const glm::dvec3& dir) { return tracer.radiance(P, dir); });

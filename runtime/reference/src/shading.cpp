@@ -159,7 +159,7 @@ double hit_ratio(const Corrected& c, const glm::dvec3& C) {
 double distance_blur_level(double gloss, const GlossLod& lod, double ratio) {
   // n = 2^(10 g + 1) and a lobe width ~ n^-1/2: a hit r times as far from P
   // as from C needs g' = g - 0.2 log2(r) for the same footprint.
-  const double g = std::clamp(gloss, 0.0, 1.0) - 0.2 * std::log2(std::max(ratio, 1e-30));
+  const double g = std::clamp(gloss, 0.0, 1.0) - kDistanceBlurGlossPerOctave * std::log2(std::max(ratio, 1e-30));
   return lod.level(g);
 }
 

@@ -67,11 +67,12 @@ bool node_local(const vk::GlbNode& node, glm::dmat4& out, std::string& property,
 }
 
 bool load_geometry(const std::filesystem::path& glb, const std::string& label, const Errors& errors,
-                   std::vector<Instance>& instances, std::vector<Light>& lights,
-                   std::set<std::string>& material_names) {
+                   const std::filesystem::path& asset_root, std::vector<Instance>& instances,
+                   std::vector<Light>& lights, std::set<std::string>& material_names,
+                   std::vector<std::filesystem::path>& external_files) {
   vk::GlbModel model;
   std::string error;
-  if (!vk::read_glb(glb, model, error)) {
+  if (!vk::read_glb(glb, model, error, vk::GltfReadOptions{asset_root})) {
     // read_glb's messages start with the path; restate them in our format.
     const std::string prefix = glb.string() + ": ";
     if (error.rfind(prefix, 0) == 0) error = error.substr(prefix.size());
@@ -79,6 +80,7 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
     return false;
   }
   const size_t before = errors.count();
+  external_files.insert(external_files.end(), model.external_files.begin(), model.external_files.end());
   for (const auto& m : model.materials) material_names.insert(m);
 
   // Roots: the default scene's, else every node that is nobody's child.

@@ -20,9 +20,12 @@ namespace glint::scene::detail {
 // the ancestors' transforms and the node's own) and the KHR_lights_punctual
 // point lights placed by nodes. Errors name `label` (the .glb as the scene
 // file names it) and the glTF JSON path.
+// External buffers and images must lie under `asset_root`; the files read
+// for them are appended to `external_files`.
 bool load_geometry(const std::filesystem::path& glb, const std::string& label, const Errors& errors,
-                   std::vector<Instance>& instances, std::vector<Light>& lights,
-                   std::set<std::string>& material_names);
+                   const std::filesystem::path& asset_root, std::vector<Instance>& instances,
+                   std::vector<Light>& lights, std::set<std::string>& material_names,
+                   std::vector<std::filesystem::path>& external_files);
 
 // The node's local transform (matrix, else T·R·S); false with `problem` and
 // the offending property when a value is missing its size or not finite.

@@ -113,18 +113,36 @@ struct Loader {
       o.error(o.field(key), "colour components must be non-negative");
   }
 
+  // "asset_root": where the glTF files' external buffers and images may
+  // come from (relative to the scene file); the scene's own folder unless given.
+  void read_asset_root(Object& root) {
+    std::error_code ec;
+    scene.asset_root = fs::absolute(dir.empty() ? fs::path(".") : dir, ec).lexically_normal();
+    std::string given;
+    if (!root.string("asset_root", given)) return;
+    const fs::path p = (dir / given).lexically_normal();
+    if (!fs::is_directory(p, ec)) {
+      root.error("asset_root", fmt::format("{} is not a directory", path_label(given)));
+      return;
+    }
+    scene.asset_root = fs::absolute(p, ec).lexically_normal();
+  }
+
   void read_geometry(Object& root, std::set<std::string>& gltf_materials) {
     std::string geometry;
     if (!root.string("geometry", geometry, true)) return;
     const fs::path glb = dir / geometry;
     std::error_code ec;
     if (!fs::is_regular_file(glb, ec)) {
-      errors.add(label, "geometry", fmt::format("file {} does not exist", path_label(geometry)));
+      const std::string kind = file_kind_problem(glb);
+      errors.add(label, "geometry",
+                 fmt::format("file {} {}", path_label(geometry), kind.empty() ? "does not exist" : kind));
       return;
     }
     scene.geometry = fs::absolute(glb, ec).lexically_normal();
     std::vector<Light> lights;
-    geometry_ok = load_geometry(glb, path_label(geometry), errors, scene.instances, lights, gltf_materials);
+    geometry_ok = load_geometry(glb, path_label(geometry), errors, scene.asset_root, scene.instances, lights,
+                                gltf_materials, scene.geometry_files);
     scene.lights.insert(scene.lights.end(), lights.begin(), lights.end());
   }
 
@@ -180,7 +198,9 @@ struct Loader {
       std::error_code ec;
       const fs::path path = dir / file;
       if (!fs::is_regular_file(path, ec)) {
-        errors.add(label, o.field("file"), fmt::format("file {} does not exist", path_label(file)));
+        const std::string kind = file_kind_problem(path);
+        errors.add(label, o.field("file"),
+                   fmt::format("file {} {}", path_label(file), kind.empty() ? "does not exist" : kind));
         continue;
       }
       tex.file = fs::absolute(path, ec).lexically_normal();
@@ -451,9 +471,10 @@ std::optional<Scene> load_scene(const std::filesystem::path& file, std::vector<s
   l.scene.file = fs::absolute(file, ec).lexically_normal();
 
   std::set<std::string> gltf_materials;
+  l.read_asset_root(root);
   l.read_geometry(root, gltf_materials);
   l.load_materials(*j);
-  l.read_materials(root, gltf_materials, !l.scene.geometry.empty());
+  l.read_materials(root, gltf_materials, l.geometry_ok);
   if (const json* t = root.get("textures"); t && t->is_object())
     for (auto it = t->begin(); it != t->end(); ++it) l.listed_textures.insert(it.key());
   l.read_textures(root);

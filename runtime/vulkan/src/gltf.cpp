@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
-#include "glint/compiler/loader.hpp"
+#include "glint/base/files.hpp"
 #include "glint/runtime/gltf.hpp"
 
 namespace glint::vk {
@@ -257,12 +257,84 @@ PrimitiveRead read_primitive(const std::filesystem::path& path, const tinygltf::
   return PrimitiveRead::ok;
 }
 
-bool read_tinygltf_glb(const std::filesystem::path& path, GlbModel& out, std::string& error) {
+// tinygltf's file system, confined: a buffer or image URI resolves against
+// the glTF file's folder (tinygltf joins it) and must name a regular file
+// under the root; every file read is recorded for the input key. No `~`
+// expansion, no other directory searched.
+struct Confinement {
+  std::filesystem::path root;
+  std::vector<std::filesystem::path>* read = nullptr;
+  std::string refused;  // the first refusal, for the message
+};
+
+bool inside(const std::filesystem::path& root, const std::filesystem::path& p) {
+  const auto rel = p.lexically_relative(root);
+  return !rel.empty() && rel.is_relative() && *rel.begin() != "..";
+}
+
+std::filesystem::path resolved(const std::string& file) {
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
+  return ec ? std::filesystem::absolute(file).lexically_normal() : canonical;
+}
+
+bool confined_exists(const std::string& file, void* user) {
+  auto& c = *static_cast<Confinement*>(user);
+  const auto p = resolved(file);
+  if (!inside(c.root, p)) {
+    if (c.refused.empty()) c.refused = p.string() + " lies outside the asset root " + c.root.string();
+    return false;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec)) {
+    if (c.refused.empty()) {
+      const std::string kind = file_kind_problem(p);
+      c.refused = p.string() + (kind.empty() ? " does not exist" : " " + kind);
+    }
+    return false;
+  }
+  return true;
+}
+
+std::string no_expansion(const std::string& file, void*) { return file; }
+
+bool confined_read(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  auto& c = *static_cast<Confinement*>(user);
+  if (!confined_exists(file, user)) return *err = c.refused, false;
+  const FileBytes f = read_regular_file(resolved(file), kMaxGltfBytes);
+  if (!f.bytes) return *err = file + " " + f.problem, false;
+  out->assign(f.bytes->begin(), f.bytes->end());
+  if (c.read) c.read->push_back(resolved(file));
+  return true;
+}
+
+bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
+
+// Images are not decoded here: their bytes are kept as they are, for
+// glint's image reader and its budgets.
+bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+bool read_tinygltf_glb(const std::filesystem::path& path, const std::string& bytes, const GltfReadOptions& o,
+                       GlbModel& out, std::string& error) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string warn;
-  if (!loader.LoadBinaryFromFile(&model, &error, &warn, path.string())) {
-    error = fmt::format("{}: not a readable glTF binary: {}", path.string(), error);
+  Confinement confinement{o.root.empty() ? resolved(path.string()).parent_path() : resolved(o.root.string()), nullptr,
+                          {}};
+  std::vector<std::filesystem::path> read;
+  confinement.read = &read;
+  loader.SetFsCallbacks({confined_exists, no_expansion, confined_read, no_write, &confinement});
+  loader.SetImageLoader(keep_image_bytes, nullptr);
+  const std::string base = resolved(path.string()).parent_path().string();
+  if (!loader.LoadBinaryFromMemory(&model, &error, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                   unsigned(bytes.size()), base)) {
+    error = fmt::format("{}: not a readable glTF binary: {}", path.string(),
+                        confinement.refused.empty() ? error : confinement.refused);
     return false;
   }
   out = GlbModel{};
@@ -308,18 +380,49 @@ bool read_tinygltf_glb(const std::filesystem::path& path, GlbModel& out, std::st
     light.range = l.range;
     out.lights.push_back(std::move(light));
   }
+  out.external_files = std::move(read);
   return true;
 }
 
 }  // namespace
 
-bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error) {
-  // Draco-compressed files (every @pmndrs/assets model) go through libdraco;
-  // tinygltf cannot read their accessors.
-  if (auto bytes = read_file_bytes(path); bytes && bytes->size() >= 20 && bytes->compare(0, 4, "glTF") == 0) {
+int json_depth(std::string_view text, int limit) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > limit) return deepest;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error, const GltfReadOptions& options) {
+  const FileBytes file = read_regular_file(path, kMaxGltfBytes);
+  if (!file.bytes) return error = fmt::format("{}: cannot read the glTF file: it {}", path.string(), file.problem), false;
+  const std::string& bytes = *file.bytes;
+  if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0) {
     uint32_t json_len = 0;
-    std::memcpy(&json_len, bytes->data() + 12, 4);
-    auto j = nlohmann::json::parse(bytes->substr(20, std::min<size_t>(json_len, bytes->size() - 20)), nullptr, false);
+    std::memcpy(&json_len, bytes.data() + 12, 4);
+    const std::string_view json_text = std::string_view(bytes).substr(20, std::min<size_t>(json_len, bytes.size() - 20));
+    // Before any parser: tinygltf's JSON reader recurses once per level.
+    if (const int depth = json_depth(json_text, kMaxGltfJsonDepth); depth > kMaxGltfJsonDepth)
+      return error = fmt::format("{}: its glTF JSON nests deeper than {} levels of arrays and objects", path.string(),
+                                 kMaxGltfJsonDepth),
+             false;
+    // Draco-compressed files (every @pmndrs/assets model) go through
+    // libdraco; tinygltf cannot read their accessors.
+    auto j = nlohmann::json::parse(json_text, nullptr, false);
     if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array()) {
       bool draco = false;
       for (const auto& ext : j["extensionsRequired"]) {
@@ -331,10 +434,10 @@ bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& err
           return false;
         }
       }
-      if (draco) return read_draco_glb(path, *bytes, j, json_len, out, error);
+      if (draco) return read_draco_glb(path, bytes, j, json_len, out, error);
     }
   }
-  return read_tinygltf_glb(path, out, error);
+  return read_tinygltf_glb(path, bytes, options, out, error);
 }
 
 bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) {

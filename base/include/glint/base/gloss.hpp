@@ -27,6 +27,13 @@ struct GlossMapping {
   friend bool operator==(const GlossMapping&, const GlossMapping&) = default;
 };
 
+// The distance-aware blur (contact hardening, docs/shading.md): a lobe of
+// exponent n is ~n^-1/2 wide, so a hit r times as far from P as from C keeps
+// its footprint at gloss g' = g − (2/scale)·log2(r), with the default scale:
+// 0.2 per octave of r. The emitter writes it into the shader and the CPU
+// reference uses it, from here.
+inline constexpr double kDistanceBlurGlossPerOctave = 2.0 / kDefaultGlossScale;
+
 // How a shader turns gloss g into the fractional level it samples
 // (docs/baking.md "Layouts"):
 //   level = clamp(1 + (g1 − g)·(g > g1 ? mirror_slope : slope), 0, last)

@@ -46,6 +46,9 @@ struct FloatImage {
 // The most pixels any image reader accepts: 16384², 2^28 (docs/cli.md,
 // "Image inputs").
 inline constexpr size_t kMaxImagePixels = size_t(1) << 28;
+// The largest image file any reader accepts, 4 GiB: every image is read into
+// memory whole before a codec sees it (the codecs read those bytes only).
+inline constexpr uintmax_t kMaxImageFileBytes = uintmax_t(1) << 32;
 
 // Checks a header against the budgets before any pixel memory exists: both
 // sides at least 1, at most kMaxImagePixels pixels, and (when `file_bytes` is
@@ -60,9 +63,13 @@ uintmax_t min_file_bytes(const ImageInfo& info);
 
 // Reads in two steps, so a caller can check the header (size, channel
 // count, format, budgets) before any pixel memory is allocated. open()
-// refuses a header past the budgets (check_budget), and before any codec
-// sees the file, an EXR attribute or PNG chunk claiming more than the file
-// holds (codecs allocate such claims before reading them).
+// reads the whole file first (a regular file only, at most
+// kMaxImageFileBytes: a directory, FIFO or device is refused by what it
+// is, never read) and hands the codec those bytes alone, so no codec opens
+// a path and none can read an endless stream. It refuses a header past the
+// budgets (check_budget), and before any codec sees the bytes, an EXR
+// attribute or PNG chunk claiming more than the file holds (codecs allocate
+// such claims before reading them).
 class ImageReader {
  public:
   ImageReader() = default;
@@ -72,6 +79,9 @@ class ImageReader {
 
   // Opens `path` and reads its header. Error: "<path>: cannot read image: ...".
   bool open(const std::filesystem::path& path, std::string& error);
+  // The same for an image already in memory (one embedded in a .glb):
+  // `name` picks no file, only the format by its extension and the messages.
+  bool open_memory(const std::filesystem::path& name, std::string bytes, std::string& error);
   const ImageInfo& info() const { return info_; }
   // The first `channels` channels (1 ≤ channels ≤ info().channels) of every
   // pixel, converted to float. Error: "<path>: <reader's message>".
@@ -81,6 +91,7 @@ class ImageReader {
   void* reader_ = nullptr;        // glint_image_reader*
   const void* module_ = nullptr;  // the glint_image_module that opened it
   std::filesystem::path path_;
+  std::string bytes_;  // the file, which the codec reads until close
   ImageInfo info_;
 };
 

@@ -51,7 +51,5 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
 ImageRGBA render_floor(const std::vector<DrawItem>& draws, const SceneFrame& frame, const TruthImage& truth,
                        const FrameView& view);
 
-// The gloss exponent n = 2^(scale·g + bias) of docs/method.md §7.
-double gloss_exponent(double gloss, double scale = 10.0, double bias = 1.0);
 
 }  // namespace glint::probes

@@ -89,6 +89,10 @@ struct Policy {
 struct Scene {
   std::filesystem::path file;   // the scene file, absolute
   std::filesystem::path geometry;  // the .glb, absolute
+  // The files its buffers and images name, read under `asset_root` (the
+  // scene file's folder unless the scene says "asset_root").
+  std::vector<std::filesystem::path> geometry_files;
+  std::filesystem::path asset_root;
   std::vector<Instance> instances;
   std::vector<Light> lights;
   std::vector<Probe> probes;

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -45,12 +47,33 @@ struct GlbModel {
   std::vector<GlbNode> nodes;
   std::vector<int> roots;                         // the default scene's root nodes
   std::vector<GlbLight> lights;
+  std::vector<std::filesystem::path> external_files;  // every file its buffers and images named, read
 };
 
+// The most a glTF reader accepts: the file itself, and its JSON's nesting
+// depth (arrays and objects), checked by a scan before any JSON parser sees
+// the text, so that a few kilobytes of brackets cannot exhaust the stack.
+inline constexpr uintmax_t kMaxGltfBytes = uintmax_t(2) << 30;
+inline constexpr int kMaxGltfJsonDepth = 64;
+
+// Where a glTF file's external buffers and images may come from: they
+// resolve relative to the glTF file, as glTF says, and must lie under
+// `root` (empty: the glTF file's own folder), as regular files; anything
+// else (a path that leaves the root, an absolute path, a device) is refused.
+struct GltfReadOptions {
+  std::filesystem::path root;
+};
+
+// The deepest nesting of arrays and objects in JSON text (strings skipped),
+// stopping once it passes `limit`.
+int json_depth(std::string_view text, int limit);
+
 // Reads a .glb. Non-triangle primitives and primitives without POSITION are
-// skipped. Errors (unreadable file, malformed accessor, index out of range)
+// skipped. Errors (unreadable file, malformed accessor, index out of range,
+// nesting past kMaxGltfJsonDepth, an external reference outside the root)
 // return false with `error` naming the file.
-bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error);
+bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error,
+              const GltfReadOptions& options = {});
 
 // Loads a glTF 2.0 binary (.glb): every triangle primitive of every mesh,
 // through tinygltf, or through libdraco when the file requires
