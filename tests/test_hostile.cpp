@@ -3,7 +3,12 @@
 // a trust boundary, and documented maximums fit in memory. Each test here
 // failed on the glint before these rules (062fec8), as reliability.md
 // records.
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <fstream>
+#include <functional>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -19,10 +24,11 @@ using json = nlohmann::json;
 namespace {
 
 const std::string kSmall = " --max-probe-size 16 --view-scale 0.25 --quiet";
+const std::string kSmaller = " --max-probe-size 16 --view-scale 0.5 --quiet";
 
-test::CommandResult glint_build(const fs::path& scene, const fs::path& out, const std::string& extra = "") {
+test::CommandResult glint_build(const fs::path& scene, const fs::path& out, const std::string& options = kSmall) {
   return test::run(test::glint_exe() + " build " + test::shell_quote(scene.string()) + " -o " +
-                   test::shell_quote(out.string()) + kSmall + extra);
+                   test::shell_quote(out.string()) + options);
 }
 
 std::vector<std::string> bad_names() {
@@ -95,6 +101,203 @@ TEST(HostileNames, ATraversingNameWritesNothingOutsideTheOutput) {
   EXPECT_EQ(test::read_text(dir.path() / "victim/keep.png"), "precious");
   EXPECT_FALSE(fs::exists(dir.path() / "victim/keep.exr"));
   EXPECT_FALSE(fs::exists(dir.path() / "a" / "b" / "c" / "out"));
+}
+
+// ---- a small scene of one's own: a triangle in a .glb -----------------------
+
+// A glTF binary: the JSON chunk (padded with spaces) and, when given, the BIN
+// chunk (padded with zeros), as the glTF 2.0 specification lays them out.
+std::string make_glb(std::string json_text, std::string bin = {}) {
+  while (json_text.size() % 4) json_text += ' ';
+  while (bin.size() % 4) bin += '\0';
+  auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  std::string chunks = u32(uint32_t(json_text.size())) + "JSON" + json_text;
+  if (!bin.empty()) chunks += u32(uint32_t(bin.size())) + std::string("BIN\0", 4) + bin;
+  return "glTF" + u32(2) + u32(uint32_t(12 + chunks.size())) + chunks;
+}
+
+// Three vertices and three 16-bit indices: a triangle facing +Z.
+std::string triangle_bin(float x0 = -1.0f) {
+  const float p[9] = {x0, -1, 0, 1, -1, 0, 0, 1, 0};
+  const uint16_t idx[3] = {0, 1, 2};
+  return std::string(reinterpret_cast<const char*>(p), sizeof p) + std::string(reinterpret_cast<const char*>(idx), 6);
+}
+
+// The glTF JSON of that triangle, its buffer `buffer` (an object).
+std::string triangle_json(const json& buffer, const json& extras = nullptr) {
+  json j = {{"asset", {{"version", "2.0"}}},
+            {"scene", 0},
+            {"scenes", {{{"nodes", {0}}}}},
+            {"nodes", {{{"name", "tri"}, {"mesh", 0}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}, {"material", 0}}}}}}},
+            {"materials", {{{"name", "m"}}}},
+            {"buffers", {buffer}},
+            {"bufferViews",
+             {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}}, {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
+            {"accessors",
+             {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {-1, -1, 0}},
+               {"max", {1, 1, 0}}},
+              {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}}};
+  if (!extras.is_null()) j["extras"] = extras;
+  return j.dump();
+}
+
+// A scene around `glb` in `dir`: an emissive material, one view.
+fs::path triangle_scene(const test::TempDir& dir, const std::string& glb_bytes, const std::function<void(json&)>& edit = {}) {
+  dir.write("flat.glint", "material flat { emissive { color: #ff8000; } }\n");
+  dir.write("tri.glb", glb_bytes);
+  json j = {{"glint_scene", 1},
+            {"geometry", "tri.glb"},
+            {"materials", {{"m", "flat.glint:flat"}}},
+            {"views", {{{"name", "front"}, {"eye", {0, 0, 3}}, {"target", {0, 0, 0}}}}}};
+  if (edit) edit(j);
+  return dir.write("tri.scene.json", j.dump(2));
+}
+
+json report_of(const fs::path& out) { return json::parse(test::read_text(out / "report.json")); }
+
+// ---- bounded parsing -----------------------------------------------------------
+
+TEST(HostileGltf, DeepNestingIsRefusedBeforeAnyParserSeesIt) {
+  test::TempDir dir;
+  // 20,000 nested arrays in `extras`: tinygltf's JSON reader recursed once
+  // per level and overflowed the stack (exit 139 in five commands).
+  std::string deep(20000, '[');
+  deep += std::string(20000, ']');
+  std::string text = triangle_json({{"byteLength", 42}});
+  text.insert(text.size() - 1, ",\"extras\":" + deep);
+  const fs::path scene = triangle_scene(dir, make_glb(text, triangle_bin()));
+  std::vector<std::string> errors;
+  EXPECT_FALSE(scene::load_scene(scene, errors));
+  EXPECT_NE(joined(errors).find("nests deeper than 64 levels"), std::string::npos) << joined(errors);
+  const test::CommandResult r = glint_build(scene, dir.path() / "out");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string quoted = test::shell_quote(scene.string());
+  for (const std::string& args : {"check " + quoted + " --package " + test::shell_quote((dir.path() / "none").string()),
+                                  "capture " + quoted + " --probe x -o " + test::shell_quote((dir.path() / "c.ktx2").string()),
+                                  "probes " + quoted + " --report " + test::shell_quote((dir.path() / "r").string())}) {
+    const test::CommandResult c = test::run(test::glint_exe() + " " + args);
+    EXPECT_EQ(c.exit_code, 1) << args << ": " << c.output;
+  }
+  const test::CommandResult render = test::run(test::glint_exe() + " render --material " +
+                                               test::shell_quote((dir.path() / "flat.glint").string() + ":flat") +
+                                               " --mesh " + test::shell_quote((dir.path() / "tri.glb").string()) +
+                                               " -o " + test::shell_quote((dir.path() / "x.exr").string()));
+  EXPECT_EQ(render.exit_code, 1) << render.output;
+  EXPECT_NE(render.output.find("nests deeper"), std::string::npos) << render.output;
+}
+
+// ---- every byte read is keyed ---------------------------------------------------
+
+TEST(HostileGltf, ExternalBuffersAreInputsOfTheBuild) {
+  test::TempDir dir;
+  dir.write("tri.bin", triangle_bin());
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"uri", "tri.bin"}, {"byteLength", 42}})));
+  const fs::path out = dir.path() / "out";
+  const test::CommandResult first = glint_build(scene, out);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string key = report_of(out)["inputs"]["key"];
+  const json files = report_of(out)["inputs"]["files"];
+  EXPECT_NE(std::find(files.begin(), files.end(), json("tri.bin")), files.end()) << files.dump();
+  const std::string view = test::read_text(out / "views/front.exr");
+  // The buffer changes (the triangle moves), nothing else does: a rebuild,
+  // and a fresh view, not "up to date" from the stage cache.
+  dir.write("tri.bin", triangle_bin(-0.5f));
+  const test::CommandResult second = glint_build(scene, out);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_NE(report_of(out)["inputs"]["key"].get<std::string>(), key);
+  EXPECT_NE(test::read_text(out / "views/front.exr"), view) << "the view still shows the old geometry";
+}
+
+TEST(HostileGltf, AnExternalReferenceOutsideTheAssetRootIsRefused) {
+  test::TempDir dir;
+  for (const char* uri : {"../../../../../../../../etc/passwd", "sub/../../outside.bin", "%2E%2E/outside.bin"}) {
+    const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"uri", uri}, {"byteLength", 42}})));
+    std::vector<std::string> errors;
+    EXPECT_FALSE(scene::load_scene(scene, errors)) << uri;
+    EXPECT_NE(joined(errors).find("outside the asset root"), std::string::npos) << uri << ": " << joined(errors);
+  }
+  for (const char* uri : {"/etc/passwd", "file:///etc/passwd", "http://example.invalid/x.bin"}) {
+    const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"uri", uri}, {"byteLength", 42}})));
+    std::vector<std::string> errors;
+    EXPECT_FALSE(scene::load_scene(scene, errors)) << uri;
+    EXPECT_NE(joined(errors).find("is absolute"), std::string::npos) << uri << ": " << joined(errors);
+  }
+  // A declared asset root widens it, and only to itself.
+  dir.write("assets/tri.bin", triangle_bin());
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"uri", "assets/tri.bin"}, {"byteLength", 42}})));
+  std::vector<std::string> errors;
+  EXPECT_TRUE(scene::load_scene(scene, errors)) << joined(errors);
+}
+
+// ---- outputs through one door -----------------------------------------------------
+
+TEST(HostileOutputs, BuildIntoASymlinkUpdatesWhatItPointsTo) {
+  test::TempDir dir;
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()));
+  ASSERT_EQ(glint_build(scene, dir.path() / "real").exit_code, 0);
+  fs::create_directory_symlink("real", dir.path() / "link");
+  const test::CommandResult r = glint_build(scene, dir.path() / "link", kSmaller);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir.path() / "link")) << "the link was replaced by a directory";
+  EXPECT_EQ(report_of(dir.path() / "real")["options"]["view_scale"], 0.5) << "the build the link points to is stale";
+}
+
+TEST(HostileOutputs, ADeviceOrFifoIsNamedForWhatItIs) {
+  test::TempDir dir;
+  // /dev/zero as a map: OpenImageIO's IFF reader used to seek through it forever.
+  const test::CommandResult zero =
+      test::run("timeout 60 " + test::glint_exe() + " bake /dev/zero -o " + test::shell_quote((dir.path() / "z.ktx2").string()));
+  EXPECT_EQ(zero.exit_code, 1) << zero.output;
+  EXPECT_NE(zero.output.find("is a character device"), std::string::npos) << zero.output;
+  // A FIFO as a texture, a directory as the geometry: said, not "does not exist".
+  ASSERT_EQ(::mkfifo((dir.path() / "pipe.png").c_str(), 0600), 0);
+  fs::create_directory(dir.path() / "folder.glb");
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()), [](json& j) {
+    j["textures"] = {{"t", {{"file", "pipe.png"}}}};
+  });
+  std::vector<std::string> errors;
+  EXPECT_FALSE(scene::load_scene(scene, errors));
+  EXPECT_NE(joined(errors).find("textures.t.file: file"), std::string::npos) << joined(errors);
+  EXPECT_NE(joined(errors).find("is a FIFO"), std::string::npos) << joined(errors);
+  const fs::path folder = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()),
+                                         [](json& j) { j["geometry"] = "folder.glb"; });
+  errors.clear();
+  EXPECT_FALSE(scene::load_scene(folder, errors));
+  EXPECT_NE(joined(errors).find("is a directory"), std::string::npos) << joined(errors);
+}
+
+// ---- messages ----------------------------------------------------------------------
+
+TEST(HostileMessages, AnUnreadableGlbStopsItsFollowOnErrors) {
+  test::TempDir dir;
+  const fs::path scene = triangle_scene(dir, std::string("glTF\x02\0\0\0garbage", 15));
+  std::vector<std::string> errors;
+  EXPECT_FALSE(scene::load_scene(scene, errors));
+  EXPECT_EQ(joined(errors).find("is not a material of the .glb"), std::string::npos) << joined(errors);
+  EXPECT_LE(errors.size(), 2u) << joined(errors);
+}
+
+TEST(HostileMessages, AStrayReportJsonIsNamed) {
+  test::TempDir dir;
+  dir.write("out/report.json", "{\"mine\": true}");
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()));
+  const test::CommandResult r = glint_build(scene, dir.path() / "out");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("its report.json is not a glint build report"), std::string::npos) << r.output;
+  EXPECT_EQ(test::read_text(dir.path() / "out/report.json"), "{\"mine\": true}");
+}
+
+TEST(HostileMessages, AMaterialPathToANonGlintFileIsNamedAtItsField) {
+  test::TempDir dir;
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()),
+                                        [](json& j) { j["materials"]["m"] = "tri.glb:flat"; });
+  std::vector<std::string> errors;
+  EXPECT_FALSE(scene::load_scene(scene, errors));
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors[0].find("materials.m: "), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("does not compile"), std::string::npos) << errors[0];
+  EXPECT_LE(errors.size(), 12u) << "a binary file explained once, its first errors only";
 }
 
 }  // namespace

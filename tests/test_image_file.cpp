@@ -267,7 +267,8 @@ std::vector<float> read_with_oiio(const fs::path& path, int& channels) {
   const glint_image_module* m = oiio_table();
   glint_image_header h{};
   char message[512] = "";
-  glint_image_reader* r = m->open(path.c_str(), &h, message, sizeof message);
+  const std::string bytes = read_text(path);
+  glint_image_reader* r = m->open(bytes.data(), bytes.size(), path.c_str(), &h, message, sizeof message);
   EXPECT_NE(r, nullptr) << message;
   if (!r) return {};
   channels = h.channels;

@@ -146,7 +146,7 @@ TEST_P(StartupModule, ALibraryWithoutTheEntryPointIsRefused) {
   // Any shared object that is not glint's module: libm has no entry point.
   auto r = bake_with("libm.so.6", dir_.path() / "out.ktx2");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("glint: error: cannot load the image module libm.so.6: it has no glint_image_module_v1"),
+  EXPECT_NE(r.output.find("glint: error: cannot load the image module libm.so.6: it has no glint_image_module_v2"),
             std::string::npos)
       << r.output;
 }

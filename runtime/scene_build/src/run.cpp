@@ -42,6 +42,13 @@ Run::Run(const BuildRequest& request, BuildOutcome& outcome) : rq(request), out(
   if (rq.cache) cache_.emplace(*rq.cache);
   target = fs::absolute(rq.out).lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
+  // -o a symlink (to an earlier build): the build goes where it points and
+  // the link stays, as for `glint compile`; swapping a directory in over the
+  // link would replace it and leave the build it points to stale.
+  if (std::error_code ec; fs::is_symlink(target, ec)) {
+    const fs::path resolved = fs::weakly_canonical(target, ec);
+    if (!ec) target = resolved;
+  }
 }
 
 void Run::progress(const std::string& stage, size_t done, size_t total) const {
@@ -77,12 +84,21 @@ void Run::store_stage(const std::string& key, const Blobs& blobs) const {
 
 bool may_write_out(Run& run) {
   std::error_code ec;
+  if (fs::exists(run.target, ec) && !fs::is_directory(run.target, ec)) {
+    const std::string kind = file_kind_problem(run.target);
+    run.fail(fmt::format("{}: refusing to overwrite: it {}, not a directory; choose another -o", run.rq.out.string(),
+                         kind.empty() ? "is a file" : kind));
+    return false;
+  }
   if (!fs::exists(run.target, ec) || fs::is_empty(run.target, ec)) return true;
   const std::optional<nlohmann::json> previous = read_json(run.target / "report.json");
   if (previous && previous->contains("glint_build")) return true;
-  run.fail(fmt::format("{}: refusing to overwrite: the directory exists and is not a glint build output (no "
-                       "report.json); choose another -o or empty it",
-                       run.rq.out.string()));
+  const std::string why = fs::exists(run.target / "report.json", ec)
+                              ? "its report.json is not a glint build report"
+                              : "it holds no report.json";
+  run.fail(fmt::format("{}: refusing to overwrite: the directory exists and is not a glint build output ({}); "
+                       "choose another -o or empty it",
+                       run.rq.out.string(), why));
   return false;
 }
 

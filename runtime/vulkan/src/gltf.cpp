@@ -1,3 +1,5 @@
+#include <cctype>
+
 #include <draco/compression/decode.h>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -386,6 +388,54 @@ bool read_tinygltf_glb(const std::filesystem::path& path, const std::string& byt
 
 }  // namespace
 
+namespace {
+
+std::string percent_decoded(const std::string& uri) {
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Every buffer and image URI, before any is read: an embedded one (data:)
+// or a path relative to the glTF file that stays under the root. An
+// absolute path or another scheme (file:, http:) is not followed.
+bool external_uris_confined(const std::filesystem::path& path, const nlohmann::json& j,
+                            const std::filesystem::path& root, std::string& error) {
+  const std::filesystem::path base = resolved(path.string()).parent_path();
+  for (const char* list : {"buffers", "images"}) {
+    const auto items = j.find(list);
+    if (items == j.end() || !items->is_array()) continue;
+    for (size_t i = 0; i < items->size(); ++i) {
+      const nlohmann::json& item = (*items)[i];
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+      const std::string uri = item["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) == 0) continue;
+      const size_t colon = uri.find(':'), slash = uri.find('/');
+      const std::string where = fmt::format("{}[{}].uri '{}'", list, i, uri.substr(0, 200));
+      if (!uri.empty() && (uri[0] == '/' || (colon != std::string::npos && (slash == std::string::npos || colon < slash))))
+        return error = fmt::format("{}: {} is absolute; glint follows only paths relative to the glTF file",
+                                   path.string(), where),
+               false;
+      const std::filesystem::path p = resolved((base / percent_decoded(uri)).string());
+      if (!inside(root, p))
+        return error = fmt::format("{}: {} resolves to {}, outside the asset root {}", path.string(), where, p.string(),
+                                   root.string()),
+               false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 int json_depth(std::string_view text, int limit) {
   int depth = 0, deepest = 0;
   bool in_string = false, escaped = false;
@@ -420,9 +470,12 @@ bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& err
       return error = fmt::format("{}: its glTF JSON nests deeper than {} levels of arrays and objects", path.string(),
                                  kMaxGltfJsonDepth),
              false;
+    auto j = nlohmann::json::parse(json_text, nullptr, false);
+    const std::filesystem::path root =
+        options.root.empty() ? resolved(path.string()).parent_path() : resolved(options.root.string());
+    if (j.is_object() && !external_uris_confined(path, j, root, error)) return false;
     // Draco-compressed files (every @pmndrs/assets model) go through
     // libdraco; tinygltf cannot read their accessors.
-    auto j = nlohmann::json::parse(json_text, nullptr, false);
     if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array()) {
       bool draco = false;
       for (const auto& ext : j["extensionsRequired"]) {
