@@ -133,4 +133,4 @@ add_test(NAME test_diagnostics COMMAND test_diagnostics)
 # Hostile input (docs/reliability.md): names, nesting, external references,
 # devices and FIFOs, tampered packages, maximums.
 glint_test(test_hostile test_hostile.cpp)
-target_link_libraries(test_hostile PRIVATE glint_scene)
+target_link_libraries(test_hostile PRIVATE glint_scene glint_package)

@@ -215,7 +215,7 @@ TEST_F(BathroomBuild, WritesEveryOutput) {
   cube::Chain chain;
   std::map<std::string, std::string> kv;
   std::string error;
-  ASSERT_TRUE(cube::read_ktx2(out() / "probes/bathroom.ktx2", chain, kv, error)) << error;
+  ASSERT_TRUE(cube::read_ktx2(out() / "package/probes/bathroom.ktx2", chain, kv, error)) << error;
   EXPECT_EQ(chain.level_count(), p["levels"].get<int>());
   EXPECT_EQ(chain.size(), 32);
   std::string baked;
@@ -225,7 +225,7 @@ TEST_F(BathroomBuild, WritesEveryOutput) {
   // No draw of the bathroom uses `depth`, so no distance cube.
   bool depth = false;
   for (const auto& d : r["draws"]) depth = depth || d["variant"].get<std::string>().find("depth") != std::string::npos;
-  EXPECT_EQ(fs::exists(out() / "probes/bathroom-distance.ktx2"), depth);
+  EXPECT_EQ(fs::exists(out() / "package/probes/bathroom-distance.ktx2"), depth);
   // Every file the report lists is there with its recorded size.
   for (const auto& o : r["outputs"])
     EXPECT_EQ(fs::file_size(out() / o["path"].get<std::string>()), o["bytes"].get<uintmax_t>()) << o["path"];
@@ -256,7 +256,7 @@ TEST_F(BathroomBuild, ThePackageIsCompleteForTheScene) {
   const json m = json::parse(test::read_text(out() / "package/manifest.json"));
   ASSERT_TRUE(m.contains("probes"));
   ASSERT_EQ(m["probes"].size(), 1u);
-  EXPECT_EQ(m["probes"][0]["file"], "../probes/bathroom.ktx2");
+  EXPECT_EQ(m["probes"][0]["file"], "probes/bathroom.ktx2") << "the package is self-contained";
   EXPECT_EQ(m["probes"][0]["levels_baked"], report()["probes"][0]["levels_baked"]);
 }
 

@@ -81,15 +81,15 @@ std::unique_ptr<ScenePackage> make_scene_package() {
   std::set<std::string> probes_used;
   for (const auto& d : draws)
     if (d.reflective() && d.probe) probes_used.insert(d.probe->name);
-  fs::create_directories(s->out / "probes");
   for (const auto& name : probes_used) {
     const scene::Probe* p = s->rs->scene.find_probe(name);
-    // A small real cube (the test pattern), so render --env package can read it.
+    // A small real cube (the test pattern), so render --env package can
+    // read it; shipped inside the package, which is self-contained.
     const std::string bytes = cube::encode_ktx2(cube::make_test_pattern(16, 5), cube::Ktx2Options{});
-    std::ofstream(s->out / "probes" / (name + ".ktx2")) << bytes;
+    s->scene.files["probes/" + name + ".ktx2"] = bytes;
     manifest::ProbeRecord pp;
     pp.name = name;
-    pp.file = "../probes/" + name + ".ktx2";
+    pp.file = "probes/" + name + ".ktx2";
     pp.file_hash = content_hash(bytes);
     pp.format = "rgba32f";
     pp.face_size = p->face_size;

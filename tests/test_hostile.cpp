@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/base/manifest.hpp"
 #include "glint/base/names.hpp"
+#include "glint/package/package.hpp"
 #include "glint/scene/scene.hpp"
 #include "support/test_support.hpp"
 
@@ -265,6 +267,98 @@ TEST(HostileOutputs, ADeviceOrFifoIsNamedForWhatItIs) {
   errors.clear();
   EXPECT_FALSE(scene::load_scene(folder, errors));
   EXPECT_NE(joined(errors).find("is a directory"), std::string::npos) << joined(errors);
+}
+
+// ---- the package as a trust boundary ----------------------------------------------
+
+// A package of the sample metals, and its manifest to edit.
+struct MetalPackage {
+  test::TempDir dir;
+  fs::path path = dir.path() / "pkg";
+  MetalPackage() {
+    const test::CommandResult r = test::run(test::glint_exe() + " compile " +
+                                            test::shell_quote((test::source_dir() / "materials/metals.glint").string()) +
+                                            " -o " + test::shell_quote(path.string()) + " --targets spv,essl300 --no-cache -q");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
+  nlohmann::ordered_json manifest() const {
+    return nlohmann::ordered_json::parse(test::read_text(path / "manifest.json"));
+  }
+  // Writes an edited manifest; `reseal`: with its hash made right again, as
+  // a tool that rewrites manifests would, so only the other checks are left.
+  void write(nlohmann::ordered_json m, bool reseal) const {
+    if (reseal) manifest::seal(m);
+    std::ofstream(path / "manifest.json") << m.dump(2) << "\n";
+  }
+};
+
+TEST(HostilePackage, AnEditedManifestIsRefused) {
+  MetalPackage p;
+  auto m = p.manifest();
+  // A uniform value edited by hand (or flipped by a bad copy).
+  for (auto& mat : m["materials"])
+    for (auto& [name, u] : mat["uniforms"].items())
+      if (u.contains("value") && u["value"].is_number()) u["value"] = u["value"].get<double>() + 0.5;
+  p.write(m, false);
+  std::string error;
+  EXPECT_FALSE(package::Package::open(p.path, error));
+  EXPECT_NE(error.find("was changed after glint wrote it"), std::string::npos) << error;
+}
+
+TEST(HostilePackage, AMaterialRepointedAtAnotherVariantsModuleIsRefused) {
+  MetalPackage p;
+  auto m = p.manifest();
+  ASSERT_GE(m["variants"].size(), 2u);
+  // The first variant's fragment module swapped for the second's, hash and
+  // size consistent: a manifest that still checks out file by file.
+  m["variants"][0]["targets"]["spv"]["frag"] = m["variants"][1]["targets"]["spv"]["frag"];
+  p.write(m, true);
+  std::string error;
+  auto pkg = package::Package::open(p.path, error);
+  ASSERT_TRUE(pkg) << error;
+  const package::Variant& v = pkg->variants()[0];
+  EXPECT_FALSE(pkg->read_module(v, "spv", "frag", error));
+  EXPECT_NE(error.find("at another variant's module"), std::string::npos) << error;
+  EXPECT_TRUE(pkg->read_module(v, "spv", "vert", error)) << error;
+  // The same for a text module.
+  m["variants"][0]["targets"]["essl300"]["vert"] = m["variants"][1]["targets"]["essl300"]["vert"];
+  p.write(m, true);
+  pkg = package::Package::open(p.path, error);
+  ASSERT_TRUE(pkg) << error;
+  EXPECT_FALSE(pkg->read_module(pkg->variants()[0], "essl300", "vert", error));
+  EXPECT_NE(error.find("at another variant's module"), std::string::npos) << error;
+  // And a variant record whose features were edited to another's.
+  m = p.manifest();
+  m["variants"][0]["canonical"] = m["variants"][1]["canonical"];
+  p.write(m, true);
+  EXPECT_FALSE(package::Package::open(p.path, error));
+  EXPECT_NE(error.find("hash to"), std::string::npos) << error;
+}
+
+TEST(HostilePackage, AModulePathOutsideThePackageIsRefused) {
+  MetalPackage p;
+  p.dir.write("outside/moved.spv", test::read_text(p.path / p.manifest()["variants"][0]["targets"]["spv"]["frag"]["file"].get<std::string>()));
+  for (const std::string& path : std::vector<std::string>{"../outside/moved.spv", (p.dir.path() / "outside/moved.spv").string(),
+                                                          "modules/../../outside/moved.spv"}) {
+    auto m = p.manifest();
+    m["variants"][0]["targets"]["spv"]["frag"]["file"] = path;
+    p.write(m, true);
+    std::string error;
+    auto pkg = package::Package::open(p.path, error);
+    ASSERT_TRUE(pkg) << error;
+    EXPECT_FALSE(pkg->read_module(pkg->variants()[0], "spv", "frag", error)) << path;
+    EXPECT_NE(error.find("is not a file inside the package"), std::string::npos) << error;
+  }
+  // A symlink inside the package that leads out of it, likewise.
+  fs::create_symlink(p.dir.path() / "outside/moved.spv", p.path / "modules/link.spv");
+  auto m = p.manifest();
+  m["variants"][0]["targets"]["spv"]["frag"]["file"] = "modules/link.spv";
+  p.write(m, true);
+  std::string error;
+  auto pkg = package::Package::open(p.path, error);
+  ASSERT_TRUE(pkg) << error;
+  EXPECT_FALSE(pkg->read_module(pkg->variants()[0], "spv", "frag", error));
+  EXPECT_NE(error.find("is not a file inside the package"), std::string::npos) << error;
 }
 
 // ---- messages ----------------------------------------------------------------------

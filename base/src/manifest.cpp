@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "glint/base/hash.hpp"
+
 namespace glint::manifest {
 namespace {
 
@@ -52,6 +54,56 @@ std::vector<double> numbers(const json& j) {
     for (const auto& x : j)
       if (x.is_number()) out.push_back(x.get<double>());
   return out;
+}
+
+// --- the seal --------------------------------------------------------------------
+
+void seal(ordered_json& manifest) {
+  manifest.erase(kManifestHashField);
+  const std::string hash = content_hash(manifest.dump(2));
+  manifest[kManifestHashField] = hash;
+}
+
+bool sealed(const std::string& text, std::string& problem) {
+  ordered_json m = ordered_json::parse(text, nullptr, false);
+  if (m.is_discarded() || !m.is_object()) return problem = "not valid JSON", false;
+  const auto it = m.find(kManifestHashField);
+  if (it == m.end() || !it->is_string()) return problem = std::string("it has no ") + kManifestHashField, false;
+  const std::string recorded = it->get<std::string>();
+  m.erase(kManifestHashField);
+  const std::string actual = content_hash(m.dump(2));
+  if (actual != recorded)
+    return problem = "its content hash " + actual + " differs from the " + kManifestHashField + " " + recorded +
+                     " it records: it was changed after glint wrote it",
+           false;
+  return true;
+}
+
+// --- a variant's modules, recorded in its reflection ------------------------------
+
+void record_modules(ordered_json& reflection, uint64_t key, const std::map<std::string, std::string>& blobs) {
+  reflection["variant"] = key_hex(key);
+  ordered_json modules = ordered_json::object();
+  for (const auto& [name, bytes] : blobs) {
+    const size_t dot = name.find('.');
+    if (dot == std::string::npos || name == "reflection.json") continue;
+    modules[name.substr(0, dot)][name.substr(dot + 1)] = content_hash(bytes);
+  }
+  reflection["modules"] = modules;
+}
+
+std::string module_mismatch(const json& reflection, uint64_t key, const std::string& target, const std::string& stage,
+                            std::string_view bytes) {
+  const std::string recorded = string_field(reflection, "variant");
+  if (recorded != key_hex(key))
+    return "the reflection is " + (recorded.empty() ? std::string("no variant's") : "variant " + recorded + "'s") +
+           ", not variant " + key_hex(key) + "'s";
+  const std::string hash = string_field(member_of(member_of(reflection, "modules"), target.c_str()), stage.c_str());
+  if (hash.empty()) return "variant " + key_hex(key) + "'s reflection records no " + target + " " + stage + " module";
+  if (hash != content_hash(bytes))
+    return "it is not variant " + key_hex(key) + "'s " + target + " " + stage + " module (its reflection records " +
+           hash + ", the file is " + content_hash(bytes) + ")";
+  return {};
 }
 
 // --- files -------------------------------------------------------------------

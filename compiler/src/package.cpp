@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <map>
+#include <set>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -332,6 +333,7 @@ json build_manifest(const PackageInput& in) {
     for (const manifest::ProbeRecord& p : in.scene->probes) probes.push_back(manifest::to_json(p));
     m["probes"] = probes;
   }
+  manifest::seal(m);
   return m;
 }
 
@@ -421,24 +423,22 @@ bool directory_matches(int dirfd, const char* sub, const PackageFiles& files, st
   return ok;
 }
 
-bool package_matches(const fs::path& dir, const PackageFiles& files, const std::string& manifest, bool textures) {
+bool package_matches(const fs::path& dir, const PackageFiles& files, const std::string& manifest,
+                     const std::set<std::string>& dirs) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return false;
   std::string buffer;
   size_t seen = 0;
   bool ok = file_equals(fd, "manifest.json", manifest, buffer);
   if (ok) {
-    // Nothing but these names at the top (textures/ only when the package ships textures).
+    // Nothing but the manifest and these folders at the top.
     DIR* d = ::fdopendir(::dup(fd));
     ok = d && every_entry(d, [&](std::string_view n) {
-      return n == "." || n == ".." || n == "manifest.json" || n == "modules" || n == "reflection" ||
-             (textures && n == "textures");
+      return n == "." || n == ".." || n == "manifest.json" || dirs.count(std::string(n));
     });
     if (d) ::closedir(d);
   }
-  ok = ok && directory_matches(fd, "modules", files, buffer, seen) &&
-       directory_matches(fd, "reflection", files, buffer, seen) &&
-       (!textures || directory_matches(fd, "textures", files, buffer, seen));
+  for (const std::string& sub : dirs) ok = ok && directory_matches(fd, sub.c_str(), files, buffer, seen);
   ::close(fd);
   return ok && seen == files.size();
 }
@@ -498,10 +498,16 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
     }
     if (files.emplace(t.rel, t.bytes).second) order.emplace_back(t.rel, t.bytes);
   }
-  const bool has_textures = !shipped.empty();
+  // The scene's other files (its probes' cubes), under their own names.
+  if (in.scene)
+    for (const auto& [rel, bytes] : in.scene->files)
+      if (files.emplace(rel, bytes).second) order.emplace_back(rel, bytes);
+  // The package's folders: every file lies one folder down.
+  std::set<std::string> dirs{"modules", "reflection"};
+  for (const auto& [rel, bytes] : files) dirs.insert(rel.substr(0, rel.find('/')));
   const std::string manifest = build_manifest(in).dump(2) + "\n";
   // Exactly this package is already there (so it is a glint package): done.
-  if (package_matches(target, files, manifest, has_textures)) {
+  if (package_matches(target, files, manifest, dirs)) {
     remove_stale_temporaries(target.parent_path(), target.filename().string());
     return true;
   }
@@ -522,10 +528,8 @@ static bool write_package_unchecked(const fs::path& out_dir, const PackageInput&
     fs::remove_all(staging, ignore);
     return false;
   };
-  for (const char* sub : {"modules", "reflection", "textures"}) {
-    if (std::string_view(sub) == "textures" && !has_textures) continue;
+  for (const std::string& sub : dirs)
     if (fs::create_directories(staging / sub, ec); ec) return fail("cannot create the output directory: " + ec.message());
-  }
   for (const auto& [rel, bytes] : order)
     if (!write_blob(staging / rel, bytes, out_dir / rel, sink)) return fail("");
   std::string err;

@@ -1,5 +1,6 @@
 #include "glint/compiler/shader_tools.hpp"
 
+#include <cstring>
 #include <functional>
 #include <mutex>
 

@@ -9,6 +9,7 @@
 #include "glint/base/hash.hpp"
 #include "glint/compiler/reflection.hpp"
 #include "glint/base/thread_pool.hpp"
+#include "glint/base/manifest.hpp"
 #include "glint_build_info.hpp"
 
 namespace glint {
@@ -81,7 +82,11 @@ VariantArtifacts compile_variant(const Variant& v, const CompileOptions& options
       out.blobs[name] = std::move(cr.source);
     }
   }
-  out.blobs["reflection.json"] = reflect_variant(final_words[0], final_words[1]).dump(2) + "\n";
+  // The reflection records its variant and every module's hash, so a
+  // consumer can tell a module from another variant's (manifest.hpp).
+  nlohmann::ordered_json reflection = reflect_variant(final_words[0], final_words[1]);
+  manifest::record_modules(reflection, v.key, out.blobs);
+  out.blobs["reflection.json"] = reflection.dump(2) + "\n";
   out.ok = true;
   return out;
 }

@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "glint/base/manifest.hpp"
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -148,7 +150,7 @@ std::vector<Features> feature_sweep() {
 
 std::string delete_variant(const std::filesystem::path& dir, const std::string& material) {
   namespace fs = std::filesystem;
-  using json = nlohmann::json;
+  using json = nlohmann::ordered_json;
   json m = json::parse(read_text(dir / "manifest.json"));
   std::string key;
   for (auto& mat : m["materials"])
@@ -166,8 +168,11 @@ std::string delete_variant(const std::filesystem::path& dir, const std::string& 
     for (auto& [target, stages] : v["targets"].items()) fs::remove(dir / stages["frag"]["file"].get<std::string>());
   }
   m["variants"] = variants;
+  // Sealed again, as a package written without that variant would be: the
+  // package is stale for the scene, not corrupt.
+  manifest::seal(m);
   fs::permissions(dir / "manifest.json", fs::perms::owner_write, fs::perm_options::add);
-  std::ofstream(dir / "manifest.json", std::ios::trunc) << m.dump(2);
+  std::ofstream(dir / "manifest.json", std::ios::trunc) << m.dump(2) << "\n";
   return key;
 }
 

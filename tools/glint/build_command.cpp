@@ -82,7 +82,7 @@ void print_summary(const BuildArgs& a, const scene_build::BuildOutcome& o) {
                ratio(f["spirv_instructions"].get<double>(), s["spirv_instructions"].get<double>()));
   }
   const std::string out = a.output;
-  fmt::print("pictures: {}/report.html, views in {}/views/ (.png, .exr), probes in {}/probes/, package in {}/package/\n",
+  fmt::print("pictures: {}/report.html, views in {}/views/ (.png, .exr), package in {}/package/ (its probes in {}/package/probes/)\n",
              out, out, out, out);
 }
 

@@ -47,10 +47,24 @@ std::optional<Package> Package::open(const fs::path& dir, std::string& error) {
             std::to_string(kFormatVersion) + "); rebuild the package with this glint";
     return std::nullopt;
   }
+  if (std::string problem; !manifest::sealed(*text, problem)) {
+    error = file.string() + ": " + problem;
+    return std::nullopt;
+  }
   try {
     for (const auto& t : p.manifest_.at("options").value("targets", json::array())) p.targets_.push_back(t.get<std::string>());
     for (const auto& m : p.manifest_.value("materials", json::array())) p.materials_.push_back(manifest::material_from_json(m));
-    for (const auto& v : p.manifest_.value("variants", json::array())) p.variants_.push_back(manifest::variant_from_json(v));
+    for (const auto& v : p.manifest_.value("variants", json::array())) {
+      p.variants_.push_back(manifest::variant_from_json(v));
+      // A variant is its features: a record whose canonical string does not
+      // hash to its key names another variant's modules.
+      const manifest::VariantRecord& r = p.variants_.back();
+      if (Features::variant_key(r.canonical) != r.key) {
+        error = file.string() + ": variant " + key_hex(r.key) + " (" + r.name + "): its canonical features hash to " +
+                key_hex(Features::variant_key(r.canonical)) + ", not to its key";
+        return std::nullopt;
+      }
+    }
     if (p.manifest_.contains("scene"))
       for (const auto& d : p.manifest_["scene"].value("draws", json::array()))
         p.draws_.push_back(manifest::draw_from_json(d));
@@ -127,11 +141,23 @@ std::optional<Selection> Package::select(std::string_view material, const Query&
 
 std::optional<std::string> Package::read_file(std::string_view relative, std::string_view hash,
                                               std::string& error) const {
-  if (relative.empty() || fs::path(relative).is_absolute()) {
-    error = "'" + std::string(relative) + "': not a path relative to the package";
+  // The package is a trust boundary: a file the manifest names lies inside
+  // it, by its path and by what the path resolves to.
+  const fs::path rel(relative);
+  bool leaves = relative.empty() || rel.is_absolute();
+  for (const auto& part : rel.lexically_normal()) leaves = leaves || part == "..";
+  const fs::path path = dir_ / rel;
+  if (!leaves) {
+    std::error_code ec;
+    const fs::path root = fs::weakly_canonical(dir_, ec), real = fs::weakly_canonical(path, ec);
+    const fs::path inside = real.lexically_relative(root);
+    leaves = inside.empty() || *inside.begin() == "..";
+  }
+  if (leaves) {
+    error = (dir_ / manifest::kFile).string() + ": '" + std::string(relative) +
+            "' is not a file inside the package (absolute, or it leaves the package's folder)";
     return std::nullopt;
   }
-  const fs::path path = dir_ / fs::path(relative);
   std::optional<std::string> bytes = read_file_bytes(path);
   if (!bytes) {
     error = path.string() + ": missing or unreadable";
@@ -159,9 +185,20 @@ std::optional<std::string> Package::read_module(const Variant& v, std::string_vi
     return std::nullopt;
   }
   auto bytes = read_file(s->second.file, s->second.hash, error);
-  if (bytes && bytes->size() != s->second.size.value_or(0)) {
+  if (!bytes) return std::nullopt;
+  if (bytes->size() != s->second.size.value_or(0)) {
     error = (dir_ / s->second.file).string() + ": " + std::to_string(bytes->size()) + " bytes, the manifest says " +
             std::to_string(s->second.size.value_or(0));
+    return std::nullopt;
+  }
+  // The variant's reflection records which modules are its own.
+  const std::optional<json> reflection = read_reflection(v, error);
+  if (!reflection) return std::nullopt;
+  if (const std::string problem = manifest::module_mismatch(*reflection, v.key, std::string(target),
+                                                            std::string(stage), *bytes);
+      !problem.empty()) {
+    error = (dir_ / s->second.file).string() + ": " + problem + ": the manifest points variant " + key_hex(v.key) +
+            " (" + v.name + ") at another variant's module";
     return std::nullopt;
   }
   return bytes;
@@ -177,6 +214,12 @@ std::optional<json> Package::read_reflection(const Variant& v, std::string& erro
   json j = json::parse(*bytes, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     error = (dir_ / v.reflection->file).string() + ": not valid reflection JSON";
+    return std::nullopt;
+  }
+  if (const std::string recorded = manifest::string_field(j, "variant"); recorded != key_hex(v.key)) {
+    error = (dir_ / v.reflection->file).string() + ": the reflection is " +
+            (recorded.empty() ? std::string("no variant's") : "variant " + recorded + "'s") + ": the manifest points variant " +
+            key_hex(v.key) + " (" + v.name + ") at another variant's reflection";
     return std::nullopt;
   }
   return j;

@@ -12,10 +12,13 @@ namespace glint::scene_build {
 inline std::string view_file(const std::string& view, const char* extension) {
   return output_path({"views", view + extension});
 }
+// A probe's cubes lie in the package (which is self-contained): these paths
+// are relative to OUT/package/.
 inline std::string probe_file(const std::string& probe) { return output_path({"probes", probe + ".ktx2"}); }
 inline std::string distance_file(const std::string& probe) {
   return output_path({"probes", probe + "-distance.ktx2"});
 }
+inline std::string in_package(const std::string& relative) { return "package/" + relative; }
 inline std::string preview_file(const std::string& probe, int level) {
   return output_path({"report", "probes", probe, "level" + std::to_string(level) + ".png"});
 }

@@ -39,10 +39,10 @@ manifest::ProbeRecord probe_record(const ProbeOutput& p, const PlanSettings& set
   const ProbePlan& pp = *p.plan;
   manifest::ProbeRecord r;
   r.name = pp.name;
-  r.file = "../" + probe_file(pp.name);
+  r.file = probe_file(pp.name);
   r.file_hash = content_hash(p.env_bytes);
   if (pp.distance) {
-    r.distance_file = "../" + distance_file(pp.name);
+    r.distance_file = distance_file(pp.name);
     r.distance_hash = content_hash(p.distance_bytes);
   }
   r.format = p.format;
@@ -64,8 +64,8 @@ PackageScene package_scene(const Results& r, const PlanSettings& settings, Files
     ps.textures.push_back({name, t.file, t.srgb ? "srgb" : "linear", t.image.width, t.image.height});
   for (const auto& p : r.probes.probes) {
     const ProbePlan& pp = *p.plan;
-    files.emplace_back(probe_file(pp.name), p.env_bytes);
-    if (pp.distance) files.emplace_back(distance_file(pp.name), p.distance_bytes);
+    ps.files[probe_file(pp.name)] = p.env_bytes;
+    if (pp.distance) ps.files[distance_file(pp.name)] = p.distance_bytes;
     ps.probes.push_back(probe_record(p, settings));
     for (int l = 0; l < pp.levels; ++l) files.emplace_back(preview_file(pp.name, l), p.previews[size_t(l)]);
   }
@@ -95,8 +95,8 @@ json probes_json(const Results& r, const PlanSettings& settings, json& scene) {
     json previews = json::array();
     for (int l = 0; l < pp.levels; ++l) previews.push_back(preview_file(pp.name, l));
     probes.push_back(json{{"name", pp.name},
-                          {"file", probe_file(pp.name)},
-                          {"distance_file", pp.distance ? distance_file(pp.name) : ""},
+                          {"file", in_package(probe_file(pp.name))},
+                          {"distance_file", pp.distance ? in_package(distance_file(pp.name)) : ""},
                           {"format", p.format},
                           {"face_size", pp.face_size},
                           {"full_face_size", p.full_face_size},

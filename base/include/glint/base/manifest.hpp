@@ -22,11 +22,22 @@ namespace glint::manifest {
 
 inline constexpr const char* kFile = "manifest.json";
 inline constexpr const char* kFormat = "glint-package";
-// The manifest format this code writes and reads.
-inline constexpr int kFormatVersion = 2;
+// The manifest format this code writes and reads (3: modules carry their
+// variant's mark, module_mark.hpp, and the manifest its own hash).
+inline constexpr int kFormatVersion = 3;
+
 
 using ordered_json = nlohmann::ordered_json;
 using json = nlohmann::json;
+
+// The manifest's own hash: XXH3-128 of the manifest written (dump(2))
+// without its "manifest_hash" field, which is the last. A reader that finds
+// another hash has a manifest that changed after it was written (an edit, a
+// bad copy), not the package glint wrote.
+inline constexpr const char* kManifestHashField = "manifest_hash";
+void seal(ordered_json& manifest);
+// True when `text` (a manifest file's bytes) holds its own hash.
+bool sealed(const std::string& text, std::string& problem);
 
 // A file of the package: path relative to the package directory, content
 // hash (XXH3-128), and its size where the manifest records it (modules).
@@ -144,6 +155,18 @@ struct ProbeRecord {
 };
 ordered_json to_json(const ProbeRecord& p);
 ProbeRecord probe_from_json(const json& j);
+
+// A variant's reflection file records which variant it describes and the
+// content hash of each of its modules ("variant", "modules": target →
+// stage → hash), so a consumer can tell a module from another variant's
+// even where a manifest points at it with a consistent hash (the modules
+// themselves stay shared between variants). `blobs` holds the modules by
+// "<target>.<stage>".
+void record_modules(ordered_json& reflection, uint64_t key, const std::map<std::string, std::string>& blobs);
+// Empty when `reflection` says it is variant `key`'s and records `bytes` as
+// its `target` `stage` module; otherwise what does not match.
+std::string module_mismatch(const json& reflection, uint64_t key, const std::string& target, const std::string& stage,
+                            std::string_view bytes);
 
 // A lenient reader's helpers, shared by the records above and the consumer
 // library: a field of the wanted type, else the fallback.

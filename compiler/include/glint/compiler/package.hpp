@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct PackageScene {
   std::vector<PackageTexture> textures;
   std::vector<manifest::ProbeRecord> probes;
   std::vector<manifest::DrawRecord> draws;
+  // Files the package ships besides modules, reflection and textures, by
+  // their path in the package ("probes/NAME.ktx2"): a package is
+  // self-contained, so every file its manifest names lies inside it.
+  std::map<std::string, std::string> files;
 };
 
 struct PackageInput {
