@@ -19,7 +19,8 @@ add_library(glint_base STATIC
   src/thread_pool.cpp
   src/diagnostics.cpp
   src/depfile.cpp
-  src/names.cpp)
+  src/names.cpp
+  src/budget.cpp)
 add_library(glint::base ALIAS glint_base)
 glint_target_defaults(glint_base)
 set_target_properties(glint_base PROPERTIES EXPORT_NAME base)

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "glint/base/budget.hpp"
 #include "glint/base/manifest.hpp"
 #include "glint/base/names.hpp"
 #include "glint/package/package.hpp"
@@ -359,6 +360,65 @@ TEST(HostilePackage, AModulePathOutsideThePackageIsRefused) {
   ASSERT_TRUE(pkg) << error;
   EXPECT_FALSE(pkg->read_module(pkg->variants()[0], "spv", "frag", error));
   EXPECT_NE(error.find("is not a file inside the package"), std::string::npos) << error;
+}
+
+// ---- maximums that fit ------------------------------------------------------------------
+
+TEST(Budget, SizesParseAndEstimatesCompare) {
+  EXPECT_EQ(parse_bytes("16G"), uint64_t(16) << 30);
+  EXPECT_EQ(parse_bytes("512MiB"), uint64_t(512) << 20);
+  EXPECT_EQ(parse_bytes("1000"), 1000u);
+  EXPECT_EQ(parse_bytes("1.5K"), 1536u);
+  for (const char* bad : {"", "G", "12X", "-1G", "1e30T", "nan"}) EXPECT_FALSE(parse_bytes(bad)) << bad;
+  EXPECT_EQ(over_budget("x", 10, 10), "");
+  EXPECT_NE(over_budget("probe 'p'", 11, 10).find("probe 'p' needs about 11 B, over the memory budget of 10 B"),
+            std::string::npos);
+}
+
+// A documented maximum that does not fit is refused before any work, naming
+// what asked for it and what it would need (it used to run 81 s to 7.3 GB and
+// end in std::bad_alloc, or in a failed vkAllocateMemory, naming nothing).
+TEST(Budget, MaximumsThatDoNotFitAreRefusedBeforeAnyWork) {
+  test::TempDir dir;
+  const fs::path probe = test::bathroom_copy(dir.path() / "p", [](json& j) { j["probes"][0]["face_size"] = 4096; });
+  test::CommandResult r = glint_build(probe, dir.path() / "out1", " --probe-quality 64 --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("probe 'bathroom' (4096² faces, captured and baked) needs about 18.1 GiB, over the memory "
+                          "budget of 8.0 GiB"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out1"));
+  const fs::path view = test::bathroom_copy(dir.path() / "v", [](json& j) { j["views"][0]["size"] = {8192, 8192}; });
+  r = glint_build(view, dir.path() / "out2", " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("view 'wall_mirror' (8192×8192) needs about 11.0 GiB"), std::string::npos) << r.output;
+  r = test::run(test::glint_exe() + " bake " + test::shell_quote((test::source_dir() / "scenes/tile_albedo.png").string()) +
+                " -o " + test::shell_quote((dir.path() / "b.ktx2").string()) + " --size 8192");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("baking 8192² faces needs about 24.0 GiB"), std::string::npos) << r.output;
+  r = test::run(test::glint_exe() + " render --material " +
+                test::shell_quote((test::source_dir() / "materials/metals.glint").string() + ":chrome") + " -o " +
+                test::shell_quote((dir.path() / "r.exr").string()) + " --size 8192x8192");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the render (8192×8192) needs about 11.0 GiB"), std::string::npos) << r.output;
+}
+
+TEST(Budget, TheBudgetIsTheUsersToSet) {
+  test::TempDir dir;
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()));
+  // The environment lowers it below a 40×30 view; the option raises it again.
+  test::CommandResult r = test::run("GLINT_MEMORY_BUDGET=100K " + test::glint_exe() + " build " +
+                                    test::shell_quote(scene.string()) + " -o " +
+                                    test::shell_quote((dir.path() / "out").string()) + kSmall);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("view 'front' (40×30) needs about"), std::string::npos) << r.output;
+  r = test::run("GLINT_MEMORY_BUDGET=100K " + test::glint_exe() + " build " + test::shell_quote(scene.string()) +
+                " -o " + test::shell_quote((dir.path() / "out").string()) + kSmall + " --memory-budget 1G");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = test::run(test::glint_exe() + " build " + test::shell_quote(scene.string()) + " -o " +
+                test::shell_quote((dir.path() / "out").string()) + " --memory-budget lots");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("'lots' is not a size"), std::string::npos) << r.output;
 }
 
 // ---- messages ----------------------------------------------------------------------

@@ -81,6 +81,11 @@ cube::Level box_reduce(const cube::Level& above) {
   return out;
 }
 
+uint64_t bake_bytes(int face_size) {
+  const uint64_t s = uint64_t(std::max(face_size, 1));
+  return 64 * 6 * s * s + (uint64_t(32) << 20);
+}
+
 namespace {
 
 FilterResult filter_masked(const cube::Level& level0, int levels, const FilterOptions& o) {

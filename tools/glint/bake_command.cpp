@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli_common.hpp"
+#include "glint/base/budget.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "layout_option.hpp"
@@ -36,6 +37,7 @@ struct BakeArgs {
   std::string lobe = "phong";
   int threads = 0;
   GlossMapping gloss;
+  uint64_t memory_budget = 0;
   std::string negative = "clamp";
   std::string format = "auto";
   std::string exr_dir, cross_dir, preview_dir;
@@ -142,6 +144,10 @@ int run_bake(const BakeArgs& a) {
   if (a.samples < 0 || a.samples > 65536) return fail(fmt::format("--samples {} is outside 1..65536", a.samples));
   if (a.quality < 0 || a.quality > 16) return fail(fmt::format("--quality {} is outside 0..16", a.quality));
   if (fs::path(a.output).extension() != ".ktx2") return fail(fmt::format("-o {}: expected a .ktx2 file", a.output));
+  if (const std::string over = over_budget(fmt::format("baking {}² faces", a.size), bake::bake_bytes(a.size),
+                                           a.memory_budget);
+      !over.empty())
+    return fail(over);
 
   cube::Level level0;
   size_t negatives = 0;
@@ -223,6 +229,7 @@ Runner add_bake_command(CLI::App& app) {
   c->add_option("--lobe", a->lobe, "phong (default) or blinn (cos(θ/2)^n, ≈ phong n/4)")
       ->check(CLI::IsMember({"phong", "blinn"}));
   add_jobs_option(c, a->threads);
+  add_budget_option(c, a->memory_budget);
   c->add_option("--gloss-scale", a->gloss.scale, "n = 2^(scale * gloss + bias)");
   c->add_option("--gloss-bias", a->gloss.bias, "n = 2^(scale * gloss + bias)");
   c->add_option("--negative", a->negative, "clamp (default: set to 0 and count) or error")

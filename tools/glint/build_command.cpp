@@ -28,6 +28,7 @@ struct BuildArgs {
   double probe_quality = 2.0, view_scale = 1.0;
   int max_probe_size = 0, threads = 0;
   bool compare_full = false, quiet = false, no_cache = false;
+  uint64_t memory_budget = 0;
 };
 
 std::string bytes_text(double b) {
@@ -106,6 +107,7 @@ int run_build_command(const BuildArgs& a) {
   rq.device = a.device;
   rq.method = a.method;
   rq.compare_full = a.compare_full;
+  rq.memory_budget = a.memory_budget;
   rq.library = a.library;
   const bool tty = isatty(STDERR_FILENO) != 0;
   std::string last_stage;
@@ -185,6 +187,7 @@ Runner add_build_command(CLI::App& app) {
                 "The .glint files of the full library (--compare-full; default: every .glint beside the scene's "
                 "materials)");
   add_jobs_option(c, a->threads);
+  add_budget_option(c, a->memory_budget);
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("--no-cache", a->no_cache, "Neither read nor write the cache");
   c->add_option("--depfile", a->depfile,

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli_common.hpp"
+#include "glint/base/budget.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "layout_option.hpp"
@@ -26,6 +27,7 @@ namespace {
 struct CaptureArgs {
   std::string scene, probe, output, distance, preview;
   int size = 0, levels = 0, bounces = 0, threads = 0;
+  uint64_t memory_budget = 0;
   std::string format = "auto";
   std::string method = "fast";
   std::string layout = "texel";
@@ -59,6 +61,10 @@ int run_capture(const CaptureArgs& a) {
   o.filter.vulkan = bake::filter_vulkan;
   o.filter.threads = a.threads;
   const int size = a.size ? a.size : probe->face_size;
+  if (const std::string over = over_budget(fmt::format("probe '{}' ({}² faces, captured and baked)", probe->name, size),
+                                           probes::capture_bytes(size), a.memory_budget);
+      !over.empty())
+    return fail(over);
   if (o.levels < 0 || o.levels > cube::max_levels(size))
     return fail(fmt::format("--levels {} is outside 1..{} (log2({}) + 1)", o.levels, cube::max_levels(size), size));
   o.filter.layout = choose_layout(a.layout, size, a.levels, o.filter.gloss, o.filter.lobe);
@@ -118,6 +124,7 @@ Runner add_capture_command(CLI::App& app) {
   c->add_option("--format", a->format, kCubeFormatHelp)->check(CLI::IsMember({"auto", "rgba16f", "rgba32f"}));
   c->add_option("--preview", a->preview, "Also write sRGB PNG previews of every level to DIR");
   add_jobs_option(c, a->threads);
+  add_budget_option(c, a->memory_budget);
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("-q,--quiet", a->quiet, "No progress or summary");
   return [a] { return run_capture(*a); };

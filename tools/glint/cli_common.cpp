@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "console.hpp"
+#include "glint/base/budget.hpp"
 
 namespace glint::cli {
 
@@ -102,6 +103,20 @@ CLI::Validator jobs_validator() {
 }
 
 }  // namespace
+
+CLI::Option* add_budget_option(CLI::App* command, uint64_t& budget) {
+  budget = default_memory_budget();
+  return command
+      ->add_option_function<std::string>(
+          "--memory-budget",
+          [&budget](const std::string& text) {
+            const auto b = parse_bytes(text);
+            if (!b) throw CLI::ValidationError("--memory-budget", "'" + text + "' is not a size (16G, 512M, 1000000)");
+            budget = *b;
+          },
+          "The most one capture, bake or render may need, e.g. 16G (default: $GLINT_MEMORY_BUDGET, else 8G)")
+      ->type_name("BYTES");
+}
 
 CLI::Option* add_jobs_option(CLI::App* command, int& jobs) {
   return command->add_option("-j,--jobs,--threads", jobs, "Worker threads (0: one per core); output does not depend on it")

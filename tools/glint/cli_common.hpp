@@ -30,6 +30,10 @@ bool parse_vec3(const std::string& s, glm::dvec3& out, std::string* why = nullpt
 // number in 0..256, 0 for one per core. Every command that runs threads
 // takes it the same way; no output depends on it.
 CLI::Option* add_jobs_option(CLI::App* command, int& jobs);
+
+// --memory-budget BYTES ("16G", "512M"): the most one capture, bake or
+// render may need (glint/base/budget.hpp); default $GLINT_MEMORY_BUDGET, else 8 GiB.
+CLI::Option* add_budget_option(CLI::App* command, uint64_t& budget);
 bool parse_numbers(const std::string& s, std::vector<double>& out, std::string* why = nullptr);
 
 // Vulkan context or a printed error (naming the package to install).

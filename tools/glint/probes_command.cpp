@@ -7,6 +7,9 @@
 #include <fmt/format.h>
 
 #include "cli_common.hpp"
+#include "glint/probes/capture.hpp"
+#include "glint/runtime/scene_renderer.hpp"
+#include "glint/base/budget.hpp"
 #include "commands.hpp"
 #include "console.hpp"
 #include "glint/baker/report.hpp"
@@ -26,6 +29,7 @@ struct ProbesArgs {
   std::string scene, report, update_doc, device;
   std::vector<std::string> views;
   int samples = 256, repeats = 5, depth_steps = 4, size = 0, threads = 0;
+  uint64_t memory_budget = 0;
   bool quiet = false;
 };
 
@@ -39,6 +43,18 @@ int run_probes(const ProbesArgs& a) {
     return fail(fmt::format("--size {}: expected a power of two up to 4096", a.size));
   auto rs = load_resolved_scene(a.scene);
   if (!rs) return kExitUserError;
+  for (const auto& p : rs->scene.probes) {
+    const int size = a.size ? a.size : p.face_size;
+    if (const std::string over = over_budget(fmt::format("probe '{}' ({}² faces, captured and baked)", p.name, size),
+                                             probes::capture_bytes(size), a.memory_budget);
+        !over.empty())
+      return fail(over);
+  }
+  for (const auto& v : rs->scene.views)
+    if (const std::string over = over_budget(fmt::format("view '{}' ({}×{})", v.name, v.width, v.height),
+                                             vk::frame_bytes(v.width, v.height), a.memory_budget);
+        !over.empty())
+      return fail(over);
   auto ctx = open_vulkan(a.device, false);
   if (!ctx) return kExitUserError;
   probes::ReportOptions o;
@@ -98,6 +114,7 @@ Runner add_probes_command(CLI::App& app) {
   c->add_option("--depth-steps", a->depth_steps, "Secant steps of the depth correction (default 4)");
   c->add_option("--size", a->size, "Probe face size (default: each probe's)");
   add_jobs_option(c, a->threads);
+  add_budget_option(c, a->memory_budget);
   c->add_option("--update-doc", a->update_doc, "Also replace the marked section of this markdown file");
   c->add_option("--device", a->device, "Vulkan device: index or name substring");
   c->add_flag("-q,--quiet", a->quiet, "No progress or table");

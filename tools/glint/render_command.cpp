@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "glint/base/budget.hpp"
+#include "glint/runtime/scene_renderer.hpp"
 #include "commands.hpp"
 #include "glint/base/atomic_file.hpp"
 #include "glint/compiler/planner.hpp"
@@ -40,6 +42,7 @@ struct RenderArgs {
   std::vector<std::string> lights;
   std::vector<std::string> params;
   std::string size = "512x512";
+  uint64_t memory_budget = 0;
   std::string output;
   std::string aov;
   std::string precision = "full";
@@ -107,6 +110,9 @@ int setup_view(const RenderArgs& a, vk::Draw& d) {
   if (std::string error; !image::load_module_for(a.output, error)) return fail(error);
   d.width = w;
   d.height = h;
+  if (const std::string over = over_budget(fmt::format("the render ({}×{})", w, h), vk::frame_bytes(w, h), a.memory_budget);
+      !over.empty())
+    return fail(over);
   if (std::string why; !parse_vec3(a.eye, d.camera.eye, &why)) return fail(fmt::format("--eye: {}", why));
   if (std::string why; !parse_vec3(a.target, d.camera.target, &why)) return fail(fmt::format("--target: {}", why));
   if (!(a.fov > 0.0 && a.fov < 180.0)) return fail("--fov must be between 0 and 180 degrees");
@@ -456,6 +462,7 @@ Runner add_render_command(CLI::App& app) {
   c->add_option("--light", a->lights, "Point light x,y,z,r,g,b (repeatable)")->take_all();
   c->add_option("--param", a->params, "Material parameter name=value or name=r,g,b (repeatable)")->take_all();
   c->add_option("--size", a->size, "Image size WxH");
+  add_budget_option(c, a->memory_budget);
   c->add_option("--precision", a->precision, "full or relaxed")->check(CLI::IsMember({"full", "relaxed"}));
   c->add_option("-o,--output", a->output, "Output image (.exr or .png)")->required();
   c->add_option("--aov", a->aov, "Also write position/normal/mask/uv EXRs and params.json here");

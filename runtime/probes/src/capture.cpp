@@ -31,6 +31,11 @@ std::vector<Features> capture_variants(const ResolvedScene& rs, int bounces) {
   return out;
 }
 
+uint64_t capture_bytes(int face_size) {
+  const uint64_t s = uint64_t(std::max(face_size, 1));
+  return 192 * 6 * s * s + (uint64_t(64) << 20);
+}
+
 int chain_levels(const CaptureOptions& o, int face_size) {
   if (o.levels > 0) return o.levels;
   return o.filter.layout ? o.filter.layout->levels() : cube::max_levels(face_size);

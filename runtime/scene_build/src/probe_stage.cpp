@@ -126,7 +126,12 @@ std::optional<BakedProbes> bake_probes(Run& run, const LoadedScene& scene, const
     const std::string stage_key = capture_key(scene, pp, rq.method, capture_spirv);
     Blobs blobs;
     const bool hit = run.load_stage(stage_key, blobs) && from_cache(blobs, pp, po);
-    if (!hit) capture(run, scene, compiled, pp, co, po);
+    // A failure inside the capture (a device allocation) names the probe.
+    if (!hit) try {
+        capture(run, scene, compiled, pp, co, po);
+      } catch (const std::exception& e) {
+        return run.fail(fmt::format("{}: probe '{}': {}", rq.scene.string(), pp.name, e.what()));
+      }
     std::map<std::string, std::string> kv;
     std::string error;
     if (!cube::decode_ktx2(po.env_bytes, po.environment, kv, error) ||

@@ -4,6 +4,8 @@
 
 #include "glint/base/files.hpp"
 #include "glint/base/hash.hpp"
+#include "glint/probes/capture.hpp"
+#include "glint/runtime/scene_renderer.hpp"
 #include "stages.hpp"
 
 namespace fs = std::filesystem;
@@ -133,6 +135,25 @@ std::optional<LoadedScene> load(Run& run) {
                            rs->scene.materials ? rs->scene.materials->texts_by_path() : std::map<fs::path, std::string_view>{});
   run.out.inputs = key.files;
   return LoadedScene{std::move(*rs), std::move(key)};
+}
+
+bool fits_budget(Run& run, const BuildPlan& plan) {
+  const uint64_t budget = run.rq.memory_budget;
+  bool ok = true;
+  auto check = [&](const std::string& what, uint64_t need) {
+    if (const std::string problem = over_budget(what, need, budget); !problem.empty()) {
+      run.fail(run.rq.scene.string() + ": " + problem);
+      ok = false;
+    }
+  };
+  for (const ProbePlan& pp : plan.probes) {
+    int size = pp.face_size;
+    if (run.rq.compare_full) size = std::max(size, pp.probe->face_size);
+    check(fmt::format("probe '{}' ({}² faces, captured and baked)", pp.name, size), probes::capture_bytes(size));
+  }
+  for (const ViewPlan& vp : plan.views)
+    check(fmt::format("view '{}' ({}×{})", vp.name, vp.width, vp.height), vk::frame_bytes(vp.width, vp.height));
+  return ok;
 }
 
 std::string spirv_of(const probes::CompiledVariant& v) { return words_to_bytes(v.vertex) + words_to_bytes(v.fragment); }

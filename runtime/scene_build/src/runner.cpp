@@ -24,6 +24,7 @@ BuildOutcome run_build(const BuildRequest& rq) {
     const auto scene = stages::load(run);
     if (!scene) return out;
     const BuildPlan plan = plan_build(scene->rs, rq.settings);
+    if (!stages::fits_budget(run, plan)) return out;
     const auto compiled = stages::compile(run, *scene, plan);
     if (!compiled) return out;
     const auto probes = stages::bake_probes(run, *scene, plan, *compiled);

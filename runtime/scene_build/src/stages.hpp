@@ -70,6 +70,11 @@ struct LoadedScene {
 };
 std::optional<LoadedScene> load(Run& run);
 
+// The plan against the memory budget: every probe's capture and bake and
+// every view's frame, estimated from their sizes; false (each one over
+// named, with its bytes) before any work.
+bool fits_budget(Run& run, const BuildPlan& plan);
+
 // 3. Exactly the scene's variants for every target, through the cache, and
 // the capture pass's SPIR-V.
 struct CompiledScene {

@@ -72,7 +72,12 @@ std::optional<RenderedViews> render_views(Run& run, const LoadedScene& scene, co
       vo.exr = blobs["view.exr"];
       vo.png = blobs["view.png"];
     } else {
-      if (!render(run, vp, draws, compiled, probes, vo)) return std::nullopt;
+      // A failure inside the render (a device allocation) names the view.
+      try {
+        if (!render(run, vp, draws, compiled, probes, vo)) return std::nullopt;
+      } catch (const std::exception& e) {
+        return run.fail(fmt::format("{}: view '{}': {}", run.rq.scene.string(), vp.name, e.what()));
+      }
       run.store_stage(stage_key, {{"view.exr", vo.exr}, {"view.png", vo.png}});
       ++run.out.work.views_rendered;
     }

@@ -705,6 +705,10 @@ void Renderer::Impl::record(VkCommandBuffer cb, const FramePlan& plan, const Tar
                        nullptr);
 }
 
+uint64_t frame_bytes(int width, int height) {
+  return uint64_t(std::max(width, 1)) * uint64_t(std::max(height, 1)) * (136 + 40);
+}
+
 Frame Renderer::render_frame(const FrameDesc& f) {
   Impl& im = *impl_;
   check_target(im.ctx, f.width, f.height);

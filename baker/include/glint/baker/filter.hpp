@@ -90,6 +90,12 @@ struct FilterOptions {
   bool filters(int level) const { return level_mask.empty() || (size_t(level) < level_mask.size() && level_mask[size_t(level)]); }
 };
 
+// What baking a chain of `face_size`² faces takes at its peak, for the
+// memory budget (budget.hpp): 64 bytes a level-0 texel and 32 MiB besides.
+// Measured: 49 bytes a texel from 512² to 2048² (glint bake, fast, texel
+// layout, peak RSS), rounded up.
+uint64_t bake_bytes(int face_size);
+
 // The levels a mask filters, level 0 included: what KTX2's
 // `glint.levels_baked` lists.
 std::vector<int> baked_levels(const FilterOptions& o, int levels);

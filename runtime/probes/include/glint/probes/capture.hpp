@@ -29,6 +29,13 @@ struct Capture {
   double bake_seconds = 0.0;
 };
 
+// What capturing and baking a probe of `face_size`² faces takes at its
+// peak, for the memory budget (budget.hpp): 192 bytes a level-0 texel and
+// 64 MiB besides (the six face renders, the chains as captured and baked,
+// their encodings). Measured: 172–179 bytes a texel at 256²–1024²
+// (glint build, peak RSS), rounded up.
+uint64_t capture_bytes(int face_size);
+
 // The level count a capture of `face_size`² faces bakes under `options`.
 int chain_levels(const CaptureOptions& options, int face_size);
 

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/base/budget.hpp"
 #include "glint/scene_build/plan.hpp"
 
 namespace glint::scene_build {
@@ -31,6 +32,9 @@ struct BuildRequest {
   int threads = 0;
   std::string device;                 // Vulkan device, as --device
   std::string method = "fast";        // baker method
+  // The most one capture or one view may need (budget.hpp); the build is
+  // refused before any work when one would need more.
+  uint64_t memory_budget = default_memory_budget();
   // Also a full-library build (every material of `library`, every axis, into
   // a temporary directory) and full chains, measured in the same run.
   bool compare_full = false;

@@ -89,6 +89,12 @@ struct RendererStats {
   uint64_t live_objects = 0;       // Vulkan objects (and mappings) the renderer holds now
 };
 
+// What rendering one w×h frame takes, for the memory budget (budget.hpp):
+// the targets the renderer allocates per size (the shaded pass's colour,
+// depth and readback, the AOV pass's three colours, depth and readbacks:
+// 136 bytes a pixel) and the frame read back and encoded (40 bytes a pixel).
+uint64_t frame_bytes(int width, int height);
+
 class Renderer {
  public:
   explicit Renderer(const Context& ctx);
