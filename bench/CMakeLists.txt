@@ -44,3 +44,8 @@ glint_target_defaults(bench_cmft)
 target_link_libraries(bench_cmft PRIVATE glint_baker glint_cubemap fmt::fmt)
 target_compile_definitions(bench_cmft PRIVATE GLINT_EXECUTABLE="$<TARGET_FILE:glint>")
 add_dependencies(bench_cmft glint)
+
+# Catalogue scale, whole processes: `build/bench/bench_catalogue [--materials N] GLINT [BASELINE_GLINT]`.
+add_executable(bench_catalogue bench_catalogue.cpp)
+glint_target_defaults(bench_catalogue)
+target_link_libraries(bench_catalogue PRIVATE fmt::fmt)

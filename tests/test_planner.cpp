@@ -268,3 +268,34 @@ TEST(Features, InconsistentPointsAreRejected) {
   Features nothing;
   EXPECT_FALSE(nothing.consistent(4)) << "a variant that draws nothing";
 }
+
+// The planner enumerates each material's valid variants directly (its
+// folded features over light count and precision); walking the whole axis
+// product and keeping the points consistent with the folded features must
+// find exactly the same funnel and keys.
+TEST(Planner, DirectEnumerationEqualsTheWalkOfTheWholeSpace) {
+  DiagnosticSink sink;
+  LoadOptions o;
+  auto lib = analyze(load_sources(glint::test::sample_files(), o, sink), sink);
+  ASSERT_FALSE(sink.has_errors());
+  for (int max_lights : {1, 2, 4}) {
+    const Plan plan = plan_variants(lib.buildable(), {}, PlanOptions{max_lights});
+    for (const MaterialPlan& mp : plan.materials) {
+      const Features folded = fold_material(*lib.find(mp.material));
+      std::set<uint64_t> walked;
+      uint64_t valid = 0;
+      const uint64_t space = for_each_feature_point(max_lights, [&](const Features& f) {
+        Features statics = f;
+        statics.lights = folded.lights;
+        statics.precision = folded.precision;
+        if (!f.consistent(max_lights) || !(statics == folded)) return;
+        ++valid;
+        walked.insert(f.key());
+      });
+      EXPECT_EQ(mp.space, space) << mp.material;
+      EXPECT_EQ(mp.valid, valid) << mp.material << " at " << max_lights << " lights";
+      EXPECT_EQ(std::set<uint64_t>(mp.variants.begin(), mp.variants.end()), walked) << mp.material;
+    }
+  }
+  EXPECT_EQ(feature_space_size(4), kAxisProduct(4));
+}

@@ -141,6 +141,12 @@ std::string canonical_for_draw(std::string_view canonical, int lights, std::stri
   return out;
 }
 
+uint64_t feature_space_size(int max_lights) {
+  const uint64_t corrections = std::size(kAllCorrections) - 1 + uint64_t(kMaxDepthSteps) + 1;  // depth(0..16)
+  return 16 * 16 * std::size(kAllSpecularModels) * std::size(kAllReflectionModes) * corrections * 2 *
+         uint64_t(std::max(max_lights, 0) + 1) * std::size(kAllPrecisions);
+}
+
 uint64_t for_each_feature_point(int max_lights, const std::function<void(const Features&)>& fn) {
   uint64_t n = 0;
   Features f;

@@ -54,19 +54,10 @@ Features fold_material(const Material& m) {
   return f;
 }
 
-namespace {
-
-bool same_static_axes(const Features& a, const Features& b) {
-  return a.term == b.term && a.textured == b.textured && a.model == b.model &&
-         a.reflection == b.reflection && a.correction == b.correction && a.depth_steps == b.depth_steps &&
-         a.distance_blur == b.distance_blur;
-}
-
-}  // namespace
-
 Plan plan_variants(const std::vector<const Material*>& materials, const SceneFilter& filter,
                    const PlanOptions& options) {
   const int max_lights = std::max(1, options.max_lights);
+  const uint64_t space = feature_space_size(max_lights);
   Plan plan;
   std::map<uint64_t, Variant> unique;
   std::vector<const Material*> sorted = materials;
@@ -76,15 +67,23 @@ Plan plan_variants(const std::vector<const Material*>& materials, const SceneFil
   for (const Material* m : sorted) {
     MaterialPlan mp;
     mp.material = m->name;
-    const Features folded = fold_material(*m);
-    mp.space = for_each_feature_point(max_lights, [&](const Features& f) {
-      if (!f.consistent(max_lights) || !same_static_axes(f, folded)) return;
-      ++mp.valid;
-      if (!filter.accepts(*m, f)) return;
-      uint64_t key = f.key();
-      mp.variants.push_back(key);
-      unique.try_emplace(key, Variant{key, f.name(), f});
-    });
+    mp.space = space;
+    // Folding fixes every static axis, so a material's valid variants are
+    // its folded features over the axes it leaves to the scene: the light
+    // count (1..max when lit, 0 when not) and the precision. The cost
+    // follows those, not the whole product.
+    Features f = fold_material(*m);
+    for (int lights = f.lit() ? 1 : 0; lights <= (f.lit() ? max_lights : 0); ++lights)
+      for (Precision precision : kAllPrecisions) {
+        f.lights = lights;
+        f.precision = precision;
+        if (!f.consistent(max_lights)) continue;
+        ++mp.valid;
+        if (!filter.accepts(*m, f)) continue;
+        const uint64_t key = f.key();
+        mp.variants.push_back(key);
+        unique.try_emplace(key, Variant{key, f.name(), f});
+      }
     std::sort(mp.variants.begin(), mp.variants.end());
     plan.materials.push_back(std::move(mp));
   }

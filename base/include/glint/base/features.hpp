@@ -108,7 +108,11 @@ std::string key_hex(uint64_t key);
 std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision);
 
 // Calls fn for every point of the full axis product (consistent or not) and
-// returns how many there were: the "space" of the planner's funnel.
+// returns how many there were (feature_space_size). Tests and audits walk
+// it; the planner does not need to.
 uint64_t for_each_feature_point(int max_lights, const std::function<void(const Features&)>& fn);
+// The number of points of that product, the "space" of the planner's
+// funnel, without walking it.
+uint64_t feature_space_size(int max_lights);
 
 }  // namespace glint
