@@ -38,6 +38,10 @@ target_include_directories(fuzz_image PRIVATE ${PROJECT_SOURCE_DIR}/baker/includ
 glint_fuzzer(fuzz_gltf SOURCES fuzz_gltf.cpp LIBS glint_runtime)
 glint_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp LIBS glint_scene)
 target_compile_definitions(fuzz_scene PRIVATE GLINT_FUZZ_SCENE_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/scene_parts")
+# The whole scene path: scene JSON and .glb mutated together, through the
+# loader, the resolver and the build planner.
+glint_fuzzer(fuzz_scene_path SOURCES fuzz_scene_path.cpp LIBS glint_scene_build)
+target_compile_definitions(fuzz_scene_path PRIVATE GLINT_FUZZ_SCENE_PARTS="${CMAKE_CURRENT_SOURCE_DIR}/scene_parts")
 # The CLI's parsers live in the executable's sources: compile the one file
 # that holds them (it also holds load_library and open_vulkan, hence the
 # libraries).

@@ -15,7 +15,7 @@ seconds="${1:?usage: campaign.sh SECONDS [HARNESS...]}"
 shift
 build="${GLINT_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 harnesses=("$@")
-((${#harnesses[@]})) || harnesses=(fuzz_ktx2 fuzz_cli_numbers fuzz_gltf fuzz_frontend fuzz_image fuzz_scene)
+((${#harnesses[@]})) || harnesses=(fuzz_ktx2 fuzz_cli_numbers fuzz_gltf fuzz_frontend fuzz_image fuzz_scene fuzz_scene_path)
 
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \

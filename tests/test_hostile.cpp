@@ -246,6 +246,22 @@ TEST(HostileOutputs, BuildIntoASymlinkUpdatesWhatItPointsTo) {
   EXPECT_EQ(report_of(dir.path() / "real")["options"]["view_scale"], 0.5) << "the build the link points to is stale";
 }
 
+TEST(HostileOutputs, AnOutputThatIsNotADirectoryIsNamedAndKept) {
+  test::TempDir dir;
+  const fs::path scene = triangle_scene(dir, make_glb(triangle_json({{"byteLength", 42}}), triangle_bin()));
+  dir.write("plain", "keep me");
+  test::CommandResult r = glint_build(scene, dir.path() / "plain");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("refusing to overwrite: it is a file, not a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(test::read_text(dir.path() / "plain"), "keep me");
+  ASSERT_EQ(::mkfifo((dir.path() / "fifo").c_str(), 0600), 0);
+  r = test::run("timeout 60 " + test::glint_exe() + " build " + test::shell_quote(scene.string()) + " -o " +
+                test::shell_quote((dir.path() / "fifo").string()) + kSmall);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("is a FIFO"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_fifo(dir.path() / "fifo"));
+}
+
 TEST(HostileOutputs, ADeviceOrFifoIsNamedForWhatItIs) {
   test::TempDir dir;
   // /dev/zero as a map: OpenImageIO's IFF reader used to seek through it forever.

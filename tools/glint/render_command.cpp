@@ -215,8 +215,10 @@ int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, Pa
     for (size_t i = 0; i < 4; ++i)
       if (t.term == term_name(Term(i))) {
         std::string problem;
-        if (!pkg->read_file(t.file, t.hash, problem)) return fail(problem);
-        if (!scene::decode_texture_file(fs::path(a.package) / t.file, t.color_space != "linear", src.textures[i], problem))
+        auto bytes = pkg->read_file(t.file, t.hash, problem);  // the bytes decoded are the bytes checked
+        if (!bytes) return fail(problem);
+        if (!scene::decode_texture(fs::path(a.package) / t.file, std::move(*bytes), t.color_space != "linear",
+                                   src.textures[i], problem))
           return fail(problem);
       }
   }

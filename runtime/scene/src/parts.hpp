@@ -62,5 +62,9 @@ class MaterialChecker {
 
 // Decodes an image file to linear RGBA (sRGB decoded when `srgb`).
 bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem);
+// The same for an image file's bytes already in memory; `name` gives the
+// format (by extension) and the messages.
+bool decode_texture(const std::filesystem::path& name, std::string bytes, bool srgb, ImageRGBA& out,
+                    std::string& problem);
 
 }  // namespace glint::scene::detail

@@ -17,9 +17,11 @@ double srgb_to_linear(double v) {
 
 namespace detail {
 
-bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
-  image::ImageReader in;
-  if (!in.open(file, problem)) return false;
+namespace {
+
+// The pixels of an opened image as linear RGBA, every texel checked finite.
+bool decode_opened(image::ImageReader& in, const std::filesystem::path& file, bool srgb, ImageRGBA& out,
+                   std::string& problem) {
   const image::ImageInfo& spec = in.info();
   constexpr long long kMaxPixels = 64ll << 20;
   if (spec.width < 1 || spec.height < 1 || spec.channels < 1 ||
@@ -54,10 +56,24 @@ bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, 
   return true;
 }
 
+}  // namespace
+
+bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
+  image::ImageReader in;
+  return in.open(file, problem) && decode_opened(in, file, srgb, out, problem);
+}
+
+bool decode_texture(const std::filesystem::path& name, std::string bytes, bool srgb, ImageRGBA& out,
+                    std::string& problem) {
+  image::ImageReader in;
+  return in.open_memory(name, std::move(bytes), problem) && decode_opened(in, name, srgb, out, problem);
+}
+
 }  // namespace detail
 
-bool decode_texture_file(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem) {
-  return detail::load_texture(file, srgb, out, problem);
+bool decode_texture(const std::filesystem::path& name, std::string bytes, bool srgb, ImageRGBA& out,
+                    std::string& problem) {
+  return detail::decode_texture(name, std::move(bytes), srgb, out, problem);
 }
 
 }  // namespace glint::scene

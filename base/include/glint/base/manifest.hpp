@@ -22,8 +22,9 @@ namespace glint::manifest {
 
 inline constexpr const char* kFile = "manifest.json";
 inline constexpr const char* kFormat = "glint-package";
-// The manifest format this code writes and reads (3: modules carry their
-// variant's mark, module_mark.hpp, and the manifest its own hash).
+// The manifest format this code writes and reads (3: every file lies inside
+// the package, a reflection names its variant and its modules' hashes, and
+// the manifest records its own hash).
 inline constexpr int kFormatVersion = 3;
 
 

@@ -112,10 +112,12 @@ struct Scene {
 // "color_space" is "srgb" become linear.
 double srgb_to_linear(double v);
 
-// Decodes an image file to linear RGBA as the scene loader does (sRGB
-// decoded when `srgb`; grey and grey+alpha widened): how a package's
-// shipped texture becomes what the shaders sample.
-bool decode_texture_file(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem);
+// Decodes an image file's bytes to linear RGBA as the scene loader does
+// (sRGB decoded when `srgb`; grey and grey+alpha widened): how a package's
+// shipped texture, read once and hash-checked, becomes what the shaders
+// sample. `name` gives the format (by extension) and the messages.
+bool decode_texture(const std::filesystem::path& name, std::string bytes, bool srgb, ImageRGBA& out,
+                    std::string& problem);
 
 // Loads and validates a scene file. On failure returns nothing and fills
 // `errors` with every problem found ("FILE: FIELD: message").
