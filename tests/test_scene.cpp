@@ -260,14 +260,15 @@ TEST(Scene, GeneratorReproducesTheCommittedFiles) {
   const auto r = glint::test::run(glint::test::shell_quote(GLINT_SCENEGEN_EXE) + " " +
                                   glint::test::shell_quote(dir.path().string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"bathroom.glb", "tile_albedo.png", "steel_brush.png"}) {
+  for (const char* name : {"bathroom.glb", "tile_albedo.png", "steel_brush.png", "composed/room.glb", "composed/basin.glb",
+                           "composed/tap.gltf", "composed/tap.bin", "composed/cabinet.glb"}) {
     const std::string made = read_bytes(dir.path() / name), committed = read_bytes(scenes_dir() / name);
     EXPECT_FALSE(made.empty()) << name;
     EXPECT_TRUE(made == committed) << name << " differs from scenes/" << name << " (regenerate: glint-scenegen scenes)";
   }
 }
 
-// load_glb (glint render --mesh FILE.glb) and the scene share read_glb: the
+// load_glb (glint render --mesh FILE.glb) and the scene share read_gltf: the
 // merged mesh holds every primitive, untransformed.
 TEST(Scene, LoadGlbMergesWhatTheSceneReads) {
   Loaded l = load(scenes_dir() / "bathroom.scene.json");
@@ -283,7 +284,7 @@ TEST(Scene, LoadGlbMergesWhatTheSceneReads) {
   const fs::path draco = glint::test::source_dir() / ".cache" / "assets" / "decoded" / "suzi.glb";
   if (!fs::exists(draco)) GTEST_SKIP() << "no " << draco.string() << " (tools/bootstrap.sh fetches it)";
   glint::vk::GlbModel model;
-  ASSERT_TRUE(glint::vk::read_glb(draco, model, error)) << error;
+  ASSERT_TRUE(glint::vk::read_gltf(draco, model, error)) << error;
   ASSERT_FALSE(model.meshes.empty());
   ASSERT_FALSE(model.meshes[0].empty());
   EXPECT_GT(model.meshes[0][0].mesh.indices.size(), 300u);

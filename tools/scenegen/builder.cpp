@@ -5,12 +5,83 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 namespace glint::scenegen {
 namespace {
 constexpr float kPi = 3.14159265358979f;
+
+// Appends bufferViews (each 4-byte aligned) and accessors to a model's buffer 0.
+class Buffers {
+ public:
+  explicit Buffers(tinygltf::Model& m) : m_(m) {}
+  int view(const void* bytes, size_t size, int target) {
+    auto& data = m_.buffers[0].data;
+    tinygltf::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = data.size();
+    v.byteLength = size;
+    v.target = target;
+    const auto* p = static_cast<const unsigned char*>(bytes);
+    data.insert(data.end(), p, p + size);
+    while (data.size() % 4) data.push_back(0);
+    m_.bufferViews.push_back(v);
+    return int(m_.bufferViews.size() - 1);
+  }
+  int accessor(int bufferView, int component, int type, size_t count) {
+    tinygltf::Accessor a;
+    a.bufferView = bufferView;
+    a.componentType = component;
+    a.type = type;
+    a.count = count;
+    m_.accessors.push_back(a);
+    return int(m_.accessors.size() - 1);
+  }
+
+ private:
+  tinygltf::Model& m_;
+};
+
+// One triangle-list primitive: positions (times `unit_scale`, with their
+// min and max), normals, UVs and 32-bit indices.
+tinygltf::Mesh mesh(Buffers& b, tinygltf::Model& m, const Part& part, int material, float unit_scale) {
+  tinygltf::Primitive prim;
+  const size_t n = part.positions.size();
+  std::vector<glm::vec3> positions(part.positions);
+  for (auto& p : positions) p *= unit_scale;
+  const int pos = b.accessor(b.view(positions.data(), n * 12, TINYGLTF_TARGET_ARRAY_BUFFER),
+                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  glm::vec3 lo = positions[0], hi = lo;
+  for (const auto& p : positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  m.accessors[size_t(pos)].minValues = {lo.x, lo.y, lo.z};
+  m.accessors[size_t(pos)].maxValues = {hi.x, hi.y, hi.z};
+  prim.attributes["POSITION"] = pos;
+  prim.attributes["NORMAL"] = b.accessor(b.view(part.normals.data(), n * 12, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  prim.attributes["TEXCOORD_0"] = b.accessor(b.view(part.uvs.data(), n * 8, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, n);
+  prim.indices = b.accessor(b.view(part.indices.data(), part.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, part.indices.size());
+  prim.material = material;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.primitives.push_back(prim);
+  return mesh;
 }
+
+tinygltf::Material gltf_material(const std::string& name, const Pbr& pbr) {
+  tinygltf::Material mat;
+  mat.name = name;
+  auto& mr = mat.pbrMetallicRoughness;
+  if (pbr.base_color) mr.baseColorFactor.assign(pbr.base_color->begin(), pbr.base_color->end());
+  if (pbr.metallic) mr.metallicFactor = *pbr.metallic;
+  if (pbr.roughness) mr.roughnessFactor = *pbr.roughness;
+  if (pbr.base_color_texture >= 0) mr.baseColorTexture.index = pbr.base_color_texture;
+  if (pbr.emissive) mat.emissiveFactor.assign(pbr.emissive->begin(), pbr.emissive->end());
+  return mat;
+}
+}  // namespace
 
 uint32_t Part::vertex(glm::vec3 p, glm::vec3 n, glm::vec2 uv) {
   positions.push_back(p);
@@ -117,13 +188,17 @@ void Part::sphere(glm::vec3 center, float radius, int segments, int rings) {
     }
 }
 
-void Part::box_outside(glm::vec3 lo, glm::vec3 hi) {
-  quad({hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {1, 0, 0}, 1, Uv::zy);
-  quad({lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}, {-1, 0, 0}, 1, Uv::zy);
-  quad({lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 1, 0}, 1, Uv::xz);
-  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}, {0, -1, 0}, 1, Uv::xz);
-  quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 0, 1}, 1, Uv::xy);
-  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}, {0, 0, -1}, 1, Uv::xy);
+void Part::box_outside(glm::vec3 lo, glm::vec3 hi) { six_faces(lo, hi, false); }
+void Part::panel(glm::vec3 lo, glm::vec3 hi) { six_faces(lo, hi, true); }
+
+void Part::six_faces(glm::vec3 lo, glm::vec3 hi, bool unit_uvs) {
+  const Uv zy = unit_uvs ? Uv::unit : Uv::zy, xz = unit_uvs ? Uv::unit : Uv::xz, xy = unit_uvs ? Uv::unit : Uv::xy;
+  quad({hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {1, 0, 0}, 1, zy);
+  quad({lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}, {-1, 0, 0}, 1, zy);
+  quad({lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 1, 0}, 1, xz);
+  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}, {0, -1, 0}, 1, xz);
+  quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 0, 1}, 1, xy);
+  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}, {0, 0, -1}, 1, xy);
 }
 
 void Part::box_inside(glm::vec3 lo, glm::vec3 hi) {
@@ -144,9 +219,17 @@ void Part::frame_top(glm::vec3 lo, glm::vec3 hi, float rim) {
   quad({ix1, y, iz0}, {x1, y, iz0}, {x1, y, iz1}, {ix1, y, iz1}, up, 1, Uv::xz);
 }
 
-int Builder::material(const std::string& name) {
-  materials_.push_back(name);
+
+Builder::Builder(std::string scene, float unit_scale) : scene_(std::move(scene)), unit_scale_(unit_scale) {}
+
+int Builder::material(const std::string& name, const Pbr& pbr) {
+  materials_.push_back({name, pbr});
   return int(materials_.size() - 1);
+}
+
+int Builder::png_texture(const std::string& name, std::string png) {
+  textures_.push_back({name, std::move(png)});
+  return int(textures_.size() - 1);
 }
 
 int Builder::group(const std::string& name) {
@@ -160,7 +243,10 @@ int Builder::node(int parent, const std::string& name, const Part& part, int mat
   meshes_.push_back({part, material});
   nodes_.push_back({name, int(meshes_.size() - 1), -1, {}, translation, rotation});
   const int index = int(nodes_.size() - 1);
-  nodes_[size_t(parent)].children.push_back(index);
+  if (parent < 0)
+    roots_.push_back(index);
+  else
+    nodes_[size_t(parent)].children.push_back(index);
   return index;
 }
 
@@ -171,60 +257,17 @@ void Builder::point_light(const std::string& name, std::array<double, 3> color, 
   roots_.push_back(int(nodes_.size() - 1));
 }
 
-std::string Builder::write_glb() const {
-  tinygltf::Model m;
+// Materials, then the meshes' data in buffer 0, then the embedded images
+// after them (one shared sampler), so a builder without textures writes
+// exactly what it did before textures existed.
+void Builder::fill(tinygltf::Model& m) const {
   m.asset.version = "2.0";
   m.asset.generator = "glint-scenegen";
   m.buffers.emplace_back();
-  auto& data = m.buffers[0].data;
-  auto view = [&](const void* bytes, size_t size, int target) {
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = data.size();
-    v.byteLength = size;
-    v.target = target;
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    data.insert(data.end(), p, p + size);
-    while (data.size() % 4) data.push_back(0);
-    m.bufferViews.push_back(v);
-    return int(m.bufferViews.size() - 1);
-  };
-  auto accessor = [&](int bufferView, int component, int type, size_t count) {
-    tinygltf::Accessor a;
-    a.bufferView = bufferView;
-    a.componentType = component;
-    a.type = type;
-    a.count = count;
-    m.accessors.push_back(a);
-    return int(m.accessors.size() - 1);
-  };
-  for (const auto& name : materials_) {
-    tinygltf::Material mat;
-    mat.name = name;
-    m.materials.push_back(mat);
-  }
-  for (const auto& [part, material] : meshes_) {
-    tinygltf::Primitive prim;
-    const size_t n = part.positions.size();
-    const int pos = accessor(view(part.positions.data(), n * 12, TINYGLTF_TARGET_ARRAY_BUFFER),
-                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-    glm::vec3 lo = part.positions[0], hi = lo;
-    for (const auto& p : part.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    m.accessors[size_t(pos)].minValues = {lo.x, lo.y, lo.z};
-    m.accessors[size_t(pos)].maxValues = {hi.x, hi.y, hi.z};
-    prim.attributes["POSITION"] = pos;
-    prim.attributes["NORMAL"] = accessor(view(part.normals.data(), n * 12, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-    prim.attributes["TEXCOORD_0"] = accessor(view(part.uvs.data(), n * 8, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, n);
-    prim.indices = accessor(view(part.indices.data(), part.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, part.indices.size());
-    prim.material = material;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.primitives.push_back(prim);
-    m.meshes.push_back(mesh);
-  }
+  Buffers buffers(m);
+  for (const auto& r : materials_) m.materials.push_back(gltf_material(r.name, r.pbr));
+  for (const auto& [part, material] : meshes_) m.meshes.push_back(mesh(buffers, m, part, material, unit_scale_));
+  fill_textures(m);
   for (const auto& l : lights_) {
     tinygltf::Light light;
     light.name = l.name;
@@ -233,13 +276,45 @@ std::string Builder::write_glb() const {
     light.intensity = l.intensity;
     m.lights.push_back(light);
   }
-  for (size_t i = 0; i < nodes_.size(); ++i) {
-    const auto& r = nodes_[i];
+  fill_nodes(m);
+  tinygltf::Scene scene;
+  scene.name = scene_;
+  scene.nodes = roots_;
+  m.scenes.push_back(scene);
+  m.defaultScene = 0;
+}
+
+void Builder::fill_textures(tinygltf::Model& m) const {
+  Buffers buffers(m);
+  if (!textures_.empty()) {
+    tinygltf::Sampler s;
+    s.wrapS = s.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
+    s.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+    s.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+    m.samplers.push_back(s);
+  }
+  for (const auto& t : textures_) {
+    tinygltf::Image image;
+    image.name = t.name;
+    image.mimeType = "image/png";
+    image.bufferView = buffers.view(t.png.data(), t.png.size(), 0);
+    m.images.push_back(image);
+    tinygltf::Texture texture;
+    texture.name = t.name;
+    texture.sampler = 0;
+    texture.source = int(m.images.size() - 1);
+    m.textures.push_back(texture);
+  }
+}
+
+void Builder::fill_nodes(tinygltf::Model& m) const {
+  for (const auto& r : nodes_) {
     tinygltf::Node node;
     node.name = r.name;
     node.mesh = r.mesh;
     node.children = r.children;
-    if (r.translation != std::array<double, 3>{}) node.translation = {r.translation[0], r.translation[1], r.translation[2]};
+    if (r.translation != std::array<double, 3>{})
+      for (double t : r.translation) node.translation.push_back(t * unit_scale_);
     if (r.rotation != std::array<double, 4>{0, 0, 0, 1})
       node.rotation = {r.rotation[0], r.rotation[1], r.rotation[2], r.rotation[3]};
     if (r.light >= 0) {
@@ -249,16 +324,33 @@ std::string Builder::write_glb() const {
     }
     m.nodes.push_back(node);
   }
-  tinygltf::Scene scene;
-  scene.name = "bathroom";
-  scene.nodes = roots_;
-  m.scenes.push_back(scene);
-  m.defaultScene = 0;
+}
 
+std::string Builder::write_glb() const {
+  tinygltf::Model m;
+  fill(m);
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&m, out, false, true)) return {};
   return out.str();
+}
+
+// tinygltf writes a stream's buffers as data: URIs, so the buffer's bytes
+// are taken out first and its entry replaced by the external URI after.
+Builder::Gltf Builder::write_gltf(const std::string& bin_uri) const {
+  tinygltf::Model m;
+  fill(m);
+  Gltf out;
+  out.bin.assign(m.buffers[0].data.begin(), m.buffers[0].data.end());
+  m.buffers[0].data.clear();
+  tinygltf::TinyGLTF writer;
+  std::ostringstream text;
+  if (!writer.WriteGltfSceneToStream(&m, text, true, false)) return {};
+  nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (j.is_discarded() || !j.contains("buffers") || j["buffers"].size() != 1) return {};
+  j["buffers"][0] = {{"byteLength", out.bin.size()}, {"uri", bin_uri}};
+  out.json = j.dump(2) + "\n";
+  return out;
 }
 
 }  // namespace glint::scenegen

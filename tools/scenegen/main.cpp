@@ -1,247 +1,81 @@
 // glint-scenegen: writes the bathroom scene's geometry (scenes/bathroom.glb)
-// and its generated textures, deterministically, so the committed files can
-// be reproduced byte for byte (docs/scene.md, "The bathroom scene").
+// and its generated textures, and the parts of the composed bathroom (a room
+// plus separate product files, composed.hpp), deterministically, so the
+// committed files can be reproduced byte for byte (docs/scene.md, "The
+// bathroom scene").
 //
-//   glint-scenegen OUT_DIR     writes OUT_DIR/bathroom.glb, tile_albedo.png, steel_brush.png
+//   glint-scenegen OUT_DIR     writes OUT_DIR/bathroom.glb, tile_albedo.png,
+//                              steel_brush.png, and OUT_DIR/composed/room.glb,
+//                              basin.glb, tap.gltf, tap.bin, cabinet.glb
 //
-// Metres, +Y up, right-handed. The room is the box (-1.5, 0, -2)..(1.5, 2.6, 2).
-#include <cmath>
-#include <cstdint>
+// All of them are one output set (glint's write discipline): all or none.
+// Metres, +Y up, right-handed (the products: their own units, composed.hpp).
+// The room is the box (-1.5, 0, -2)..(1.5, 2.6, 2).
 #include <cstdio>
-#include <sstream>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
-#include <tiny_gltf.h>
-
+#include "bathroom.hpp"
 #include "builder.hpp"
+#include "composed.hpp"
 #include "glint/base/atomic_file.hpp"
 #include "png.hpp"
+#include "textures.hpp"
 
 namespace {
 
 using namespace glint::scenegen;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr float kTile = 0.15f;  // tile edge (m): tile UVs are metres / kTile
-
-// --- Room ------------------------------------------------------------------
-
-// A wall of the room with an optional rectangular hole (for the mirror,
-// which lies exactly in the wall's plane and so must not overlap it).
-Part wall_back() {  // z = -2, facing +z; hole where the mirror is
-  Part p;
-  const float x0 = -1.5f, x1 = 1.5f, y0 = 0.0f, y1 = 2.6f, hx0 = -0.45f, hx1 = 0.45f, hy0 = 1.1f, hy1 = 1.9f;
-  const glm::vec3 n(0, 0, 1);
-  auto rect = [&](float a0, float b0, float a1, float b1) {
-    p.quad({a0, b0, -2}, {a1, b0, -2}, {a1, b1, -2}, {a0, b1, -2}, n, kTile, Uv::xy);
-  };
-  rect(x0, y0, x1, hy0);   // below the hole
-  rect(x0, hy1, x1, y1);   // above
-  rect(x0, hy0, hx0, hy1); // left of it
-  rect(hx1, hy0, x1, hy1); // right of it
-  return p;
-}
-
-Part floor_part() {
-  Part p;
-  p.quad({-1.5f, 0, 2}, {1.5f, 0, 2}, {1.5f, 0, -2}, {-1.5f, 0, -2}, {0, 1, 0}, kTile, Uv::xz);
-  return p;
-}
-Part ceiling() {
-  Part p;
-  p.quad({-1.5f, 2.6f, -2}, {1.5f, 2.6f, -2}, {1.5f, 2.6f, 2}, {-1.5f, 2.6f, 2}, {0, -1, 0}, 1.0f, Uv::xz);
-  return p;
-}
-Part wall_left() {  // x = -1.5, facing +x
-  Part p;
-  p.quad({-1.5f, 0, 2}, {-1.5f, 0, -2}, {-1.5f, 2.6f, -2}, {-1.5f, 2.6f, 2}, {1, 0, 0}, kTile, Uv::zy);
-  return p;
-}
-Part wall_right() {  // x = +1.5, facing -x
-  Part p;
-  p.quad({1.5f, 0, -2}, {1.5f, 0, 2}, {1.5f, 2.6f, 2}, {1.5f, 2.6f, -2}, {-1, 0, 0}, 1.0f, Uv::zy);
-  return p;
-}
-Part wall_front() {  // z = +2, facing -z
-  Part p;
-  p.quad({1.5f, 0, 2}, {-1.5f, 0, 2}, {-1.5f, 2.6f, 2}, {1.5f, 2.6f, 2}, {0, 0, -1}, kTile, Uv::xy);
-  return p;
-}
-
-// --- Fittings (object space; their nodes place them) ------------------------
-
-// The mirror: a quad in its node's z = 0 plane, facing +z; the node puts it
-// at z = -2 exactly, in the back wall's plane.
-Part mirror() {
-  Part p;
-  p.quad({-0.45f, -0.4f, 0}, {0.45f, -0.4f, 0}, {0.45f, 0.4f, 0}, {-0.45f, 0.4f, 0}, {0, 0, 1}, 0.0f, Uv::unit);
-  return p;
-}
-
-// Basin: a pedestal and a bowl, surfaces of revolution about the node's y axis.
-Part basin() {
-  Part p;
-  // (radius, height) profiles from bottom to top, outside then over the rim
-  // and down the inside: smooth normals from the profile's tangents.
-  p.lathe({{0.13f, 0.0f}, {0.10f, 0.03f}, {0.08f, 0.12f}, {0.07f, 0.40f}, {0.07f, 0.62f}}, 32);  // pedestal
-  p.lathe({{0.0f, 0.60f},
-           {0.10f, 0.62f},
-           {0.18f, 0.67f},
-           {0.23f, 0.74f},
-           {0.26f, 0.82f},
-           {0.27f, 0.86f},
-           {0.25f, 0.875f},
-           {0.235f, 0.86f},
-           {0.22f, 0.80f},
-           {0.17f, 0.74f},
-           {0.09f, 0.705f},
-           {0.0f, 0.70f}},
-          48);
-  return p;
-}
-
-// Tap: a vertical spout standing on the basin's rim and a horizontal arm
-// reaching over the bowl (towards +z), both capped cylinders.
-Part tap() {
-  Part p;
-  p.cylinder({0, 0, 0}, {0, 0.15f, 0}, 0.016f, 24);
-  p.cylinder({0, 0.13f, -0.01f}, {0, 0.13f, 0.15f}, 0.012f, 24);
-  p.cylinder({0, 0.17f, 0}, {0, 0.15f, 0}, 0.03f, 24);  // handle disc on top
-  return p;
-}
-
-// Bathtub: an open box with a cavity, against the left wall; flat faces.
-Part bathtub() {
-  Part p;
-  const float x0 = -0.35f, x1 = 0.35f, z0 = -0.85f, z1 = 0.85f, h = 0.55f, rim = 0.07f, bottom = 0.08f;
-  p.box_outside({x0, 0, z0}, {x1, h, z1});
-  p.box_inside({x0 + rim, bottom, z0 + rim}, {x1 - rim, h, z1 - rim});
-  p.frame_top({x0, h, z0}, {x1, h, z1}, rim);
-  return p;
-}
-
-// Towel rail: two bars along the node's x axis with brackets to the wall
-// (the wall is at the node's z = 0, the bars stand off towards +z).
-Part towel_rail() {
-  Part p;
-  for (float y : {0.0f, 0.2f}) p.cylinder({-0.4f, y, 0.08f}, {0.4f, y, 0.08f}, 0.012f, 20);
-  for (float x : {-0.4f, 0.4f}) p.cylinder({x, -0.03f, 0.0f}, {x, -0.03f, 0.095f}, 0.01f, 16);
-  for (float x : {-0.4f, 0.4f}) p.cylinder({x, -0.03f, 0.08f}, {x, 0.23f, 0.08f}, 0.012f, 20);
-  return p;
-}
-
-// Brushed-steel panel: 0.8 m square, 4 mm off the right wall, facing -x.
-Part steel_panel() {
-  Part p;
-  const float x = 1.5f - 0.004f;
-  p.quad({x, 0.9f, 0.8f}, {x, 0.9f, 1.6f}, {x, 1.7f, 1.6f}, {x, 1.7f, 0.8f}, {-1, 0, 0}, 0.0f, Uv::unit);
-  return p;
-}
-
-Part lamp_bar() {  // above the mirror, against the back wall
-  Part p;
-  p.box_outside({-0.3f, 1.98f, -2.0f}, {0.3f, 2.04f, -1.93f});
-  return p;
-}
-
-Part ceiling_lamp() {
-  Part p;
-  p.sphere({0, 0, 0}, 0.1f, 24, 12);
-  return p;
-}
-
-// --- Textures ----------------------------------------------------------------
-
-// One glazed tile, grout on its border: the floor and walls repeat it once
-// per kTile metres. sRGB-encoded 8-bit RGB.
-std::vector<uint8_t> tile_albedo(int size) {
-  std::vector<uint8_t> px;
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const bool grout = x < 2 || y < 2 || x >= size - 2 || y >= size - 2;
-      // A faint deterministic glaze variation so the tile is not flat.
-      const int wave = int(6.0 * std::sin(0.37 * x) * std::cos(0.23 * y));
-      const int r = grout ? 150 : 228 + wave, g = grout ? 148 : 234 + wave, b = grout ? 140 : 238 + wave;
-      px.push_back(uint8_t(r));
-      px.push_back(uint8_t(g));
-      px.push_back(uint8_t(b));
-    }
-  return px;
-}
-
-// Brushed streaks along u: each row a slowly varying grey from a fixed LCG.
-std::vector<uint8_t> steel_brush(int size) {
-  std::vector<uint8_t> px;
-  uint32_t state = 12345u;
-  auto next = [&]() { return (state = state * 1664525u + 1013904223u) >> 24; };  // 0..255
-  for (int y = 0; y < size; ++y) {
-    const int base = 170 + int(next() % 50);
-    for (int x = 0; x < size; ++x) {
-      const int v = base + int(next() % 16) - 8;
-      px.push_back(uint8_t(v));
-      px.push_back(uint8_t(v));
-      px.push_back(uint8_t(std::min(255, v + 4)));
-    }
+// bathroom.glb and its textures.
+bool bathroom_files(std::vector<GeneratedFile>& files, std::string& error) {
+  Builder b;
+  add_bathroom(b, true);
+  const std::string glb = b.write_glb();
+  if (glb.empty()) {
+    error = "cannot encode bathroom.glb";
+    return false;
   }
-  return px;
+  const int tile_px = 32, brush_px = 64;
+  files.push_back({"bathroom.glb", glb});
+  files.push_back({"tile_albedo.png", encode_png_rgb8(tile_px, tile_px, tile_albedo(tile_px))});
+  files.push_back({"steel_brush.png", encode_png_rgb8(brush_px, brush_px, steel_brush(brush_px))});
+  return true;
 }
-
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: glint-scenegen OUT_DIR\n");
+    std::fprintf(stderr,
+                 "usage: glint-scenegen OUT_DIR\n"
+                 "  writes OUT_DIR/bathroom.glb, tile_albedo.png, steel_brush.png and\n"
+                 "  OUT_DIR/composed/room.glb, basin.glb, tap.gltf, tap.bin, cabinet.glb\n");
     return 2;
   }
-  const std::string dir = argv[1];
-
-  Builder b;
-  const int tile = b.material("tile"), plaster = b.material("plaster"), mirror_m = b.material("mirror"),
-            chrome = b.material("chrome"), steel = b.material("steel"), enamel = b.material("enamel"),
-            ceramic = b.material("ceramic"), lamp = b.material("lamp");
-
-  const int room = b.group("room");
-  b.node(room, "floor", floor_part(), tile);
-  b.node(room, "ceiling", ceiling(), plaster);
-  b.node(room, "wall_back", wall_back(), tile);
-  b.node(room, "wall_left", wall_left(), tile);
-  b.node(room, "wall_right", wall_right(), plaster);
-  b.node(room, "wall_front", wall_front(), tile);
-
-  const int fittings = b.group("fittings");
-  b.node(fittings, "mirror", mirror(), mirror_m, {0.0, 1.5, -2.0});
-  const int basin_node = b.node(fittings, "basin", basin(), ceramic, {0.0, 0.0, -1.72});
-  // The tap stands on the basin's rim at its back; a child of the basin, so
-  // the hierarchy composes (basin translation + tap translation).
-  b.node(basin_node, "tap", tap(), chrome, {0.0, 0.87, -0.245});
-  b.node(fittings, "bathtub", bathtub(), enamel, {-1.15, 0.0, 1.05});
-  // The rail is modelled along x against a wall at z = 0; a quarter turn
-  // about y (-90 degrees) puts it along z on the right wall x = 1.5.
-  const double s = std::sin(-kPi / 4), c = std::cos(-kPi / 4);
-  b.node(fittings, "towel_rail", towel_rail(), chrome, {1.5, 1.1, -0.6}, {0.0, s, 0.0, c});
-  b.node(fittings, "steel_panel", steel_panel(), steel);
-  b.node(fittings, "lamp", lamp_bar(), lamp);
-  b.node(fittings, "ceiling_lamp", ceiling_lamp(), lamp, {0.0, 2.45, 0.0});
-
-  // One KHR_lights_punctual point light under the ceiling lamp; the scene
-  // file lists the others.
-  b.point_light("ceiling_light", {1.0, 0.97, 0.92}, 0.45, {0.0, 2.3, 0.0});
-
-  const std::string glb = b.write_glb();
-  const int tile_px = 32, brush_px = 64;
-  if (glb.empty()) {
-    std::fprintf(stderr, "glint-scenegen: cannot encode bathroom.glb\n");
+  const std::filesystem::path dir = argv[1];
+  std::vector<GeneratedFile> files;
+  std::string error;
+  if (!bathroom_files(files, error) || !composed_files(files, error)) {
+    std::fprintf(stderr, "glint-scenegen: %s\n", error.c_str());
     return 1;
   }
-  // The scene and its textures as one set (glint's write discipline): all or none.
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "composed", ec);
+  if (ec) {
+    std::fprintf(stderr, "glint-scenegen: cannot create %s: %s\n", (dir / "composed").string().c_str(),
+                 ec.message().c_str());
+    return 1;
+  }
+  // The scenes and their textures as one set (glint's write discipline): all or none.
   glint::OutputSet out;
-  std::string error;
-  if (!out.add(dir + "/bathroom.glb", glb, error) ||
-      !out.add(dir + "/tile_albedo.png", encode_png_rgb8(tile_px, tile_px, tile_albedo(tile_px)), error) ||
-      !out.add(dir + "/steel_brush.png", encode_png_rgb8(brush_px, brush_px, steel_brush(brush_px)), error) ||
-      !out.commit(error)) {
+  for (const auto& f : files)
+    if (!out.add(dir / f.name, f.bytes, error)) {
+      std::fprintf(stderr, "glint-scenegen: %s\n", error.c_str());
+      return 1;
+    }
+  if (!out.commit(error)) {
     std::fprintf(stderr, "glint-scenegen: %s\n", error.c_str());
     return 1;
   }
