@@ -8,6 +8,8 @@
 # above it installs with nothing else.
 add_library(glint_base STATIC
   src/features.cpp
+  src/gltf_values.cpp
+  src/suggest.cpp
   src/hash.cpp
   src/gloss.cpp
   src/block_members.cpp

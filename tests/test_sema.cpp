@@ -94,10 +94,44 @@ TEST(Sema, TextureTimesFactor) {
   EXPECT_EQ(m->ambient.color.constant, glm::dvec3(1.0));
 }
 
-TEST(Sema, WrongTypeProbe) {
+// The scene assigns probes; a material that names one is told so, at the
+// property.
+TEST(Sema, AMaterialNamesNoProbe) {
   DiagnosticSink sink;
-  analyze_text("material m {\n  reflect { probe: 3; }\n}", sink);
-  EXPECT_TRUE(has_diagnostic(sink, DiagCode::wrong_type, "'probe' expects a string", 2, 20)) << dump(sink);
+  analyze_text("material m {\n  reflect { probe: \"bathroom\"; }\n}", sink);
+  EXPECT_TRUE(has_diagnostic(sink, DiagCode::unknown_property, "the scene assigns each reflective draw its probe", 2, 13))
+      << dump(sink);
+}
+
+TEST(Sema, ParametersTakeGltfValuesOfTheirType) {
+  DiagnosticSink ok;
+  const Library lib = analyze_text(
+      "material m {\n  param base: color = #ffffff from gltf(\"base_color\");\n"
+      "  param g: float = 0.5 in [0, 1] from gltf(\"gloss\");\n"
+      "  diffuse { color: texture(gltf(\"base_color\")) * base; }\n  reflect { gloss: g; }\n}",
+      ok);
+  ASSERT_EQ(ok.error_count(), 0u) << dump(ok);
+  const Material* m = lib.find("m");
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->find_param("base")->gltf, "base_color");
+  EXPECT_EQ(m->find_param("g")->gltf, "gloss");
+  EXPECT_EQ(m->diffuse.color.texture, std::optional<std::string>("gltf:base_color"));
+
+  DiagnosticSink wrong;
+  analyze_text("material m {\n  param base: float = 1 from gltf(\"base_color\");\n  diffuse { intensity: base; }\n}",
+               wrong);
+  EXPECT_TRUE(has_diagnostic(wrong, DiagCode::wrong_type, "is a colour, but parameter 'base' is a float", 2, 35))
+      << dump(wrong);
+  DiagnosticSink unknown;
+  analyze_text("material m {\n  param c: color = #ffffff from gltf(\"base_colour\");\n  diffuse { color: c; }\n}",
+               unknown);
+  EXPECT_TRUE(has_diagnostic(unknown, DiagCode::unknown_name, "did you mean 'base_color'?", 2, 38)) << dump(unknown);
+  DiagnosticSink slot;
+  analyze_text("material m {\n  diffuse { color: texture(gltf(\"normal\")); }\n}", slot);
+  EXPECT_TRUE(has_diagnostic(slot, DiagCode::unknown_name, "no texture 'normal'", 2, 33)) << dump(slot);
+  DiagnosticSink reserved;
+  analyze_text("material m {\n  diffuse { color: texture(\"gltf:base_color\"); }\n}", reserved);
+  EXPECT_TRUE(has_diagnostic(reserved, DiagCode::wrong_type, "are reserved", 2, 28)) << dump(reserved);
 }
 
 TEST(Sema, CorrectionKinds) {

@@ -89,6 +89,15 @@ std::string Features::canonical() const {
   return s;
 }
 
+Features Features::uncorrected() const {
+  Features f = *this;
+  if (f.reflection == ReflectionMode::off) return f;
+  f.correction = CorrectionKind::none;
+  f.depth_steps = 0;
+  f.distance_blur = false;
+  return f;
+}
+
 uint64_t Features::variant_key(std::string_view canonical) {
   const std::string s = "glint.variant.v1|" + std::string(canonical);
   return XXH3_64bits(s.data(), s.size());
@@ -125,15 +134,22 @@ std::string key_hex(uint64_t key) {
   return buf;
 }
 
-std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision) {
+std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision,
+                               bool uncorrected) {
   std::string out;
   size_t start = 0;
+  const bool reflective = canonical.find("|r=off") == std::string_view::npos;
   while (start <= canonical.size()) {
     size_t bar = canonical.find('|', start);
     if (bar == std::string_view::npos) bar = canonical.size();
     std::string field(canonical.substr(start, bar - start));
     if (field.rfind("l=", 0) == 0) field = "l=" + std::to_string(lights);
     if (field.rfind("p=", 0) == 0) field = "p=" + std::string(precision);
+    if (uncorrected && reflective && field.rfind("c=", 0) == 0) field = "c=none";
+    if (uncorrected && field == "b=distance") {
+      start = bar + 1;
+      continue;
+    }
     if (!out.empty()) out += '|';
     out += field;
     start = bar + 1;

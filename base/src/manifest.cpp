@@ -231,12 +231,10 @@ ordered_json to_json(const MaterialRecord& m) {
   for (const TextureRecord& t : m.textures) textures.push_back(to_json(t));
   j["textures"] = textures;
   if (m.reflection) {
-    // The probe (C and the proxy) is scene data: the manifest names the
-    // probe and says how the material uses it, never a proxy value.
+    // The probe is scene data: a draw names the one it samples; the
+    // material says only how it uses one.
     const ReflectionRecord& r = *m.reflection;
-    j["probe"] = r.probe;
     ordered_json rj;
-    rj["probe"] = r.probe;
     rj["correction"] = correction_name(r.correction);
     if (r.correction == CorrectionKind::depth) rj["depth_steps"] = r.depth_steps;
     rj["blur"] = r.blur;
@@ -263,7 +261,6 @@ MaterialRecord material_from_json(const json& j) {
     if (t.is_object()) m.textures.push_back(texture_from_json(t));
   if (const json& r = member_of(j, "reflection"); r.is_object()) {
     ReflectionRecord rr;
-    rr.probe = string_field(r, "probe", string_field(j, "probe"));
     if (!parse_correction(string_field(r, "correction", "none"), rr.correction))
       rr.correction = CorrectionKind::none;
     rr.depth_steps = int_field(r, "depth_steps");
@@ -325,12 +322,22 @@ VariantRecord variant_from_json(const json& j) {
 // --- the scene ---------------------------------------------------------------------
 
 ordered_json to_json(const DrawRecord& d) {
-  return ordered_json{{"name", d.name},
-                      {"material", d.material},
-                      {"variant", key_hex(d.key)},
-                      {"lights", d.lights},
-                      {"precision", precision_name(d.precision)},
-                      {"probe", d.probe.empty() ? ordered_json(nullptr) : ordered_json(d.probe)}};
+  ordered_json j{{"name", d.name},
+                 {"material", d.material},
+                 {"variant", key_hex(d.key)},
+                 {"lights", d.lights},
+                 {"precision", precision_name(d.precision)},
+                 {"probe", d.probe.empty() ? ordered_json(nullptr) : ordered_json(d.probe)}};
+  if (d.environment) j["environment"] = true;
+  ordered_json params = ordered_json::object();
+  for (const auto& [name, v] : d.params) params[name] = v;
+  j["params"] = params;
+  if (!d.textures.empty()) {
+    ordered_json textures = ordered_json::array();
+    for (const TextureRecord& t : d.textures) textures.push_back(to_json(t));
+    j["textures"] = textures;
+  }
+  return j;
 }
 
 DrawRecord draw_from_json(const json& j) {
@@ -342,12 +349,18 @@ DrawRecord draw_from_json(const json& j) {
   if (!parse_precision(string_field(j, "precision", "full"), d.precision))
     d.precision = Precision::full;
   d.probe = string_field(j, "probe");
+  d.environment = boolean_field(j, "environment", false);
+  if (const json& params = member_of(j, "params"); params.is_object())
+    for (const auto& [name, v] : params.items()) d.params[name] = numbers(v);
+  for (const auto& t : member_of(j, "textures"))
+    if (t.is_object()) d.textures.push_back(texture_from_json(t));
   return d;
 }
 
 ordered_json to_json(const ProbeRecord& p) {
   ordered_json j;
   j["name"] = p.name;
+  j["environment"] = p.environment.empty() ? ordered_json(nullptr) : ordered_json(p.environment);
   j["file"] = p.file;
   j["hash"] = p.file_hash;
   if (!p.distance_file.empty()) {
@@ -383,6 +396,7 @@ ordered_json to_json(const ProbeRecord& p) {
 ProbeRecord probe_from_json(const json& j) {
   ProbeRecord p;
   p.name = string_field(j, "name");
+  p.environment = string_field(j, "environment");
   p.file = string_field(j, "file");
   p.file_hash = string_field(j, "hash");
   p.distance_file = string_field(j, "distance_file");

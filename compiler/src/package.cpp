@@ -253,7 +253,7 @@ manifest::MaterialRecord material_record(const Material& mat, const MaterialPlan
   }
   if (mat.reflection.present) {
     const Reflection& refl = mat.reflection;
-    r.reflection = manifest::ReflectionRecord{refl.probe, refl.correction.kind, refl.correction.depth_steps,
+    r.reflection = manifest::ReflectionRecord{refl.correction.kind, refl.correction.depth_steps,
                                               blur_mode_name(refl.blur)};
   }
   // The variant template: its folded features, light count and precision
@@ -332,6 +332,7 @@ json build_manifest(const PackageInput& in) {
     json probes = json::array();
     for (const manifest::ProbeRecord& p : in.scene->probes) probes.push_back(manifest::to_json(p));
     m["probes"] = probes;
+    if (in.scene->environment) m["environment"] = manifest::to_json(*in.scene->environment);
   }
   manifest::seal(m);
   return m;

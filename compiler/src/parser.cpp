@@ -142,6 +142,10 @@ class Parser {
       p.range_max = parse_expr();
       expect(TokenKind::rbracket, "to close the parameter range");
     }
+    if (at_word("from")) {
+      take();
+      p.source = parse_expr();
+    }
     expect(TokenKind::semicolon, "after the parameter declaration");
     return p;
   }

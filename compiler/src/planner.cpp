@@ -72,18 +72,21 @@ Plan plan_variants(const std::vector<const Material*>& materials, const SceneFil
     // its folded features over the axes it leaves to the scene: the light
     // count (1..max when lit, 0 when not) and the precision. The cost
     // follows those, not the whole product.
-    Features f = fold_material(*m);
-    for (int lights = f.lit() ? 1 : 0; lights <= (f.lit() ? max_lights : 0); ++lights)
-      for (Precision precision : kAllPrecisions) {
-        f.lights = lights;
-        f.precision = precision;
-        if (!f.consistent(max_lights)) continue;
-        ++mp.valid;
-        if (!filter.accepts(*m, f)) continue;
-        const uint64_t key = f.key();
-        mp.variants.push_back(key);
-        unique.try_emplace(key, Variant{key, f.name(), f});
-      }
+    const Features folded = fold_material(*m);
+    std::vector<Features> forms{folded};
+    if (options.uncorrected && folded.uncorrected() != folded) forms.push_back(folded.uncorrected());
+    for (Features f : forms)
+      for (int lights = f.lit() ? 1 : 0; lights <= (f.lit() ? max_lights : 0); ++lights)
+        for (Precision precision : kAllPrecisions) {
+          f.lights = lights;
+          f.precision = precision;
+          if (!f.consistent(max_lights)) continue;
+          ++mp.valid;
+          if (!filter.accepts(*m, f)) continue;
+          const uint64_t key = f.key();
+          mp.variants.push_back(key);
+          unique.try_emplace(key, Variant{key, f.name(), f});
+        }
     std::sort(mp.variants.begin(), mp.variants.end());
     plan.materials.push_back(std::move(mp));
   }

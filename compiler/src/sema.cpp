@@ -8,6 +8,10 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "glint/base/gltf_values.hpp"
+#include "glint/base/suggest.hpp"
 
 namespace glint {
 
@@ -40,6 +44,10 @@ const LightTerm& Material::term(Term t) const {
   return none;
 }
 
+const std::optional<std::string>& Material::term_texture(Term t) const {
+  return t == Term::emissive ? emissive.texture : term(t).color.texture;
+}
+
 const Material* Library::find(std::string_view name) const {
   for (const auto& m : materials)
     if (m.name == name) return &m;
@@ -55,7 +63,7 @@ std::vector<const Material*> Library::buildable() const {
 
 namespace {
 
-enum class PropKind { color, scalar, model, probe, correction, blur };
+enum class PropKind { color, scalar, model, correction, blur };
 
 struct PropSpec {
   const char* name;
@@ -81,35 +89,14 @@ const std::vector<BlockSpec>& block_specs() {
       {"reflect",
        {{"reflectance", PropKind::scalar, kUnitRange},
         {"gloss", PropKind::scalar, kUnitRange},
-        {"probe", PropKind::probe, {}},
         {"correction", PropKind::correction, {}},
         {"blur", PropKind::blur, {}}}},
   };
   return specs;
 }
 
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t prev = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t cur = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      prev = cur;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_d = 3;
-  for (const auto& c : candidates) {
-    size_t d = edit_distance(word, c);
-    if (d < best_d) { best_d = d; best = c; }
-  }
+  const std::string best = nearest(word, candidates);
   return best.empty() ? "" : fmt::format("; did you mean '{}'?", best);
 }
 
@@ -325,6 +312,12 @@ class Analyzer {
         auto& props = blocks[b.name];
         std::set<std::string> own_props;
         for (const auto& p : b.properties) {
+          if (b.name == "reflect" && p.name == "probe") {
+            error(DiagCode::unknown_property, p.loc,
+                  "a material names no probe: the scene assigns each reflective draw its probe (docs/scene.md, "
+                  "\"Probe assignment\"); remove 'probe'");
+            continue;
+          }
           if (!find_prop(*spec, p.name)) {
             std::vector<std::string> names;
             for (const auto& s : spec->props) names.push_back(s.name);
@@ -393,14 +386,6 @@ class Analyzer {
       r.present = true;
       r.reflectance = scalar_input(get("reflect", "reflectance"), kUnitRange, 1.0, block_locs["reflect"]);
       r.gloss = scalar_input(get("reflect", "gloss"), kUnitRange, 1.0, block_locs["reflect"]);
-      if (const ast::Property* p = get("reflect", "probe")) {
-        if (p->value.kind != ast::ExprKind::string)
-          error(DiagCode::wrong_type, p->value.loc,
-                fmt::format("'probe' expects a string naming the environment probe, got {}",
-                            expr_kind_name(p->value)));
-        else
-          r.probe = p->value.text;
-      }
       if (const ast::Property* p = get("reflect", "correction")) r.correction = correction_of(*p);
       if (const ast::Property* p = get("reflect", "blur")) {
         r.blur = blur_of(*p);
@@ -519,6 +504,7 @@ class Analyzer {
           return std::nullopt;
         }
     }
+    if (p.source) param_source(p, out);
     return out;
   }
 
@@ -577,6 +563,73 @@ class Analyzer {
     return s;
   }
 
+  // texture("NAME") names a scene texture; texture(gltf("SLOT")) the draw's
+  // glTF material's texture in that slot (glint/base/gltf_values.hpp).
+  std::optional<std::string> texture_name(const ast::Expr& tex) {
+    const ast::Expr* arg = tex.args.size() == 1 ? &tex.args[0] : nullptr;
+    if (arg && arg->kind == ast::ExprKind::call && arg->text == "gltf") {
+      auto slot = gltf_argument(*arg);
+      if (!slot) return std::nullopt;
+      if (!find_gltf_texture(*slot)) {
+        std::vector<std::string> names;
+        for (const auto& t : kGltfTextures) names.push_back(t.name);
+        error(DiagCode::unknown_name, arg->args[0].loc,
+              fmt::format("a glTF material has no texture '{}' glint can sample (it can: {}){}", *slot,
+                          fmt::join(names, ", "), suggestion(*slot, names)));
+        return std::nullopt;
+      }
+      return gltf_texture_name(*slot);
+    }
+    if (!arg || arg->kind != ast::ExprKind::string || arg->text.empty()) {
+      error(DiagCode::wrong_type, tex.loc,
+            "texture() takes one non-empty string, the texture's name, or gltf(\"SLOT\")");
+      return std::nullopt;
+    }
+    if (is_gltf_texture(arg->text)) {
+      error(DiagCode::wrong_type, arg->loc,
+            fmt::format("texture names starting with 'gltf:' are reserved; write texture(gltf(\"{}\"))",
+                        gltf_texture_slot(arg->text)));
+      return std::nullopt;
+    }
+    return arg->text;
+  }
+
+  // The string of gltf("NAME"); reported and nothing when malformed.
+  std::optional<std::string> gltf_argument(const ast::Expr& e) {
+    if (e.kind != ast::ExprKind::call || e.text != "gltf" || e.args.size() != 1 ||
+        e.args[0].kind != ast::ExprKind::string) {
+      error(DiagCode::wrong_type, e.loc, "expected gltf(\"NAME\"), a value of the draw's glTF material");
+      return std::nullopt;
+    }
+    return e.args[0].text;
+  }
+
+  // `from gltf("NAME")`: a glTF value of the parameter's own type.
+  void param_source(const ast::Param& p, Param& out) {
+    auto name = gltf_argument(*p.source);
+    if (!name) return;
+    const GltfValue* v = find_gltf_value(*name);
+    const GltfValueType want = out.type == ParamType::color ? GltfValueType::color : GltfValueType::scalar;
+    std::vector<std::string> names;
+    for (const auto& x : kGltfValues)
+      if (x.type == want) names.push_back(x.name);
+    if (!v) {
+      error(DiagCode::unknown_name, p.source->args[0].loc,
+            fmt::format("a glTF material gives no value '{}' (a {} parameter can take: {}){}", *name,
+                        out.type == ParamType::color ? "color" : "float", fmt::join(names, ", "),
+                        suggestion(*name, names)));
+      return;
+    }
+    if (v->type != want) {
+      error(DiagCode::wrong_type, p.source->args[0].loc,
+            fmt::format("gltf(\"{}\") is a {}, but parameter '{}' is a {} (it can take: {})", *name,
+                        v->type == GltfValueType::color ? "colour" : "number", p.name,
+                        out.type == ParamType::color ? "color" : "float", fmt::join(names, ", ")));
+      return;
+    }
+    out.gltf = v->name;
+  }
+
   ColorInput color_input(const ast::Property* prop, PropertyRange range, const SourceLocation& block_loc) {
     ColorInput c;
     c.loc = block_loc;
@@ -601,11 +654,8 @@ class Analyzer {
       factor = nullptr;
     }
     if (tex) {
-      if (tex->args.size() != 1 || tex->args[0].kind != ast::ExprKind::string || tex->args[0].text.empty()) {
-        error(DiagCode::wrong_type, tex->loc, "texture() takes one non-empty string: the texture's name");
-        return c;
-      }
-      c.texture = tex->args[0].text;
+      c.texture = texture_name(*tex);
+      if (!c.texture) return c;
     }
     if (!factor) return c;
     std::string what = fmt::format("'{}'", prop->name);

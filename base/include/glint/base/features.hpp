@@ -79,6 +79,10 @@ struct Features {
   // Any of the local terms (method §1): without one the local colour is 0.
   bool has_local() const { return term[0] || term[1] || term[2] || term[3]; }
   bool corrected() const { return correction != CorrectionKind::none; }
+  // The same drawn with no probe, reflecting the scene's environment as it
+  // is (docs/scene.md, "Probe assignment"): correction none, and no
+  // distance-aware blur (it needs a hit point). Unchanged when not reflective.
+  Features uncorrected() const;
 
   // Internally consistent: no axis set that its feature does not use.
   bool consistent(int max_lights) const;
@@ -105,7 +109,12 @@ std::string key_hex(uint64_t key);
 // with its light count (`l=`) and precision (`p=`) fields replaced. The
 // package manifest records each material's canonical string, and a consumer
 // selects a draw's variant by the key of this.
-std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision);
+// `uncorrected`: a reflective draw with no probe reflects the scene's
+// environment as it is (docs/scene.md, "Probe assignment"): its correction
+// becomes none (`c=none`) and distance-aware blur, which needs a hit point,
+// is dropped (`|b=distance`).
+std::string canonical_for_draw(std::string_view canonical, int lights, std::string_view precision,
+                               bool uncorrected = false);
 
 // Calls fn for every point of the full axis product (consistent or not) and
 // returns how many there were (feature_space_size). Tests and audits walk

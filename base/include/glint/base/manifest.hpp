@@ -24,8 +24,10 @@ inline constexpr const char* kFile = "manifest.json";
 inline constexpr const char* kFormat = "glint-package";
 // The manifest format this code writes and reads (3: every file lies inside
 // the package, a reflection names its variant and its modules' hashes, and
-// the manifest records its own hash).
-inline constexpr int kFormatVersion = 3;
+// the manifest records its own hash; 4: a material names no probe, a draw
+// names the probe it samples or the scene's environment, its parameter
+// values and its glTF textures; the scene's environment map).
+inline constexpr int kFormatVersion = 4;
 
 
 using ordered_json = nlohmann::ordered_json;
@@ -85,7 +87,6 @@ TextureRecord texture_from_json(const json& j);
 
 // How a reflective material uses its probe.
 struct ReflectionRecord {
-  std::string probe;
   CorrectionKind correction = CorrectionKind::none;
   int depth_steps = 0;
   std::string blur = "gloss";  // "gloss" or "distance"
@@ -130,7 +131,13 @@ struct DrawRecord {
   uint64_t key = 0;  // the variant it draws with
   int lights = 0;
   Precision precision = Precision::full;
-  std::string probe;  // "" for none
+  std::string probe;          // the probe it samples; "" for none
+  bool environment = false;   // reflective without a probe: the scene's environment, uncorrected
+  // Every parameter of its material as this draw uses it (binding, glTF
+  // value or default): the Material block differs per draw, the variant not.
+  std::map<std::string, std::vector<double>> params;
+  // The glTF textures it samples (texture(gltf("SLOT"))), shipped per draw.
+  std::vector<TextureRecord> textures;
 };
 ordered_json to_json(const DrawRecord& d);
 DrawRecord draw_from_json(const json& j);
@@ -139,6 +146,7 @@ DrawRecord draw_from_json(const json& j);
 // sample it, and its Probe block.
 struct ProbeRecord {
   std::string name;
+  std::string environment;    // the content hash of the environment map it saw outside the room; "" for none
   std::string file;           // relative to the package directory
   std::string file_hash;
   std::string distance_file;  // inverse-distance cube for depth corrections, or ""

@@ -46,6 +46,7 @@ struct Param {
   Expr default_value;
   std::optional<Expr> range_min;
   std::optional<Expr> range_max;
+  std::optional<Expr> source;  // `from gltf("NAME")`: the value a glTF material gives it
 };
 
 struct Material {

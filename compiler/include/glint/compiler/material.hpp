@@ -29,6 +29,9 @@ struct Param {
   glm::dvec3 default_value{0.0};  // scalars use .x
   double min = 0.0;
   double max = 0.0;
+  // `from gltf("NAME")`: a draw bound to a glTF material takes this value
+  // from it (glint/base/gltf_values.hpp); "" for none.
+  std::string gltf;
   SourceLocation loc;
 };
 
@@ -43,7 +46,7 @@ struct ScalarInput {
 // A colour input: (texture × factor) or just the factor; the factor is a
 // constant or a colour parameter.
 struct ColorInput {
-  std::optional<std::string> texture;  // texture("name")
+  std::optional<std::string> texture;  // texture("name"), or "gltf:SLOT" for texture(gltf("SLOT"))
   std::optional<std::string> param;    // factor is a colour parameter
   glm::dvec3 constant{1.0};            // factor when not a parameter
   SourceLocation loc;
@@ -68,8 +71,7 @@ struct Reflection {
   bool present = false;
   ScalarInput reflectance;
   ScalarInput gloss;
-  std::string probe = "environment";
-  Correction correction;
+  Correction correction;  // the kind only: the scene assigns the probe
   BlurMode blur = BlurMode::gloss;
   SourceLocation blur_loc;
 };
@@ -97,6 +99,8 @@ struct Material {
   double value(const ScalarInput& s) const;
   glm::dvec3 value(const ColorInput& c) const;
   const LightTerm& term(Term t) const;
+  // The texture term `t`'s colour samples, if any (emissive included).
+  const std::optional<std::string>& term_texture(Term t) const;
 };
 
 // The documented value ranges (docs/language.md). Violations of constants are

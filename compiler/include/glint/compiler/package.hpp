@@ -35,6 +35,7 @@ struct PackageScene {
   std::string scene;             // the scene file's name
   std::vector<PackageTexture> textures;
   std::vector<manifest::ProbeRecord> probes;
+  std::optional<manifest::ProbeRecord> environment;  // the scene's environment map, baked
   std::vector<manifest::DrawRecord> draws;
   // Files the package ships besides modules, reflection and textures, by
   // their path in the package ("probes/NAME.ktx2"): a package is

@@ -32,6 +32,10 @@ struct SceneFilter {
 
 struct PlanOptions {
   int max_lights = kDefaultMaxLights;  // upper end of the light-count axis (1..)
+  // Also each reflective material's uncorrected variants
+  // (Features::uncorrected): what a scene's draws that have no probe and
+  // reflect its environment draw with.
+  bool uncorrected = false;
 };
 
 struct Variant {
