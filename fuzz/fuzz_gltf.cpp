@@ -1,4 +1,4 @@
-// glTF loader: read_glb on a temporary .glb (tinygltf for plain files,
+// glTF loader: read_gltf on a temporary .glb (tinygltf for plain files,
 // libdraco for Draco-compressed ones). Whatever it accepts must be
 // internally consistent: every index inside its primitive's vertices.
 #include <unistd.h>
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   glint::vk::GlbModel model;
   std::string error;
-  if (!glint::vk::read_glb(path, model, error)) return 0;
+  if (!glint::vk::read_gltf(path, model, error)) return 0;
   for (const auto& mesh : model.meshes)
     for (const auto& prim : mesh)
       for (uint32_t i : prim.mesh.indices)

@@ -68,7 +68,8 @@ add_library(glint_runtime STATIC
   vulkan/src/vk_objects.cpp
   vulkan/src/verify.cpp
   vulkan/src/verify_scene.cpp
-  vulkan/src/gltf.cpp)
+  vulkan/src/gltf.cpp
+  vulkan/src/gltf_materials.cpp)
 glint_target_defaults(glint_runtime)
 target_include_directories(glint_runtime PUBLIC vulkan/include)
 # Vulkan structs are initialised as `VkFoo info{VK_STRUCTURE_TYPE_FOO};`, the
@@ -88,6 +89,7 @@ target_link_libraries(glint_gl PUBLIC glint_runtime PRIVATE PkgConfig::EGL)
 # glint_probes: a scene made drawable, the capture pass of its probes, the
 # ray-traced truth and the probes report (glint capture, glint probes).
 add_library(glint_probes STATIC
+  probes/src/environment.cpp
   probes/src/scene_setup.cpp
   probes/src/variants.cpp
   probes/src/frame.cpp

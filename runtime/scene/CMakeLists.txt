@@ -3,7 +3,11 @@
 # and textures.
 add_library(glint_scene STATIC
   src/json_fields.cpp
+  src/bindings.cpp
+  src/composition.cpp
   src/geometry.cpp
+  src/loader_bindings.cpp
+  src/loader_sections.cpp
   src/materials.cpp
   src/textures.cpp
   src/scene.cpp)

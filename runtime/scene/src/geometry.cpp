@@ -1,5 +1,5 @@
 // The .glb of a scene: node hierarchy → instances with world transforms,
-// KHR_lights_punctual point lights → scene lights.
+// KHR_lights_punctual point lights → scene lights, once per placement.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -66,23 +66,37 @@ bool node_local(const vk::GlbNode& node, glm::dmat4& out, std::string& property,
   return true;
 }
 
-bool load_geometry(const std::filesystem::path& glb, const std::string& label, const Errors& errors,
-                   const std::filesystem::path& asset_root, std::vector<Instance>& instances,
-                   std::vector<Light>& lights, std::set<std::string>& material_names,
-                   std::vector<std::filesystem::path>& external_files) {
-  vk::GlbModel model;
+bool read_model(const std::filesystem::path& file, const std::string& label, const Errors& errors,
+                const std::filesystem::path& asset_root, GltfFile& out) {
   std::string error;
-  if (!vk::read_glb(glb, model, error, vk::GltfReadOptions{asset_root})) {
-    // read_glb's messages start with the path; restate them in our format.
-    const std::string prefix = glb.string() + ": ";
+  if (!vk::read_gltf(file, out.model, error, vk::GltfReadOptions{asset_root})) {
+    // read_gltf's messages start with the path; restate them in our format.
+    const std::string prefix = file.string() + ": ";
     if (error.rfind(prefix, 0) == 0) error = error.substr(prefix.size());
     errors.add(label, "", error);
     return false;
   }
-  const size_t before = errors.count();
-  external_files.insert(external_files.end(), model.external_files.begin(), model.external_files.end());
-  for (const auto& m : model.materials) material_names.insert(m);
+  out.meshes.clear();
+  out.sources.clear();
+  for (size_t i = 0; i < out.model.materials.size(); ++i) {
+    auto source = std::make_shared<GltfSource>();
+    source->file = out.key.empty() ? label : out.key;
+    source->index = int(i);
+    source->data = out.model.materials[i];
+    out.sources.push_back(std::move(source));
+  }
+  for (const auto& prims : out.model.meshes) {
+    auto& shared = out.meshes.emplace_back();
+    for (const auto& prim : prims) shared.push_back(std::make_shared<const vk::Mesh>(prim.mesh));
+  }
+  return true;
+}
 
+bool walk_nodes(const GltfFile& file, const Errors& errors, const Placement& at, std::vector<Instance>& instances,
+                std::vector<Light>& lights) {
+  const vk::GlbModel& model = file.model;
+  const std::string& label = file.label;
+  const size_t before = errors.count();
   // Roots: the default scene's, else every node that is nobody's child.
   std::vector<int> roots = model.roots;
   if (roots.empty()) {
@@ -103,7 +117,7 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
     std::string field;  // how this node was reached
   };
   std::vector<Item> stack;
-  for (size_t i = roots.size(); i-- > 0;) stack.push_back({roots[i], glm::dmat4(1.0), index_path("scenes[0].nodes", i)});
+  for (size_t i = roots.size(); i-- > 0;) stack.push_back({roots[i], at.world, index_path("scenes[0].nodes", i)});
   while (!stack.empty()) {
     const Item item = stack.back();
     stack.pop_back();
@@ -132,7 +146,8 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
     for (size_t i = node.children.size(); i-- > 0;)
       stack.push_back({node.children[i], world, index_path(key_path(field, "children"), i)});
 
-    const std::string name = node.name.empty() ? field : node.name;
+    const std::string node_name = node.name.empty() ? field : node.name;
+    const std::string name = at.name.empty() ? node_name : at.name + "/" + node_name;
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model.meshes.size()) {
         errors.add(label, key_path(field, "mesh"), fmt::format("mesh index {} out of range", node.mesh));
@@ -155,7 +170,8 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
         }
         Instance inst;
         inst.name = prims.size() > 1 ? fmt::format("{}#{}", name, gltf_k) : name;
-        inst.mesh = prim.mesh;
+        inst.placement = at.name;
+        inst.mesh = file.meshes[size_t(node.mesh)][k];
         inst.world = world;
         if (prim.material < 0) {
           errors.add(label, key_path(pfield, "material"),
@@ -166,7 +182,8 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
           errors.add(label, key_path(pfield, "material"), fmt::format("material index {} out of range", prim.material));
           continue;
         }
-        inst.gltf_material = model.materials[size_t(prim.material)];
+        inst.gltf_material = model.materials[size_t(prim.material)].name;
+        inst.gltf = file.sources[size_t(prim.material)];
         if (inst.gltf_material.empty()) {
           errors.add(label, key_path(index_path("materials", size_t(prim.material)), "name"),
                      fmt::format("unnamed glTF material (used by node \"{}\"); scenes bind materials by name", name));
@@ -194,7 +211,7 @@ bool load_geometry(const std::filesystem::path& glb, const std::string& label, c
         continue;
       }
       Light light;
-      light.name = gl.name.empty() ? name : gl.name;
+      light.name = gl.name.empty() ? name : at.name.empty() ? gl.name : at.name + "/" + gl.name;
       light.position = glm::dvec3(world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
       // docs/scene.md: glint's lights have no falloff, so the intensity (cd)
       // is read as a plain factor on the colour for both terms.

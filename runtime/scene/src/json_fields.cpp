@@ -1,5 +1,7 @@
 #include "json_fields.hpp"
 
+#include "glint/base/suggest.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,21 +40,6 @@ const char* type_name(const json& j) {
   }
 }
 
-// Edit distance, to suggest the key a typo meant.
-size_t distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 }  // namespace
 
@@ -233,11 +220,8 @@ void Object::finish() {
   if (!ok_) return;
   for (auto it = j_->begin(); it != j_->end(); ++it) {
     if (read_.count(it.key())) continue;
-    std::string best;
-    size_t best_d = 3;
-    for (const auto& k : read_)
-      if (const size_t d = distance(it.key(), k); d < best_d) best_d = d, best = k;
     std::vector<std::string> known(read_.begin(), read_.end());
+    const std::string best = nearest(it.key(), known);
     error(field(it.key()), best.empty() ? fmt::format("unknown key (expected one of: {})", fmt::join(known, ", "))
                                         : fmt::format("unknown key; did you mean \"{}\"?", best));
   }

@@ -37,6 +37,9 @@ class Object {
   bool ok() const { return ok_; }
   const std::string& path() const { return path_; }
   std::string field(const std::string& key) const { return key_path(path_, key); }
+  const std::string& file() const { return file_; }
+  const json& json_value() const { return *j_; }
+  const Errors& errors() const { return *errors_; }
 
   // The value of `key`, or nullptr when absent (then `required` reports it).
   const json* get(const std::string& key, bool required = false);

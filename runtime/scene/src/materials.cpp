@@ -61,10 +61,10 @@ std::vector<std::string> MaterialChecker::details_once(const MaterialRef& ref) {
   return out;
 }
 
-std::string MaterialChecker::check(const MaterialRef& ref, std::vector<std::string>& textures,
-                                   std::string& probe) const {
+std::string MaterialChecker::check(const MaterialRef& ref, const Material*& material,
+                                   std::vector<std::string>& textures) const {
   textures.clear();
-  probe.clear();
+  material = nullptr;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(ref.file, ec))
     return fmt::format("material file {} does not exist", ref.file.string());
@@ -102,7 +102,7 @@ std::string MaterialChecker::check(const MaterialRef& ref, std::vector<std::stri
   note_texture(m->diffuse.color, m->diffuse.present);
   note_texture(m->specular.color, m->specular.present);
   note_texture(m->emissive, m->emissive_present);
-  if (m->reflection.present) probe = m->reflection.probe;
+  material = m;
   return {};
 }
 

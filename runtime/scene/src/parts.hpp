@@ -10,22 +10,70 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
+
 #include "glint/scene/scene.hpp"
 #include "glint/runtime/gltf.hpp"
 #include "json_fields.hpp"
 
 namespace glint::scene::detail {
 
-// Instances of every mesh node of the default scene (world = the product of
-// the ancestors' transforms and the node's own) and the KHR_lights_punctual
-// point lights placed by nodes. Errors name `label` (the .glb as the scene
-// file names it) and the glTF JSON path.
-// External buffers and images must lie under `asset_root`; the files read
-// for them are appended to `external_files`.
-bool load_geometry(const std::filesystem::path& glb, const std::string& label, const Errors& errors,
-                   const std::filesystem::path& asset_root, std::vector<Instance>& instances,
-                   std::vector<Light>& lights, std::set<std::string>& material_names,
-                   std::vector<std::filesystem::path>& external_files);
+// One glTF file the scene names, read once however often it is placed.
+struct GltfFile {
+  std::string key;              // its key in "files"; "" in the one-file form
+  std::string label;            // its path as the scene file names it
+  std::string field;            // where the scene names it ("files.KEY" or "geometry")
+  std::filesystem::path path;   // absolute
+  double units = 1.0;           // metres per unit, for placements that give none
+  const nlohmann::json* bindings = nullptr;  // its "materials" table, if any
+  bool ok = false;              // read without error
+  vk::GlbModel model;
+  std::vector<std::vector<std::shared_ptr<const vk::Mesh>>> meshes;  // per mesh and primitive, shared by instances
+  std::vector<std::shared_ptr<GltfSource>> sources;                  // per glTF material
+  std::set<std::string> material_names() const;
+};
+
+// One placement of a file: its name (the prefix of its instances' names;
+// "" in the one-file form), its world transform (translation × rotation ×
+// scale × units), its own bindings and probe.
+struct Placement {
+  std::string name;
+  std::string field;            // "placements[i]" (or "geometry")
+  size_t file = 0;              // index into the scene's files
+  glm::dmat4 world{1.0};
+  const nlohmann::json* bindings = nullptr;
+  std::string probe;
+};
+
+// The glTF files a scene reads and where it places them, with what reading
+// them needs.
+struct Sources {
+  std::string label;                 // the scene file as the caller named it
+  std::filesystem::path dir;         // its folder
+  std::filesystem::path asset_root;
+  Errors errors;
+  std::vector<GltfFile> files;
+  std::vector<Placement> placements;
+  std::map<std::string, double> file_units;  // per key of "files", read or not
+};
+
+// "geometry" (the one-file form: one placement, named "") or "files" and
+// "placements"; every problem reported at its field.
+void read_sources(Object& root, Sources& s);
+
+// Reads `file` (.glb or .gltf) into `out.model` and shares its meshes.
+// Errors name `label` (the file as the scene names it). External buffers
+// and images must lie under `asset_root`.
+bool read_model(const std::filesystem::path& file, const std::string& label, const Errors& errors,
+                const std::filesystem::path& asset_root, GltfFile& out);
+
+// Instances of every mesh node of the file's default scene under the
+// placement (world = placement × the node's ancestors' transforms × its
+// own), named "PLACEMENT/NODE", and the KHR_lights_punctual point lights
+// placed by nodes. Errors name the file and the glTF JSON path.
+bool walk_nodes(const GltfFile& file, const Errors& errors, const Placement& at, std::vector<Instance>& instances,
+                std::vector<Light>& lights);
 
 // The node's local transform (matrix, else T·R·S); false with `problem` and
 // the offending property when a value is missing its size or not finite.
@@ -43,9 +91,9 @@ class MaterialChecker {
  public:
   // Loads every file `refs` name (those that exist), with their imports.
   void load(const std::vector<MaterialRef>& refs);
-  // Empty result means fine; then `textures` holds the texture names the
-  // material samples and `probe` the probe it reflects ("" when it does not).
-  std::string check(const MaterialRef& ref, std::vector<std::string>& textures, std::string& probe) const;
+  // Empty result means fine; then `material` is the material (owned by
+  // sources()) and `textures` holds the texture names it samples.
+  std::string check(const MaterialRef& ref, const Material*& material, std::vector<std::string>& textures) const;
   std::shared_ptr<const AnalyzedSources> sources() const { return sources_; }
   // The front end's errors in the files `ref` reads, formatted with their
   // source lines (at most kMaxDetails), the first time a file is asked for:
@@ -59,6 +107,31 @@ class MaterialChecker {
   std::shared_ptr<const AnalyzedSources> sources_;
   std::set<std::filesystem::path> explained_;
 };
+
+// A parameter a binding sets: a constant (a float's value in .x), or the
+// value of the draw's glTF material (a name of glint/base/gltf_values.hpp).
+struct ParamSetting {
+  glm::dvec3 constant{0.0};
+  std::string gltf;
+};
+
+// A binding's "params" checked against the material's parameters: each
+// names one, with a value of its type inside its range, or {"gltf": NAME}
+// of its type. Reports at `field` and returns false on any problem.
+bool read_params(const nlohmann::json& params, const std::string& field, const Material& m, const std::string& label,
+                 const Errors& errors, std::map<std::string, ParamSetting>& out);
+
+// Every parameter of `m` as a draw uses it: the binding's setting, else the
+// material's `from gltf(...)`, else the default; glTF values from `gltf`
+// (null: a draw without a glTF material takes the defaults), clamped into
+// the parameter's declared range (each clamp noted in `clamped`).
+std::map<std::string, glm::dvec3> param_values(const Material& m, const std::map<std::string, ParamSetting>& settings,
+                                               const vk::GltfMaterial* gltf, std::vector<std::string>& clamped);
+
+// The glTF data a draw bound to `m` with `settings` leaves unused, each
+// named as glTF names it (for the build's one warning per material).
+std::vector<std::string> dropped_gltf_data(const vk::GltfMaterial& g, const Material& m,
+                                           const std::map<std::string, ParamSetting>& settings);
 
 // Decodes an image file to linear RGBA (sRGB decoded when `srgb`).
 bool load_texture(const std::filesystem::path& file, bool srgb, ImageRGBA& out, std::string& problem);

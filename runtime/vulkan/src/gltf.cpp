@@ -8,6 +8,7 @@
 
 #include "glint/base/files.hpp"
 #include "glint/runtime/gltf.hpp"
+#include "gltf_parts.hpp"
 
 namespace glint::vk {
 namespace {
@@ -173,8 +174,12 @@ bool read_draco_glb(const std::filesystem::path& path, const std::string& bytes,
           index.push_back(this_k);
         }
       }
-    if (j.contains("materials"))
-      for (const auto& m : j.at("materials")) out.materials.push_back(m.value("name", std::string()));
+    std::string why;
+    if (!detail::read_materials(j, out.materials, why) ||
+        !detail::read_chunk_images(j, std::string_view(bytes).substr(bin_start, bin_len), out.images, why)) {
+      error = fmt::format("{}: {}", path.string(), why);
+      return false;
+    }
     if (j.contains("nodes"))
       for (const auto& n : j.at("nodes")) {
         GlbNode node;
@@ -321,8 +326,21 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
-bool read_tinygltf_glb(const std::filesystem::path& path, const std::string& bytes, const GltfReadOptions& o,
-                       GlbModel& out, std::string& error) {
+// The images tinygltf read (kept as their encoded bytes, keep_image_bytes).
+void take_images(tinygltf::Model& model, GlbModel& out) {
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    tinygltf::Image& im = model.images[i];
+    GltfImage image;
+    image.name = detail::image_label(im.name, i);
+    image.mime_type = detail::image_mime(im.mimeType, im.uri);
+    image.bytes.assign(im.image.begin(), im.image.end());
+    out.images.push_back(std::move(image));
+  }
+}
+
+// A .glb (`binary`) or .gltf through tinygltf, its file system confined.
+bool read_tinygltf(const std::filesystem::path& path, const std::string& bytes, const nlohmann::json& j, bool binary,
+                   const GltfReadOptions& o, GlbModel& out, std::string& error) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string warn;
@@ -333,13 +351,19 @@ bool read_tinygltf_glb(const std::filesystem::path& path, const std::string& byt
   loader.SetFsCallbacks({confined_exists, no_expansion, confined_read, no_write, &confinement});
   loader.SetImageLoader(keep_image_bytes, nullptr);
   const std::string base = resolved(path.string()).parent_path().string();
-  if (!loader.LoadBinaryFromMemory(&model, &error, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                   unsigned(bytes.size()), base)) {
-    error = fmt::format("{}: not a readable glTF binary: {}", path.string(),
+  const bool loaded =
+      binary ? loader.LoadBinaryFromMemory(&model, &error, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           unsigned(bytes.size()), base)
+             : loader.LoadASCIIFromString(&model, &error, &warn, bytes.data(), unsigned(bytes.size()), base);
+  if (!loaded) {
+    error = fmt::format("{}: not a readable glTF {}: {}", path.string(), binary ? "binary" : "file",
                         confinement.refused.empty() ? error : confinement.refused);
     return false;
   }
   out = GlbModel{};
+  std::string why;
+  if (!detail::read_materials(j, out.materials, why)) return error = fmt::format("{}: {}", path.string(), why), false;
+  take_images(model, out);
   for (const auto& mesh : model.meshes) {
     auto& prims = out.meshes.emplace_back();
     auto& index = out.primitive_index.emplace_back();
@@ -353,7 +377,6 @@ bool read_tinygltf_glb(const std::filesystem::path& path, const std::string& byt
       index.push_back(int(k));
     }
   }
-  for (const auto& m : model.materials) out.materials.push_back(m.name);
   for (const auto& n : model.nodes) {
     GlbNode node;
     node.name = n.name;
@@ -457,45 +480,67 @@ int json_depth(std::string_view text, int limit) {
   return deepest;
 }
 
-bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error, const GltfReadOptions& options) {
+namespace {
+
+// Whether the file needs libdraco; false with `error` for an extension
+// glint cannot decode.
+bool required_extensions(const std::filesystem::path& path, const nlohmann::json& j, bool& draco, std::string& error) {
+  draco = false;
+  if (!j.contains("extensionsRequired") || !j["extensionsRequired"].is_array()) return true;
+  for (const auto& ext : j["extensionsRequired"]) {
+    if (ext == "KHR_draco_mesh_compression") {
+      draco = true;
+    } else if (ext.is_string() && ext != "KHR_materials_emissive_strength" && ext != "KHR_texture_transform") {
+      error = fmt::format("{}: requires the glTF extension {}, which glint cannot decode", path.string(),
+                          ext.get<std::string>());
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool read_gltf(const std::filesystem::path& path, GlbModel& out, std::string& error, const GltfReadOptions& options) {
   const FileBytes file = read_regular_file(path, kMaxGltfBytes);
   if (!file.bytes) return error = fmt::format("{}: cannot read the glTF file: it {}", path.string(), file.problem), false;
   const std::string& bytes = *file.bytes;
-  if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0) {
-    uint32_t json_len = 0;
-    std::memcpy(&json_len, bytes.data() + 12, 4);
-    const std::string_view json_text = std::string_view(bytes).substr(20, std::min<size_t>(json_len, bytes.size() - 20));
-    // Before any parser: tinygltf's JSON reader recurses once per level.
-    if (const int depth = json_depth(json_text, kMaxGltfJsonDepth); depth > kMaxGltfJsonDepth)
-      return error = fmt::format("{}: its glTF JSON nests deeper than {} levels of arrays and objects", path.string(),
-                                 kMaxGltfJsonDepth),
-             false;
-    auto j = nlohmann::json::parse(json_text, nullptr, false);
-    const std::filesystem::path root =
-        options.root.empty() ? resolved(path.string()).parent_path() : resolved(options.root.string());
-    if (j.is_object() && !external_uris_confined(path, j, root, error)) return false;
-    // Draco-compressed files (every @pmndrs/assets model) go through
-    // libdraco; tinygltf cannot read their accessors.
-    if (j.is_object() && j.contains("extensionsRequired") && j["extensionsRequired"].is_array()) {
-      bool draco = false;
-      for (const auto& ext : j["extensionsRequired"]) {
-        if (ext == "KHR_draco_mesh_compression") {
-          draco = true;
-        } else if (ext.is_string() && ext != "KHR_materials_emissive_strength" && ext != "KHR_texture_transform") {
-          error = fmt::format("{}: requires the glTF extension {}, which glint cannot decode", path.string(),
-                              ext.get<std::string>());
-          return false;
-        }
-      }
-      if (draco) return read_draco_glb(path, bytes, j, json_len, out, error);
-    }
+  // A .glb starts with its magic; anything else is read as .gltf JSON text.
+  const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  uint32_t json_len = 0;
+  std::string_view json_text = bytes;
+  if (binary) {
+    if (bytes.size() >= 20) std::memcpy(&json_len, bytes.data() + 12, 4);
+    json_text = bytes.size() >= 20 ? std::string_view(bytes).substr(20, std::min<size_t>(json_len, bytes.size() - 20))
+                                   : std::string_view();
   }
-  return read_tinygltf_glb(path, bytes, options, out, error);
+  // Before any parser: tinygltf's JSON reader recurses once per level.
+  if (const int depth = json_depth(json_text, kMaxGltfJsonDepth); depth > kMaxGltfJsonDepth)
+    return error = fmt::format("{}: its glTF JSON nests deeper than {} levels of arrays and objects", path.string(),
+                               kMaxGltfJsonDepth),
+           false;
+  auto j = nlohmann::json::parse(json_text, nullptr, false);
+  if (!j.is_object()) {
+    if (!binary) return error = fmt::format("{}: neither a .glb nor glTF JSON", path.string()), false;
+    j = nlohmann::json::object();  // tinygltf says what is wrong with the container
+  }
+  const std::filesystem::path root =
+      options.root.empty() ? resolved(path.string()).parent_path() : resolved(options.root.string());
+  if (!external_uris_confined(path, j, root, error)) return false;
+  bool draco = false;
+  if (!required_extensions(path, j, draco, error)) return false;
+  // Draco-compressed files (every @pmndrs/assets model) go through libdraco;
+  // tinygltf cannot read their accessors.
+  if (draco && !binary)
+    return error = fmt::format("{}: a Draco-compressed .gltf; glint reads Draco from .glb files only", path.string()),
+           false;
+  if (draco) return read_draco_glb(path, bytes, j, json_len, out, error);
+  return read_tinygltf(path, bytes, j, binary, options, out, error);
 }
 
 bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error) {
   GlbModel model;
-  if (!read_glb(path, model, error)) return false;
+  if (!read_gltf(path, model, error)) return false;
   out = Mesh{};
   for (const auto& mesh : model.meshes)
     for (const auto& prim : mesh) {

@@ -13,7 +13,7 @@ namespace glint::vk {
 
 glm::mat4 Camera::view_proj(int width, int height) const {
   glm::mat4 view = glm::lookAtRH(glm::vec3(eye), glm::vec3(target), glm::vec3(up));
-  glm::mat4 proj = glm::perspectiveRH_ZO(float(glm::radians(fov_degrees)), float(width) / float(height), 0.05f, 100.0f);
+  glm::mat4 proj = glm::perspectiveRH_ZO(float(glm::radians(fov_degrees)), float(width) / float(height), float(near), float(far));
   proj[1][1] *= -1.0f;  // Vulkan's clip-space y points down
   return proj * view;
 }

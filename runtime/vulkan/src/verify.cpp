@@ -115,4 +115,11 @@ reference::MaterialValues material_values(const Material& m) {
   return v;
 }
 
+reference::MaterialValues material_values(const Material& m, const std::map<std::string, glm::dvec3>& params) {
+  Material with = m;
+  for (Param& p : with.params)
+    if (auto it = params.find(p.name); it != params.end()) p.default_value = it->second;
+  return material_values(with);
+}
+
 }  // namespace glint::vk

@@ -1,6 +1,9 @@
-// A glint scene (docs/scene.md): glTF 2.0 geometry with node transforms
-// applied, glTF material names bound to glint materials, point lights,
-// reflection probes (capture point C and proxy), named camera views and
+// A glint scene (docs/scene.md): a room and products composed from glTF 2.0
+// files (each loaded once, placed any number of times, in its own units),
+// with node transforms applied; glTF materials bound to glint materials,
+// with parameters set or taken from the glTF material; point lights;
+// reflection probes (capture point C, proxy and influence volume) assigned
+// to draws; an environment map outside the room; named camera views and
 // texture files. Loading validates everything and reports each problem as
 // "FILE: FIELD: message"; a scene with errors is never partially used.
 #pragma once
@@ -18,6 +21,7 @@
 
 #include "glint/base/image.hpp"
 #include "glint/compiler/sema.hpp"
+#include "glint/runtime/gltf.hpp"
 #include "glint/runtime/mesh.hpp"
 
 namespace glint::scene {
@@ -30,14 +34,40 @@ struct MaterialRef {
   std::string text() const { return file.string() + ":" + name; }
 };
 
+// A glTF image a draw samples: decoded (linear RGBA), and as the file
+// holds it (what a package ships).
+struct GltfTexture {
+  ImageRGBA image;
+  std::string bytes;      // PNG or JPEG
+  std::string extension;  // ".png" or ".jpg"
+};
+
+// The glTF material a draw comes from, with its textures (null where the
+// material has none or no bound material samples it).
+struct GltfSource {
+  std::string file;             // the file's key in "files" (its path in the one-file form)
+  int index = -1;               // materials[index] in that file
+  vk::GltfMaterial data;
+  std::shared_ptr<const GltfTexture> base_color_texture, emissive_texture;
+};
+
 // One draw: a glTF primitive (or a view's extra object) with its world
 // transform and its bound glint material.
 struct Instance {
-  std::string name;             // node name, "#k" appended for the k-th primitive of a multi-primitive mesh
-  vk::Mesh mesh;                // object space, as stored
-  glm::dmat4 world{1.0};        // product of the node's ancestors' transforms and its own
+  // "PLACEMENT/NODE" in a composed scene, NODE in the one-file form, the
+  // object's name for a view object; "#k" appended for the k-th primitive of
+  // a multi-primitive mesh.
+  std::string name;
+  std::string placement;        // the placement it belongs to ("" in the one-file form and for objects)
+  std::shared_ptr<const vk::Mesh> mesh;  // object space, as stored; shared by every placement of its file
+  glm::dmat4 world{1.0};        // placement × units × the node's ancestors' transforms and its own
   std::string gltf_material;    // the glTF material's name ("" for none)
-  MaterialRef material;         // bound through the scene's "materials" table
+  std::shared_ptr<const GltfSource> gltf;  // null for view objects
+  MaterialRef material;         // the binding that won (placement, file, then top level)
+  // Every parameter of the bound material as this draw uses it (binding,
+  // glTF value, default: docs/scene.md, "Parameters"); a float's in .x.
+  std::map<std::string, glm::dvec3> params;
+  std::string probe;            // assigned explicitly ("" : by the influence rule)
 };
 
 struct Light {
@@ -53,13 +83,25 @@ struct Light {
 enum class ProxyShape { box, sphere };
 
 struct Probe {
-  std::string name;             // matched against a material's `probe` property
+  std::string name;
   glm::dvec3 center{0.0};       // C; must lie inside (or on) its own proxy
   ProxyShape shape = ProxyShape::box;
   glm::dvec3 box_min{0.0}, box_max{0.0};
   double radius = 0.0;          // sphere proxy
   double offset_distance = 0.0; // d for offset(d); default documented in docs/scene.md
   int face_size = 128;          // level 0 of the captured cube
+  // Influence volume: the draws whose bounds centre it holds take this
+  // probe (docs/scene.md, "Probe assignment"); the proxy's box unless given.
+  glm::dvec3 influence_min{0.0}, influence_max{0.0};
+  bool influences(const glm::dvec3& p) const;
+};
+
+// The map outside the room: where a capture's or the truth's ray escapes,
+// what a reflective draw without a probe reflects, a view's background.
+struct Environment {
+  std::filesystem::path file;   // absolute; any format glint bake reads
+  std::string label;            // as the scene file names it
+  int face_size = 128;          // the baked cube's level 0
 };
 
 struct View {
@@ -67,6 +109,8 @@ struct View {
   glm::dvec3 eye{0.0, 1.6, 3.0}, target{0.0, 1.2, 0.0}, up{0.0, 1.0, 0.0};
   double fov_degrees = 50.0;
   int width = 160, height = 120;
+  // Clip planes in metres; 0: from the scene's bounds (docs/scene.md, "Views").
+  double near = 0.0, far = 0.0;
   // Draws whose pixels a report measures (instance names); empty: all.
   std::vector<std::string> subjects;
   // Objects present in this view only (never captured into a probe), e.g.
@@ -88,8 +132,8 @@ struct Policy {
 
 struct Scene {
   std::filesystem::path file;   // the scene file, absolute
-  std::filesystem::path geometry;  // the .glb, absolute
-  // The files its buffers and images name, read under `asset_root` (the
+  std::vector<std::filesystem::path> geometry;  // the glTF files, absolute, each once
+  // The files their buffers and images name, read under `asset_root` (the
   // scene file's folder unless the scene says "asset_root").
   std::vector<std::filesystem::path> geometry_files;
   std::filesystem::path asset_root;
@@ -98,7 +142,11 @@ struct Scene {
   std::vector<Probe> probes;
   std::vector<View> views;
   std::map<std::string, Texture> textures;
+  std::optional<Environment> environment;
   Policy policy;
+  // What loading noticed but did not refuse: glTF data no bound material
+  // takes, one line per glTF material ("FILE: FIELD: warning: ...").
+  std::vector<std::string> warnings;
   // Every material file the scene binds, with its imports, loaded and
   // analysed once: the resolver, the build's input key and its depfile read
   // this instead of parsing the files again.

@@ -1,11 +1,14 @@
-// glTF 2.0 binaries (.glb) as glint reads them: every mesh's triangle
-// primitives (through tinygltf, or libdraco for KHR_draco_mesh_compression),
-// the material names, the node hierarchy with its raw transforms, and
+// glTF 2.0 files (.glb, or .gltf with its buffers and images) as glint reads
+// them: every mesh's triangle primitives (through tinygltf, or libdraco for
+// KHR_draco_mesh_compression in a .glb), the materials with the PBR data a
+// glint material can take (docs/scene.md, "glTF materials"), the images as
+// their encoded bytes, the node hierarchy with its raw transforms, and
 // KHR_lights_punctual lights. One reader serves both `load_glb` (one merged
 // mesh for `glint render`) and the scene loader (instances with transforms).
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -40,10 +43,42 @@ struct GlbLight {
   double range = 0.0; // 0: infinite
 };
 
+// A material's texture reference (textureInfo) with its sampler's wrap modes.
+struct GltfTextureRef {
+  int image = -1;            // index into GlbModel::images; -1: none
+  int texcoord = 0;          // TEXCOORD_n
+  int wrap_s = 10497, wrap_t = 10497;  // sampler wrap modes (10497: REPEAT, glTF's default)
+  bool transformed = false;  // carries KHR_texture_transform
+  bool present() const { return image >= 0; }
+};
+
+// A glTF material as stored, glTF's defaults where a value is absent.
+struct GltfMaterial {
+  std::string name;
+  std::array<double, 4> base_color{1.0, 1.0, 1.0, 1.0};  // pbrMetallicRoughness.baseColorFactor (linear)
+  GltfTextureRef base_color_texture;                     // sRGB
+  glm::dvec3 emissive{0.0};  // emissiveFactor × KHR_materials_emissive_strength
+  GltfTextureRef emissive_texture;                       // sRGB
+  double metallic = 1.0, roughness = 1.0;
+  bool metallic_roughness_texture = false, normal_texture = false, occlusion_texture = false;
+  std::string alpha_mode = "OPAQUE";
+  bool double_sided = false;
+  std::vector<std::string> extensions;  // the material's others (KHR_materials_emissive_strength is read)
+};
+
+// An image as its file would hold it: PNG or JPEG bytes, decoded by glint's
+// image reader under its budgets.
+struct GltfImage {
+  std::string name;       // its glTF name, or "images[i]"
+  std::string mime_type;  // "image/png", "image/jpeg" (from the URI's extension when absent)
+  std::string bytes;
+};
+
 struct GlbModel {
   std::vector<std::vector<GlbPrimitive>> meshes;  // per glTF mesh, its triangle primitives
   std::vector<std::vector<int>> primitive_index;  // per mesh: the glTF primitive index of each entry
-  std::vector<std::string> materials;             // names, per glTF material
+  std::vector<GltfMaterial> materials;            // per glTF material
+  std::vector<GltfImage> images;                  // per glTF image
   std::vector<GlbNode> nodes;
   std::vector<int> roots;                         // the default scene's root nodes
   std::vector<GlbLight> lights;
@@ -68,18 +103,20 @@ struct GltfReadOptions {
 // stopping once it passes `limit`.
 int json_depth(std::string_view text, int limit);
 
-// Reads a .glb. Non-triangle primitives and primitives without POSITION are
-// skipped. Errors (unreadable file, malformed accessor, index out of range,
-// nesting past kMaxGltfJsonDepth, an external reference outside the root)
-// return false with `error` naming the file.
-bool read_glb(const std::filesystem::path& path, GlbModel& out, std::string& error,
+// Reads a .glb, or a .gltf (JSON text) with its external or embedded
+// buffers and images. Non-triangle primitives and primitives without
+// POSITION are skipped. Errors (unreadable file, malformed accessor, index
+// out of range, nesting past kMaxGltfJsonDepth, an external reference
+// outside the root, a Draco-compressed .gltf) return false with `error`
+// naming the file.
+bool read_gltf(const std::filesystem::path& path, GlbModel& out, std::string& error,
               const GltfReadOptions& options = {});
 
 // Loads a glTF 2.0 binary (.glb): every triangle primitive of every mesh,
 // through tinygltf, or through libdraco when the file requires
 // KHR_draco_mesh_compression; positions, normals (accumulated face normals
 // when absent) and UVs (zero when absent), merged into one mesh. Node
-// transforms are not applied; scenes read the same file through read_glb,
+// transforms are not applied; scenes read the same file through read_gltf,
 // which keeps the primitives and the node hierarchy apart.
 bool load_glb(const std::filesystem::path& path, Mesh& out, std::string& error);
 

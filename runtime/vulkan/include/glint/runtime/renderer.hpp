@@ -30,6 +30,8 @@ struct Camera {
   glm::dvec3 target{0.0};
   glm::dvec3 up{0.0, 1.0, 0.0};
   double fov_degrees = 45.0;
+  // Clip planes in metres; a scene view sets them from the scene's bounds.
+  double near = 0.05, far = 100.0;
   // Vulkan clip space (y down, depth 0..1) for a width/height viewport.
   glm::mat4 view_proj(int width, int height) const;
 };

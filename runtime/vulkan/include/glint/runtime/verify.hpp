@@ -3,6 +3,8 @@
 // (docs/verification.md).
 #pragma once
 
+#include <map>
+
 #include <string>
 
 #include "glint/base/features.hpp"
@@ -45,5 +47,8 @@ Comparison compare(const Frame& frame, const Draw& draw, const Features& feature
 // Uniform values a material feeds its variant: constants, and parameter
 // defaults.
 reference::MaterialValues material_values(const Material& m);
+// The same with the parameters in `params` (name → value, a float's in .x)
+// in place of their defaults: a scene draw's values.
+reference::MaterialValues material_values(const Material& m, const std::map<std::string, glm::dvec3>& params);
 
 }  // namespace glint::vk
