@@ -135,10 +135,15 @@ TEST(Check, ACompleteScenePackagePasses) {
   ASSERT_TRUE(pkg) << error;
   EXPECT_EQ(pkg->draws().size(), s->scene.draws.size());
   for (const auto& d : pkg->draws()) {
-    auto sel = pkg->select(d.material, {d.lights, precision_name(d.precision)}, error);
+    // A draw asks for the probe its record names (a reflective one), and
+    // gets its own variant and that probe's record.
+    package::Query q{d.lights, precision_name(d.precision), std::nullopt};
+    if (!d.probe.empty() || d.environment) q.probe = d.probe;
+    auto sel = pkg->select(d.material, q, error);
     ASSERT_TRUE(sel) << d.name << ": " << error;
     EXPECT_EQ(sel->variant->key, d.key) << d.name;
-    EXPECT_EQ(sel->environment.has_value(), !d.probe.empty()) << d.name;
+    EXPECT_EQ(sel->environment.has_value(), q.probe.has_value()) << d.name;
+    if (sel->environment && !d.probe.empty()) EXPECT_EQ(sel->environment->name, d.probe) << d.name;
   }
   const json& probe = pkg->manifest()["probes"][0];
   EXPECT_EQ(probe["block"]["center"].size(), 4u);

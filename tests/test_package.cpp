@@ -43,7 +43,7 @@ TEST(Package, LayoutManifestAndDedup) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
   EXPECT_EQ(manifest["format"], "glint-package");
-  EXPECT_EQ(manifest["format_version"], 3);
+  EXPECT_EQ(manifest["format_version"], 4);
   EXPECT_GE(manifest["materials"].size(), 8u);
   // Version 2: the conventions of every target, no scene section from compile.
   for (const auto& t : manifest["options"]["targets"]) {

@@ -62,7 +62,7 @@ scene::Scene six_colour_room(const fs::path& dir, double half) {
   for (const Wall& w : kWalls) {
     scene::Instance in;
     in.name = w.material;
-    in.mesh = quad(w.outward * float(half), -w.outward, float(half));
+    in.mesh = std::make_shared<const vk::Mesh>(quad(w.outward * float(half), -w.outward, float(half)));
     in.material = {fs::absolute(lib), w.material};
     s.instances.push_back(in);
   }

@@ -78,7 +78,7 @@ const Instance* find_instance(const Scene& s, const std::string& name) {
 }
 
 glm::dvec3 world_point(const Instance& i, size_t v) {
-  return glm::dvec3(i.world * glm::dvec4(glm::dvec3(i.mesh.positions[v]), 1.0));
+  return glm::dvec3(i.world * glm::dvec4(glm::dvec3(i.mesh->positions[v]), 1.0));
 }
 
 // --- A small glTF writer for hierarchy and error tests ---------------------
@@ -180,14 +180,15 @@ TEST(Scene, BathroomLoads) {
   ASSERT_TRUE(l.scene) << l.all();
   EXPECT_TRUE(l.errors.empty());
   const Scene& s = *l.scene;
-  EXPECT_EQ(s.geometry, (scenes_dir() / "bathroom.glb").lexically_normal());
+  ASSERT_EQ(s.geometry.size(), 1u);
+  EXPECT_EQ(s.geometry[0], (scenes_dir() / "bathroom.glb").lexically_normal());
   for (const char* name : {"floor", "ceiling", "wall_back", "wall_left", "wall_right", "wall_front", "mirror", "basin",
                            "tap", "bathtub", "towel_rail", "steel_panel", "lamp", "ceiling_lamp"}) {
     const Instance* i = find_instance(s, name);
     ASSERT_TRUE(i) << name;
-    EXPECT_FALSE(i->mesh.indices.empty()) << name;
-    EXPECT_EQ(i->mesh.normals.size(), i->mesh.positions.size()) << name;
-    EXPECT_EQ(i->mesh.uvs.size(), i->mesh.positions.size()) << name;
+    EXPECT_FALSE(i->mesh->indices.empty()) << name;
+    EXPECT_EQ(i->mesh->normals.size(), i->mesh->positions.size()) << name;
+    EXPECT_EQ(i->mesh->uvs.size(), i->mesh->positions.size()) << name;
     EXPECT_FALSE(i->material.name.empty()) << name;
   }
   EXPECT_EQ(find_instance(s, "mirror")->material.name, "mirror");
@@ -198,13 +199,13 @@ TEST(Scene, BathroomLoads) {
 
   // The mirror lies exactly in the back wall's plane z = -2, facing +z.
   const Instance& mirror = *find_instance(s, "mirror");
-  for (size_t v = 0; v < mirror.mesh.positions.size(); ++v) {
+  for (size_t v = 0; v < mirror.mesh->positions.size(); ++v) {
     EXPECT_EQ(world_point(mirror, v).z, -2.0);
-    EXPECT_EQ(glm::dvec3(mirror.world * glm::dvec4(glm::dvec3(mirror.mesh.normals[v]), 0.0)), glm::dvec3(0, 0, 1));
+    EXPECT_EQ(glm::dvec3(mirror.world * glm::dvec4(glm::dvec3(mirror.mesh->normals[v]), 0.0)), glm::dvec3(0, 0, 1));
   }
   // Everything lies inside the room's box.
   for (const auto& i : s.instances)
-    for (size_t v = 0; v < i.mesh.positions.size(); ++v) {
+    for (size_t v = 0; v < i.mesh->positions.size(); ++v) {
       const glm::dvec3 p = world_point(i, v);
       EXPECT_TRUE(p.x >= -1.5 - 1e-6 && p.x <= 1.5 + 1e-6 && p.y >= -1e-6 && p.y <= 2.6 + 1e-6 && p.z >= -2 - 1e-6 &&
                   p.z <= 2 + 1e-6)
@@ -244,7 +245,7 @@ TEST(Scene, BathroomLoads) {
     const glm::dvec3 c(v.objects[0].world[3]);
     EXPECT_EQ(c, glm::dvec3(0, 1.3, offsets[k++]));
     double r = 0;
-    for (const auto& q : v.objects[0].mesh.positions) r = std::max(r, glm::length(glm::dvec3(q)));
+    for (const auto& q : v.objects[0].mesh->positions) r = std::max(r, glm::length(glm::dvec3(q)));
     EXPECT_NEAR(r, 0.19, 1e-6);
     EXPECT_LE(c.z + r, 2.0);
     EXPECT_EQ(v.objects[0].material.name, "chrome");
@@ -277,7 +278,7 @@ TEST(Scene, LoadGlbMergesWhatTheSceneReads) {
   std::string error;
   ASSERT_TRUE(glint::vk::load_glb(scenes_dir() / "bathroom.glb", merged, error)) << error;
   size_t indices = 0, vertices = 0;
-  for (const auto& i : l.scene->instances) indices += i.mesh.indices.size(), vertices += i.mesh.positions.size();
+  for (const auto& i : l.scene->instances) indices += i.mesh->indices.size(), vertices += i.mesh->positions.size();
   EXPECT_EQ(merged.indices.size(), indices);
   EXPECT_EQ(merged.positions.size(), vertices);
   // Draco-compressed files (tools/bootstrap.sh fetches them) go through the same reader.
@@ -315,7 +316,7 @@ TEST(Scene, NodeTransformsComposeThroughTheHierarchy) {
   EXPECT_NEAR(p.x, 1.0, 1e-6);
   EXPECT_NEAR(p.y, 6.0, 1e-6);
   EXPECT_NEAR(p.z, 3.0, 1e-6);
-  EXPECT_EQ(glm::dvec3(c->mesh.positions[1]), glm::dvec3(1, 0, 0));  // the mesh stays in object space
+  EXPECT_EQ(glm::dvec3(c->mesh->positions[1]), glm::dvec3(1, 0, 0));  // the mesh stays in object space
   const Instance* m = find_instance(*l.scene, "by_matrix");
   ASSERT_TRUE(m);
   EXPECT_EQ(world_point(*m, 2), glm::dvec3(0, 1, -5));
@@ -424,8 +425,10 @@ TEST(Scene, BadScenesAreRefusedWithFileAndField) {
          j["probes"][0].erase("box");
          j["probes"][0]["sphere"] = {{"radius", 0}};
        }, "probes[0].sphere.radius", "at least 1e-6"},
-      {"unreflected probe", [](json& j) { j["probes"][0]["name"] = "kitchen"; }, "materials.chrome",
-       "reflects probe \"bathroom\", which the scene's \"probes\" does not define"},
+      {"assignment to an unknown probe", [](json& j) { j["probe_assignments"] = {{"tap", "kitchen"}}; },
+       "probe_assignments.tap", "no probe is named \"kitchen\" (the scene's probes: bathroom)"},
+      {"assignment of an unknown instance", [](json& j) { j["probe_assignments"] = {{"tapp", "bathroom"}}; },
+       "probe_assignments.tapp", "no instance is named \"tapp\""},
       {"duplicate view", [](json& j) { j["views"][1]["name"] = "wall_mirror"; }, "views[1].name",
        "duplicate name \"wall_mirror\""},
       {"duplicate light", [](json& j) { j["lights"][1]["name"] = "mirror_light"; }, "lights[1].name", "duplicate"},
@@ -434,7 +437,7 @@ TEST(Scene, BadScenesAreRefusedWithFileAndField) {
       {"object named like an instance", [](json& j) { j["views"][1]["objects"][0]["name"] = "tap"; },
        "views[1].objects[0].name", "duplicate name \"tap\""},
       {"unknown subject", [](json& j) { j["views"][0]["subjects"] = {"mirorr"}; }, "views[0].subjects[0]",
-       "no instance or object is named \"mirorr\""},
+       "no instance, placement or object is named \"mirorr\""},
       {"typo in a key", [](json& j) { j["probes"][0]["face_sise"] = 128; }, "probes[0].face_sise",
        "did you mean \"face_size\""},
       {"unknown top-level key", [](json& j) { j["camera"] = 1; }, "camera", "unknown key"},

@@ -82,6 +82,13 @@ void print_summary(const BuildArgs& a, const scene_build::BuildOutcome& o) {
                f["spirv_instructions"].get<uint64_t>(),
                ratio(f["spirv_instructions"].get<double>(), s["spirv_instructions"].get<double>()));
   }
+  for (const auto& v : r["views"]) {
+    std::string pixels;
+    for (const auto& [name, n] : v["pixels"].items())
+      pixels += fmt::format("{}{} {}", pixels.empty() ? "" : ", ", name, n.get<uint64_t>());
+    fmt::print("view {}: {}x{}, pixels per subject: {}\n", v["name"].get<std::string>(), v["width"].get<int>(),
+               v["height"].get<int>(), pixels);
+  }
   const std::string out = a.output;
   fmt::print("pictures: {}/report.html, views in {}/views/ (.png, .exr), package in {}/package/ (its probes in {}/package/probes/)\n",
              out, out, out, out);
@@ -152,6 +159,9 @@ int run_build_command(const BuildArgs& a) {
       return kExitUserError;
     }
   }
+  // Warnings are said every time, up to date or not, --quiet or not.
+  if (o.report.contains("warnings"))
+    for (const auto& w : o.report["warnings"]) fmt::print(stderr, "glint: {}\n", w.get<std::string>());
   if (a.quiet) return kExitOk;
   fmt::print("glint build: {} -> {}\n", a.scene, a.output);
   print_summary(a, o);

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "glint/base/gltf_values.hpp"
 #include "glint/base/features.hpp"
 #include "glint/package/package.hpp"
 #include "scene_common.hpp"
@@ -42,6 +43,16 @@ const std::string& file_problem(const package::Package& pkg, const std::string& 
   return it->second;
 }
 
+// The draw record's own texture for `term` (a glTF texture), or null.
+const package::TextureDescriptor* draw_texture(const package::Package& pkg, const std::string& draw,
+                                               const char* term) {
+  for (const auto& r : pkg.draws())
+    if (r.name == draw)
+      for (const auto& t : r.textures)
+        if (t.term == term) return &t;
+  return nullptr;
+}
+
 // The problems of one draw, each a full line.
 std::vector<std::string> check_draw(const package::Package& pkg, const probes::SceneDraw& d, const std::string& name,
                                     Tally& tally) {
@@ -57,7 +68,9 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
     return out;
   }
   std::string error;
-  auto s = pkg.select(material, {f.lights, precision_name(f.precision)}, error);
+  package::Query query{f.lights, precision_name(f.precision), std::nullopt};
+  if (d.reflective()) query.probe = d.probe ? d.probe->name : "";
+  auto s = pkg.select(material, query, error);
   if (!s) {
     out.push_back(fmt::format("draw '{}': {}", name, error));
     return out;
@@ -83,6 +96,8 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
     const package::TextureDescriptor* td = nullptr;
     for (const auto& x : s->material->textures)
       if (x.term == term_name(t)) td = &x;
+    // A glTF texture is the draw's own, shipped with its draw record.
+    if (td && is_gltf_texture(td->name)) td = draw_texture(pkg, name, term_name(t));
     if (!td) {
       out.push_back(fmt::format("{}: the manifest names no {} texture", who, term_name(t)));
     } else if (td->file.empty()) {
@@ -93,13 +108,10 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
       tally.textures.insert(td->file);
     }
   }
-  // The probe a reflective draw samples.
+  // The probe a reflective draw samples (select found it), or the scene's environment.
   if (d.reflective()) {
-    const std::string probe = d.probe ? d.probe->name : s->material->reflection ? s->material->reflection->probe : "";
-    auto env = pkg.environment(probe);
-    if (!env) {
-      out.push_back(fmt::format("{}: the package has no probe '{}'", who, probe));
-    } else {
+    const std::string probe = d.probe ? d.probe->name : "environment";
+    if (const auto& env = s->environment) {
       const std::string problem = env->file.empty() ? "no file" : file_problem(pkg, env->file, env->file_hash, tally);
       if (!problem.empty()) out.push_back(fmt::format("{}: probe '{}': {}", who, probe, problem));
       if (f.correction == CorrectionKind::depth) {

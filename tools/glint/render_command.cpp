@@ -50,6 +50,7 @@ struct RenderArgs {
   bool debug = false;
   std::string package;   // --package DIR: draw from the package, --material NAME
   int light_count = -1;  // --lights N (with --package)
+  std::optional<std::string> probe;  // --probe NAME (with --env package); "" for the scene's environment
 };
 
 int fail(const std::string& msg) {
@@ -161,6 +162,17 @@ struct PackageSource {
   std::array<ImageRGBA, 4> textures;  // shipped textures, decoded
 };
 
+// The probe --env package samples: --probe, else the one the package's
+// first draw of the material samples ("" for the scene's environment).
+std::string probe_of(const package::Package& pkg, const package::Material& m, const std::optional<std::string>& given) {
+  if (given) return *given;
+  for (const auto& d : pkg.draws())
+    if (d.material == m.name) return d.probe;
+  return pkg.manifest().contains("probes") && !pkg.manifest()["probes"].empty()
+             ? pkg.manifest()["probes"][0].value("name", std::string())
+             : std::string();
+}
+
 int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, PackageSource& src) {
   if (!a.aov.empty()) return fail("--aov is not available with --package (params.json describes compiled materials)");
   std::string error;
@@ -173,7 +185,9 @@ int prepare_from_package(const RenderArgs& a, vk::Draw& d, VariantInfo& info, Pa
   if (!d.lights.empty() && int(d.lights.size()) != n)
     return fail(fmt::format("--lights {} but {} --light given", n, d.lights.size()));
   if (pm->lit && d.lights.empty()) d.lights = default_lights(n);
-  auto sel = pkg->select(a.material, {pm->lit ? n : 0, a.precision}, error);
+  package::Query query{pm->lit ? n : 0, a.precision, std::nullopt};
+  if (a.env == "package" && pm->reflection) query.probe = probe_of(*pkg, *pm, a.probe);
+  auto sel = pkg->select(a.material, query, error);
   if (!sel) return fail(error);
   const package::Variant& v = *sel->variant;
   auto vert = pkg->read_module(v, "spv", "vert", error);
@@ -458,6 +472,9 @@ Runner add_render_command(CLI::App& app) {
   c->add_option("--env", a->env,
                 "Environment: pattern (procedural test cube), package (the probe a --package ships) or FILE.ktx2 "
                 "(cube, RGBA16F/32F, mips)");
+  c->add_option("--probe", a->probe,
+                 "With --env package: the scene package's probe to sample (\"\" for its environment; default: the "
+                 "probe the package's first draw of the material samples)");
   c->add_option("--eye", a->eye, "Camera position x,y,z");
   c->add_option("--target", a->target, "Camera target x,y,z (also the probe's capture point)");
   c->add_option("--fov", a->fov, "Vertical field of view in degrees");

@@ -94,6 +94,11 @@ std::optional<EnvironmentDescriptor> Package::environment(std::string_view probe
   return std::nullopt;
 }
 
+std::optional<EnvironmentDescriptor> Package::scene_environment() const {
+  if (!manifest_.contains("environment") || !manifest_["environment"].is_object()) return std::nullopt;
+  return manifest::probe_from_json(manifest_["environment"]);
+}
+
 std::optional<Selection> Package::select(std::string_view material, const Query& query, std::string& error) const {
   const Material* m = find_material(material);
   if (!m) {
@@ -111,8 +116,10 @@ std::optional<Selection> Package::select(std::string_view material, const Query&
     error = "precision '" + query.precision + "': expected full or relaxed";
     return std::nullopt;
   }
-  const char* correction = correction_name(m->reflection ? m->reflection->correction : CorrectionKind::none);
-  const uint64_t key = Features::variant_key(canonical_for_draw(m->canonical, lights, query.precision));
+  const bool uncorrected = m->reflection && query.probe && query.probe->empty();
+  const char* correction =
+      correction_name(m->reflection && !uncorrected ? m->reflection->correction : CorrectionKind::none);
+  const uint64_t key = Features::variant_key(canonical_for_draw(m->canonical, lights, query.precision, uncorrected));
   const Variant* v = find_variant(key);
   if (!v) {
     std::string have;
@@ -128,11 +135,11 @@ std::optional<Selection> Package::select(std::string_view material, const Query&
   Selection s;
   s.material = m;
   s.variant = v;
-  if (m->reflection) {
-    s.environment = environment(m->reflection->probe);
-    if (!s.environment && manifest_.contains("probes")) {
+  if (m->reflection && query.probe) {
+    s.environment = query.probe->empty() ? scene_environment() : environment(*query.probe);
+    if (!s.environment) {
       error = "material '" + m->name + "' (variant " + describe_variant(key_hex(key), lights, query.precision, correction) +
-              "): the package lacks its probe '" + m->reflection->probe + "'";
+              "): the package lacks " + (query.probe->empty() ? "the scene's environment" : "probe '" + *query.probe + "'");
       return std::nullopt;
     }
   }

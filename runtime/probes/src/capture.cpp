@@ -6,15 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "glint/probes/environment.hpp"
 #include "glint/runtime/scene_renderer.hpp"
 
 namespace glint::probes {
 namespace {
-
-// Near and far planes of the capture: the near plane is small against any
-// room; the far plane only has to hold the scene.
-constexpr double kCaptureNear = 1e-3;
-constexpr double kCaptureFar = 1e4;
 
 std::string vec_text(const glm::dvec3& v) { return fmt::format("{} {} {}", v.x, v.y, v.z); }
 
@@ -48,7 +44,13 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
   if (levels > cube::max_levels(size))
     throw std::runtime_error(fmt::format("{} levels exceed the {} a {}² chain has", levels, cube::max_levels(size), size));
   const reference::ProbeValues probe_v = probe_values(probe);
+  // Clip planes that hold the whole scene from C.
+  std::vector<SceneDraw> captured;
+  for (const auto& d : rs.draws)
+    if (!d.is_view_object) captured.push_back(d);
+  const ClipPlanes clip = clip_planes(bounds_of(captured), probe.center);
   Capture cap;
+  std::array<std::vector<bool>, 6> covered;  // pass 0's coverage, for every bounce
   cap.inverse_distance = cube::make_chain(size, 1);
   cube::Chain previous;  // the last bounce's chain, seen by reflective draws
   const int passes = 1 + std::max(0, o.bounces);
@@ -76,7 +78,7 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
     level0.size = size;
     for (int face = 0; face < 6; ++face) {
       FrameView view;
-      view.view_proj = vk::cube_face_view_proj(face, probe.center, kCaptureNear, kCaptureFar);
+      view.view_proj = vk::cube_face_view_proj(face, probe.center, clip.near, clip.far);
       view.eye = probe.center;
       view.width = view.height = size;
       view.aovs = pass == 0;  // distances are the same every bounce
@@ -84,18 +86,25 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
       cap.capture_seconds += f.seconds;
       auto& texels = level0.faces[size_t(face)];
       texels.resize(size_t(size) * size_t(size));
+      if (pass == 0) covered[size_t(face)].assign(texels.size(), false);
       for (size_t i = 0; i < texels.size(); ++i) {
-        const glm::vec4 c = f.color.pixels[i];
-        texels[i] = glm::vec4(glm::vec3(c), 1.0f);  // nothing drawn: black, as a sky of 0
         if (pass == 0) {
           const glm::vec4 p = f.position.pixels[i];
           float w = 0.0f;
           if (p.w == 1.0f) {
+            covered[size_t(face)][i] = true;
+            ++cap.covered[size_t(face)];
             const double dist = glm::length(glm::dvec3(p) - probe.center);
             w = dist > 0.0 ? float(1.0 / dist) : 0.0f;
           }
           cap.inverse_distance.levels[0].faces[size_t(face)][i] = glm::vec4(w, w, w, 1.0f);
         }
+        // Nothing drawn: the environment through the texel (black without one).
+        const glm::dvec3 c = covered[size_t(face)][i]
+                                 ? glm::dvec3(f.color.pixels[i])
+                                 : environment_radiance(o.background, cube::texel_direction(face, size, int(i % size_t(size)),
+                                                                                            int(i / size_t(size))));
+        texels[i] = glm::vec4(glm::vec3(c), 1.0f);
       }
       if (o.progress) o.progress("capture", size_t(pass * 6 + face + 1), size_t(passes * 6));
     }
@@ -113,7 +122,7 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
 }
 
 std::map<std::string, std::string> capture_key_values(const scene::Probe& probe, const CaptureOptions& o,
-                                                      bool inverse_distance) {
+                                                      bool inverse_distance, const std::string& environment) {
   const reference::ProbeValues v = probe_values(probe);
   std::map<std::string, std::string> kv = {
       {"KTXwriter", "glint"},
@@ -124,6 +133,7 @@ std::map<std::string, std::string> capture_key_values(const scene::Probe& probe,
       {"glint.probe.radius", fmt::format("{}", v.radius)},
       {"glint.probe.offset_distance", fmt::format("{}", v.offset_distance)},
       {"glint.capture.bounces", fmt::format("{}", o.bounces)},
+      {"glint.capture.environment", environment.empty() ? "none" : environment},
   };
   if (inverse_distance) {
     kv["glint.content"] = "inverse distance 1/|X - C| in every channel; 0 = nothing hit";

@@ -46,8 +46,8 @@ SceneFrame FrameRenderer::render(const std::vector<DrawItem>& draws, const Frame
   for (const DrawItem& item : draws) {
     const SceneDraw& d = *item.draw;
     vk::FrameDraw fd;
-    auto [mesh, new_mesh] = s.meshes.try_emplace(&d.instance->mesh);
-    if (new_mesh) mesh->second = s.renderer.upload(d.instance->mesh);
+    auto [mesh, new_mesh] = s.meshes.try_emplace(d.instance->mesh.get());
+    if (new_mesh) mesh->second = s.renderer.upload(*d.instance->mesh);
     fd.mesh = mesh->second;
     fd.model = glm::mat4(d.instance->world);
     auto [prog, new_prog] = s.programs.try_emplace(item.variant);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "glint/base/gltf_values.hpp"
 #include "glint/compiler/planner.hpp"
 #include "glint/runtime/verify.hpp"
 
@@ -14,10 +15,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The texture names a material's textured inputs read, per Term.
-std::array<std::optional<std::string>, 4> texture_names(const Material& m) {
-  return {m.ambient.color.texture, m.diffuse.color.texture, m.specular.color.texture, m.emissive.texture};
+glm::dvec3 centre(const Bounds& b) { return 0.5 * (b.min + b.max); }
+
+// What a glTF material gives texture(gltf("SLOT")): its texture, or white
+// where it has none (glTF's absent texture multiplies by 1).
+const ImageRGBA* gltf_texture(const scene::Instance& in, std::string_view slot) {
+  static const ImageRGBA white{1, 1, {glm::vec4(1.0f)}};
+  if (!in.gltf) return &white;
+  const auto& t = slot == "base_color" ? in.gltf->base_color_texture : in.gltf->emissive_texture;
+  return t ? &t->image : &white;
 }
+
 
 struct Resolver {
   const scene::Scene& scene;
@@ -48,15 +56,19 @@ struct Resolver {
       error(field, fmt::format("material '{}' is abstract; bind a concrete material", in.material.name));
       return std::nullopt;
     }
-    d.values = vk::material_values(*d.material);
-    const auto names = texture_names(*d.material);
+    d.values = vk::material_values(*d.material, in.params);
     d.features = fold_material(*d.material);
     for (size_t t = 0; t < 4; ++t) {
-      if (!names[t]) continue;
-      auto it = scene.textures.find(*names[t]);
+      const std::optional<std::string>& name = d.material->term_texture(Term(t));
+      if (!name) continue;
+      if (is_gltf_texture(*name)) {
+        d.textures[t] = gltf_texture(in, gltf_texture_slot(*name));
+        continue;
+      }
+      auto it = scene.textures.find(*name);
       if (it == scene.textures.end()) {
         error(field, fmt::format("material '{}' reads texture(\"{}\"), which the scene does not provide",
-                                 in.material.name, *names[t]));
+                                 in.material.name, *name));
         return std::nullopt;
       }
       d.textures[t] = &it->second.image;
@@ -77,17 +89,28 @@ struct Resolver {
       d.features.lights = int(d.lights.size());
     }
     d.features.precision = scene.policy.precision == "relaxed" ? Precision::relaxed : Precision::full;
-    if (d.reflective()) {
-      const std::string& probe = d.material->reflection.probe;
-      d.probe = scene.find_probe(probe);
-      if (!d.probe && scene.probes.size() == 1 && probe == "environment") d.probe = &scene.probes[0];
-      if (!d.probe) {
-        error(field, fmt::format("material '{}' reflects probe '{}', which the scene does not define",
-                                 in.material.name, probe));
-        return std::nullopt;
-      }
+    if (d.reflective() && !assign_probe(in, d)) {
+      const glm::dvec3 c = centre(world_bounds(in));
+      error(field, fmt::format("reflective draw '{}' (material '{}') has no probe: no probe's influence volume holds "
+                               "its centre ({}, {}, {}) and the scene has no environment; assign one "
+                               "(placements[].probe, probe_assignments) or give the scene an \"environment\"",
+                               in.name, in.material.name, c.x, c.y, c.z));
+      return std::nullopt;
     }
     return d;
+  }
+
+  // Explicit, else the influence volume holding the bounds centre (the
+  // nearest capture centre among several), else the environment,
+  // uncorrected (docs/scene.md, "Probe assignment").
+  bool assign_probe(const scene::Instance& in, SceneDraw& d) const {
+    if (!in.probe.empty()) return (d.probe = scene.find_probe(in.probe)) != nullptr;
+    d.probe = assigned_probe(scene, world_bounds(in));
+    if (d.probe) return true;
+    if (!scene.environment) return false;
+    d.reflects_environment = true;
+    d.features = d.features.uncorrected();
+    return true;
   }
 };
 
@@ -97,13 +120,46 @@ Bounds world_bounds(const scene::Instance& in) {
   Bounds b;
   b.min = glm::dvec3(std::numeric_limits<double>::infinity());
   b.max = -b.min;
-  for (const auto& p : in.mesh.positions) {
+  for (const auto& p : in.mesh->positions) {
     const glm::dvec3 w = glm::dvec3(in.world * glm::dvec4(glm::dvec3(p), 1.0));
     b.min = glm::min(b.min, w);
     b.max = glm::max(b.max, w);
   }
-  if (in.mesh.positions.empty()) b.min = b.max = glm::dvec3(in.world[3]);
+  if (in.mesh->positions.empty()) b.min = b.max = glm::dvec3(in.world[3]);
   return b;
+}
+
+Bounds bounds_of(const std::vector<SceneDraw>& draws) {
+  Bounds out{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
+  for (const auto& d : draws) {
+    const Bounds b = world_bounds(*d.instance);
+    out.min = glm::min(out.min, b.min);
+    out.max = glm::max(out.max, b.max);
+  }
+  if (draws.empty()) out = Bounds{glm::dvec3(-1.0), glm::dvec3(1.0)};
+  return out;
+}
+
+ClipPlanes clip_planes(const Bounds& b, const glm::dvec3& eye) {
+  double farthest = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
+    farthest = std::max(farthest, glm::length(corner - eye));
+  }
+  ClipPlanes p;
+  p.far = std::max(farthest * 1.05, 1e-3);
+  p.near = std::max(p.far * 1e-4, 0.95 * distance_to_bounds(eye, b));
+  return p;
+}
+
+const scene::Probe* assigned_probe(const scene::Scene& s, const Bounds& b) {
+  const glm::dvec3 c = centre(b);
+  const scene::Probe* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const auto& p : s.probes)
+    if (p.influences(c))
+      if (const double d = glm::length(p.center - c); d < best_d) best_d = d, best = &p;
+  return best;
 }
 
 double distance_to_bounds(const glm::dvec3& p, const Bounds& b) {

@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "glint/base/thread_pool.hpp"
+#include "glint/probes/environment.hpp"
 
 namespace glint::probes {
 namespace {
@@ -44,7 +45,7 @@ reference::PixelInputs pixel_inputs(const SceneFrame& f, size_t i) {
 
 }  // namespace
 
-SceneTracer::SceneTracer(const ResolvedScene& rs) {
+SceneTracer::SceneTracer(const ResolvedScene& rs, const cube::Chain* environment) : environment_(environment) {
   std::vector<truth::TriangleMesh> meshes;
   for (const auto& d : rs.draws) {
     if (d.is_view_object) continue;
@@ -52,12 +53,12 @@ SceneTracer::SceneTracer(const ResolvedScene& rs) {
     truth::TriangleMesh m;
     m.id = uint32_t(draws_.size());
     const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(in.world)));
-    for (size_t i = 0; i < in.mesh.positions.size(); ++i) {
-      m.positions.push_back(glm::vec3(in.world * glm::dvec4(glm::dvec3(in.mesh.positions[i]), 1.0)));
-      m.normals.push_back(glm::vec3(normal_matrix * glm::dvec3(in.mesh.normals[i])));
+    for (size_t i = 0; i < in.mesh->positions.size(); ++i) {
+      m.positions.push_back(glm::vec3(in.world * glm::dvec4(glm::dvec3(in.mesh->positions[i]), 1.0)));
+      m.normals.push_back(glm::vec3(normal_matrix * glm::dvec3(in.mesh->normals[i])));
     }
-    m.uvs = in.mesh.uvs;
-    m.indices = in.mesh.indices;
+    m.uvs = in.mesh->uvs;
+    m.indices = in.mesh->indices;
     meshes.push_back(std::move(m));
     draws_.push_back(&d);
   }
@@ -74,8 +75,10 @@ glm::dvec3 SceneTracer::shade(const glm::dvec3& origin, const truth::Hit& hit) c
 
 glm::dvec3 SceneTracer::radiance(const glm::dvec3& origin, const glm::dvec3& dir) const {
   const auto hit = trace(origin, dir);
-  return hit ? shade(origin, *hit) : glm::dvec3(0.0);  // the capture's background is black too
+  return hit ? shade(origin, *hit) : background(dir);  // as the capture's background
 }
+
+glm::dvec3 SceneTracer::background(const glm::dvec3& dir) const { return environment_radiance(environment_, dir); }
 
 TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& draws, const SceneFrame& frame,
                         const FrameView& view, const TruthOptions& o) {
@@ -99,7 +102,7 @@ TruthImage render_truth(const SceneTracer& tracer, const std::vector<DrawItem>& 
     const reference::SurfaceFrame s = reference::surface_frame(view.eye, P, px.normal, true);
     const glm::dvec3 R = reference::mirror_direction(s);
     const auto hit = tracer.trace(P, R);
-    glm::dvec3 env = hit ? tracer.shade(P, *hit) : glm::dvec3(0.0);
+    glm::dvec3 env = hit ? tracer.shade(P, *hit) : tracer.background(R);
     if (hit) out.hit.pixels[i] = glm::vec4(glm::vec3(hit->position), 1.0f);
     if (d.features.reflection == ReflectionMode::blurred) {
       const double n = GlossMapping{}.exponent(std::clamp(d.values.gloss, 0.0, 1.0));

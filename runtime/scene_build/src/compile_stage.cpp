@@ -17,6 +17,8 @@ std::optional<CompiledScene> compile(Run& run, const LoadedScene& scene, const B
   SceneFilter filter;
   filter.keys = plan.keys;
   c.plan_options.max_lights = std::max(kDefaultMaxLights, rs.scene.policy.max_lights);
+  // Draws without a probe reflect the environment uncorrected.
+  for (const auto& d : plan.draws) c.plan_options.uncorrected = c.plan_options.uncorrected || d.environment;
   c.plan = plan_variants(used, filter, c.plan_options);
   c.build_options.cache = run.rq.cache;
   c.build_options.threads = run.rq.threads;

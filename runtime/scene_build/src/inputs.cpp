@@ -14,7 +14,8 @@ namespace glint::scene_build {
 
 std::vector<fs::path> scene_input_files(const scene::Scene& s) {
   std::set<fs::path> files{s.file};
-  if (!s.geometry.empty()) files.insert(s.geometry);
+  files.insert(s.geometry.begin(), s.geometry.end());
+  if (s.environment) files.insert(s.environment->file);
   files.insert(s.geometry_files.begin(), s.geometry_files.end());
   for (const auto& [name, t] : s.textures) files.insert(t.file);
   if (s.materials)

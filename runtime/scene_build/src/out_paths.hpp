@@ -18,6 +18,12 @@ inline std::string probe_file(const std::string& probe) { return output_path({"p
 inline std::string distance_file(const std::string& probe) {
   return output_path({"probes", probe + "-distance.ktx2"});
 }
+// The scene's environment map, baked (relative to OUT/package/), and its
+// previews: fixed names, so no probe's name can take their place.
+inline std::string environment_file() { return output_path({"environment", "map.ktx2"}); }
+inline std::string environment_preview(int level) {
+  return output_path({"report", "environment", "level" + std::to_string(level) + ".png"});
+}
 inline std::string in_package(const std::string& relative) { return "package/" + relative; }
 inline std::string preview_file(const std::string& probe, int level) {
   return output_path({"report", "probes", probe, "level" + std::to_string(level) + ".png"});

@@ -35,11 +35,12 @@ json figures_json(const PackageFigures& f) {
 
 // The probe's manifest record: its files (relative to the package), its
 // gloss table and its Probe block.
-manifest::ProbeRecord probe_record(const ProbeOutput& p, const PlanSettings& settings) {
+manifest::ProbeRecord probe_record(const ProbeOutput& p, const PlanSettings& settings, const std::string& environment) {
   const ProbePlan& pp = *p.plan;
   manifest::ProbeRecord r;
   r.name = pp.name;
-  r.file = probe_file(pp.name);
+  r.environment = environment;
+  r.file = pp.probe ? probe_file(pp.name) : environment_file();
   r.file_hash = content_hash(p.env_bytes);
   if (pp.distance) {
     r.distance_file = distance_file(pp.name);
@@ -52,8 +53,29 @@ manifest::ProbeRecord probe_record(const ProbeOutput& p, const PlanSettings& set
   r.gloss = settings.gloss;
   r.exponents = pp.layout.exponents;  // the texel layout (probe_layout); the record carries its table
   r.lod = pp.layout.lod;
-  r.block = probes::probe_values(*pp.probe);
+  if (pp.probe) r.block = probes::probe_values(*pp.probe);
   return r;
+}
+
+// A draw's record: its variant and probe, its parameter values and the glTF
+// textures it samples (shipped under their content hash).
+manifest::DrawRecord draw_record(const DrawPlan& d, PackageScene& ps) {
+  manifest::DrawRecord rec{d.label(), d.material, d.key, d.features.lights, d.features.precision, d.probe,
+                           d.environment, d.params, {}};
+  for (const auto& [term, tex] : d.gltf_textures) {
+    manifest::TextureRecord t;
+    t.term = term_name(term);
+    t.name = "gltf:" + std::string(term == Term::emissive ? "emissive" : "base_color");
+    t.sampler = std::string(term_name(term)) + "_texture";
+    t.file = "textures/" + content_hash(tex->bytes) + tex->extension;
+    t.hash = content_hash(tex->bytes);
+    t.color_space = "srgb";
+    t.width = tex->image.width;
+    t.height = tex->image.height;
+    ps.files[t.file] = tex->bytes;
+    rec.textures.push_back(std::move(t));
+  }
+  return rec;
 }
 
 // The package's scene section, and every file besides the package.
@@ -66,11 +88,15 @@ PackageScene package_scene(const Results& r, const PlanSettings& settings, Files
     const ProbePlan& pp = *p.plan;
     ps.files[probe_file(pp.name)] = p.env_bytes;
     if (pp.distance) ps.files[distance_file(pp.name)] = p.distance_bytes;
-    ps.probes.push_back(probe_record(p, settings));
+    ps.probes.push_back(probe_record(p, settings, r.probes.environment_hash));
     for (int l = 0; l < pp.levels; ++l) files.emplace_back(preview_file(pp.name, l), p.previews[size_t(l)]);
   }
-  for (const auto& d : r.plan.draws)
-    ps.draws.push_back({d.label(), d.material, d.key, d.features.lights, d.features.precision, d.probe});
+  if (const auto& e = r.probes.environment) {
+    ps.files[environment_file()] = e->env_bytes;
+    ps.environment = probe_record(*e, settings, r.probes.environment_hash);
+    for (int l = 0; l < e->plan->levels; ++l) files.emplace_back(environment_preview(l), e->previews[size_t(l)]);
+  }
+  for (const auto& d : r.plan.draws) ps.draws.push_back(draw_record(d, ps));
   for (const auto& v : r.views.views) {
     files.emplace_back(view_file(v.plan->name, ".exr"), v.exr);
     files.emplace_back(view_file(v.plan->name, ".png"), v.png);
@@ -118,6 +144,14 @@ json probes_json(const Results& r, const PlanSettings& settings, json& scene) {
   return probes;
 }
 
+json gltf_textures_json(const DrawPlan& d) {
+  json out = json::object();
+  for (const auto& [term, tex] : d.gltf_textures)
+    out[term_name(term)] = json{{"hash", content_hash(tex->bytes)}, {"width", tex->image.width},
+                                {"height", tex->image.height}};
+  return out;
+}
+
 // The report: deterministic figures only (timings go to timings.json).
 json report_json(const Run& run, const Results& r, const PackageFigures& scene_figures) {
   const BuildRequest& rq = run.rq;
@@ -160,7 +194,10 @@ json report_json(const Run& run, const Results& r, const PackageFigures& scene_f
                          {"lights", d.features.lights},
                          {"precision", precision_name(d.features.precision)},
                          {"probe", d.probe},
-                         {"levels", d.levels}});
+                         {"environment", d.environment},
+                         {"levels", d.levels},
+                         {"params", d.params},
+                         {"gltf_textures", gltf_textures_json(d)}});
   report["draws"] = draws;
   report["probes"] = probes;
   json views = json::array();
@@ -169,8 +206,13 @@ json report_json(const Run& run, const Results& r, const PackageFigures& scene_f
                          {"width", v.plan->width},
                          {"height", v.plan->height},
                          {"exr", view_file(v.plan->name, ".exr")},
-                         {"png", view_file(v.plan->name, ".png")}});
+                         {"png", view_file(v.plan->name, ".png")},
+                         {"pixels", v.pixels}});
   report["views"] = views;
+  if (const auto& env = r.scene.rs.scene.environment)
+    report["environment"] = json{{"file", env->label}, {"hash", r.probes.environment_hash},
+                                 {"file_in_package", in_package(environment_file())}};
+  report["warnings"] = run.out.warnings;
   return report;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "glint/base/gltf_values.hpp"
 #include "glint/cubemap/cube.hpp"
 
 namespace glint::scene_build {
@@ -56,9 +57,49 @@ int face_size_for(double sharpest_gloss, bool mirror, double quality, int cap, c
   return std::min(s, cap);
 }
 
+namespace {
+
+// A probe's (or the environment's) plan from the draws that sample it: the
+// sharpest gloss they reach sizes the face (up to `cap`), and the levels
+// they read are the ones baked.
+ProbePlan plan_probe(std::string name, const scene::Probe* probe, int cap, const std::vector<size_t>& users,
+                     std::vector<DrawPlan>& draws, const PlanSettings& settings) {
+  ProbePlan pp;
+  pp.name = std::move(name);
+  pp.probe = probe;
+  for (size_t i : users) {
+    const DrawPlan& d = draws[i];
+    pp.users.push_back(d.label());
+    pp.mirror = pp.mirror || d.gloss.mirror;
+    // Distance-aware blur can sharpen to gloss 1 (docs/shading.md).
+    pp.sharpest_gloss = std::max(pp.sharpest_gloss, d.gloss.mirror || d.gloss.all_levels ? 1.0 : d.gloss.max);
+    if (d.features.correction == CorrectionKind::depth) pp.distance = true;
+  }
+  if (settings.max_probe_size > 0) cap = std::min(cap, settings.max_probe_size);
+  // An environment nobody reflects is still the captures' and views'
+  // background: its level 0 at its own size.
+  pp.face_size = users.empty() ? std::max(cap, 1)
+                               : face_size_for(pp.sharpest_gloss, pp.mirror, settings.probe_quality, cap, settings.gloss);
+  pp.layout = probe_layout(pp.face_size, settings);
+  pp.levels = pp.layout.levels();
+  pp.mask.assign(size_t(pp.levels), false);
+  pp.mask[0] = true;
+  for (size_t i : users) {
+    DrawPlan& d = draws[i];
+    d.levels = sampled_levels(d.gloss, pp.layout.lod, pp.levels);
+    for (int l : d.levels) pp.mask[size_t(l)] = true;
+  }
+  for (int l = 0; l < pp.levels; ++l)
+    if (pp.mask[size_t(l)]) pp.baked.push_back(l);
+  return pp;
+}
+
+}  // namespace
+
 BuildPlan plan_build(const probes::ResolvedScene& rs, const PlanSettings& settings) {
   BuildPlan plan;
   std::map<const scene::Probe*, std::vector<size_t>> users;  // draw indices per probe
+  std::vector<size_t> environment_users;
   auto add = [&](const probes::SceneDraw& d, const std::string& view) {
     DrawPlan p;
     p.name = d.instance->name;
@@ -66,11 +107,24 @@ BuildPlan plan_build(const probes::ResolvedScene& rs, const PlanSettings& settin
     p.material = d.material->name;
     p.features = d.features;
     p.key = d.features.key();
+    if (d.reflective()) p.gloss = gloss_use(*d.material, d.features);
     if (d.reflective() && d.probe) {
       p.probe = d.probe->name;
-      p.gloss = gloss_use(*d.material, d.features);
       users[d.probe].push_back(plan.draws.size());
+    } else if (d.reflects_environment) {
+      p.environment = true;
+      environment_users.push_back(plan.draws.size());
     }
+    for (const Param& param : d.material->params) {
+      const glm::dvec3 v = d.instance->params.count(param.name) ? d.instance->params.at(param.name) : param.default_value;
+      p.params[param.name] = param.type == ParamType::color ? std::vector<double>{v.x, v.y, v.z} : std::vector<double>{v.x};
+    }
+    for (Term t : kAllTerms)
+      if (const auto& name = d.material->term_texture(t); name && is_gltf_texture(*name) && d.instance->gltf) {
+        const auto& tex = gltf_texture_slot(*name) == "base_color" ? d.instance->gltf->base_color_texture
+                                                                    : d.instance->gltf->emissive_texture;
+        if (tex) p.gltf_textures.emplace_back(t, tex);
+      }
     plan.keys.insert(p.key);
     plan.draws.push_back(std::move(p));
   };
@@ -84,36 +138,12 @@ BuildPlan plan_build(const probes::ResolvedScene& rs, const PlanSettings& settin
   for (const auto& d : plan.draws) by_key.emplace(d.key, d.features);
   for (const auto& [k, f] : by_key) plan.features.push_back(f);
 
-  for (const auto& probe : rs.scene.probes) {
-    auto it = users.find(&probe);
-    if (it == users.end()) continue;
-    ProbePlan pp;
-    pp.name = probe.name;
-    pp.probe = &probe;
-    for (size_t i : it->second) {
-      const DrawPlan& d = plan.draws[i];
-      pp.users.push_back(d.label());
-      pp.mirror = pp.mirror || d.gloss.mirror;
-      // Distance-aware blur can sharpen to gloss 1 (docs/shading.md).
-      pp.sharpest_gloss = std::max(pp.sharpest_gloss, d.gloss.mirror || d.gloss.all_levels ? 1.0 : d.gloss.max);
-      if (d.features.correction == CorrectionKind::depth) pp.distance = true;
-    }
-    int cap = probe.face_size;
-    if (settings.max_probe_size > 0) cap = std::min(cap, settings.max_probe_size);
-    pp.face_size = face_size_for(pp.sharpest_gloss, pp.mirror, settings.probe_quality, cap, settings.gloss);
-    pp.layout = probe_layout(pp.face_size, settings);
-    pp.levels = pp.layout.levels();
-    pp.mask.assign(size_t(pp.levels), false);
-    pp.mask[0] = true;
-    for (size_t i : it->second) {
-      DrawPlan& d = plan.draws[i];
-      d.levels = sampled_levels(d.gloss, pp.layout.lod, pp.levels);
-      for (int l : d.levels) pp.mask[size_t(l)] = true;
-    }
-    for (int l = 0; l < pp.levels; ++l)
-      if (pp.mask[size_t(l)]) pp.baked.push_back(l);
-    plan.probes.push_back(std::move(pp));
-  }
+  for (const auto& probe : rs.scene.probes)
+    if (auto it = users.find(&probe); it != users.end())
+      plan.probes.push_back(plan_probe(probe.name, &probe, probe.face_size, it->second, plan.draws, settings));
+  if (rs.scene.environment)
+    plan.environment =
+        plan_probe("environment", nullptr, rs.scene.environment->face_size, environment_users, plan.draws, settings);
 
   for (const auto& v : rs.scene.views) {
     ViewPlan vp;

@@ -134,6 +134,7 @@ std::optional<LoadedScene> load(Run& run) {
   InputKey key = input_key(scene_input_files(rs->scene), base, options_text(run.rq),
                            rs->scene.materials ? rs->scene.materials->texts_by_path() : std::map<fs::path, std::string_view>{});
   run.out.inputs = key.files;
+  run.out.warnings.insert(run.out.warnings.end(), rs->scene.warnings.begin(), rs->scene.warnings.end());
   return LoadedScene{std::move(*rs), std::move(key)};
 }
 
@@ -151,6 +152,9 @@ bool fits_budget(Run& run, const BuildPlan& plan) {
     if (run.rq.compare_full) size = std::max(size, pp.probe->face_size);
     check(fmt::format("probe '{}' ({}² faces, captured and baked)", pp.name, size), probes::capture_bytes(size));
   }
+  if (plan.environment)
+    check(fmt::format("the environment ({}² faces, baked)", plan.environment->face_size),
+          bake::bake_bytes(plan.environment->face_size));
   for (const ViewPlan& vp : plan.views)
     check(fmt::format("view '{}' ({}×{})", vp.name, vp.width, vp.height), vk::frame_bytes(vp.width, vp.height));
   return ok;

@@ -89,8 +89,10 @@ struct CompiledScene {
 };
 std::optional<CompiledScene> compile(Run& run, const LoadedScene& scene, const BuildPlan& plan);
 
-// 4. Each probe captured and baked (only the levels its draws sample), or
-// taken from the stage cache.
+// 4. The scene's environment baked, then each probe captured (the
+// environment behind it) and baked (only the levels its draws sample), or
+// taken from the stage cache. A face that sees nothing but the environment
+// is a warning naming the probe.
 struct ProbeOutput {
   const ProbePlan* plan = nullptr;
   std::string env_bytes, distance_bytes;      // the KTX2 files
@@ -99,9 +101,14 @@ struct ProbeOutput {
   double capture_seconds = 0, bake_seconds = 0, bake_full_seconds = -1;
   int full_face_size = 0;
   std::string format;  // "rgba16f", or "rgba32f" when a value lies beyond fp16's range
+  std::vector<std::string> warnings;  // faces that see no surface
 };
 struct BakedProbes {
   std::vector<ProbeOutput> probes;
+  // The scene's environment map baked (no distance cube), and its content
+  // hash: what each probe's record says it saw.
+  std::optional<ProbeOutput> environment;
+  std::string environment_hash;
   double capture_seconds = 0, bake_seconds = 0, bake_full_seconds = 0;
 };
 std::optional<BakedProbes> bake_probes(Run& run, const LoadedScene& scene, const BuildPlan& plan,
@@ -112,6 +119,7 @@ std::optional<BakedProbes> bake_probes(Run& run, const LoadedScene& scene, const
 struct ViewOutput {
   const ViewPlan* plan = nullptr;
   std::string exr, png;
+  std::map<std::string, uint64_t> pixels;  // per subject (per draw when the view names none)
 };
 struct RenderedViews {
   std::vector<ViewOutput> views;

@@ -45,6 +45,11 @@ using Draw = manifest::DrawRecord;
 struct Query {
   int lights = 0;                   // lights reaching the draw (ignored by unlit materials)
   std::string precision = "full";
+  // A reflective draw of a scene package: the probe it samples (its draw
+  // record's `probe`); "" for a draw that reflects the scene's environment,
+  // which draws uncorrected (correction none). Unset: no probe is looked
+  // up (a library package).
+  std::optional<std::string> probe;
 };
 
 // "59ca511c44e4f04d (lights 2, precision full, correction box)": how every
@@ -60,7 +65,7 @@ inline std::string variant_key(std::string_view canonical) { return key_hex(Feat
 struct Selection {
   const Material* material = nullptr;
   const Variant* variant = nullptr;
-  std::optional<EnvironmentDescriptor> environment;  // reflective materials in a scene package
+  std::optional<EnvironmentDescriptor> environment;  // reflective draws given a probe (or "") in the query
 };
 
 // Values a uniform writer packs: parameters by name and member overrides by
@@ -85,6 +90,8 @@ class Package {
   const Material* find_material(std::string_view name) const;
   const Variant* find_variant(uint64_t key) const;
   std::optional<EnvironmentDescriptor> environment(std::string_view probe) const;
+  // The scene's environment map ("environment" in the manifest), if it has one.
+  std::optional<EnvironmentDescriptor> scene_environment() const;
 
   // The variant of `material` for `query`, or nothing with an error naming
   // the material, the variant key that was looked for and what is missing.

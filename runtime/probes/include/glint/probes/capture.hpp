@@ -5,6 +5,7 @@
 // `depth` corrections, and the gloss chain baked from level 0 by the baker.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 
@@ -18,6 +19,9 @@ struct CaptureOptions {
   int face_size = 0;   // 0: the probe's
   int levels = 0;      // 0: filter.layout's level count when set, else the linear chain down to 1×1
   int bounces = 0;     // 0: reflective surfaces show their local colour
+  // What a texel no surface covers shows: the scene's environment (level
+  // 0, bilinear); null: black.
+  const cube::Chain* background = nullptr;
   bake::FilterOptions filter;
   std::function<void(const std::string& stage, size_t done, size_t total)> progress;
 };
@@ -25,6 +29,7 @@ struct CaptureOptions {
 struct Capture {
   cube::Chain environment;       // level 0 captured, levels ≥ 1 baked
   cube::Chain inverse_distance;  // one level, channel r = 1/|X − C|, 0 = nothing hit
+  std::array<size_t, 6> covered{};  // per face: texels some surface covers
   double capture_seconds = 0.0;  // GPU face renders
   double bake_seconds = 0.0;
 };
@@ -48,8 +53,9 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
                       const scene::Probe& probe, const CaptureOptions& options);
 
 // KTX2 key/value data recorded with a captured chain (probe, C, proxy, gloss
-// mapping), so a consumer needs no side channel.
+// mapping, the environment it saw: `environment`, its content hash or ""),
+// so a consumer needs no side channel.
 std::map<std::string, std::string> capture_key_values(const scene::Probe& probe, const CaptureOptions& options,
-                                                      bool inverse_distance);
+                                                      bool inverse_distance, const std::string& environment = "");
 
 }  // namespace glint::probes

@@ -24,8 +24,9 @@ struct SceneDraw {
   reference::MaterialValues values;              // constants and parameter defaults
   std::array<const ImageRGBA*, 4> textures{};    // per Term, for textured inputs
   std::vector<reference::PointLight> lights;     // the nearest policy.max_lights lights
-  const scene::Probe* probe = nullptr;           // reflective draws: the probe the material names
-  Features features;                             // as the material asks, lights and precision set
+  const scene::Probe* probe = nullptr;           // reflective draws: the probe assigned to it
+  bool reflects_environment = false;             // reflective, no probe: the scene's environment, uncorrected
+  Features features;                             // as the material asks, lights, precision and correction set
   bool reflective() const { return features.reflection != ReflectionMode::off; }
 };
 
@@ -40,6 +41,22 @@ struct Bounds {
   glm::dvec3 min{0.0}, max{0.0};
 };
 Bounds world_bounds(const scene::Instance& in);
+// The box around every draw of `draws` (empty: a unit box at the origin).
+Bounds bounds_of(const std::vector<SceneDraw>& draws);
+
+// Clip planes that hold the whole box from `eye` (docs/scene.md, "Views"):
+// far just past the box's farthest corner, near at 1/10^4 of it (or, from
+// outside the box, just short of it).
+struct ClipPlanes {
+  double near = 0.05, far = 100.0;
+};
+ClipPlanes clip_planes(const Bounds& b, const glm::dvec3& eye);
+
+// The probe the influence rule gives a draw with bounds `b`: among those
+// whose influence volume holds the bounds centre, the one whose capture
+// centre is nearest it (the first in scene order among equals); null when
+// none holds it.
+const scene::Probe* assigned_probe(const scene::Scene& s, const Bounds& b);
 // Euclidean distance from p to the box (0 inside it).
 double distance_to_bounds(const glm::dvec3& p, const Bounds& b);
 // The lights that reach a draw with bounds `b`: those whose distance to the

@@ -16,16 +16,21 @@ namespace glint::probes {
 
 class SceneTracer {
  public:
-  // The scene's own draws (never a view's objects, which no probe sees).
-  explicit SceneTracer(const ResolvedScene& rs);
+  // The scene's own draws (never a view's objects, which no probe sees);
+  // `environment` (the scene's, baked; null for none) is what a ray that
+  // leaves the scene sees.
+  explicit SceneTracer(const ResolvedScene& rs, const cube::Chain* environment = nullptr);
   // Radiance arriving at `origin` from `direction`: the local colour of the
-  // first surface hit, seen from `origin`; 0 when the ray leaves the scene.
+  // first surface hit, seen from `origin`; the environment (0 without one)
+  // when the ray leaves the scene.
   glm::dvec3 radiance(const glm::dvec3& origin, const glm::dvec3& direction) const;
+  glm::dvec3 background(const glm::dvec3& direction) const;
   std::optional<truth::Hit> trace(const glm::dvec3& origin, const glm::dvec3& direction) const;
   glm::dvec3 shade(const glm::dvec3& origin, const truth::Hit& hit) const;
 
  private:
   std::vector<const SceneDraw*> draws_;
+  const cube::Chain* environment_ = nullptr;
   std::unique_ptr<truth::RayTracer> tracer_;
 };
 

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -37,9 +40,15 @@ struct DrawPlan {
   std::string material;
   Features features;          // exact: light count, precision, correction
   uint64_t key = 0;
-  std::string probe;          // "" when not reflective
+  std::string probe;          // the probe it samples; "" for none
+  bool environment = false;   // reflective with no probe: samples the scene's environment, uncorrected
   GlossUse gloss;
   std::vector<int> levels;    // the probe levels it samples
+  // Its material's parameters as the draw uses them (1 value, or 3 for a
+  // colour), and the glTF textures it samples per term: what the package's
+  // draw record carries.
+  std::map<std::string, std::vector<double>> params;
+  std::vector<std::pair<Term, std::shared_ptr<const scene::GltfTexture>>> gltf_textures;
   // How the package, the report and `glint check` name it: NAME, or
   // VIEW/NAME for a view's own object.
   std::string label() const { return view.empty() ? name : view + "/" + name; }
@@ -47,7 +56,7 @@ struct DrawPlan {
 
 struct ProbePlan {
   std::string name;
-  const scene::Probe* probe = nullptr;
+  const scene::Probe* probe = nullptr;  // null for the scene's environment
   int face_size = 0, levels = 0;
   bake::Layout layout;             // the chain's exponents and gloss → level (probe_layout)
   double sharpest_gloss = 0.0;     // the largest gloss served (a mirror counts as 1)
@@ -67,6 +76,9 @@ struct ViewPlan {
 struct BuildPlan {
   std::vector<DrawPlan> draws;    // scene instances in order, then every view's objects
   std::vector<ProbePlan> probes;  // in scene order; only those some draw samples
+  // The scene's environment map, baked: what draws without a probe
+  // reflect, and the background of captures and views (level 0 always).
+  std::optional<ProbePlan> environment;
   std::vector<ViewPlan> views;
   std::set<uint64_t> keys;        // the package's variants
   std::vector<Features> features; // one per key, in key order

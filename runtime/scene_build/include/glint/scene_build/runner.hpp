@@ -53,6 +53,10 @@ struct BuildOutcome {
   Work work;
   std::vector<std::filesystem::path> inputs;  // every file the build read (the depfile's dependencies)
   std::vector<std::string> errors;    // formatted ("file:line:col: error: ..." for materials)
+  // What the build noticed but did not refuse (glTF data no material takes,
+  // a probe face that sees nothing): report.json's "warnings", so an
+  // up-to-date build still says them.
+  std::vector<std::string> warnings;
   nlohmann::ordered_json report;      // OUT/report.json
   nlohmann::ordered_json timings;     // OUT/timings.json (of the run that produced OUT)
 };
