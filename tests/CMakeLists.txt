@@ -134,3 +134,8 @@ add_test(NAME test_diagnostics COMMAND test_diagnostics)
 # devices and FIFOs, tampered packages, maximums.
 glint_test(test_hostile test_hostile.cpp)
 target_link_libraries(test_hostile PRIVATE glint_scene glint_package)
+
+# Real content (docs/scene.md): the composed bathroom and the product shot,
+# composition, glTF values, probe assignment, the environment, empty views.
+glint_test(test_content test_content.cpp)
+target_link_libraries(test_content PRIVATE glint_scene glint_probes PkgConfig::OIIO)
