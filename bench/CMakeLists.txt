@@ -49,3 +49,10 @@ add_dependencies(bench_cmft glint)
 add_executable(bench_catalogue bench_catalogue.cpp)
 glint_target_defaults(bench_catalogue)
 target_link_libraries(bench_catalogue PRIVATE fmt::fmt)
+
+# Placements, whole processes: `build/bench/bench_placements [--counts 1,10,100] GLINT`
+# (docs/performance.md, "Placements").
+add_executable(bench_placements bench_placements.cpp)
+glint_target_defaults(bench_placements)
+target_link_libraries(bench_placements PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_placements PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -62,16 +62,23 @@ void print_summary(const BuildArgs& a, const scene_build::BuildOutcome& o) {
                ratio(p["texels_full"].get<double>(), std::max(1.0, p["texels_baked"].get<double>())));
   }
   const json& tm = o.timings;
-  fmt::print("savings: levels {}/{} filtered, texels {} of {} ({} fewer)", s["levels_baked"].get<uint64_t>(),
-             s["levels_full"].get<uint64_t>(), s["texels_baked"].get<uint64_t>(), s["texels_full"].get<uint64_t>(),
-             ratio(s["texels_full"].get<double>(), std::max(1.0, s["texels_baked"].get<double>())));
-  if (tm.contains("bake_seconds")) {
-    fmt::print(", bake {:.2f} s", tm["bake_seconds"].get<double>());
-    if (tm.contains("bake_full_seconds"))
-      fmt::print(" against {:.2f} s for the full chains ({})", tm["bake_full_seconds"].get<double>(),
-                 ratio(tm["bake_full_seconds"].get<double>(), tm["bake_seconds"].get<double>()));
+  if (r.contains("environment"))
+    fmt::print("environment: {} (draws without a probe reflect it, uncorrected)\n",
+               r["environment"]["file"].get<std::string>());
+  if (s["texels_full"].get<uint64_t>() == 0) {
+    fmt::print("savings: no probe chains to filter\n");
+  } else {
+    fmt::print("savings: levels {}/{} filtered, texels {} of {} ({} fewer)", s["levels_baked"].get<uint64_t>(),
+               s["levels_full"].get<uint64_t>(), s["texels_baked"].get<uint64_t>(), s["texels_full"].get<uint64_t>(),
+               ratio(s["texels_full"].get<double>(), std::max(1.0, s["texels_baked"].get<double>())));
+    if (tm.contains("bake_seconds")) {
+      fmt::print(", bake {:.2f} s", tm["bake_seconds"].get<double>());
+      if (tm.contains("bake_full_seconds"))
+        fmt::print(" against {:.2f} s for the full chains ({})", tm["bake_full_seconds"].get<double>(),
+                   ratio(tm["bake_full_seconds"].get<double>(), tm["bake_seconds"].get<double>()));
+    }
+    fmt::print("\n");
   }
-  fmt::print("\n");
   if (r.contains("full_library")) {
     const json& f = r["full_library"];
     fmt::print("full library: {} variants ({}), {} modules ({}), {} ({}), {} SPIR-V instructions ({})\n",

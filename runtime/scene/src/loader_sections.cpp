@@ -125,7 +125,8 @@ void Loader::read_probe(Object& o, Probe& p) {
   p.influence_max = p.shape == ProxyShape::box ? p.box_max : p.center + glm::dvec3(p.radius);
   if (const json* inf = o.get("influence")) {
     Object b(*inf, o.field("influence"), label, errors);
-    const bool have = b.vec3("min", p.influence_min, true) & b.vec3("max", p.influence_max, true);
+    const bool have_min = b.vec3("min", p.influence_min, true);  // both read: each error reported
+    const bool have = b.vec3("max", p.influence_max, true) && have_min;
     b.finish();
     if (have && glm::any(glm::greaterThan(p.influence_min, p.influence_max)))
       o.error(o.field("influence"), "min is above max along some axis");
