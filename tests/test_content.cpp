@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <tuple>
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
@@ -46,7 +47,8 @@ void absolutize_binding(json& v) {
 
 // The composed bathroom with every path absolute, `edit` applied, written
 // into `dir`.
-fs::path composed_copy(const TempDir& dir, const std::function<void(json&)>& edit = {}) {
+fs::path composed_copy(const TempDir& dir, const std::function<void(json&)>& edit = {},
+                       const std::string& name = "composed.scene.json") {
   json j = json::parse(read_bytes(kComposed));
   for (auto& [key, f] : j["files"].items()) {
     if (f.is_string()) {
@@ -64,7 +66,7 @@ fs::path composed_copy(const TempDir& dir, const std::function<void(json&)>& edi
   for (auto& [k, t] : j["textures"].items()) t["file"] = absolute(t["file"].get<std::string>());
   j["asset_root"] = scenes_dir().string();  // the .gltf's buffer lies beside it
   if (edit) edit(j);
-  return dir.write("composed.scene.json", j.dump(2));
+  return dir.write(name, j.dump(2));
 }
 
 struct Loaded {
@@ -320,7 +322,8 @@ fs::path write_sky(const TempDir& dir) {
 TEST(Content, ReflectiveDrawsTakeTheirProbeThenTheEnvironmentThenAreAnError) {
   TempDir dir;
   std::vector<std::string> errors;
-  // As shipped: every reflective draw lies in the room probe's volume.
+  // As shipped: each tap has its own probe; every other reflective draw
+  // lies in the room probe's volume.
   auto rs = resolve(kComposed, errors);
   ASSERT_TRUE(rs) << fmt::format("{}", fmt::join(errors, "\n"));
   size_t reflective = 0;
@@ -328,7 +331,7 @@ TEST(Content, ReflectiveDrawsTakeTheirProbeThenTheEnvironmentThenAreAnError) {
     if (d.reflective()) {
       ++reflective;
       ASSERT_TRUE(d.probe) << d.instance->name;
-      EXPECT_EQ(d.probe->name, "room");
+      EXPECT_EQ(d.probe->name, d.instance->placement.rfind("tap_", 0) == 0 ? d.instance->placement : "room");
       EXPECT_FALSE(d.reflects_environment);
     }
   EXPECT_GT(reflective, 4u);
@@ -336,6 +339,7 @@ TEST(Content, ReflectiveDrawsTakeTheirProbeThenTheEnvironmentThenAreAnError) {
   // An explicit assignment beats the influence rule.
   const fs::path sky_file = write_sky(dir);
   const fs::path two = composed_copy(dir, [&](json& j) {
+    j["probes"] = json::array({j["probes"][0]});  // the room probe only
     j["probes"].push_back({{"name", "tap"}, {"center", {-0.42, 0.95, -1.9}},
                            {"box", {{"min", {-0.6, 0.85, -2.0}}, {"max", {-0.2, 1.1, -1.7}}}}, {"face_size", 32}});
     j["placements"][4]["probe"] = "tap";  // tap_right, outside the tap probe's volume
@@ -429,13 +433,110 @@ TEST(Content, ClipPlanesHoldTheSceneWhateverItsSize) {
   EXPECT_LE(r.near, r.far * 1e-3);
 }
 
-// --- Whole builds --------------------------------------------------------------
-
 std::string build_command(const fs::path& scene, const fs::path& out) {
   return fmt::format("{} build {} -o {} --max-probe-size 64 --view-scale 0.5 --quiet 2>&1",
                      test::shell_quote(test::glint_exe()), test::shell_quote(scene.string()),
                      test::shell_quote(out.string()));
 }
+
+// --- Object probes -------------------------------------------------------------
+
+TEST(Content, AnObjectProbeIsCapturedAtItsObjectAndTakesItsDraws) {
+  std::vector<std::string> errors;
+  auto rs = resolve(kComposed, errors);
+  ASSERT_TRUE(rs) << fmt::format("{}", fmt::join(errors, "\n"));
+  const scene::Probe* room = rs->scene.find_probe("room");
+  const scene::Probe* tap = rs->scene.find_probe("tap_left");
+  ASSERT_TRUE(room && tap) << "the composed bathroom gives each tap its own probe";
+  // C at the centre of the tap's world bounds; the room's box as its proxy.
+  const probes::SceneDraw* spout = draw_of(*rs, "tap_left/spout");
+  ASSERT_TRUE(spout);
+  const probes::Bounds b = probes::world_bounds(*spout->instance);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(tap->center[k], 0.5 * (b.min[k] + b.max[k]), 1e-12);
+  EXPECT_EQ(tap->box_min, room->box_min);
+  EXPECT_EQ(tap->box_max, room->box_max);
+  EXPECT_EQ(tap->offset_distance, room->offset_distance);
+  // Its own draws take it; no other draw does (its influence is empty).
+  EXPECT_EQ(spout->probe, tap);
+  EXPECT_EQ(draw_of(*rs, "tap_right/spout")->probe->name, "tap_right");
+  EXPECT_EQ(draw_of(*rs, "basin_left/bowl")->probe, nullptr) << "enamel is not reflective";
+  EXPECT_EQ(draw_of(*rs, "cabinet/body")->probe, room);
+  EXPECT_EQ(draw_of(*rs, "room/mirror")->probe, room);
+  EXPECT_TRUE(tap->leaves_out(*spout->instance));
+  EXPECT_FALSE(tap->leaves_out(*draw_of(*rs, "tap_right/spout")->instance));
+}
+
+TEST(Content, AnObjectProbeOutsideItsProxyGrowsTheBoxAndSaysSo) {
+  TempDir dir;
+  // The cabinet moved half through the back wall (z = -2): its centre lies
+  // outside the room's box, its probe's proxy, which then grows to hold it.
+  const fs::path file = composed_copy(dir, [](json& j) {
+    j["placements"][5]["translation"] = {1.05, 0, -2.3};
+    j["probes"].push_back({{"name", "cabinet"}, {"at", "cabinet"}, {"box", j["probes"][0]["box"]}});
+  });
+  std::vector<std::string> errors;
+  auto rs = resolve(file, errors);
+  ASSERT_TRUE(rs) << fmt::format("{}", fmt::join(errors, "\n"));
+  const scene::Probe* p = rs->scene.find_probe("cabinet");
+  ASSERT_TRUE(p);
+  EXPECT_LT(p->center.z, -2.0);
+  EXPECT_LE(p->box_min.z, p->center.z) << "the box holds C";
+  bool warned = false;
+  for (const auto& w : rs->scene.warnings) warned = warned || w.find("probe 'cabinet': warning") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(draw_of(*rs, "cabinet/body")->probe, p);
+}
+
+TEST(Content, ObjectProbesAreCheckedByName) {
+  for (const auto& [edit, field, text] : std::vector<std::tuple<std::function<void(json&)>, std::string, std::string>>{
+           {[](json& j) { j["probes"].push_back({{"name", "t"}, {"at", "tap_lefft"}}); }, "probes[3].at",
+            "did you mean \"tap_left\""},
+           {[](json& j) { j["probes"].push_back({{"name", "t"}, {"at", "tap_left"}, {"center", {0, 1, 0}}}); },
+            "probes[3].center", "not both"}}) {
+    TempDir dir;
+    Loaded l = load(composed_copy(dir, edit));
+    EXPECT_FALSE(l.scene);
+    EXPECT_TRUE(l.has(field, text)) << l.all();
+  }
+}
+
+TEST(Content, AnObjectIsLeftOutOfItsOwnCapture) {
+  TempDir dir;
+  // A chrome basin alone under a sky, with a probe at it: the bowl's inside
+  // faces C, so only leaving the basin out lets every face see the sky
+  // alone. A room probe at the same point, beside it, sees the bowl.
+  const fs::path sky_file = write_sky(dir);
+  const fs::path file = composed_copy(dir, [&](json& j) {
+    j["placements"] = json::array(
+        {{{"name", "basin"}, {"file", "basin"}, {"materials", {{"ceramic", absolute("../materials/metals.glint:chrome")}}}}});
+    j["environment"] = {{"file", sky_file.string()}, {"face_size", 16}};
+    j["probes"] = json::array({{{"name", "basin"}, {"at", "basin"}, {"face_size", 16}}});
+    j["views"] = json::array({{{"name", "v"}, {"eye", {0, 1.4, 1.0}}, {"target", {0, 0.7, 0}}, {"size", {32, 24}},
+                               {"subjects", {"basin"}}}});
+  });
+  std::vector<std::string> errors;
+  auto rs = resolve(file, errors);
+  ASSERT_TRUE(rs) << fmt::format("{}", fmt::join(errors, "\n"));
+  const glm::dvec3 c = rs->scene.find_probe("basin")->center;
+  const fs::path both = composed_copy(dir, [&](json& j) {
+    j = json::parse(read_bytes(file));
+    j["probes"].push_back({{"name", "room"}, {"center", {c.x, c.y, c.z}},
+                           {"box", {{"min", {-3, -1, -3}}, {"max", {3, 3, 3}}}}, {"face_size", 16}});
+    j["probe_assignments"] = {{"basin/bowl", "room"}};
+  }, "both.scene.json");
+  test::CommandResult r = test::run(build_command(file, dir.path() / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* face : {"+X", "-X", "+Y", "-Y", "+Z", "-Z"})
+    EXPECT_NE(r.output.find(fmt::format("probe 'basin': warning: its {} face sees no surface", face)), std::string::npos)
+        << face << "\n" << r.output;
+  r = test::run(build_command(both, dir.path() / "out2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("probe 'room': warning: its -Y face"), std::string::npos) << "the room probe sees the bowl\n"
+                                                                                    << r.output;
+}
+
+// --- Whole builds --------------------------------------------------------------
+
 
 TEST(Content, TheComposedBathroomBuildsWithItsColoursAndPassesCheck) {
   TempDir dir;

@@ -45,9 +45,11 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
     throw std::runtime_error(fmt::format("{} levels exceed the {} a {}² chain has", levels, cube::max_levels(size), size));
   const reference::ProbeValues probe_v = probe_values(probe);
   // Clip planes that hold the whole scene from C.
+  // An object probe leaves its own object out.
+  auto captured_draw = [&](const SceneDraw& d) { return !d.is_view_object && !probe.leaves_out(*d.instance); };
   std::vector<SceneDraw> captured;
   for (const auto& d : rs.draws)
-    if (!d.is_view_object) captured.push_back(d);
+    if (captured_draw(d)) captured.push_back(d);
   const ClipPlanes clip = clip_planes(bounds_of(captured), probe.center);
   Capture cap;
   std::array<std::vector<bool>, 6> covered;  // pass 0's coverage, for every bounce
@@ -57,7 +59,7 @@ Capture capture_probe(FrameRenderer& renderer, const ResolvedScene& rs, const Va
   for (int pass = 0; pass < passes; ++pass) {
     std::vector<DrawItem> items;
     for (const auto& d : rs.draws) {
-      if (d.is_view_object) continue;
+      if (!captured_draw(d)) continue;
       DrawItem it;
       it.draw = &d;
       if (d.reflective() && pass > 0) {

@@ -100,11 +100,13 @@ struct Resolver {
     return d;
   }
 
-  // Explicit, else the influence volume holding the bounds centre (the
-  // nearest capture centre among several), else the environment,
+  // Explicit, else its own object probe, else the influence volume holding
+  // the bounds centre (the nearest capture centre among several), else the environment,
   // uncorrected (docs/scene.md, "Probe assignment").
   bool assign_probe(const scene::Instance& in, SceneDraw& d) const {
     if (!in.probe.empty()) return (d.probe = scene.find_probe(in.probe)) != nullptr;
+    for (const auto& p : scene.probes)
+      if (p.leaves_out(in)) return (d.probe = &p), true;  // its own object probe
     d.probe = assigned_probe(scene, world_bounds(in));
     if (d.probe) return true;
     if (!scene.environment) return false;
@@ -113,6 +115,47 @@ struct Resolver {
     return true;
   }
 };
+
+// Object probes (docs/scene.md, "Object probes"): C at the centre of the
+// object's world bounds; without a proxy of its own, the box of the room
+// probe whose influence holds C, else the scene's bounds; a box that does
+// not hold C grows to hold it (the corrections need C inside), with a warning.
+void place_object_probes(scene::Scene& s) {
+  Bounds all{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
+  for (const auto& in : s.instances) {
+    const Bounds b = world_bounds(in);
+    all.min = glm::min(all.min, b.min), all.max = glm::max(all.max, b.max);
+  }
+  for (auto& p : s.probes) {
+    if (p.at.empty()) continue;
+    Bounds own = {glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (const auto& in : s.instances)
+      if (p.leaves_out(in)) {
+        const Bounds b = world_bounds(in);
+        own.min = glm::min(own.min, b.min), own.max = glm::max(own.max, b.max);
+      }
+    if (own.min.x > own.max.x) continue;  // the loader checked the name; a view object has no bounds here
+    p.center = centre(own);
+    if (!p.proxy_given) {
+      const scene::Probe* room = nullptr;
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& q : s.probes)
+        if (q.at.empty() && q.shape == scene::ProxyShape::box && q.influences(p.center))
+          if (const double d = glm::length(q.center - p.center); d < best) best = d, room = &q;
+      p.shape = scene::ProxyShape::box;
+      p.box_min = room ? room->box_min : all.min;
+      p.box_max = room ? room->box_max : all.max;
+      p.offset_distance = room ? room->offset_distance : scene::default_offset_distance(p.box_min, p.box_max);
+    }
+    if (p.shape != scene::ProxyShape::box) continue;
+    const glm::dvec3 lo = glm::min(p.box_min, p.center), hi = glm::max(p.box_max, p.center);
+    if (lo != p.box_min || hi != p.box_max)
+      s.warnings.push_back(fmt::format(
+          "{}: probe '{}': warning: its object's centre ({}, {}, {}) lies outside its proxy box; the box grows to hold it",
+          s.file.string(), p.name, p.center.x, p.center.y, p.center.z));
+    p.box_min = lo, p.box_max = hi;
+  }
+}
 
 }  // namespace
 
@@ -197,6 +240,7 @@ std::optional<ResolvedScene> resolve_scene(scene::Scene sc, std::vector<std::str
     return std::nullopt;
   }
   rs.library = rs.scene.materials->library;
+  place_object_probes(rs.scene);
   Resolver r{rs.scene, rs.library, errors};
   for (size_t i = 0; i < rs.scene.instances.size(); ++i)
     if (auto d = r.resolve(rs.scene.instances[i], fmt::format("instance '{}'", rs.scene.instances[i].name), false))

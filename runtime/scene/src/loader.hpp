@@ -55,6 +55,7 @@ struct Loader {
   void file_name(Object& o, std::string& out);
   const json* array(Object& o, const std::string& key);
   void colour(Object& o, const std::string& key, glm::dvec3& out);
+  void check_object_probes();
   void check_references();
   void check_names();
   void check_subjects();

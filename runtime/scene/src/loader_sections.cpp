@@ -102,14 +102,20 @@ bool Loader::read_proxy(Object& o, Probe& p) {
               fmt::format("min.{0} = {1} is above max.{0} = {2}", "xyz"[k], p.box_min[k], p.box_max[k]));
       return false;
     }
-  p.offset_distance = (p.box_max.x - p.box_min.x + p.box_max.y - p.box_min.y + p.box_max.z - p.box_min.z) / 6.0;
+  p.offset_distance = default_offset_distance(p.box_min, p.box_max);
   return true;
 }
 
 void Loader::read_probe(Object& o, Probe& p) {
   file_name(o, p.name);
-  const bool have_center = o.vec3("center", p.center, true);
-  const bool proxy_ok = read_proxy(o, p);
+  // An object probe takes its centre (and, unless given, its proxy) from
+  // its object once the draws are resolved.
+  o.string("at", p.at);
+  if (!p.at.empty() && o.get("center")) o.error(o.field("center"), "an object probe (\"at\") is captured at its "
+                                                                  "object's centre: give \"at\" or \"center\", not both");
+  const bool have_center = p.at.empty() && o.vec3("center", p.center, true);
+  p.proxy_given = p.at.empty() || o.get("box") || o.get("sphere");
+  const bool proxy_ok = p.proxy_given && read_proxy(o, p);
   if (proxy_ok && have_center && p.shape == ProxyShape::box)
     for (int k = 0; k < 3; ++k)
       if (p.center[k] < p.box_min[k] || p.center[k] > p.box_max[k]) {
@@ -120,9 +126,11 @@ void Loader::read_probe(Object& o, Probe& p) {
                             p.box_max.y, p.box_max.z, "xyz"[k]));
         break;
       }
-  // The influence volume: the proxy's box (a sphere's bounding box) unless given.
+  // The influence volume: the proxy's box (a sphere's bounding box) unless
+  // given; an object probe's is empty unless given (its own draws take it).
   p.influence_min = p.shape == ProxyShape::box ? p.box_min : p.center - glm::dvec3(p.radius);
   p.influence_max = p.shape == ProxyShape::box ? p.box_max : p.center + glm::dvec3(p.radius);
+  if (!p.at.empty()) p.influence_min = glm::dvec3(1.0), p.influence_max = glm::dvec3(-1.0);
   if (const json* inf = o.get("influence")) {
     Object b(*inf, o.field("influence"), label, errors);
     const bool have_min = b.vec3("min", p.influence_min, true);  // both read: each error reported

@@ -3,6 +3,7 @@
 // placements, bindings) and loader_sections.cpp (the rest).
 #include "glint/scene/scene.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 
 #include "glint/base/files.hpp"
 #include "glint/base/names.hpp"
+#include "glint/base/suggest.hpp"
 #include "loader.hpp"
 
 namespace glint::scene {
@@ -24,6 +26,11 @@ const View* Scene::find_view(const std::string& name) const {
   for (const auto& v : views)
     if (v.name == name) return &v;
   return nullptr;
+}
+
+double default_offset_distance(const glm::dvec3& box_min, const glm::dvec3& box_max) {
+  const glm::dvec3 size = box_max - box_min;
+  return (size.x + size.y + size.z) / 6.0;
 }
 
 bool Probe::influences(const glm::dvec3& p) const {
@@ -134,10 +141,28 @@ void Loader::check_assignments() {
                              names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
+// An object probe's "at" names a placement or an instance.
+void Loader::check_object_probes() {
+  if (!probes_ok || !geometry_ok) return;
+  std::vector<std::string> names;
+  for (const auto& p : sources.placements)
+    if (!p.name.empty()) names.push_back(p.name);
+  for (const auto& in : scene.instances) names.push_back(in.name);
+  for (size_t i = 0; i < scene.probes.size(); ++i) {
+    const Probe& p = scene.probes[i];
+    if (p.at.empty() || std::find(names.begin(), names.end(), p.at) != names.end()) continue;
+    const std::string near = nearest(p.at, names);
+    errors.add(label, key_path(index_path("probes", i), "at"),
+               fmt::format("no placement or instance is named \"{}\"{}", p.at,
+                           near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+  }
+}
+
 void Loader::check_references() {
   check_names();
   check_subjects();
   check_assignments();
+  check_object_probes();
   for (const auto& need : texture_needs)
     if (!scene.textures.count(need.what) && !listed_textures.count(need.what))
       errors.add(label, need.field,

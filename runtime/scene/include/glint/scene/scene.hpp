@@ -94,7 +94,18 @@ struct Probe {
   // probe (docs/scene.md, "Probe assignment"); the proxy's box unless given.
   glm::dvec3 influence_min{0.0}, influence_max{0.0};
   bool influences(const glm::dvec3& p) const;
+  // An object probe (docs/scene.md, "Object probes"): the placement or
+  // instance it belongs to ("" for a room probe). Its C is the centre of
+  // that object's world bounds, the object is left out of its own capture
+  // and its draws take this probe; without a proxy of its own it takes the
+  // box of the room probe holding C (else the scene's bounds).
+  std::string at;
+  bool proxy_given = true;  // false: the resolver sets the proxy (object probes only)
+  bool leaves_out(const Instance& in) const { return !at.empty() && (in.placement == at || in.name == at); }
 };
+
+// offset(d)'s default distance for a box proxy: the mean of its half-sizes.
+double default_offset_distance(const glm::dvec3& box_min, const glm::dvec3& box_max);
 
 // The map outside the room: where a capture's or the truth's ray escapes,
 // what a reflective draw without a probe reflects, a view's background.
