@@ -246,6 +246,11 @@ TEST(Content, ATextureThatFailsToDecodeInsideAGlbNamesItsImageAndMaterial) {
   Loaded l = load(composed_copy(dir, [&](json& j) { j["files"]["cabinet"]["file"] = broken.string(); }));
   EXPECT_FALSE(l.scene);
   EXPECT_TRUE(l.has("images[0]", "glTF material \"oak\" does not decode")) << l.all();
+  EXPECT_EQ(std::count_if(l.errors.begin(), l.errors.end(),
+                          [](const std::string& e) { return e.find("does not decode") != std::string::npos; }),
+            1)
+      << "once, though both doors sample it\n"
+      << l.all();
 }
 
 // --- Probe assignment --------------------------------------------------------
@@ -578,6 +583,25 @@ TEST(Content, TheComposedBathroomBuildsWithItsColoursAndPassesCheck) {
   const test::CommandResult c = test::run(fmt::format(
       "{} check {} --package {} 2>&1", test::shell_quote(test::glint_exe()), test::shell_quote(kComposed.string()),
       test::shell_quote((dir.path() / "out/package").string())));
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+}
+
+TEST(Content, ADrawSamplingAGltfImageItsMaterialLacksSamplesWhiteAndPassesCheck) {
+  TempDir dir;
+  // The cabinet's lacquer has a colour but no image: bound to oiled_wood,
+  // which samples texture(gltf("base_color")), it samples white.
+  const fs::path file = composed_copy(dir, [](json& j) {
+    j["placements"] = json::array({{{"name", "cabinet"}, {"file", "cabinet"}, {"translation", {1.05, 0, -2.0}}}});
+    j["probes"] = json::array({j["probes"][0]});  // the room probe: the taps are not placed
+    j["files"]["cabinet"]["materials"]["lacquer"] = absolute("../materials/furniture.glint:oiled_wood");
+    j["views"] = json::array({{{"name", "v"}, {"eye", {1.05, 0.9, 0}}, {"target", {1.05, 0.4, -1.8}},
+                               {"size", {32, 24}}, {"subjects", {"cabinet"}}}});
+  });
+  const test::CommandResult r = test::run(build_command(file, dir.path() / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const test::CommandResult c =
+      test::run(fmt::format("{} check {} --package {} 2>&1", test::shell_quote(test::glint_exe()),
+                            test::shell_quote(file.string()), test::shell_quote((dir.path() / "out/package").string())));
   EXPECT_EQ(c.exit_code, 0) << c.output;
 }
 

@@ -96,8 +96,12 @@ std::vector<std::string> check_draw(const package::Package& pkg, const probes::S
     const package::TextureDescriptor* td = nullptr;
     for (const auto& x : s->material->textures)
       if (x.term == term_name(t)) td = &x;
-    // A glTF texture is the draw's own, shipped with its draw record.
-    if (td && is_gltf_texture(td->name)) td = draw_texture(pkg, name, term_name(t));
+    // A glTF texture is the draw's own, shipped with its draw record; a
+    // glTF material without that image samples white (nothing shipped).
+    if (td && is_gltf_texture(td->name)) {
+      td = draw_texture(pkg, name, term_name(t));
+      if (!td) continue;
+    }
     if (!td) {
       out.push_back(fmt::format("{}: the manifest names no {} texture", who, term_name(t)));
     } else if (td->file.empty()) {

@@ -17,6 +17,12 @@ namespace fs = std::filesystem;
 
 glm::dvec3 centre(const Bounds& b) { return 0.5 * (b.min + b.max); }
 
+// The empty box (min above max), which any union replaces.
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Bounds kEmpty{glm::dvec3(kInf), glm::dvec3(-kInf)};
+Bounds united(const Bounds& a, const Bounds& b) { return {glm::min(a.min, b.min), glm::max(a.max, b.max)}; }
+bool is_empty(const Bounds& b) { return b.min.x > b.max.x; }
+
 // What a glTF material gives texture(gltf("SLOT")): its texture, or white
 // where it has none (glTF's absent texture multiplies by 1).
 const ImageRGBA* gltf_texture(const scene::Instance& in, std::string_view slot) {
@@ -121,20 +127,14 @@ struct Resolver {
 // probe whose influence holds C, else the scene's bounds; a box that does
 // not hold C grows to hold it (the corrections need C inside), with a warning.
 void place_object_probes(scene::Scene& s) {
-  Bounds all{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
-  for (const auto& in : s.instances) {
-    const Bounds b = world_bounds(in);
-    all.min = glm::min(all.min, b.min), all.max = glm::max(all.max, b.max);
-  }
+  Bounds all = kEmpty;
+  for (const auto& in : s.instances) all = united(all, world_bounds(in));
   for (auto& p : s.probes) {
     if (p.at.empty()) continue;
-    Bounds own = {glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
+    Bounds own = kEmpty;
     for (const auto& in : s.instances)
-      if (p.leaves_out(in)) {
-        const Bounds b = world_bounds(in);
-        own.min = glm::min(own.min, b.min), own.max = glm::max(own.max, b.max);
-      }
-    if (own.min.x > own.max.x) continue;  // the loader checked the name; a view object has no bounds here
+      if (p.leaves_out(in)) own = united(own, world_bounds(in));
+    if (is_empty(own)) continue;  // the loader checked the name
     p.center = centre(own);
     if (!p.proxy_given) {
       const scene::Probe* room = nullptr;
@@ -151,7 +151,7 @@ void place_object_probes(scene::Scene& s) {
     const glm::dvec3 lo = glm::min(p.box_min, p.center), hi = glm::max(p.box_max, p.center);
     if (lo != p.box_min || hi != p.box_max)
       s.warnings.push_back(fmt::format(
-          "{}: probe '{}': warning: its object's centre ({}, {}, {}) lies outside its proxy box; the box grows to hold it",
+          "{}: probe '{}': warning: its object's centre ({:.4g}, {:.4g}, {:.4g}) lies outside its proxy box; the box grows to hold it",
           s.file.string(), p.name, p.center.x, p.center.y, p.center.z));
     p.box_min = lo, p.box_max = hi;
   }
@@ -160,9 +160,7 @@ void place_object_probes(scene::Scene& s) {
 }  // namespace
 
 Bounds world_bounds(const scene::Instance& in) {
-  Bounds b;
-  b.min = glm::dvec3(std::numeric_limits<double>::infinity());
-  b.max = -b.min;
+  Bounds b = kEmpty;
   for (const auto& p : in.mesh->positions) {
     const glm::dvec3 w = glm::dvec3(in.world * glm::dvec4(glm::dvec3(p), 1.0));
     b.min = glm::min(b.min, w);
@@ -173,12 +171,8 @@ Bounds world_bounds(const scene::Instance& in) {
 }
 
 Bounds bounds_of(const std::vector<SceneDraw>& draws) {
-  Bounds out{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
-  for (const auto& d : draws) {
-    const Bounds b = world_bounds(*d.instance);
-    out.min = glm::min(out.min, b.min);
-    out.max = glm::max(out.max, b.max);
-  }
+  Bounds out = kEmpty;
+  for (const auto& d : draws) out = united(out, world_bounds(*d.instance));
   if (draws.empty()) out = Bounds{glm::dvec3(-1.0), glm::dvec3(1.0)};
   return out;
 }

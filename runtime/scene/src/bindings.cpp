@@ -138,8 +138,13 @@ std::map<std::string, glm::dvec3> param_values(const Material& m, const std::map
       v = it->second.constant;
     } else if (!source.empty() && gltf) {
       const glm::dvec3 g = gltf_value(*gltf, source);
-      v = glm::clamp(g, glm::dvec3(std::isfinite(p.min) ? p.min : 0.0), glm::dvec3(std::isfinite(p.max) ? p.max : 1e6));
-      if (v != g) clamped.push_back(fmt::format("{} {} clamped into '{}''s range [{}, {}]", source, g.x, p.name, p.min, p.max));
+      const double lo = std::isfinite(p.min) ? p.min : 0.0, hi = std::isfinite(p.max) ? p.max : 1e6;
+      v = glm::clamp(g, glm::dvec3(lo), glm::dvec3(hi));
+      if (v != g)
+        clamped.push_back(fmt::format("{} {} clamped into '{}''s range [{}, {}]", source,
+                                      p.type == ParamType::color ? fmt::format("({}, {}, {})", g.x, g.y, g.z)
+                                                                 : fmt::format("{}", g.x),
+                                      p.name, lo, hi));
     }
     out[p.name] = v;
   }

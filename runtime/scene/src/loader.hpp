@@ -71,6 +71,7 @@ struct Loader {
   void bind_instance(Instance& inst, const Bound& b, const GltfFile& file);
   void decode_gltf_textures(const Material& m, GltfFile& file, GltfSource& source);
   std::map<std::pair<const GltfFile*, int>, std::shared_ptr<const GltfTexture>> decoded;
+  std::set<std::pair<const GltfFile*, int>> failed;  // images that did not decode (reported once)
   std::set<std::string> warned;
 
   // loader_sections.cpp

@@ -118,7 +118,9 @@ void Loader::decode_gltf_textures(const Material& m, GltfFile& file, GltfSource&
     for (const ColorInput* c : {&m.ambient.color, &m.diffuse.color, &m.specular.color, &m.emissive})
       sampled = sampled || (c->texture && *c->texture == gltf_texture_name(slot));
     if (!sampled) return;
-    auto& cached = decoded[{&file, t.image}];
+    const auto at = std::make_pair(&file, t.image);
+    if (failed.count(at)) return;  // reported once, at its first draw
+    auto& cached = decoded[at];
     if (!cached) {
       const vk::GltfImage& image = file.model.images[size_t(t.image)];
       auto img = std::make_shared<GltfTexture>();
@@ -129,6 +131,8 @@ void Loader::decode_gltf_textures(const Material& m, GltfFile& file, GltfSource&
                           problem)) {
         errors.add(file.label, fmt::format("images[{}]", t.image),
                    fmt::format("the {} of glTF material \"{}\" does not decode: {}", what, source.data.name, problem));
+        decoded.erase(at);
+        failed.insert(at);
         return;
       }
       cached = std::move(img);
