@@ -417,6 +417,42 @@ TEST(Content, TheEnvironmentBakesInTheLatLongConvention) {
   EXPECT_EQ(probes::environment_radiance(nullptr, {0, 0, -1}), glm::dvec3(0.0)) << "no environment: black";
 }
 
+TEST(Content, TheTruthAndTheCapturesSeeTheEnvironment) {
+  // A mirror ball at the probe's centre under a sky, the only geometry far
+  // to its side: probe and truth must both see the sky where rays escape,
+  // so the uncorrected lookup matches the truth closely (a truth on black
+  // would be off by the whole sky).
+  TempDir dir;
+  const fs::path sky_file = write_sky(dir);
+  const json scene = {
+      {"glint_scene", 1},
+      {"asset_root", scenes_dir().string()},
+      {"files", {{"basin", absolute("composed/basin.glb")}}},
+      {"placements", json::array({{{"name", "basin"}, {"file", "basin"}, {"translation", {3, 0, 0}}}})},
+      {"materials", {{"ceramic", absolute("../materials/ceramics.glint:matte_ceramic")}}},
+      {"lights", json::array({{{"name", "l"}, {"position", {0, 3, 0}}}})},
+      {"environment", {{"file", sky_file.string()}, {"face_size", 32}}},
+      {"probes", json::array({{{"name", "p"}, {"center", {0, 1, 0}},
+                               {"box", {{"min", {-20, -20, -20}}, {"max", {20, 20, 20}}}}, {"face_size", 32}}})},
+      {"views", json::array({{{"name", "ball"}, {"eye", {0, 1.3, 1.2}}, {"target", {0, 1, 0}}, {"fov", 40},
+                              {"size", {64, 48}}, {"subjects", {"ball"}},
+                              {"objects", json::array({{{"name", "ball"}, {"mesh", "sphere"}, {"radius", 0.3},
+                                                        {"position", {0, 1, 0}}, {"probe", "p"},
+                                                        {"material", absolute("../materials/metals.glint:mirror")}}})}}})}};
+  const fs::path file = dir.write("sky.scene.json", scene.dump(1));
+  const test::CommandResult r = test::run(fmt::format(
+      "{} probes {} --report {} --samples 16 --repeats 1 -q 2>&1", test::shell_quote(test::glint_exe()),
+      test::shell_quote(file.string()), test::shell_quote((dir.path() / "report").string())));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json report = json::parse(read_bytes(dir.path() / "report/probes.json"));
+  const json& kinds = report["views"][0]["kinds"];
+  ASSERT_FALSE(kinds.empty());
+  const double rmse = kinds[0]["error"]["rmse"];
+  std::cout << "mirror ball under the sky, kind " << kinds[0]["kind"] << ": RMSE " << rmse << " against the truth\n";
+  EXPECT_EQ(kinds[0]["kind"], "none");
+  EXPECT_LT(rmse, 0.03);
+}
+
 TEST(Content, ClipPlanesHoldTheSceneWhateverItsSize) {
   // A model 745 m across seen from 1 km: nothing is clipped.
   const probes::Bounds big{{-372.5, 0, -372.5}, {372.5, 200, 372.5}};

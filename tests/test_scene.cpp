@@ -95,7 +95,8 @@ struct NodeSpec {
 // "paint" (or none), the given nodes (node 0 is the scene's root unless
 // `roots` says otherwise) and point lights.
 std::string small_glb(const std::vector<NodeSpec>& nodes, std::vector<int> roots = {0},
-                      std::vector<std::pair<std::string, double>> lights = {}, bool with_material = true) {
+                      std::vector<std::pair<std::string, double>> lights = {}, bool with_material = true,
+                      double light_range = 0.0) {
   tinygltf::Model m;
   m.asset.version = "2.0";
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -136,6 +137,7 @@ std::string small_glb(const std::vector<NodeSpec>& nodes, std::vector<int> roots
     l.type = "point";
     l.color = {1.0, 0.5, 0.25};
     l.intensity = intensity;
+    l.range = light_range;
     m.lights.push_back(l);
   }
   for (const auto& n : nodes) {
@@ -322,6 +324,22 @@ TEST(Scene, NodeTransformsComposeThroughTheHierarchy) {
   EXPECT_EQ(world_point(*m, 2), glm::dvec3(0, 1, -5));
   EXPECT_EQ(c->gltf_material, "paint");
   EXPECT_EQ(c->material.name, "painted_plaster");
+}
+
+TEST(Scene, ALightsRangeScalesWithItsFilesUnits) {
+  TempDir dir;
+  NodeSpec root{"root", 0, {1}, {}, {}, {}, {}};
+  NodeSpec lamp{"lamp_node", -1, {}, {0, 2000, 0}, {}, {}, {}, 0};
+  dir.write("mm.glb", small_glb({root, lamp}, {0}, {{"lamp", 1.0}}, true, 1500.0));
+  json j = small_scene("");
+  j.erase("geometry");
+  j["files"] = {{"product", {{"file", "mm.glb"}, {"units", "mm"}}}};
+  j["placements"] = json::array({{{"name", "a"}, {"file", "product"}, {"scale", 2.0}}});
+  Loaded l = load_json(dir, j);
+  ASSERT_TRUE(l.scene) << l.all();
+  ASSERT_EQ(l.scene->lights.size(), 1u);
+  EXPECT_NEAR(l.scene->lights[0].position.y, 4.0, 1e-12) << "2000 mm, placed at scale 2";
+  EXPECT_NEAR(l.scene->lights[0].range, 3.0, 1e-12) << "1500 mm, placed at scale 2";
 }
 
 TEST(Scene, ReadsPunctualLightsAtTheirNodes) {

@@ -14,9 +14,12 @@
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker_vulkan/filter_vulkan.hpp"
 #include "glint/base/atomic_file.hpp"
+#include "glint/base/files.hpp"
+#include "glint/base/hash.hpp"
 #include "glint/compiler/cache.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/probes/capture.hpp"
+#include "glint/probes/environment.hpp"
 #include "scene_common.hpp"
 
 namespace fs = std::filesystem;
@@ -78,20 +81,26 @@ int run_capture(const CaptureArgs& a) {
     return fmt::print(stderr, "glint: internal error: {}\n", error), kExitInternal;
   auto ctx = open_vulkan(a.device, false);
   if (!ctx) return kExitUserError;
+  std::optional<probes::BakedEnvironment> environment;  // behind the room, as glint build captures
+  if (!probes::background_of(rs->scene, environment, error)) return fail(error);
+  o.background = environment ? &environment->chain : nullptr;
+  std::string environment_hash;  // what the cube records it saw, as glint build's do
+  if (environment)
+    if (const FileBytes f = read_regular_file(rs->scene.environment->file); f.bytes) environment_hash = content_hash(*f.bytes);
   probes::FrameRenderer renderer(*ctx);
   probes::Capture cap = probes::capture_probe(renderer, *rs, variants, *probe, o);
   progress.finish();
 
   cube::Ktx2Options k;
   k.format = choose_cube_format(a.format, cap.environment, a.output, a.quiet);
-  k.key_values = probes::capture_key_values(*probe, o, false);
+  k.key_values = probes::capture_key_values(*probe, o, false, environment_hash);
   // Every output as one set (OutputSet): all or none.
   OutputSet outputs;
   if (!outputs.add(a.output, cube::encode_ktx2(cap.environment, k), error)) return fail(error);
   if (!a.distance.empty()) {
     cube::Ktx2Options kd;
     kd.format = cube::Ktx2Format::rgba32f;  // inverse distances need fp32's precision
-    kd.key_values = probes::capture_key_values(*probe, o, true);
+    kd.key_values = probes::capture_key_values(*probe, o, true, environment_hash);
     if (!outputs.add(a.distance, cube::encode_ktx2(cap.inverse_distance, kd), error)) return fail(error);
   }
   if (!a.preview.empty() && !bake::add_previews(a.preview, cap.environment, 0.0, outputs, error)) return fail(error);

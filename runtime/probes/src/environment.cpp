@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -28,6 +29,14 @@ std::optional<BakedEnvironment> bake_environment(const scene::Environment& env, 
   out.chain = std::move(r.chain);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+bool background_of(const scene::Scene& scene, std::optional<BakedEnvironment>& out, std::string& error) {
+  out.reset();
+  if (!scene.environment) return true;
+  out = bake_environment(*scene.environment, scene.environment->face_size, 1, {}, error);
+  if (!out) error = fmt::format("{}: environment: {}", scene.file.string(), error);
+  return out.has_value();
 }
 
 glm::dvec3 environment_radiance(const cube::Chain* env, const glm::dvec3& dir) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "glint/probes/report.hpp"
+#include "glint/probes/environment.hpp"
 #include "glint/runtime/renderer.hpp"
 
 namespace glint::probes {
@@ -306,11 +307,17 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
   progress("compile", 0, 1);
   if (!variants.build(plan.features, o.cache, o.threads, error)) return false;
   progress("compile", 1, 1);
+  // Rays that escape the geometry see the environment, in the captures and
+  // in the truth alike.
+  std::optional<BakedEnvironment> environment;
+  if (!background_of(rs.scene, environment, error)) return false;
+  const cube::Chain* background = environment ? &environment->chain : nullptr;
   FrameRenderer renderer(ctx);
   std::map<const scene::Probe*, Capture> captures;
   for (const scene::Probe* p : plan.probes) {
     CaptureOptions co = o.capture;
     co.progress = o.progress;
+    co.background = background;
     Capture c = capture_probe(renderer, rs, variants, *p, co);
     out.capture_seconds += c.capture_seconds;
     out.bake_seconds += c.bake_seconds;
@@ -318,7 +325,7 @@ bool run_probe_report(const vk::Context& ctx, const ResolvedScene& rs, const Rep
     out.levels = c.environment.level_count();
     captures.emplace(p, std::move(c));
   }
-  SceneTracer tracer(rs);
+  SceneTracer tracer(rs, background);
   for (size_t i = 0; i < plan.views.size(); ++i) {
     progress("views", i, plan.views.size());
     out.views.push_back(measure_view(renderer, tracer, plan.views[i], variants, captures, o));

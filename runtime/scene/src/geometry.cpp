@@ -1,8 +1,10 @@
 // The .glb of a scene: node hierarchy → instances with world transforms,
 // KHR_lights_punctual point lights → scene lights, once per placement.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -216,8 +218,12 @@ bool walk_nodes(const GltfFile& file, const Errors& errors, const Placement& at,
       // docs/scene.md: glint's lights have no falloff, so the intensity (cd)
       // is read as a plain factor on the colour for both terms.
       light.diffuse = light.specular = gl.color * gl.intensity;
-      // KHR_lights_punctual: range undefined (tinygltf reads 0) is infinite.
-      if (gl.range > 0.0) light.range = gl.range;
+      // KHR_lights_punctual: range undefined (tinygltf reads 0) is infinite;
+      // a range is in the node's units, so it scales with the placement's
+      // units and the node's transform (the largest axis scale).
+      const double scale = std::max({glm::length(glm::dvec3(world[0])), glm::length(glm::dvec3(world[1])),
+                                     glm::length(glm::dvec3(world[2]))});
+      if (gl.range > 0.0) light.range = gl.range * scale;
       lights.push_back(std::move(light));
     }
   }

@@ -30,6 +30,11 @@ struct BakedEnvironment {
 std::optional<BakedEnvironment> bake_environment(const scene::Environment& env, int face_size, int levels,
                                                  const bake::FilterOptions& filter, std::string& error);
 
+// The scene's environment as captures and the truth see it (level 0 at its
+// face size): nothing when the scene has none, false with `error` when it
+// does not read.
+bool background_of(const scene::Scene& scene, std::optional<BakedEnvironment>& out, std::string& error);
+
 // What the environment shows along `dir`: level 0, bilinear; black without one.
 glm::dvec3 environment_radiance(const cube::Chain* env, const glm::dvec3& dir);
 
