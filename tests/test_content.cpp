@@ -451,6 +451,16 @@ TEST(Content, TheTruthAndTheCapturesSeeTheEnvironment) {
   std::cout << "mirror ball under the sky, kind " << kinds[0]["kind"] << ": RMSE " << rmse << " against the truth\n";
   EXPECT_EQ(kinds[0]["kind"], "none");
   EXPECT_LT(rmse, 0.03);
+  // The truth (the report picture's first panel) shows the sky in the ball,
+  // not black: at the ball's centre the reflection looks back past the eye.
+  auto in = OIIO::ImageInput::open((dir.path() / "report/ball.png").string());
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  const float* centre = &px[(size_t(24) * spec.width + 32) * spec.nchannels];
+  std::cout << "truth at the ball's centre: " << centre[0] << " " << centre[1] << " " << centre[2] << "\n";
+  EXPECT_GT(centre[0] + centre[1] + centre[2], 0.6f) << "the truth sees the environment";
 }
 
 TEST(Content, ClipPlanesHoldTheSceneWhateverItsSize) {
