@@ -63,8 +63,14 @@ std::unique_ptr<ScenePackage> make_scene_package() {
     filter.materials->insert(d.material->name);
     filter.keys->insert(d.features.key());
     if (!seen.insert(d.instance->name).second) continue;
-    s->scene.draws.push_back({d.instance->name, d.material->name, d.features.key(), d.features.lights,
-                              d.features.precision, d.probe ? d.probe->name : ""});
+    manifest::DrawRecord r;
+    r.name = d.instance->name;
+    r.material = d.material->name;
+    r.key = d.features.key();
+    r.lights = d.features.lights;
+    r.precision = d.features.precision;
+    r.probe = d.probe ? d.probe->name : "";
+    s->scene.draws.push_back(r);
   }
   s->plan = plan_variants(s->rs->library.buildable(), filter);
   BuildOptions options;
@@ -143,7 +149,9 @@ TEST(Check, ACompleteScenePackagePasses) {
     ASSERT_TRUE(sel) << d.name << ": " << error;
     EXPECT_EQ(sel->variant->key, d.key) << d.name;
     EXPECT_EQ(sel->environment.has_value(), q.probe.has_value()) << d.name;
-    if (sel->environment && !d.probe.empty()) EXPECT_EQ(sel->environment->name, d.probe) << d.name;
+    if (sel->environment && !d.probe.empty()) {
+      EXPECT_EQ(sel->environment->name, d.probe) << d.name;
+    }
   }
   const json& probe = pkg->manifest()["probes"][0];
   EXPECT_EQ(probe["block"]["center"].size(), 4u);
@@ -201,6 +209,6 @@ TEST(Check, AMissingVariantNamesTheDrawMaterialAndKey) {
   std::string error;
   auto pkg = package::Package::open(s->package, error);
   ASSERT_TRUE(pkg) << error;
-  EXPECT_FALSE(pkg->select("chrome", {3, "full"}, error));
+  EXPECT_FALSE(pkg->select("chrome", {3, "full", std::nullopt}, error));
   EXPECT_EQ("glint: error: draw 'tap': " + error + "\n", line);
 }

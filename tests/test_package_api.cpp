@@ -98,7 +98,7 @@ TEST(PackageApi, SelectsEveryVariantOfEveryMaterialAndReadsItsModules) {
       const package::Variant* v = p.find_variant(k);
       ASSERT_TRUE(v) << key_hex(k);
       std::string error;
-      auto s = p.select(m.name, {v->features.lights, precision_name(v->features.precision)}, error);
+      auto s = p.select(m.name, {v->features.lights, precision_name(v->features.precision), std::nullopt}, error);
       ASSERT_TRUE(s) << error;
       EXPECT_EQ(s->variant->key, k) << m.name;
       for (const char* stage : {"vert", "frag"}) {
@@ -125,7 +125,7 @@ TEST(PackageApi, SelectNamesTheMissingVariant) {
   const package::Material* chrome = p.find_material("chrome");
   ASSERT_TRUE(chrome);
   EXPECT_TRUE(chrome->lit);
-  EXPECT_FALSE(p.select("chrome", {9, "full"}, error));
+  EXPECT_FALSE(p.select("chrome", {9, "full", std::nullopt}, error));
   EXPECT_NE(error.find("material 'chrome': the package lacks variant "), std::string::npos) << error;
   EXPECT_NE(error.find(std::string("(lights 9, precision full, correction ") + correction_name(chrome->reflection->correction) + ")"), std::string::npos)
       << error;
@@ -193,7 +193,7 @@ TEST(PackageApi, PackMaterialBlockMatchesTheRuntimesFillBlock) {
       const package::Variant* v = p.find_variant(k);
       ASSERT_TRUE(v);
       std::string error;
-      auto sel = p.select(pm.name, {v->features.lights, precision_name(v->features.precision)}, error);
+      auto sel = p.select(pm.name, {v->features.lights, precision_name(v->features.precision), std::nullopt}, error);
       ASSERT_TRUE(sel) << error;
       auto refl = p.read_reflection(*v, error);
       ASSERT_TRUE(refl) << error;
@@ -222,7 +222,7 @@ TEST(PackageApi, PackMaterialBlockTakesParametersAndRefusesUnknownOnes) {
   ASSERT_TRUE(withp);
   const package::Variant* v = p.find_variant(withp->variants[0]);
   std::string error;
-  auto sel = p.select(withp->name, {v->features.lights, precision_name(v->features.precision)}, error);
+  auto sel = p.select(withp->name, {v->features.lights, precision_name(v->features.precision), std::nullopt}, error);
   ASSERT_TRUE(sel) << error;
   auto refl = p.read_reflection(*v, error);
   ASSERT_TRUE(refl);

@@ -77,6 +77,8 @@ TEST(RenderCli, BadInputsAreClearErrors) {
       {"--material " + material("metals.glint", "chrome") + " --env room.hdr -o " + o, "expected pattern or FILE.ktx2"},
       {"--material " + material("metals.glint", "chrome") + " --mesh /nonexistent.glb -o " + o, "/nonexistent.glb: cannot read the glTF file: it does not exist"},
       {"--material " + material("metals.glint", "chrome") + " -o " + shell_quote((dir.path() / "x.tiff").string()), "unsupported image type"},
+      {"--material " + material("metals.glint", "chrome") + " --probe room -o " + o,
+       "--probe picks the probe a scene package ships"},
   };
   for (const auto& c : cases) {
     auto r = run_glint("render " + c.args);

@@ -413,6 +413,8 @@ int write_outputs(const RenderArgs& a, const vk::Frame& frame, const nlohmann::o
 }
 
 int run_render(const RenderArgs& a) {
+  if (a.probe && (a.env != "package" || a.package.empty()))
+    return fail("--probe picks the probe a scene package ships: give it with --package DIR --env package");
   vk::Draw d;
   if (int rc = setup_view(a, d)) return rc;
   // The material: compiled here from FILE:NAME, or taken from a package.
