@@ -551,6 +551,48 @@ TEST(Content, ObjectProbesAreCheckedByName) {
   }
 }
 
+TEST(Content, AutoObjectProbesGiveEveryReflectiveProductItsOwn) {
+  auto resolve_with = [](const TempDir& dir, int view_width, const std::string& name) {
+    const fs::path file = composed_copy(dir, [&](json& j) {
+      j["probes"] = json::array({j["probes"][0]});  // the room probe only
+      j["object_probes"] = "auto";
+      j["views"] = json::array({{{"name", "basins"}, {"eye", {0.1, 1.45, -0.4}}, {"target", {0.1, 0.85, -1.8}},
+                                 {"fov", 55}, {"size", {view_width, view_width * 3 / 4}}}});
+    }, name);
+    std::vector<std::string> errors;
+    auto rs = resolve(file, errors);
+    EXPECT_TRUE(rs) << fmt::format("{}", fmt::join(errors, "\n"));
+    return rs;
+  };
+  TempDir dir;
+  auto rs = resolve_with(dir, 200, "small.scene.json");
+  ASSERT_TRUE(rs);
+  std::set<std::string> names;
+  for (const auto& p : rs->scene.probes) names.insert(p.name);
+  // The reflective products (taps, the enamel basin, the lacquered cabinet);
+  // not the matte basin, and not the room's shell, which spans the scene.
+  EXPECT_EQ(names, (std::set<std::string>{"room", "tap_left", "tap_right", "basin_right", "cabinet"}));
+  for (const auto& p : rs->scene.probes) {
+    if (p.name == "room") continue;
+    EXPECT_EQ(p.at, p.name);
+    EXPECT_GE(p.face_size, 16);
+    EXPECT_LE(p.face_size, 1024);
+    EXPECT_EQ(p.face_size & (p.face_size - 1), 0) << p.name;
+  }
+  EXPECT_EQ(draw_of(*rs, "cabinet/body")->probe->name, "cabinet");
+  EXPECT_EQ(draw_of(*rs, "room/mirror")->probe->name, "room");
+  // A larger picture of the same view asks a larger face of what it shows.
+  auto big = resolve_with(dir, 1600, "big.scene.json");
+  ASSERT_TRUE(big);
+  const int small_face = rs->scene.find_probe("basin_right")->face_size;
+  const int big_face = big->scene.find_probe("basin_right")->face_size;
+  std::cout << "basin_right's auto face size: " << small_face << " at 200 px wide, " << big_face << " at 1600\n";
+  EXPECT_GT(big_face, small_face);
+  // The mode is checked.
+  Loaded l = load(composed_copy(dir, [](json& j) { j["object_probes"] = "yes"; }));
+  EXPECT_TRUE(l.has("object_probes", "give \"auto\" or \"none\"")) << l.all();
+}
+
 TEST(Content, AnObjectIsLeftOutOfItsOwnCapture) {
   TempDir dir;
   // A chrome basin alone under a sky, with a probe at it: the bowl's inside

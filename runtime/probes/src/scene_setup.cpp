@@ -1,10 +1,13 @@
 #include "glint/probes/scene_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <limits>
 #include <set>
 
 #include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "glint/base/gltf_values.hpp"
 #include "glint/compiler/planner.hpp"
@@ -122,6 +125,76 @@ struct Resolver {
   }
 };
 
+// The largest size in pixels the box takes in any of the scene's views (its
+// corners projected; a box around the eye fills the view); 0 without views.
+double largest_on_screen(const scene::Scene& s, const Bounds& b) {
+  double largest = 0.0;
+  for (const auto& v : s.views) {
+    const glm::dmat4 view = glm::lookAt(v.eye, v.target, v.up);
+    const double focal = 0.5 * v.height / std::tan(0.5 * glm::radians(v.fov_degrees));
+    glm::dvec2 lo(kInf), hi(-kInf);
+    bool behind = false;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z);
+      const glm::dvec3 e = glm::dvec3(view * glm::dvec4(corner, 1.0));
+      if (e.z > -1e-6) {
+        behind = true;
+        break;
+      }
+      const glm::dvec2 px = focal * glm::dvec2(e.x, e.y) / -e.z;
+      lo = glm::min(lo, px), hi = glm::max(hi, px);
+    }
+    const double size = behind ? std::max(v.width, v.height)
+                               : std::min(std::max(hi.x - lo.x, hi.y - lo.y), double(std::max(v.width, v.height)));
+    largest = std::max(largest, size);
+  }
+  return largest;
+}
+
+// "object_probes": "auto" (docs/scene.md, "Object probes"): an object probe
+// for every placement with a reflective draw that takes no probe
+// explicitly, unless a probe is already at it or it spans half the scene
+// (the room's shell, which its own probes serve). Its face size caps at the
+// power of two that holds half its largest on-screen size (a convex mirror
+// shows about two cube faces across itself), in [16, 1024]; 128 without views.
+void add_auto_object_probes(scene::Scene& s, const Library& library) {
+  if (!s.auto_object_probes) return;
+  Bounds all = kEmpty;
+  std::map<std::string, Bounds> placements;
+  std::set<std::string> reflective;
+  for (const auto& in : s.instances) {
+    const Bounds b = world_bounds(in);
+    all = united(all, b);
+    if (in.placement.empty()) continue;
+    placements.try_emplace(in.placement, kEmpty).first->second = united(placements[in.placement], b);
+    const Material* m = library.find(in.material.name);
+    if (m && fold_material(*m).reflection != ReflectionMode::off && in.probe.empty()) reflective.insert(in.placement);
+  }
+  std::set<std::string> names;
+  for (const auto& p : s.probes) {
+    names.insert(p.name);
+    if (!p.at.empty()) reflective.erase(p.at);
+  }
+  const glm::dvec3 scene_size = all.max - all.min;
+  const double half_scene = 0.5 * std::max({scene_size.x, scene_size.y, scene_size.z});
+  for (const std::string& placement : reflective) {
+    const Bounds& b = placements.at(placement);
+    const glm::dvec3 size = b.max - b.min;
+    if (std::max({size.x, size.y, size.z}) > half_scene) continue;
+    scene::Probe p;
+    p.name = names.count(placement) ? placement + "_object" : placement;
+    p.at = placement;
+    p.proxy_given = false;
+    p.influence_min = glm::dvec3(1.0), p.influence_max = glm::dvec3(-1.0);
+    const double on_screen = largest_on_screen(s, b);
+    int face = on_screen > 0 ? 16 : 128;
+    while (on_screen > 0 && face < 1024 && face < 0.5 * on_screen) face *= 2;
+    p.face_size = face;
+    names.insert(p.name);
+    s.probes.push_back(std::move(p));
+  }
+}
+
 // Object probes (docs/scene.md, "Object probes"): C at the centre of the
 // object's world bounds; without a proxy of its own, the box of the room
 // probe whose influence holds C, else the scene's bounds; a box that does
@@ -234,6 +307,7 @@ std::optional<ResolvedScene> resolve_scene(scene::Scene sc, std::vector<std::str
     return std::nullopt;
   }
   rs.library = rs.scene.materials->library;
+  add_auto_object_probes(rs.scene, rs.library);
   place_object_probes(rs.scene);
   Resolver r{rs.scene, rs.library, errors};
   for (size_t i = 0; i < rs.scene.instances.size(); ++i)

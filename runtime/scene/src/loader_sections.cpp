@@ -157,6 +157,10 @@ void Loader::read_probes(Object& root) {
       read_probe(o, p);
       scene.probes.push_back(p);
     }
+  std::string mode = "none";
+  if (root.string("object_probes", mode) && mode != "auto" && mode != "none")
+    root.error("object_probes", fmt::format("\"{}\" is not a mode: give \"auto\" or \"none\"", mode));
+  scene.auto_object_probes = mode == "auto";
   probes_ok = errors.count() == before;
 }
 

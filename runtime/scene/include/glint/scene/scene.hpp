@@ -154,6 +154,9 @@ struct Scene {
   std::vector<View> views;
   std::map<std::string, Texture> textures;
   std::optional<Environment> environment;
+  // "object_probes": "auto": every product with a reflective draw gets an
+  // object probe of its own (docs/scene.md, "Object probes").
+  bool auto_object_probes = false;
   Policy policy;
   // What loading noticed but did not refuse: glTF data no bound material
   // takes, one line per glTF material ("FILE: FIELD: warning: ...").
