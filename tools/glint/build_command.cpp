@@ -56,10 +56,14 @@ void print_summary(const BuildArgs& a, const scene_build::BuildOutcome& o) {
   for (const auto& p : r["probes"]) {
     std::string levels;
     for (int l : p["levels_baked"]) levels += (levels.empty() ? "" : " ") + std::to_string(l);
-    fmt::print("probe {}: {}² (probe asks {}²), {} levels, filtered {}; texels filtered {} of {} in the full chain ({})\n",
-               p["name"].get<std::string>(), p["face_size"].get<int>(), p["full_face_size"].get<int>(),
-               p["levels"].get<int>(), levels, p["texels_baked"].get<uint64_t>(), p["texels_full"].get<uint64_t>(),
-               ratio(p["texels_full"].get<double>(), std::max(1.0, p["texels_baked"].get<double>())));
+    const uint64_t baked = p["texels_baked"].get<uint64_t>(), full = p["texels_full"].get<uint64_t>();
+    fmt::print("probe {}: {}² (probe asks {}²), {} levels, keeps {}; {}\n", p["name"].get<std::string>(),
+               p["face_size"].get<int>(), p["full_face_size"].get<int>(), p["levels"].get<int>(), levels,
+               baked == 0 ? fmt::format("nothing filtered (its draws read the captured level 0 only; the full chain "
+                                        "filters {} texels)",
+                                        full)
+                          : fmt::format("texels filtered {} of {} in the full chain ({})", baked, full,
+                                        ratio(double(full), double(baked))));
   }
   const json& tm = o.timings;
   if (r.contains("environment"))
