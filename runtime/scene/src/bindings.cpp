@@ -49,9 +49,8 @@ bool gltf_source_of(const json& v, const Param& p, std::string& out, std::string
     if (x.type == want) names.push_back(x.name);
   const GltfValue* g = find_gltf_value(name);
   if (!g || g->type != want) {
-    const std::string near = nearest(name, names);
     return problem = fmt::format("a {} parameter takes a glTF value of: {}{}", type_name(p.type), fmt::join(names, ", "),
-                                 near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)),
+                                 did_you_mean(name, names)),
            false;
   }
   out = g->name;
@@ -106,11 +105,10 @@ bool read_params(const json& params, const std::string& field, const Material& m
     const std::string where = key_path(field, it.key());
     const Param* p = m.find_param(it.key());
     if (!p) {
-      const std::string near = nearest(it.key(), names);
       errors.add(label, where,
                  fmt::format("material '{}' declares no parameter '{}' (it declares: {}){}", m.name, it.key(),
                              names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")),
-                             near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+                             did_you_mean(it.key(), names)));
       ok = false;
       continue;
     }

@@ -39,10 +39,9 @@ bool units_at(Object& o, const std::string& key, double& out) {
     if (text == u.name) return out = u.metres, true;
   std::vector<std::string> names;
   for (const Unit& u : kUnits) names.push_back(u.name);
-  const std::string near = nearest(text, names);
   o.error(o.field(key), fmt::format("\"{}\" is not a unit: give m, cm, mm, in or a positive number of metres per "
                                     "unit{}",
-                                    text, near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+                                    text, did_you_mean(text, names)));
   return false;
 }
 
@@ -147,9 +146,8 @@ void read_placement(const json& v, const std::string& field, const std::map<std:
   std::string file;
   bool ok = o.string("file", file, true);
   if (ok && !keys.count(file)) {
-    const std::string near = nearest(file, known);
     o.error(o.field("file"), fmt::format("no file \"{}\" in \"files\" (it has: {}){}", file, fmt::join(known, ", "),
-                                         near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+                                         did_you_mean(file, known)));
     ok = false;
   }
   glm::dvec3 translation(0.0), scale(1.0);

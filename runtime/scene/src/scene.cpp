@@ -151,10 +151,9 @@ void Loader::check_object_probes() {
   for (size_t i = 0; i < scene.probes.size(); ++i) {
     const Probe& p = scene.probes[i];
     if (p.at.empty() || std::find(names.begin(), names.end(), p.at) != names.end()) continue;
-    const std::string near = nearest(p.at, names);
     errors.add(label, key_path(index_path("probes", i), "at"),
                fmt::format("no placement or instance is named \"{}\"{}", p.at,
-                           near.empty() ? "" : fmt::format("; did you mean \"{}\"?", near)));
+                           did_you_mean(p.at, names)));
   }
 }
 
