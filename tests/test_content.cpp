@@ -298,6 +298,25 @@ const probes::SceneDraw* draw_of(const probes::ResolvedScene& rs, const std::str
   return nullptr;
 }
 
+// The fuzz harness of the whole scene path (fuzz/fuzz_scene_path.cpp) is
+// only as deep as its fixed parts: its seeds must load and resolve, or every
+// mutation stops at the first error and resolve_scene and the planner are
+// never fuzzed (as happened while its material file did not compile).
+TEST(Content, TheScenePathFuzzSeedsReachTheResolver) {
+  const fs::path parts = test::source_dir() / "fuzz/scene_parts";
+  const fs::path seeds = test::source_dir() / "fuzz/corpus/fuzz_scene_path";
+  for (const fs::path seed : {seeds / "full-fixed", seeds / "composed-fixed",
+                              test::source_dir() / "fuzz/corpus/fuzz_scene/full.scene.json"}) {
+    TempDir dir;
+    for (const auto& e : fs::directory_iterator(parts)) fs::copy_file(e.path(), dir.path() / e.path().filename());
+    const fs::path file = dir.write("in.scene.json", read_bytes(seed));
+    std::vector<std::string> errors;
+    auto rs = resolve(file, errors);
+    EXPECT_TRUE(rs) << seed << ":\n" << fmt::format("{}", fmt::join(errors, "\n"));
+  }
+}
+
+
 // A small lat-long EXR whose colour is a smooth function of direction
 // (lat-long convention: phi = 2 pi (u - 0.5), theta = pi v, top row +Y,
 // centre -Z, u = 0.75 is +X).
