@@ -69,6 +69,12 @@ fs::path composed_copy(const TempDir& dir, const std::function<void(json&)>& edi
   return dir.write(name, j.dump(2));
 }
 
+std::string build_command(const fs::path& scene, const fs::path& out) {
+  return fmt::format("{} build {} -o {} --max-probe-size 64 --view-scale 0.5 --quiet 2>&1",
+                     test::shell_quote(test::glint_exe()), test::shell_quote(scene.string()),
+                     test::shell_quote(out.string()));
+}
+
 struct Loaded {
   std::optional<scene::Scene> scene;
   std::vector<std::string> errors;
@@ -482,6 +488,26 @@ TEST(Content, TheTruthAndTheCapturesSeeTheEnvironment) {
   EXPECT_GT(centre[0] + centre[1] + centre[2], 0.6f) << "the truth sees the environment";
 }
 
+TEST(Content, TheEnvironmentTakesWhatGlintBakeReads) {
+  TempDir dir;
+  // A synthetic map: no file at all.
+  const fs::path synthetic = composed_copy(dir, [](json& j) {
+    j.erase("probes");
+    j["environment"] = {{"file", "synthetic:sun-centre"}, {"face_size", 16}};
+  }, "synthetic.scene.json");
+  const test::CommandResult r = test::run(build_command(synthetic, dir.path() / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json report = json::parse(read_bytes(dir.path() / "out/report.json"));
+  EXPECT_EQ(report["environment"]["file"], "synthetic:sun-centre");
+  EXPECT_TRUE(fs::exists(dir.path() / "out/package/environment/map.ktx2"));
+  // A six-face pattern: every face file must be there, and the first
+  // missing one is named.
+  const std::string pattern = (dir.path() / "sky_{face}.exr").string();
+  Loaded l = load(composed_copy(dir, [&](json& j) { j["environment"] = {{"file", pattern}}; }, "faces.scene.json"));
+  EXPECT_FALSE(l.scene);
+  EXPECT_TRUE(l.has("environment.file", (dir.path() / "sky_px.exr").string() + " does not exist")) << l.all();
+}
+
 TEST(Content, ClipPlanesHoldTheSceneWhateverItsSize) {
   // A model 745 m across seen from 1 km: nothing is clipped.
   const probes::Bounds big{{-372.5, 0, -372.5}, {372.5, 200, 372.5}};
@@ -503,11 +529,6 @@ TEST(Content, ClipPlanesHoldTheSceneWhateverItsSize) {
   EXPECT_LE(r.near, r.far * 1e-3);
 }
 
-std::string build_command(const fs::path& scene, const fs::path& out) {
-  return fmt::format("{} build {} -o {} --max-probe-size 64 --view-scale 0.5 --quiet 2>&1",
-                     test::shell_quote(test::glint_exe()), test::shell_quote(scene.string()),
-                     test::shell_quote(out.string()));
-}
 
 // --- Object probes -------------------------------------------------------------
 

@@ -140,9 +140,29 @@ bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Leve
 
 bool is_face_pattern(const std::string& pattern) { return pattern.find("{face}") != std::string::npos; }
 
+namespace {
+
+// `pattern` with every "{face}" replaced by face f's name.
+std::string face_file(const std::string& pattern, int f) {
+  static const std::string kTag = "{face}";
+  std::string name = pattern;
+  for (size_t at = name.find(kTag); at != std::string::npos; at = name.find(kTag, at))
+    name.replace(at, kTag.size(), kFaceNames[size_t(f)]);
+  return name;
+}
+
+}  // namespace
+
+std::vector<std::string> environment_files(const std::string& input) {
+  if (is_synthetic(input)) return {};
+  if (!is_face_pattern(input)) return {input};
+  std::vector<std::string> out;
+  for (int f = 0; f < 6; ++f) out.push_back(face_file(input, f));
+  return out;
+}
+
 bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out, size_t& negatives,
                 std::string& error) {
-  static const std::string kTag = "{face}";
   if (!is_face_pattern(pattern))
     return error = fmt::format("face pattern '{}' has no {{face}} (it is replaced by px nx py ny pz nz)", pattern),
            false;
@@ -150,9 +170,7 @@ bool load_faces(const std::string& pattern, NegativeRule rule, cube::Level& out,
   size_t total_negatives = 0;
   std::string first;
   for (int f = 0; f < 6; ++f) {
-    std::string name = pattern;
-    for (size_t at = name.find(kTag); at != std::string::npos; at = name.find(kTag, at))
-      name.replace(at, kTag.size(), kFaceNames[size_t(f)]);
+    const std::string name = face_file(pattern, f);
     std::error_code ec;
     // Said plainly: OpenImageIO's own message for a missing file varies.
     if (!std::filesystem::exists(name, ec))

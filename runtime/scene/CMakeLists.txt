@@ -13,5 +13,5 @@ add_library(glint_scene STATIC
   src/scene.cpp)
 glint_target_defaults(glint_scene)
 target_include_directories(glint_scene PUBLIC include)
-target_link_libraries(glint_scene PUBLIC glint_runtime glint_cubemap glint_compiler nlohmann_json::nlohmann_json
+target_link_libraries(glint_scene PUBLIC glint_runtime glint_cubemap glint_compiler glint_baker nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt glint_image)

@@ -14,8 +14,6 @@
 #include "glint/baker/cube_io.hpp"
 #include "glint/baker_vulkan/filter_vulkan.hpp"
 #include "glint/base/atomic_file.hpp"
-#include "glint/base/files.hpp"
-#include "glint/base/hash.hpp"
 #include "glint/compiler/cache.hpp"
 #include "glint/cubemap/ktx2.hpp"
 #include "glint/probes/capture.hpp"
@@ -85,8 +83,11 @@ int run_capture(const CaptureArgs& a) {
   if (!probes::background_of(rs->scene, environment, error)) return fail(error);
   o.background = environment ? &environment->chain : nullptr;
   std::string environment_hash;  // what the cube records it saw, as glint build's do
-  if (environment)
-    if (const FileBytes f = read_regular_file(rs->scene.environment->file); f.bytes) environment_hash = content_hash(*f.bytes);
+  if (environment) {
+    const auto h = probes::environment_hash(*rs->scene.environment, error);
+    if (!h) return fail(error);
+    environment_hash = *h;
+  }
   probes::FrameRenderer renderer(*ctx);
   probes::Capture cap = probes::capture_probe(renderer, *rs, variants, *probe, o);
   progress.finish();

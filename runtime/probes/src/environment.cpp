@@ -8,6 +8,9 @@
 #include <glm/trigonometric.hpp>
 
 #include "glint/baker/cube_io.hpp"
+#include "glint/base/files.hpp"
+#include "glint/base/hash.hpp"
+#include "glint/image/image_file.hpp"
 
 namespace glint::probes {
 
@@ -29,6 +32,21 @@ std::optional<BakedEnvironment> bake_environment(const scene::Environment& env, 
   out.chain = std::move(r.chain);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+std::optional<std::string> environment_hash(const scene::Environment& env, std::string& error) {
+  // One file: the hash of its bytes, which a user can check against the
+  // map itself; a face set or a synthetic map: of its label and each file's.
+  std::vector<std::string> hashes;
+  for (const auto& f : env.files) {
+    const FileBytes file = read_regular_file(f, image::kMaxImageFileBytes);
+    if (!file.bytes) return error = fmt::format("{} {}", f.string(), file.problem), std::nullopt;
+    hashes.push_back(content_hash(*file.bytes));
+  }
+  if (hashes.size() == 1) return hashes[0];
+  std::string all = env.label;
+  for (const auto& h : hashes) all += '\n' + h;
+  return content_hash(all);
 }
 
 bool background_of(const scene::Scene& scene, std::optional<BakedEnvironment>& out, std::string& error) {

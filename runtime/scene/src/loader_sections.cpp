@@ -8,6 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "glint/baker/cube_io.hpp"
+#include "glint/baker/synthetic.hpp"
 #include "glint/base/files.hpp"
 #include "loader.hpp"
 
@@ -179,15 +181,19 @@ void Loader::read_environment(Object& root) {
   o.finish();
   if (!have) return;
   std::error_code ec;
-  const fs::path path = dir / file;
-  if (!fs::is_regular_file(path, ec)) {
-    const std::string kind = file_kind_problem(path);
-    errors.add(label, e->is_string() ? "environment" : "environment.file",
-               fmt::format("file {} {}", path_label(file), kind.empty() ? "does not exist" : kind));
-    return;
-  }
-  env.file = fs::absolute(path, ec).lexically_normal();
-  env.label = path_label(file);
+  // A synthetic map is a name; a file or a six-face pattern lies beside the scene.
+  const std::string input =
+      bake::is_synthetic(file) ? file : fs::absolute(dir / file, ec).lexically_normal().string();
+  for (const std::string& f : bake::environment_files(input))
+    if (!fs::is_regular_file(f, ec)) {
+      const std::string kind = file_kind_problem(f);
+      errors.add(label, e->is_string() ? "environment" : "environment.file",
+                 fmt::format("file {} {}", f == input ? path_label(file) : f, kind.empty() ? "does not exist" : kind));
+      return;
+    }
+  env.file = input;
+  for (const std::string& f : bake::environment_files(input)) env.files.emplace_back(f);
+  env.label = bake::is_synthetic(file) ? file : path_label(file);
   scene.environment = env;
 }
 

@@ -15,7 +15,7 @@ namespace glint::scene_build {
 std::vector<fs::path> scene_input_files(const scene::Scene& s) {
   std::set<fs::path> files{s.file};
   files.insert(s.geometry.begin(), s.geometry.end());
-  if (s.environment) files.insert(s.environment->file);
+  if (s.environment) files.insert(s.environment->files.begin(), s.environment->files.end());
   files.insert(s.geometry_files.begin(), s.geometry_files.end());
   for (const auto& [name, t] : s.textures) files.insert(t.file);
   if (s.materials)

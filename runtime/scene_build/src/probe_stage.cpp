@@ -142,9 +142,10 @@ bool bake_environment(Run& run, const scene::Environment& env, const ProbePlan& 
 std::optional<ProbeOutput> environment_output(Run& run, const LoadedScene& scene, const ProbePlan& pp,
                                               const bake::FilterOptions& base, std::string& hash) {
   const scene::Environment& env = *scene.rs.scene.environment;
-  const FileBytes file = read_regular_file(env.file, image::kMaxImageFileBytes);
-  if (!file.bytes) return run.fail(fmt::format("{}: environment: {} {}", run.rq.scene.string(), env.label, file.problem));
-  hash = content_hash(*file.bytes);
+  std::string error;
+  const auto h = probes::environment_hash(env, error);
+  if (!h) return run.fail(fmt::format("{}: environment: {}", run.rq.scene.string(), error));
+  hash = *h;
   ProbeOutput po;
   po.plan = &pp;
   po.full_face_size = pp.face_size;
@@ -158,7 +159,6 @@ std::optional<ProbeOutput> environment_output(Run& run, const LoadedScene& scene
   const bool hit = run.load_stage(key, blobs) && from_cache(blobs, pp, po);
   if (!hit && !bake_environment(run, env, pp, base, hash, po)) return std::nullopt;
   std::map<std::string, std::string> kv;
-  std::string error;
   if (!cube::decode_ktx2(po.env_bytes, po.environment, kv, error))
     return run.fail("internal error: the environment's chain does not decode: " + error);
   if (!hit) {

@@ -22,6 +22,7 @@
 #include <optional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "glint/baker/source.hpp"
 #include "glint/base/atomic_file.hpp"
@@ -53,6 +54,11 @@ bool load_cross(const std::filesystem::path& path, NegativeRule rule, cube::Leve
 
 // True when `pattern` names six face files: it contains "{face}".
 bool is_face_pattern(const std::string& pattern);
+
+// The files load_environment(input) reads: none for a synthetic map, the
+// six of a face pattern ("{face}" replaced by px, nx, py, ny, pz, nz), else
+// `input` itself. What a build keys and checks before reading.
+std::vector<std::string> environment_files(const std::string& input);
 
 // Reads six square faces of one size from `pattern` with every "{face}"
 // replaced by px, nx, py, ny, pz, nz (layers 0..5). Texels have alpha 1;

@@ -30,6 +30,11 @@ struct BakedEnvironment {
 std::optional<BakedEnvironment> bake_environment(const scene::Environment& env, int face_size, int levels,
                                                  const bake::FilterOptions& filter, std::string& error);
 
+// The environment's content hash, what a capture records it saw: its
+// label and the bytes of every file it reads (none for a synthetic map);
+// nothing, with `error`, when a file does not read.
+std::optional<std::string> environment_hash(const scene::Environment& env, std::string& error);
+
 // The scene's environment as captures and the truth see it (level 0 at its
 // face size): nothing when the scene has none, false with `error` when it
 // does not read.

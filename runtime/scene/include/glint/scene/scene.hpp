@@ -110,7 +110,10 @@ double default_offset_distance(const glm::dvec3& box_min, const glm::dvec3& box_
 // The map outside the room: where a capture's or the truth's ray escapes,
 // what a reflective draw without a probe reflects, a view's background.
 struct Environment {
-  std::filesystem::path file;   // absolute; any format glint bake reads
+  // What glint bake reads: an absolute file, an absolute "{face}" pattern
+  // of six files, or "synthetic:NAME".
+  std::filesystem::path file;
+  std::vector<std::filesystem::path> files;  // the files that reads (none for a synthetic map)
   std::string label;            // as the scene file names it
   int face_size = 128;          // the baked cube's level 0
 };
